@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages rrrt needs (run as root). Idempotent: does
+# nothing when everything is already installed.
+set -euo pipefail
+packages=(
+  build-essential cmake ccache pkg-config git
+  libeigen3-dev libboost-dev libcgal-dev libgmp-dev libmpfr-dev
+  libassimp-dev libfcl-dev libompl-dev ompl-demos
+  libosmesa6-dev libpng-dev
+  libgtest-dev libbenchmark-dev
+  clang libclang-rt-14-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi

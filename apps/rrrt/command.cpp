@@ -1,0 +1,119 @@
+#include "rrrt/command.h"
+
+#include "geometry/input_error.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace rrrt::app {
+
+double parse_finite(const std::string& token, const std::string& what) {
+  const char* begin = token.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(begin, &end);
+  if (token.empty() || end != begin + token.size() || errno == ERANGE)
+    throw InputError(what + ": '" + token + "' is not a number");
+  if (!std::isfinite(value)) throw InputError(what + ": '" + token + "' is not a finite number");
+  return value;
+}
+
+Args::Args(const std::string& command, const std::vector<OptionSpec>& specs,
+           const std::vector<std::string>& tokens)
+    : command_(command) {
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const std::string& token = tokens[i];
+    if (token.size() < 2 || token.compare(0, 2, "--") != 0 || token == "--") {
+      positional_.push_back(token);
+      continue;
+    }
+    auto spec = std::find_if(specs.begin(), specs.end(), [&](const OptionSpec& s) { return s.name == token; });
+    if (spec == specs.end()) {
+      std::string known;
+      for (const auto& s : specs) known += (known.empty() ? "" : ", ") + s.name;
+      throw InputError("rrrt " + command_ + ": unknown option '" + token + "' (expected one of: " + known + ")");
+    }
+    if (values_.count(token)) throw InputError("rrrt " + command_ + ": option " + token + " given twice");
+    std::vector<std::string> values;
+    for (int k = 0; k < spec->arity; ++k) {
+      if (i + 1 >= tokens.size())
+        throw InputError("rrrt " + command_ + ": option " + token + " expects " + std::to_string(spec->arity) +
+                         " value(s): " + spec->value_hint);
+      values.push_back(tokens[++i]);
+    }
+    values_[token] = std::move(values);
+  }
+}
+
+std::string Args::single_positional(const std::string& what) const {
+  if (positional_.empty()) throw InputError("rrrt " + command_ + ": missing argument " + what);
+  if (positional_.size() > 1)
+    throw InputError("rrrt " + command_ + ": unexpected argument '" + positional_[1] + "' (expected only " + what + ")");
+  return positional_[0];
+}
+
+const std::vector<std::string>& Args::raw(const std::string& option) const {
+  static const std::vector<std::string> none;
+  auto it = values_.find(option);
+  return it == values_.end() ? none : it->second;
+}
+
+std::string Args::text(const std::string& option, const std::string& fallback) const {
+  const auto& v = raw(option);
+  return v.empty() ? fallback : v.front();
+}
+
+double Args::number(const std::string& option, double fallback) const {
+  const auto& v = raw(option);
+  return v.empty() ? fallback : parse_finite(v.front(), "rrrt " + command_ + " " + option);
+}
+
+double Args::number_in(const std::string& option, double fallback, double lo, double hi) const {
+  const double value = number(option, fallback);
+  if (value < lo || value > hi)
+    throw InputError("rrrt " + command_ + " " + option + ": " + text(option, "") + " is out of range (expected " +
+                     std::to_string(lo) + " to " + std::to_string(hi) + ")");
+  return value;
+}
+
+long long Args::integer(const std::string& option, long long fallback, long long lo, long long hi) const {
+  const auto& v = raw(option);
+  if (v.empty()) return fallback;
+  const std::string& token = v.front();
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(token.c_str(), &end, 10);
+  if (token.empty() || end != token.c_str() + token.size() || errno == ERANGE)
+    throw InputError("rrrt " + command_ + " " + option + ": '" + token + "' is not a whole number");
+  if (value < lo || value > hi)
+    throw InputError("rrrt " + command_ + " " + option + ": " + token + " is out of range (expected " +
+                     std::to_string(lo) + " to " + std::to_string(hi) + ")");
+  return value;
+}
+
+std::vector<double> Args::numbers(const std::string& option) const {
+  std::vector<double> out;
+  for (const auto& token : raw(option)) out.push_back(parse_finite(token, "rrrt " + command_ + " " + option));
+  return out;
+}
+
+namespace {
+std::vector<Command>& registry() {
+  static std::vector<Command> commands;
+  return commands;
+}
+}  // namespace
+
+void register_command(Command command) { registry().push_back(std::move(command)); }
+
+const std::vector<Command>& registered_commands() {
+  auto& commands = registry();
+  std::sort(commands.begin(), commands.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
+  return commands;
+}
+
+OptionSpec quiet_option() { return {"--quiet", 0, "", "no progress line"}; }
+
+}  // namespace rrrt::app

@@ -1,0 +1,75 @@
+#pragma once
+// The rrrt program's sub-commands and their option parsing.
+//
+// Each sub-command lives in apps/rrrt/commands/NAME.cpp and registers itself
+// with a static CommandRegistrar, so adding one touches no shared file.
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rrrt::app {
+
+/// One option a command accepts: "--seed" with 1 value, "--quiet" with 0,
+/// "--pose" with 7.
+struct OptionSpec {
+  std::string name;
+  int arity = 1;
+  std::string value_hint;  ///< e.g. "N", "FILE", "x y z qx qy qz qw"
+  std::string help;        ///< includes the default and unit
+};
+
+/// Parsed command line of one sub-command. Unknown options, missing values
+/// and malformed numbers throw InputError naming the option and the value.
+class Args {
+ public:
+  Args(const std::string& command, const std::vector<OptionSpec>& specs,
+       const std::vector<std::string>& tokens);
+
+  bool has(const std::string& option) const { return values_.count(option) > 0; }
+  const std::vector<std::string>& positional() const { return positional_; }
+  /// The one positional argument `what` (e.g. "PROBLEM.cfg"); throws if absent or extra.
+  std::string single_positional(const std::string& what) const;
+
+  std::string text(const std::string& option, const std::string& fallback) const;
+  /// Finite double; throws InputError for non-numbers, NaN and inf.
+  double number(const std::string& option, double fallback) const;
+  /// Finite double within [lo, hi].
+  double number_in(const std::string& option, double fallback, double lo, double hi) const;
+  long long integer(const std::string& option, long long fallback, long long lo, long long hi) const;
+  /// All values of an option with arity > 1, as finite doubles.
+  std::vector<double> numbers(const std::string& option) const;
+  /// All raw values of an option (for arity > 1).
+  const std::vector<std::string>& raw(const std::string& option) const;
+
+ private:
+  std::string command_;
+  std::map<std::string, std::vector<std::string>> values_;
+  std::vector<std::string> positional_;
+};
+
+/// Parses a finite double from `token`; throws InputError naming `what`.
+double parse_finite(const std::string& token, const std::string& what);
+
+struct Command {
+  std::string name;
+  std::string summary;   ///< one line for `rrrt help`
+  std::string usage;     ///< e.g. "PROBLEM.cfg [options]"
+  std::vector<OptionSpec> options;
+  /// Returns the exit status: 0 success, 1 a negative outcome the command
+  /// defines (e.g. not solved in time), 2 bad input (InputError).
+  std::function<int(const Args&)> run;
+};
+
+void register_command(Command command);
+const std::vector<Command>& registered_commands();
+
+struct CommandRegistrar {
+  explicit CommandRegistrar(Command command) { register_command(std::move(command)); }
+};
+
+/// Options every command shares.
+OptionSpec quiet_option();
+
+}  // namespace rrrt::app

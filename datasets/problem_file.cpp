@@ -1,0 +1,202 @@
+#include "datasets/problem_file.h"
+
+#include "geometry/input_error.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace rrrt::datasets {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return s.substr(b, e - b + 1);
+}
+
+struct RawValue {
+  std::string text;
+  int line = 0;
+};
+using RawSections = std::map<std::string, std::map<std::string, RawValue>>;
+
+RawSections parse_ini(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot open problem file", path);
+  RawSections sections;
+  std::string section;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#' || t[0] == ';') continue;
+    if (t.front() == '[') {
+      if (t.back() != ']' || t.size() < 3) throw InputError("malformed section header '" + t + "' (expected [name])", path, number);
+      section = trim(t.substr(1, t.size() - 2));
+      sections[section];
+      continue;
+    }
+    const auto eq = t.find('=');
+    if (eq == std::string::npos) throw InputError("malformed line '" + t + "' (expected key = value)", path, number);
+    if (section.empty()) throw InputError("key outside any [section]: '" + t + "'", path, number);
+    const std::string key = trim(t.substr(0, eq));
+    if (key.empty()) throw InputError("empty key in '" + t + "'", path, number);
+    auto& slot = sections[section][key];
+    if (slot.line != 0)
+      throw InputError("key '" + key + "' given twice in [" + section + "] (first on line " + std::to_string(slot.line) + ")", path, number);
+    slot = RawValue{trim(t.substr(eq + 1)), number};
+  }
+  if (in.bad()) throw InputError("read error", path);
+  return sections;
+}
+
+class Reader {
+ public:
+  Reader(const std::string& path, const RawSections& sections) : path_(path), sections_(sections) {}
+
+  const RawValue* find(const std::string& section, const std::string& key) const {
+    auto s = sections_.find(section);
+    if (s == sections_.end()) return nullptr;
+    auto k = s->second.find(key);
+    return k == s->second.end() ? nullptr : &k->second;
+  }
+
+  const RawValue& require(const std::string& section, const std::string& key) const {
+    const RawValue* v = find(section, key);
+    if (!v) throw InputError("missing key '" + key + "' in [" + section + "]", path_);
+    return *v;
+  }
+
+  double number(const RawValue& v, const std::string& key) const {
+    const char* begin = v.text.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double x = std::strtod(begin, &end);
+    if (v.text.empty() || end != begin + v.text.size() || errno == ERANGE)
+      throw InputError("key '" + key + "': '" + v.text + "' is not a number", path_, v.line);
+    if (!std::isfinite(x)) throw InputError("key '" + key + "': '" + v.text + "' is not a finite number", path_, v.line);
+    return x;
+  }
+
+  double number(const std::string& section, const std::string& key) const {
+    return number(require(section, key), key);
+  }
+
+  Eigen::Vector3d vector(const std::string& section, const std::string& prefix) const {
+    return {number(section, prefix + ".x"), number(section, prefix + ".y"), number(section, prefix + ".z")};
+  }
+
+  geometry::Pose pose(const std::string& which) const {
+    const Eigen::Vector3d t = vector("problem", which);
+    const double theta = number("problem", which + ".theta");
+    const Eigen::Vector3d axis = vector("problem", which + ".axis");
+    if (axis.norm() == 0.0)
+      throw InputError("key '" + which + ".axis': the rotation axis is zero (expected a non-zero vector)", path_,
+                       require("problem", which + ".axis.x").line);
+    return geometry::Pose::from_axis_angle(t, axis, theta);
+  }
+
+  std::string mesh(const std::string& key) const {
+    const RawValue& v = require("problem", key);
+    if (v.text.empty()) throw InputError("key '" + key + "' is empty (expected a mesh file)", path_, v.line);
+    fs::path p(v.text);
+    if (p.is_relative()) p = fs::path(path_).parent_path() / p;
+    if (!fs::is_regular_file(p))
+      throw InputError("key '" + key + "': mesh file '" + p.string() + "' does not exist", path_, v.line);
+    return p.string();
+  }
+
+ private:
+  std::string path_;
+  const RawSections& sections_;
+};
+
+}  // namespace
+
+Problem read_problem(const std::string& path) {
+  if (!fs::is_regular_file(path)) throw InputError("problem file does not exist", path);
+  const RawSections raw = parse_ini(path);
+  if (!raw.count("problem")) throw InputError("missing section [problem]", path);
+  const Reader r(path, raw);
+
+  Problem p;
+  p.file = path;
+  const RawValue* name = r.find("problem", "name");
+  p.name = name && !name->text.empty() ? name->text : fs::path(path).stem().string();
+  p.robot_mesh = r.mesh("robot");
+  p.world_mesh = r.mesh("world");
+  p.start = r.pose("start");
+  p.goal = r.pose("goal");
+  p.bounds.min = r.vector("problem", "volume.min");
+  p.bounds.max = r.vector("problem", "volume.max");
+  for (int k = 0; k < 3; ++k) {
+    if (p.bounds.min[k] > p.bounds.max[k]) {
+      const char axis = "xyz"[k];
+      throw InputError(std::string("volume.min.") + axis + " > volume.max." + axis + " (expected min <= max)", path,
+                       r.require("problem", std::string("volume.min.") + axis).line);
+    }
+  }
+  if (const RawValue* t = r.find("benchmark", "time_limit")) {
+    const double limit = r.number(*t, "time_limit");
+    if (limit <= 0) throw InputError("key 'time_limit': " + t->text + " (expected a positive number of seconds)", path, t->line);
+    p.time_limit = limit;
+  }
+  if (const RawValue* o = r.find("rrrt", "robot_origin")) {
+    if (o->text != "mean" && o->text != "mesh")
+      throw InputError("key 'robot_origin': '" + o->text + "' (expected mean or mesh)", path, o->line);
+    p.robot_origin = o->text;
+  }
+  for (const auto& [section, keys] : raw)
+    for (const auto& [key, value] : keys) p.sections[section][key] = value.text;
+  return p;
+}
+
+void write_problem(const Problem& problem, const std::string& path) {
+  std::ostringstream out;
+  out << std::setprecision(17);
+  const auto axis_angle = [](const geometry::Pose& pose) {
+    Eigen::AngleAxisd aa(pose.rotation);
+    return std::make_pair(aa.axis(), aa.angle());
+  };
+  out << "[problem]\nname = " << problem.name << "\nrobot = " << problem.robot_mesh
+      << "\nworld = " << problem.world_mesh << "\n";
+  for (const auto& [which, pose] : {std::make_pair("start", problem.start), std::make_pair("goal", problem.goal)}) {
+    const auto [axis, angle] = axis_angle(pose);
+    const char* xyz[] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) out << which << "." << xyz[k] << " = " << pose.translation[k] << "\n";
+    out << which << ".theta = " << angle << "\n";
+    for (int k = 0; k < 3; ++k) out << which << ".axis." << xyz[k] << " = " << axis[k] << "\n";
+  }
+  const char* xyz[] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) out << "volume.min." << xyz[k] << " = " << problem.bounds.min[k] << "\n";
+  for (int k = 0; k < 3; ++k) out << "volume.max." << xyz[k] << " = " << problem.bounds.max[k] << "\n";
+  for (const auto& [section, keys] : problem.sections) {
+    if (section == "problem") continue;
+    out << "\n[" << section << "]\n";
+    for (const auto& [key, value] : keys) out << key << " = " << value << "\n";
+  }
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream file(tmp);
+    if (!file) throw InputError("cannot write problem file", path);
+    file << out.str();
+    if (!file) throw InputError("write failed", path);
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp);
+    throw InputError("cannot move problem file into place: " + ec.message(), path);
+  }
+}
+
+}  // namespace rrrt::datasets

@@ -1,0 +1,12 @@
+# rrrt::geometry: meshes, poses, DISP, the collision backends.
+# Only geometry/cgal/*.cpp include CGAL; only geometry/fcl/*.cpp include FCL.
+file(GLOB RRRT_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB RRRT_GEOMETRY_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cgal/*.cpp)
+file(GLOB RRRT_GEOMETRY_FCL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fcl/*.cpp)
+
+add_library(rrrt_geometry ${RRRT_GEOMETRY_SOURCES} ${RRRT_GEOMETRY_CGAL_SOURCES} ${RRRT_GEOMETRY_FCL_SOURCES})
+add_library(rrrt::geometry ALIAS rrrt_geometry)
+target_include_directories(rrrt_geometry PUBLIC $<BUILD_INTERFACE:${RRRT_INCLUDE_ROOT}>)
+target_link_libraries(rrrt_geometry
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE rrrt_warnings CGAL::CGAL assimp::assimp fcl)

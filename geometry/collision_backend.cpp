@@ -1,0 +1,31 @@
+#include "geometry/collision_backend.h"
+
+#include <stdexcept>
+
+namespace rrrt::geometry {
+
+void QueryCounters::reset() {
+  collision_queries = 0;
+  collision_ns = 0;
+  distance_queries = 0;
+  distance_ns = 0;
+  contact_queries = 0;
+  contact_ns = 0;
+}
+
+void CollisionBackend::distance(const Pose&, const DistanceRequest&, DistanceResult&) const {
+  throw std::logic_error("backend '" + name() + "' does not support distance queries");
+}
+
+void CollisionBackend::contacts(const Pose&, const ContactRequest&, ContactResult&) const {
+  throw std::logic_error("backend '" + name() + "' does not support contact queries");
+}
+
+bool CollisionBackend::in_collision(const Pose& robot_pose) const {
+  CollisionResult result;
+  collide(robot_pose, CollisionRequest{}, result);
+  // Undecided is never "free".
+  return result.in_collision || result.status == QueryStatus::Undecided;
+}
+
+}  // namespace rrrt::geometry

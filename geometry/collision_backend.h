@@ -1,0 +1,166 @@
+#pragma once
+// The one interface for collision, distance and contact queries.
+//
+// Plain request/result structs (doubles, Eigen, indices: never CGAL or FCL
+// types). Backends are chosen by name through make_collision_backend(), so
+// apps and benchmarks can select "cgal" (exact, the default) or "fcl"
+// (approximate) by string.
+#include "geometry/pose.h"
+#include "geometry/scene.h"
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rrrt::geometry {
+
+/// What a number in a result is worth (OMPL's clearance specs, extended).
+enum class Guarantee {
+  Exact,        ///< decided by exact predicates on the posed double coordinates
+  Approximate,  ///< floating point throughout; may be wrong near contact
+  LowerBound,   ///< a conservative bound, never above the true value
+};
+
+/// Whether a query reached a decision. Undecided is never reported as free.
+enum class QueryStatus { Decided, Undecided };
+
+constexpr int kNone = -1;  ///< "no index" (FCL's NONE)
+
+/// A robot triangle and an obstacle triangle.
+struct TrianglePair {
+  int obstacle = kNone;           ///< index into Scene::obstacles
+  int obstacle_triangle = kNone;  ///< triangle index in that obstacle mesh
+  int robot_triangle = kNone;     ///< triangle index in the robot mesh
+};
+
+struct CollisionRequest {
+  /// Stop at the first intersecting pair (the planner's case). When false,
+  /// up to max_pairs witness pairs are collected.
+  bool first_hit_only = true;
+  std::size_t max_pairs = 1;
+  /// Also test containment (robot wholly inside a closed obstacle, or an
+  /// obstacle inside a closed robot); only meshes detected closed take part.
+  bool containment = true;
+};
+
+struct CollisionResult {
+  bool in_collision = false;        ///< touching counts as collision
+  bool by_containment = false;      ///< collision found by the containment test, no surface pair
+  std::vector<TrianglePair> pairs;  ///< witnesses (empty for containment)
+  int containing_obstacle = kNone;  ///< for containment: which obstacle
+  Guarantee guarantee = Guarantee::Exact;
+  QueryStatus status = QueryStatus::Decided;
+  void clear() { *this = CollisionResult{}; }
+};
+
+struct DistanceRequest {
+  /// Pairs farther than this need not be resolved; if the true distance is
+  /// larger, the result reports a value >= upper_bound (a lower bound).
+  double upper_bound = std::numeric_limits<double>::infinity();
+};
+
+struct DistanceResult {
+  /// Minimum Euclidean distance between robot surface and obstacle surfaces;
+  /// 0 exactly when the exact collision query reports collision.
+  double distance = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d robot_point = Eigen::Vector3d::Zero();     ///< world frame
+  Eigen::Vector3d obstacle_point = Eigen::Vector3d::Zero();  ///< world frame
+  TrianglePair pair;
+  Guarantee guarantee = Guarantee::Exact;
+  QueryStatus status = QueryStatus::Decided;
+};
+
+/// Which features of a closest pair are involved (robot feature first).
+enum class FeatureKind { VertexFace, FaceVertex, EdgeEdge };
+
+struct ContactRequest {
+  double eps = 1e-3;            ///< feature pairs closer than eps are reported (scene units)
+  std::size_t max_pairs = 256;  ///< at most this many, closest first
+};
+
+/// One certified contact constraint: a robot feature near an obstacle feature.
+struct ContactPair {
+  FeatureKind kind = FeatureKind::VertexFace;
+  TrianglePair triangles;
+  /// Robot-side feature in body-frame vertex indices: a vertex (a, -1, -1), an
+  /// edge (a, b, -1) or a face (a, b, c). Obstacle side in its mesh's indices.
+  std::array<int, 3> robot_feature{kNone, kNone, kNone};
+  std::array<int, 3> obstacle_feature{kNone, kNone, kNone};
+  Eigen::Vector3d robot_point = Eigen::Vector3d::Zero();     ///< world frame witness
+  Eigen::Vector3d obstacle_point = Eigen::Vector3d::Zero();  ///< world frame witness
+  /// Unit normal pointing from the obstacle feature toward the free side for
+  /// the robot feature: moving the robot point along +normal increases g.
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double separation = 0;  ///< g at the query pose: signed distance along normal (>= 0 when free)
+  /// Sign from the exact orientation predicate at the query pose (+1 or -1):
+  /// which side of the face plane the vertex is on, or the edge-edge orientation.
+  int exact_side = 0;
+};
+
+struct ContactResult {
+  bool in_collision = false;
+  std::vector<ContactPair> pairs;
+  QueryStatus status = QueryStatus::Decided;
+};
+
+/// What a backend can answer.
+struct Capabilities {
+  bool exact = false;        ///< collision answers are Guarantee::Exact
+  bool distance = false;
+  bool contacts = false;
+  bool containment = false;  ///< tests containment for closed meshes
+};
+
+/// Query counts and time, kept where the work happens (thread safe).
+struct QueryCounters {
+  std::atomic<std::uint64_t> collision_queries{0};
+  std::atomic<std::uint64_t> collision_ns{0};
+  std::atomic<std::uint64_t> distance_queries{0};
+  std::atomic<std::uint64_t> distance_ns{0};
+  std::atomic<std::uint64_t> contact_queries{0};
+  std::atomic<std::uint64_t> contact_ns{0};
+  void reset();
+};
+
+/// A collision backend over a fixed Scene, queried at robot poses.
+///
+/// All queries are const and thread safe: several threads may query one
+/// backend at once. A query that is not supported throws std::logic_error
+/// (never a silent "free").
+class CollisionBackend {
+ public:
+  virtual ~CollisionBackend() = default;
+
+  virtual std::string name() const = 0;
+  virtual Capabilities capabilities() const = 0;
+
+  virtual void collide(const Pose& robot_pose, const CollisionRequest& request,
+                       CollisionResult& result) const = 0;
+  virtual void distance(const Pose& robot_pose, const DistanceRequest& request,
+                        DistanceResult& result) const;
+  virtual void contacts(const Pose& robot_pose, const ContactRequest& request,
+                        ContactResult& result) const;
+
+  /// Convenience: first-hit collision test with containment.
+  bool in_collision(const Pose& robot_pose) const;
+
+  const QueryCounters& counters() const { return counters_; }
+  void reset_counters() const { counters_.reset(); }
+
+ protected:
+  mutable QueryCounters counters_;
+};
+
+/// Names accepted by make_collision_backend ("cgal", "fcl").
+std::vector<std::string> collision_backend_names();
+
+/// Builds the backend `name` over `scene`; throws InputError for an unknown
+/// name or an unusable scene (empty robot, no obstacle triangles at all is
+/// allowed: everything is then free).
+std::unique_ptr<CollisionBackend> make_collision_backend(const std::string& name, const Scene& scene);
+
+}  // namespace rrrt::geometry
