@@ -51,7 +51,11 @@ struct CollisionResult {
   bool in_collision = false;        ///< touching counts as collision
   bool by_containment = false;      ///< collision found by the containment test, no surface pair
   std::vector<TrianglePair> pairs;  ///< witnesses (empty for containment)
-  int containing_obstacle = kNone;  ///< for containment: which obstacle
+  int containing_obstacle = kNone;  ///< for containment: the obstacle involved (see robot_contains)
+  /// For containment: false when the robot lies inside closed parts of
+  /// containing_obstacle, true when (part of) that obstacle lies inside the
+  /// closed robot.
+  bool robot_contains = false;
   Guarantee guarantee = Guarantee::Exact;
   QueryStatus status = QueryStatus::Decided;
   void clear() { *this = CollisionResult{}; }

@@ -1,0 +1,155 @@
+#include "geometry/cgal/exact_scene.h"
+
+#include "geometry/cgal/obb_overlap.h"
+#include "geometry/cgal/soup_topology.h"
+#include "geometry/input_error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace rrrt::geometry::cgal {
+namespace {
+
+// One triangle per leaf, as FCL: leaf tests are exact predicates and cost
+// more than a box test, so tight leaves pay.
+constexpr int kLeafSize = 1;
+
+std::string mesh_label(const TriangleMesh& mesh, const std::string& role) {
+  return role + (mesh.name.empty() ? std::string() : " '" + mesh.name + "'");
+}
+
+void validate(const TriangleMesh& mesh, const std::string& label) {
+  const auto nv = static_cast<long long>(mesh.vertices.size());
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (int v : mesh.triangles[f])
+      if (v < 0 || v >= nv)
+        throw InputError(label + ": triangle " + std::to_string(f) + " has vertex index " + std::to_string(v) +
+                         ", expected an index in [0, " + std::to_string(nv) + ")");
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+    if (!mesh.vertices[v].allFinite())
+      throw InputError(label + ": vertex " + std::to_string(v) + " has a non-finite coordinate, expected finite numbers");
+}
+
+double max_abs(const TriangleMesh& mesh) {
+  double s = 0;
+  for (const auto& t : mesh.triangles)
+    for (int v : t) s = std::max(s, mesh.vertices[static_cast<std::size_t>(v)].cwiseAbs().maxCoeff());
+  return s;
+}
+
+Point to_point(const Eigen::Vector3d& p) { return Point(p[0], p[1], p[2]); }
+
+}  // namespace
+
+std::shared_ptr<const ExactScene> ExactScene::build(const Scene& scene) {
+  auto out = std::make_shared<ExactScene>();
+  const std::string robot_label = mesh_label(scene.robot, "robot mesh");
+  if (scene.robot.empty()) throw InputError(robot_label + " has no triangles, expected a non-empty robot");
+  validate(scene.robot, robot_label);
+  for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
+    validate(scene.obstacles[k], mesh_label(scene.obstacles[k], "obstacle " + std::to_string(k) + " mesh"));
+
+  // Robot, body frame.
+  RobotModel& robot = out->robot;
+  robot.vertices = scene.robot.vertices;
+  robot.triangles = scene.robot.triangles;
+  robot.scale = max_abs(scene.robot);
+  const SoupTopology rtopo = analyze_soup(scene.robot);
+  robot.closed_triangle.resize(robot.triangles.size());
+  for (std::size_t f = 0; f < robot.triangles.size(); ++f)
+    robot.closed_triangle[f] = rtopo.closed[static_cast<std::size_t>(rtopo.component[f])];
+  robot.component_vertex = rtopo.representative;
+  robot.any_closed = rtopo.any_closed();
+  std::vector<ObbTree::Corners> corners;
+  corners.reserve(robot.triangles.size());
+  for (std::size_t f = 0; f < robot.triangles.size(); ++f)
+    corners.push_back({scene.robot.corner(f, 0), scene.robot.corner(f, 1), scene.robot.corner(f, 2)});
+  robot.tree.build(corners, kLeafSize);
+
+  // Obstacles, world frame, as one soup.
+  ObstacleModel& obs = out->obstacles;
+  out->num_obstacles = scene.obstacles.size();
+  obs.solids.resize(scene.obstacles.size());
+  corners.clear();
+  for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
+    const TriangleMesh& mesh = scene.obstacles[k];
+    obs.scale = std::max(obs.scale, max_abs(mesh));
+    const SoupTopology topo = analyze_soup(mesh);
+    for (std::size_t c = 0; c < topo.num_components(); ++c) {
+      obs.component_point.push_back(to_point(mesh.vertices[static_cast<std::size_t>(topo.representative[c])]));
+      obs.component_obstacle.push_back(static_cast<std::int32_t>(k));
+    }
+    auto& solid = obs.solids[k];
+    const double inf = std::numeric_limits<double>::infinity();
+    solid.min.setConstant(inf);
+    solid.max.setConstant(-inf);
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+      const bool closed = topo.closed[static_cast<std::size_t>(topo.component[f])] != 0;
+      obs.shapes.push_back(classify_triangle(to_point(mesh.corner(f, 0)), to_point(mesh.corner(f, 1)),
+                                             to_point(mesh.corner(f, 2))));
+      obs.obstacle.push_back(static_cast<std::int32_t>(k));
+      obs.local.push_back(static_cast<std::int32_t>(f));
+      obs.closed_triangle.push_back(closed ? 1 : 0);
+      corners.push_back({mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)});
+      if (closed) {
+        solid.any_closed = true;
+        for (int j = 0; j < 3; ++j) {
+          solid.min = solid.min.cwiseMin(mesh.corner(f, j));
+          solid.max = solid.max.cwiseMax(mesh.corner(f, j));
+        }
+      }
+    }
+    if (!solid.any_closed) solid.min = solid.max = Eigen::Vector3d::Zero();
+  }
+  obs.tree.build(corners, kLeafSize);
+  return out;
+}
+
+double ExactScene::margin(const Eigen::Vector3d& t) const {
+  return rounding_margin(obstacles.scale, robot.scale, t);
+}
+
+PosedRobot::PosedRobot(const RobotModel& robot, const RigidMap& map) : robot_(robot), map_(map) {
+  thread_local PoseScratch thread_scratch;
+  if (!thread_scratch.busy) {
+    s_ = &thread_scratch;
+  } else {
+    own_ = std::make_unique<PoseScratch>();  // nested query: do not clobber the outer one's cache
+    s_ = own_.get();
+  }
+  s_->busy = true;
+  const std::size_t nv = robot.vertices.size(), nn = robot.tree.nodes().size(), nf = robot.triangles.size();
+  if (s_->vertex_stamp.size() < nv) {
+    s_->vertex_stamp.resize(nv, 0);
+    s_->vertex.resize(nv);
+  }
+  if (s_->box_stamp.size() < nn) {
+    s_->box_stamp.resize(nn, 0);
+    s_->box.resize(nn);
+  }
+  if (s_->shape_stamp.size() < nf) {
+    s_->shape_stamp.resize(nf, 0);
+    s_->shape.resize(nf);
+  }
+  if (++s_->generation == 0) {  // wrapped: old stamps could collide
+    std::fill(s_->vertex_stamp.begin(), s_->vertex_stamp.end(), 0);
+    std::fill(s_->box_stamp.begin(), s_->box_stamp.end(), 0);
+    std::fill(s_->shape_stamp.begin(), s_->shape_stamp.end(), 0);
+    s_->generation = 1;
+  }
+  gen_ = s_->generation;
+}
+
+PosedRobot::~PosedRobot() { s_->busy = false; }
+
+const Obb& PosedRobot::box(std::int32_t n) {
+  const auto i = static_cast<std::size_t>(n);
+  if (s_->box_stamp[i] != gen_) {
+    s_->box[i] = pose_box(robot_.tree.node(n).box, map_.m, map_.t);
+    s_->box_stamp[i] = gen_;
+  }
+  return s_->box[i];
+}
+
+}  // namespace rrrt::geometry::cgal

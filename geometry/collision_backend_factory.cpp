@@ -1,0 +1,19 @@
+// make_collision_backend: the backends by name.
+#include "geometry/cgal/cgal_backend.h"
+#include "geometry/collision_backend.h"
+#include "geometry/fcl/fcl_backend.h"
+#include "geometry/input_error.h"
+
+namespace rrrt::geometry {
+
+std::vector<std::string> collision_backend_names() { return {"cgal", "fcl"}; }
+
+std::unique_ptr<CollisionBackend> make_collision_backend(const std::string& name, const Scene& scene) {
+  if (name == "cgal") return make_cgal_backend(scene);
+  if (name == "fcl") return make_fcl_backend(scene);
+  std::string known;
+  for (const auto& n : collision_backend_names()) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("unknown collision backend '" + name + "', expected one of: " + known);
+}
+
+}  // namespace rrrt::geometry
