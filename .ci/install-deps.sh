@@ -8,6 +8,7 @@ packages=(
   libassimp-dev libfcl-dev libompl-dev ompl-demos
   libosmesa6-dev libpng-dev
   libgtest-dev libbenchmark-dev
+  nlohmann-json3-dev python3-matplotlib
   clang libclang-rt-14-dev
 )
 missing=()
