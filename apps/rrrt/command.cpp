@@ -5,9 +5,18 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace rrrt::app {
+
+namespace {
+std::string format_number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%g", x);
+  return buffer;
+}
+}  // namespace
 
 double parse_finite(const std::string& token, const std::string& what) {
   const char* begin = token.c_str();
@@ -33,13 +42,13 @@ Args::Args(const std::string& command, const std::vector<OptionSpec>& specs,
     if (spec == specs.end()) {
       std::string known;
       for (const auto& s : specs) known += (known.empty() ? "" : ", ") + s.name;
-      throw InputError("rrrt " + command_ + ": unknown option '" + token + "' (expected one of: " + known + ")");
+      throw InputError("unknown option '" + token + "' (expected one of: " + known + ")");
     }
-    if (values_.count(token)) throw InputError("rrrt " + command_ + ": option " + token + " given twice");
+    if (values_.count(token)) throw InputError("option " + token + " given twice");
     std::vector<std::string> values;
     for (int k = 0; k < spec->arity; ++k) {
       if (i + 1 >= tokens.size())
-        throw InputError("rrrt " + command_ + ": option " + token + " expects " + std::to_string(spec->arity) +
+        throw InputError("option " + token + " expects " + std::to_string(spec->arity) +
                          " value(s): " + spec->value_hint);
       values.push_back(tokens[++i]);
     }
@@ -48,9 +57,9 @@ Args::Args(const std::string& command, const std::vector<OptionSpec>& specs,
 }
 
 std::string Args::single_positional(const std::string& what) const {
-  if (positional_.empty()) throw InputError("rrrt " + command_ + ": missing argument " + what);
+  if (positional_.empty()) throw InputError("missing argument " + what);
   if (positional_.size() > 1)
-    throw InputError("rrrt " + command_ + ": unexpected argument '" + positional_[1] + "' (expected only " + what + ")");
+    throw InputError("unexpected argument '" + positional_[1] + "' (expected only " + what + ")");
   return positional_[0];
 }
 
@@ -67,14 +76,14 @@ std::string Args::text(const std::string& option, const std::string& fallback) c
 
 double Args::number(const std::string& option, double fallback) const {
   const auto& v = raw(option);
-  return v.empty() ? fallback : parse_finite(v.front(), "rrrt " + command_ + " " + option);
+  return v.empty() ? fallback : parse_finite(v.front(), option);
 }
 
 double Args::number_in(const std::string& option, double fallback, double lo, double hi) const {
   const double value = number(option, fallback);
   if (value < lo || value > hi)
-    throw InputError("rrrt " + command_ + " " + option + ": " + text(option, "") + " is out of range (expected " +
-                     std::to_string(lo) + " to " + std::to_string(hi) + ")");
+    throw InputError(option + ": " + text(option, "") + " is out of range (expected " +
+                     format_number(lo) + " to " + format_number(hi) + ")");
   return value;
 }
 
@@ -86,16 +95,16 @@ long long Args::integer(const std::string& option, long long fallback, long long
   errno = 0;
   const long long value = std::strtoll(token.c_str(), &end, 10);
   if (token.empty() || end != token.c_str() + token.size() || errno == ERANGE)
-    throw InputError("rrrt " + command_ + " " + option + ": '" + token + "' is not a whole number");
+    throw InputError(option + ": '" + token + "' is not a whole number");
   if (value < lo || value > hi)
-    throw InputError("rrrt " + command_ + " " + option + ": " + token + " is out of range (expected " +
-                     std::to_string(lo) + " to " + std::to_string(hi) + ")");
+    throw InputError(option + ": " + token + " is out of range (expected " +
+                     format_number(lo) + " to " + format_number(hi) + ")");
   return value;
 }
 
 std::vector<double> Args::numbers(const std::string& option) const {
   std::vector<double> out;
-  for (const auto& token : raw(option)) out.push_back(parse_finite(token, "rrrt " + command_ + " " + option));
+  for (const auto& token : raw(option)) out.push_back(parse_finite(token, option));
   return out;
 }
 
