@@ -1,0 +1,74 @@
+#!/usr/bin/python3
+"""Plots of an `rrrt bench` results.csv: time distributions per planner and
+success over time, one panel per problem. Usage: plot_bench.py RESULTS.csv OUTDIR"""
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_runs(path):
+    with open(path) as f:
+        header = f.readline()
+        limit = 0.0
+        if header.startswith("#") and "time limit" in header:
+            limit = float(header.split("time limit")[1].split()[0])
+        rows = list(csv.DictReader(f))
+    return rows, limit
+
+
+def main():
+    rows, limit = read_runs(sys.argv[1])
+    out = sys.argv[2]
+    problems = list(dict.fromkeys(r["problem"] for r in rows))
+    planners = list(dict.fromkeys(r["planner"] for r in rows))
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+
+    fig, axes = plt.subplots(1, len(problems), figsize=(4 * len(problems), 3.6), squeeze=False)
+    for ax, problem in zip(axes[0], problems):
+        data, labels = [], []
+        for planner in planners:
+            times = [float(r["time"]) if r["solved"] == "1" else max(float(r["time"]), limit)
+                     for r in rows if r["problem"] == problem and r["planner"] == planner]
+            if times:
+                data.append(times)
+                labels.append(planner)
+        ax.boxplot(data, labels=labels, showfliers=True)
+        if limit > 0:
+            ax.axhline(limit, color="grey", linestyle=":", linewidth=1)
+        ax.set_yscale("log")
+        ax.set_title(problem)
+        ax.set_ylabel("time (s), unsolved at the limit")
+        ax.tick_params(axis="x", rotation=30)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "times.png"), dpi=110)
+
+    fig, axes = plt.subplots(1, len(problems), figsize=(4 * len(problems), 3.6), squeeze=False)
+    for ax, problem in zip(axes[0], problems):
+        for k, planner in enumerate(planners):
+            runs = [r for r in rows if r["problem"] == problem and r["planner"] == planner]
+            if not runs:
+                continue
+            solved = sorted(float(r["time"]) for r in runs if r["solved"] == "1")
+            xs, ys = [0.0], [0.0]
+            for i, t in enumerate(solved):
+                xs += [t, t]
+                ys += [i / len(runs), (i + 1) / len(runs)]
+            xs.append(limit if limit > 0 else (solved[-1] if solved else 1.0))
+            ys.append(len(solved) / len(runs))
+            ax.plot(xs, ys, label=planner, color=colors[k % len(colors)])
+        ax.set_ylim(-0.02, 1.02)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("fraction solved")
+        ax.set_title(problem)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "success.png"), dpi=110)
+
+
+if __name__ == "__main__":
+    main()
