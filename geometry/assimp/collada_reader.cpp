@@ -1,0 +1,163 @@
+// COLLADA import through assimp, flattened the way OMPL.app places meshes.
+#include "geometry/assimp/collada_reader.h"
+
+#include "geometry/input_error.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <cmath>
+#include <limits>
+
+namespace rrrt::geometry::assimp {
+
+namespace {
+
+// OMPL.app's RigidBodyGeometry::addRobotMesh/addEnvironmentMesh flags. They
+// decide which vertices exist after import (GenNormals + JoinIdenticalVertices
+// join only vertices equal in position AND normal), hence OMPL.app's robot
+// origin. ValidateDataStructure only checks (it rejects broken scenes instead
+// of letting us index out of range); it changes nothing in a valid scene.
+constexpr unsigned kOmplAppFlags = aiProcess_GenNormals | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                   aiProcess_SortByPType | aiProcess_OptimizeGraph;
+constexpr unsigned kImportFlags = kOmplAppFlags | aiProcess_ValidateDataStructure;
+
+Eigen::Matrix4d to_eigen(const aiMatrix4x4& m) {
+  Eigen::Matrix4d out;
+  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4;
+  return out;
+}
+
+class Flattener {
+ public:
+  Flattener(const std::string& path, const aiScene& scene, ColladaSoup& out) : path_(path), scene_(scene), out_(out) {}
+
+  // Depth-first over the node tree; each vertex gets the product of the
+  // transforms from the root down to its node, in double (the matrices are
+  // assimp's floats, converted exactly).
+  void flatten(const aiNode& node, const Eigen::Matrix4d& parent, int depth) {
+    if (depth > kMaxDepth) throw InputError("COLLADA scene graph deeper than " + std::to_string(kMaxDepth) + " nodes", path_);
+    const Eigen::Matrix4d transform = parent * to_eigen(node.mTransformation);
+    for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+      const unsigned index = node.mMeshes[k];
+      if (index >= scene_.mNumMeshes)
+        throw InputError("COLLADA node '" + std::string(node.mName.C_Str()) + "' refers to mesh " + std::to_string(index) +
+                             " of " + std::to_string(scene_.mNumMeshes),
+                         path_);
+      add_mesh(*scene_.mMeshes[index], index, transform);
+    }
+    for (unsigned c = 0; c < node.mNumChildren; ++c)
+      if (node.mChildren[c]) flatten(*node.mChildren[c], transform, depth + 1);
+  }
+
+ private:
+  static constexpr int kMaxDepth = 10000;
+
+  void add_mesh(const aiMesh& mesh, unsigned mesh_index, const Eigen::Matrix4d& transform) {
+    bool has_triangles = false;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      ++out_.faces;
+      if (face.mNumIndices == 3) has_triangles = true;
+      else ++out_.skipped_primitives;
+    }
+    if (!has_triangles) return;
+    auto& vertices = out_.mesh.vertices;
+    const std::size_t base = vertices.size();
+    if (base + mesh.mNumVertices > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+      throw InputError("COLLADA scene has more vertices than rrrt can index", path_);
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D& p = mesh.mVertices[v];
+      const Eigen::Vector4d world = transform * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
+      // Affine node transforms have (0 0 0 1) as last row; a projective one
+      // would need the division, which we do not silently perform.
+      if (world.w() != 1.0)
+        throw InputError("COLLADA mesh " + std::to_string(mesh_index) + " has a non-affine node transform", path_);
+      const Eigen::Vector3d q = world.head<3>();
+      if (!q.allFinite())
+        throw InputError("COLLADA mesh " + std::to_string(mesh_index) + " vertex " + std::to_string(v) +
+                             " has a non-finite coordinate",
+                         path_);
+      vertices.push_back(q);
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      TriangleMesh::Triangle t{};
+      for (int k = 0; k < 3; ++k) {
+        const unsigned i = face.mIndices[k];
+        if (i >= mesh.mNumVertices)
+          throw InputError("COLLADA mesh " + std::to_string(mesh_index) + " face " + std::to_string(f) +
+                               " refers to vertex " + std::to_string(i) + " of " + std::to_string(mesh.mNumVertices),
+                           path_);
+        t[static_cast<std::size_t>(k)] = static_cast<int>(base + i);
+      }
+      out_.mesh.triangles.push_back(t);
+    }
+  }
+
+  const std::string& path_;
+  const aiScene& scene_;
+  ColladaSoup& out_;
+};
+
+// OMPL.app's scene::sceneCenter, reproduced operation for operation: vertices
+// of every mesh of every node in depth-first order, each mapped by the float
+// product of the node transforms (assimp's own operators), summed in float,
+// divided by float(count). Reproducing the float arithmetic is what makes
+// the origin OMPL.app's to the bit rather than a close double.
+void ompl_center_sum(const aiScene& scene, const aiNode& node, aiMatrix4x4 transform, aiVector3D& sum,
+                     std::size_t& count, int depth) {
+  if (depth > 10000) return;  // Flattener already rejected such scenes
+  transform *= node.mTransformation;
+  for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+    if (node.mMeshes[k] >= scene.mNumMeshes) continue;
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[k]];
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      sum += transform * mesh.mVertices[v];
+      ++count;
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c)
+    if (node.mChildren[c]) ompl_center_sum(scene, *node.mChildren[c], transform, sum, count, depth + 1);
+}
+
+}  // namespace
+
+ColladaSoup read_collada(const std::string& path) {
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(path, kImportFlags);
+  if (!scene) {
+    std::string why = importer.GetErrorString();
+    if (why.empty()) why = "unknown assimp error";
+    throw InputError("cannot import COLLADA file: " + why, path);
+  }
+  if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode)
+    throw InputError("COLLADA file imported incompletely (no complete scene graph)", path);
+  if (!scene->HasMeshes()) throw InputError("COLLADA file has no meshes (expected triangles)", path);
+
+  ColladaSoup out;
+  out.mesh.name = path;
+  Flattener(path, *scene, out).flatten(*scene->mRootNode, Eigen::Matrix4d::Identity(), 0);
+  if (out.mesh.triangles.empty())
+    throw InputError("COLLADA file has no triangles (" + std::to_string(out.skipped_primitives) +
+                         " line/point primitives only)",
+                     path);
+
+  aiVector3D sum(0.0f, 0.0f, 0.0f);
+  std::size_t count = 0;
+  ompl_center_sum(*scene, *scene->mRootNode, aiMatrix4x4(), sum, count, 0);
+  if (count > 0) {
+    sum /= static_cast<float>(count);
+    out.ompl_vertex_mean = Eigen::Vector3d(sum.x, sum.y, sum.z);
+    out.ompl_vertex_count = count;
+    // Line and point meshes are not checked by the flattening; their
+    // vertices still enter this mean.
+    if (!out.ompl_vertex_mean.allFinite())
+      throw InputError("COLLADA file has a non-finite vertex coordinate (in a line or point primitive)", path);
+  }
+  return out;
+}
+
+}  // namespace rrrt::geometry::assimp

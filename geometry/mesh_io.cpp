@@ -1,0 +1,197 @@
+#include "geometry/mesh_io.h"
+
+#include "geometry/assimp/collada_reader.h"
+#include "geometry/cgal/mesh_readers.h"
+#include "geometry/input_error.h"
+#include "geometry/mesh_file_checks.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace rrrt::geometry {
+namespace fs = std::filesystem;
+
+std::string to_string(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::Off: return "OFF";
+    case MeshFormat::Obj: return "OBJ";
+    case MeshFormat::Stl: return "STL";
+    case MeshFormat::Ply: return "PLY";
+    case MeshFormat::Collada: return "COLLADA";
+  }
+  return "?";
+}
+
+MeshFormat mesh_format_of(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".off") return MeshFormat::Off;
+  if (ext == ".obj") return MeshFormat::Obj;
+  if (ext == ".stl") return MeshFormat::Stl;
+  if (ext == ".ply") return MeshFormat::Ply;
+  if (ext == ".dae") return MeshFormat::Collada;
+  throw InputError("unknown mesh file extension '" + ext + "' (expected .off, .obj, .stl, .ply or .dae)", path);
+}
+
+namespace {
+
+// How a face's corner index reads in the file (OBJ counts from 1).
+std::string file_index(MeshFormat format, std::size_t index) {
+  if (format == MeshFormat::Obj) {
+    // CGAL stores OBJ's relative (negative) indices as count + i, which wraps
+    // below zero into huge values.
+    if (index > static_cast<std::size_t>(std::numeric_limits<int>::max())) return "before the first vertex";
+    return std::to_string(index + 1) + " (OBJ counts from 1)";
+  }
+  return std::to_string(index);
+}
+
+// Validates CGAL's soup (CGAL's readers are lenient: OBJ accepts an index one
+// past the end and faces with fewer than 3 corners) and fan-triangulates it.
+TriangleMesh soup_to_mesh(const std::string& path, MeshFormat format, cgal::PolygonSoup& soup, MeshReadInfo& info) {
+  const std::size_t nv = soup.points.size();
+  if (nv > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw InputError("mesh has " + std::to_string(nv) + " vertices (more than rrrt can index)", path);
+  for (std::size_t v = 0; v < nv; ++v)
+    if (!soup.points[v].allFinite())
+      throw InputError("vertex " + std::to_string(v) + " has a non-finite coordinate", path);
+  if (soup.polygons.empty()) throw InputError(to_string(format) + " file has no faces (expected triangles)", path);
+
+  TriangleMesh mesh;
+  mesh.name = path;
+  mesh.vertices = std::move(soup.points);
+  info.polygons = soup.polygons.size();
+  for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
+    const auto& polygon = soup.polygons[f];
+    if (polygon.size() < 3)
+      throw InputError("face " + std::to_string(f) + " has " + std::to_string(polygon.size()) +
+                           " corners (expected at least 3)",
+                       path);
+    for (std::size_t k = 0; k < polygon.size(); ++k)
+      if (polygon[k] >= nv)
+        throw InputError("face " + std::to_string(f) + " corner " + std::to_string(k) + " refers to vertex " +
+                             file_index(format, polygon[k]) + ", but the file has " + std::to_string(nv) + " vertices",
+                         path);
+    if (polygon.size() > 3) ++info.polygons_triangulated;
+    // Fan from the first corner: the documented rule, exact for convex polygons.
+    for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
+      mesh.triangles.push_back({static_cast<int>(polygon[0]), static_cast<int>(polygon[k]), static_cast<int>(polygon[k + 1])});
+  }
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const auto& p : mesh.vertices) sum += p;
+  info.vertex_mean_count = mesh.vertices.size();
+  info.vertex_mean = mesh.vertices.empty() ? sum : Eigen::Vector3d(sum / static_cast<double>(mesh.vertices.size()));
+  return mesh;
+}
+
+TriangleMesh read_with_cgal(const std::string& path, MeshFormat format, MeshReadInfo& info) {
+  cgal::SoupFormat soup_format = cgal::SoupFormat::Off;
+  switch (format) {
+    case MeshFormat::Off:
+      detail::check_off_file(path);
+      soup_format = cgal::SoupFormat::Off;
+      break;
+    case MeshFormat::Obj:
+      soup_format = cgal::SoupFormat::Obj;
+      break;
+    case MeshFormat::Stl:
+      info.float_coordinates = detail::check_stl_file(path);
+      soup_format = cgal::SoupFormat::Stl;
+      break;
+    case MeshFormat::Ply:
+      info.float_coordinates = detail::check_ply_file(path);
+      soup_format = cgal::SoupFormat::Ply;
+      break;
+    case MeshFormat::Collada:
+      break;  // not a CGAL format
+  }
+  cgal::PolygonSoup soup;
+  const std::string why = cgal::read_polygon_soup(path, soup_format, soup);
+  if (!why.empty()) {
+    if (format == MeshFormat::Obj) detail::explain_obj_failure(path);
+    throw InputError("malformed " + to_string(format) + " file: " + why, path);
+  }
+  return soup_to_mesh(path, format, soup, info);
+}
+
+}  // namespace
+
+TriangleMesh read_mesh(const std::string& path, MeshReadInfo* info_out) {
+  const MeshFormat format = mesh_format_of(path);
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError("mesh file does not exist", path);
+  if (!fs::is_regular_file(path, ec)) throw InputError("mesh path is not a regular file", path);
+  if (fs::file_size(path, ec) == 0) throw InputError("empty mesh file (0 bytes)", path);
+  if (!std::ifstream(path)) throw InputError("cannot open mesh file (permissions?)", path);
+
+  MeshReadInfo info;
+  info.format = format;
+  TriangleMesh mesh;
+  if (format == MeshFormat::Collada) {
+    assimp::ColladaSoup soup = assimp::read_collada(path);
+    info.float_coordinates = true;
+    info.polygons = soup.faces - soup.skipped_primitives;
+    info.skipped_primitives = soup.skipped_primitives;
+    info.vertex_mean = soup.ompl_vertex_mean;
+    info.vertex_mean_count = soup.ompl_vertex_count;
+    mesh = std::move(soup.mesh);
+  } else {
+    mesh = read_with_cgal(path, format, info);
+  }
+  if (mesh.triangles.empty()) throw InputError(to_string(format) + " file has no triangles", path);
+  if (info_out) *info_out = info;
+  return mesh;
+}
+
+void write_mesh(const TriangleMesh& mesh, const std::string& path) {
+  const MeshFormat format = mesh_format_of(path);
+  if (format != MeshFormat::Obj && format != MeshFormat::Off)
+    throw InputError("write_mesh writes .obj and .off only (got " + to_string(format) + ")", path);
+  const std::size_t nv = mesh.vertices.size();
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (int k : mesh.triangles[f])
+      if (k < 0 || static_cast<std::size_t>(k) >= nv)
+        throw InputError("cannot write mesh: triangle " + std::to_string(f) + " refers to vertex " + std::to_string(k) +
+                             " of " + std::to_string(nv),
+                         path);
+  for (std::size_t v = 0; v < nv; ++v)
+    if (!mesh.vertices[v].allFinite())
+      throw InputError("cannot write mesh: vertex " + std::to_string(v) + " is not finite", path);
+
+  std::ostringstream out;
+  out.precision(17);  // max_digits10: reading back gives the same doubles
+  if (format == MeshFormat::Off) {
+    out << "OFF\n" << nv << " " << mesh.triangles.size() << " 0\n";
+    for (const auto& p : mesh.vertices) out << p.x() << " " << p.y() << " " << p.z() << "\n";
+    for (const auto& t : mesh.triangles) out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+  } else {
+    out << "# rrrt mesh: " << nv << " vertices, " << mesh.triangles.size() << " triangles\n";
+    for (const auto& p : mesh.vertices) out << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
+    for (const auto& t : mesh.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  }
+
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
+    if (!file) throw InputError("cannot write mesh file (cannot create " + tmp + ")", path);
+    file << out.str();
+    file.flush();
+    if (!file) {
+      file.close();
+      fs::remove(tmp);
+      throw InputError("write failed (disk full?)", path);
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw InputError("cannot move mesh file into place: " + ec.message(), path);
+  }
+}
+
+}  // namespace rrrt::geometry
