@@ -9,6 +9,7 @@ packages=(
   libosmesa6-dev libpng-dev
   libgtest-dev libbenchmark-dev
   nlohmann-json3-dev python3-matplotlib
+  libboost-filesystem-dev
   clang libclang-rt-14-dev
 )
 missing=()
