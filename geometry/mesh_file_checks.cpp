@@ -492,7 +492,7 @@ bool check_stl_file(const std::string& path) {
 
 // ---------------------------------------------------------------- OBJ
 
-void explain_obj_failure(const std::string& path) {
+void check_obj_file(const std::string& path) {
   // The statements CGAL 5.5's OBJ reader accepts and ignores.
   static const char* const kIgnored[] = {
       "vt", "vn", "vp", "bevel", "lod", "ctech", "c_interp", "usemap", "usemtl", "stech", "d_interp", "mtllib",
@@ -544,7 +544,6 @@ void explain_obj_failure(const std::string& path) {
       throw InputError("face index " + std::to_string(ref.index) + " is out of range (the file has " +
                            std::to_string(vertices) + " vertices, numbered from 1)",
                        path, ref.line);
-  throw InputError("malformed OBJ file (CGAL's reader rejected it)", path);
 }
 
 }  // namespace rrrt::geometry::detail

@@ -33,8 +33,10 @@ bool check_ply_file(const std::string& path);
 /// rejected. Returns true when the file is binary.
 bool check_stl_file(const std::string& path);
 
-/// Called after CGAL rejected an OBJ file: throws an InputError that says
-/// where (line) and why, or a general one if nothing specific is found.
-[[noreturn]] void explain_obj_failure(const std::string& path);
+/// OBJ, line by line as CGAL reads it: only statements CGAL accepts, vertex
+/// lines with 3 finite numbers, face indices that are not 0 and in range
+/// (CGAL takes index 0 for a relative index, accepts one past the end and
+/// reports only `false`), at least one vertex and one face.
+void check_obj_file(const std::string& path);
 
 }  // namespace rrrt::geometry::detail

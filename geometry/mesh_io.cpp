@@ -96,6 +96,7 @@ TriangleMesh read_with_cgal(const std::string& path, MeshFormat format, MeshRead
       soup_format = cgal::SoupFormat::Off;
       break;
     case MeshFormat::Obj:
+      detail::check_obj_file(path);
       soup_format = cgal::SoupFormat::Obj;
       break;
     case MeshFormat::Stl:
@@ -112,7 +113,6 @@ TriangleMesh read_with_cgal(const std::string& path, MeshFormat format, MeshRead
   cgal::PolygonSoup soup;
   const std::string why = cgal::read_polygon_soup(path, soup_format, soup);
   if (!why.empty()) {
-    if (format == MeshFormat::Obj) detail::explain_obj_failure(path);
     throw InputError("malformed " + to_string(format) + " file: " + why, path);
   }
   return soup_to_mesh(path, format, soup, info);
