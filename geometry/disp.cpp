@@ -1,0 +1,239 @@
+#include "geometry/disp.h"
+
+#include "geometry/convex_hull.h"
+#include "geometry/input_error.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rrrt::geometry {
+
+namespace {
+
+// Relative and absolute rounding margins applied to the bounds, so that
+// lower_bound() <= distance() <= upper_bound() holds for the computed values
+// (the mathematical inequalities hold exactly; the margins absorb rounding).
+constexpr double kRelMargin = 1e-12;
+
+// Axes along which the hull's weighted standard deviation is below this
+// fraction of its size are treated as flat (the hull is planar or a segment).
+constexpr double kFlatRatio = 1e-10;
+
+// Multiplicative D-optimal design (Titterington): stop when every lifted
+// point's variance function is within this factor of the optimum m (the
+// Kiefer-Wolfowitz value), or after kDesignIterations.
+constexpr double kDesignTolerance = 1e-3;
+constexpr int kDesignIterations = 1000;
+
+// Weights of a D-optimal design on the hull vertices in their affine span
+// (`basis` columns, orthonormal, body frame, about `origin`). Deterministic.
+std::vector<double> d_optimal_weights(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& origin,
+                                      const Eigen::MatrixXd& basis) {
+  const std::size_t n = pts.size();
+  const int m = static_cast<int>(basis.cols()) + 1;
+  std::vector<double> w(n, 1.0 / static_cast<double>(n));
+  if (m == 1) return w;
+  Eigen::MatrixXd x(m, static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    x(0, static_cast<Eigen::Index>(i)) = 1.0;
+    x.block(1, static_cast<Eigen::Index>(i), m - 1, 1) = basis.transpose() * (pts[i] - origin);
+  }
+  std::vector<double> g(n);
+  for (int it = 0; it < kDesignIterations; ++it) {
+    Eigen::MatrixXd mm = Eigen::MatrixXd::Zero(m, m);
+    for (std::size_t i = 0; i < n; ++i) mm += w[i] * x.col(static_cast<Eigen::Index>(i)) * x.col(static_cast<Eigen::Index>(i)).transpose();
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(mm);
+    double gmax = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::VectorXd xi = x.col(static_cast<Eigen::Index>(i));
+      g[i] = xi.dot(ldlt.solve(xi));
+      gmax = std::max(gmax, g[i]);
+    }
+    if (!(gmax > m * (1 + kDesignTolerance))) break;
+    double sum = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      w[i] *= g[i] / m;
+      sum += w[i];
+    }
+    for (auto& wi : w) wi /= sum;  // sum is 1 in exact arithmetic
+  }
+  return w;
+}
+
+std::vector<Eigen::Vector3d> referenced_vertices(const TriangleMesh& mesh) {
+  if (mesh.triangles.empty()) return mesh.vertices;
+  std::vector<char> used(mesh.vertices.size(), 0);
+  for (const auto& t : mesh.triangles)
+    for (int k : t)
+      if (k >= 0 && static_cast<std::size_t>(k) < used.size()) used[static_cast<std::size_t>(k)] = 1;
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t i = 0; i < used.size(); ++i)
+    if (used[i]) out.push_back(mesh.vertices[i]);
+  return out;
+}
+
+double sin_half_angle(const Pose& a, const Pose& b) {
+  // |vec(q_a^* q_b)| = sin(theta / 2), accurate for small angles (unlike acos).
+  const Eigen::Quaterniond r = a.rotation.conjugate() * b.rotation;
+  return std::min(1.0, r.vec().norm());
+}
+
+}  // namespace
+
+DispMetric::DispMetric(const TriangleMesh& robot) : DispMetric(convex_hull_vertices(referenced_vertices(robot))) {}
+
+DispMetric DispMetric::from_points(const std::vector<Eigen::Vector3d>& points) {
+  return DispMetric(convex_hull_vertices(points));
+}
+
+DispMetric::DispMetric(std::vector<Eigen::Vector3d> hull) : hull_(std::move(hull)) {
+  if (hull_.empty()) throw InputError("DISP metric: the robot has no vertices");
+  const std::size_t n = hull_.size();
+  xs_.resize(n);
+  ys_.resize(n);
+  zs_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    xs_[i] = hull_[i].x();
+    ys_[i] = hull_[i].y();
+    zs_[i] = hull_[i].z();
+    radius_ = std::max(radius_, hull_[i].norm());
+  }
+
+  // Affine span of the hull (uniform covariance), then the D-optimal weights in it.
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : hull_) mean += p;
+  mean /= static_cast<double>(n);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  double size2 = 0;
+  for (const auto& p : hull_) {
+    cov += (p - mean) * (p - mean).transpose();
+    size2 = std::max(size2, (p - mean).squaredNorm());
+  }
+  cov /= static_cast<double>(n);
+  const double flat2 = kFlatRatio * kFlatRatio * size2;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es0(cov);
+  std::vector<int> kept0;
+  for (int k = 0; k < 3; ++k)
+    if (size2 > 0 && es0.eigenvalues()(k) > flat2) kept0.push_back(k);
+  Eigen::MatrixXd basis(3, static_cast<Eigen::Index>(kept0.size()));
+  for (std::size_t j = 0; j < kept0.size(); ++j) basis.col(static_cast<Eigen::Index>(j)) = es0.eigenvectors().col(kept0[j]);
+  const std::vector<double> w = d_optimal_weights(hull_, mean, basis);
+
+  center_.setZero();
+  for (std::size_t i = 0; i < n; ++i) center_ += w[i] * hull_[i];
+  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < n; ++i) c += w[i] * (hull_[i] - center_) * (hull_[i] - center_).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c);
+  axes_ = es.eigenvectors();
+  distortion_ = 1;
+  slack_ = 0;
+  double kappa2 = 1;
+  for (int k = 0; k < 3; ++k) {
+    const double lambda = std::max(0.0, es.eigenvalues()(k));
+    scales_(k) = std::sqrt(lambda);
+    double max_abs = 0;
+    for (const auto& p : hull_) max_abs = std::max(max_abs, std::abs((p - center_).dot(axes_.col(k))));
+    if (!(lambda > flat2)) slack_ += 2 * max_abs;  // |R_a a_k - R_b a_k| <= 2
+  }
+  for (const auto& p : hull_) {
+    double m2 = 1;
+    for (int k = 0; k < 3; ++k) {
+      const double lambda = scales_(k) * scales_(k);
+      if (lambda > flat2) {
+        const double u = (p - center_).dot(axes_.col(k));
+        m2 += u * u / lambda;
+      }
+    }
+    kappa2 = std::max(kappa2, m2);
+  }
+  distortion_ = std::sqrt(kappa2) * (1 + 1e-9);  // rounding in the Cauchy-Schwarz factor
+}
+
+double DispMetric::distance(const Pose& a, const Pose& b) const {
+  const Eigen::Matrix3d m = a.rotation.toRotationMatrix() - b.rotation.toRotationMatrix();
+  const Eigen::Vector3d dt = a.translation - b.translation;
+  const double m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2);
+  const double m10 = m(1, 0), m11 = m(1, 1), m12 = m(1, 2);
+  const double m20 = m(2, 0), m21 = m(2, 1), m22 = m(2, 2);
+  const double* xs = xs_.data();
+  const double* ys = ys_.data();
+  const double* zs = zs_.data();
+  double best = 0;
+  const std::size_t n = xs_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = m00 * xs[i] + m01 * ys[i] + m02 * zs[i] + dt.x();
+    const double dy = m10 * xs[i] + m11 * ys[i] + m12 * zs[i] + dt.y();
+    const double dz = m20 * xs[i] + m21 * ys[i] + m22 * zs[i] + dt.z();
+    best = std::max(best, dx * dx + dy * dy + dz * dz);
+  }
+  return std::sqrt(best);
+}
+
+double DispMetric::distance_capped(const Pose& a, const Pose& b, double cap) const {
+  const Eigen::Matrix3d m = a.rotation.toRotationMatrix() - b.rotation.toRotationMatrix();
+  const Eigen::Vector3d dt = a.translation - b.translation;
+  // Exit only when a vertex's displacement certainly exceeds cap after the
+  // square root (the margin covers rounding of cap * cap).
+  const double cap2 = std::isinf(cap) ? std::numeric_limits<double>::infinity() : cap * cap * (1 + 1e-14);
+  double best = 0;
+  const std::size_t n = xs_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = m(0, 0) * xs_[i] + m(0, 1) * ys_[i] + m(0, 2) * zs_[i] + dt.x();
+    const double dy = m(1, 0) * xs_[i] + m(1, 1) * ys_[i] + m(1, 2) * zs_[i] + dt.y();
+    const double dz = m(2, 0) * xs_[i] + m(2, 1) * ys_[i] + m(2, 2) * zs_[i] + dt.z();
+    const double sq = dx * dx + dy * dy + dz * dz;
+    if (sq > cap2) return std::max(std::sqrt(sq), std::nextafter(cap, std::numeric_limits<double>::infinity()));
+    best = std::max(best, sq);
+  }
+  return std::sqrt(best);
+}
+
+double DispMetric::rms(const Eigen::Matrix3d& m, const Eigen::Vector3d& dt) const {
+  const Eigen::Vector3d dc = m * center_ + dt;
+  double e2 = dc.squaredNorm();
+  for (int k = 0; k < 3; ++k) e2 += scales_(k) * scales_(k) * (m * axes_.col(k)).squaredNorm();
+  return std::sqrt(e2);
+}
+
+double DispMetric::upper_bound(const Pose& a, const Pose& b) const {
+  const Eigen::Vector3d dt = a.translation - b.translation;
+  const double dtn = dt.norm();
+  const double analytic = dtn + 2 * sin_half_angle(a, b) * radius_;
+  const Eigen::Matrix3d m = a.rotation.toRotationMatrix() - b.rotation.toRotationMatrix();
+  const double embedded = distortion_ * rms(m, dt) + slack_;
+  return std::min(analytic, embedded) * (1 + kRelMargin) + kRelMargin * (radius_ + dtn);
+}
+
+double DispMetric::lower_bound(const Pose& a, const Pose& b) const {
+  const Eigen::Vector3d dt = a.translation - b.translation;
+  const Eigen::Matrix3d m = a.rotation.toRotationMatrix() - b.rotation.toRotationMatrix();
+  const double e = rms(m, dt);
+  return std::max(0.0, e * (1 - kRelMargin) - kRelMargin * (radius_ + dt.norm()));
+}
+
+DispMetric::Embedding DispMetric::embed(const Pose& q) const {
+  const Eigen::Matrix3d r = q.rotation.toRotationMatrix();
+  const Eigen::Vector3d c = r * center_ + q.translation;
+  Embedding e{};
+  e[0] = c.x();
+  e[1] = c.y();
+  e[2] = c.z();
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d v = scales_(k) * (r * axes_.col(k));
+    e[static_cast<std::size_t>(3 + 3 * k)] = v.x();
+    e[static_cast<std::size_t>(4 + 3 * k)] = v.y();
+    e[static_cast<std::size_t>(5 + 3 * k)] = v.z();
+  }
+  return e;
+}
+
+double disp_brute_force(const std::vector<Eigen::Vector3d>& points, const Pose& a, const Pose& b) {
+  double best = 0;
+  for (const auto& p : points) best = std::max(best, (a.apply(p) - b.apply(p)).squaredNorm());
+  return std::sqrt(best);
+}
+
+}  // namespace rrrt::geometry
