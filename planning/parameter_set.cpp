@@ -186,10 +186,7 @@ void ParameterSet::set_real(const std::string& name, double value) {
   values_[i].resolved = false;
 }
 
-bool ParameterSet::is_auto(const std::string& name) const {
-  const Value& v = values_[index(name)];
-  return v.is_auto && !v.resolved;
-}
+bool ParameterSet::is_auto(const std::string& name) const { return values_[index(name)].is_auto; }
 
 void ParameterSet::resolve_auto(const std::string& name, double value) {
   Value& v = values_[index(name)];

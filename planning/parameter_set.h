@@ -55,9 +55,11 @@ class ParameterSet {
   void set(const std::string& name, const std::string& text);
   void set_real(const std::string& name, double value);
 
-  /// True when an auto real has not been given a value (neither by set nor resolve).
+  /// True when the parameter is "auto" (whether or not resolve_auto gave it
+  /// a value since): the planner must (re)compute it in setup().
   bool is_auto(const std::string& name) const;
-  /// Records the value an auto real resolved to (keeps the note "auto: RULE").
+  /// Records the value an auto real resolved to (the snapshot writes that
+  /// value with the note "auto: RULE").
   void resolve_auto(const std::string& name, double value);
 
   double real(const std::string& name) const;  ///< throws std::logic_error for an unresolved auto

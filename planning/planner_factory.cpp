@@ -1,0 +1,24 @@
+#include "planning/planner_factory.h"
+
+#include "geometry/input_error.h"
+#include "planning/basic_rrt.h"
+
+namespace rrrt::planning {
+
+// Add a planner: one entry here and one branch in make_planner (an explicit
+// list: self-registration from a static library is dropped by the linker).
+std::vector<PlannerInfo> planner_list() {
+  return {
+      {"rrt", "basic RRT: standard extension to the sample or to the contact configuration q_c"},
+  };
+}
+
+std::unique_ptr<Planner> make_planner(const std::string& name, std::shared_ptr<const PlanningContext> context,
+                                      const PlanningQuery& query, std::uint64_t seed) {
+  if (name == "rrt") return std::make_unique<BasicRrt>(std::move(context), query, seed);
+  std::string known;
+  for (const auto& p : planner_list()) known += (known.empty() ? "" : ", ") + p.name;
+  throw InputError("unknown planner '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace rrrt::planning

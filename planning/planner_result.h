@@ -1,0 +1,90 @@
+#pragma once
+// What a planning run returns, as plain data: render/, `rrrt bench` and the
+// file writers read only this (and the Scene), never a planner's internals.
+#include "geometry/pose.h"
+#include "planning/parameter_set.h"
+#include "planning/planner_status.h"
+#include "planning/termination.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace rrrt::planning {
+
+/// How a tree vertex came to be (the paper's Figure 6 colours nodes by it).
+enum class VertexTag {
+  Start,        ///< the query's start (a root)
+  FreeSample,   ///< a sample (or the range-limited step toward it) reached by a free motion
+  Contact,      ///< q_c: the last free configuration before contact on a motion toward a sample
+  Retracted,    ///< q_d: a configuration produced by the retraction step (RRRT)
+  Enhancement,  ///< an extra sample of vertex enhancement (RRRT, paper Sec. VI-A)
+  Goal,         ///< the query's goal, reached
+};
+
+/// "start", "free", "contact", "retracted", "enhancement", "goal" (the tree file's tags).
+std::string to_string(VertexTag tag);
+/// Inverse of to_string; false for an unknown word.
+bool parse_vertex_tag(const std::string& word, VertexTag& tag);
+
+/// One vertex of a search tree.
+struct TreeVertex {
+  geometry::Pose pose;          ///< world frame
+  std::int64_t parent = -1;     ///< index of the parent vertex; -1 for a root
+  VertexTag tag = VertexTag::FreeSample;
+  double time = 0;              ///< seconds since the run's first solve() began, at insertion
+  /// The edge from the parent failed certification (a collision or an
+  /// uncertifiable graze was found on it): this vertex and its subtree are
+  /// out of the search from then on. Kept for figures and statistics.
+  bool pruned = false;
+  /// The edge from the parent was certified free (conservative advancement).
+  bool certified = false;
+};
+
+/// Counters and times of one run, as in the paper's Table III. Times are
+/// wall-clock seconds of this run; counts are of this run's own calls (not a
+/// backend's global counters), so runs that share a backend stay separate.
+struct PlannerStatistics {
+  double total_time = 0;           ///< inside solve()
+  std::uint64_t iterations = 0;    ///< main-loop iterations (samples drawn)
+
+  double retraction_time = 0;      ///< in the retraction step (RRRT's Optimize)
+  std::uint64_t retraction_count = 0;
+  double linking_time = 0;         ///< in local-planner calls (motion checks, contact searches)
+  std::uint64_t linking_count = 0;
+
+  double collision_time = 0;       ///< in the backend's collision queries
+  std::uint64_t collision_count = 0;
+  double contact_time = 0;         ///< in contact queries (RRRT)
+  std::uint64_t contact_count = 0;
+  double distance_time = 0;        ///< in distance queries (certification)
+  std::uint64_t distance_count = 0;
+
+  double nearest_time = 0;         ///< in nearest-neighbour queries
+  std::uint64_t nearest_count = 0;
+
+  double certification_time = 0;   ///< certifying returned paths (conservative advancement)
+  std::uint64_t certified_segments = 0;
+  std::uint64_t refuted_segments = 0;      ///< certification found a collision on the edge
+  std::uint64_t uncertified_segments = 0;  ///< certification could not decide (grazing, step limit, no distance query)
+
+  std::size_t tree_size = 0;       ///< vertices, pruned ones included
+  double path_length = 0;          ///< sum of DISP over the path's segments (0 without a path)
+  std::size_t memory_bytes = 0;    ///< estimate of the planner's data at the end
+};
+
+/// The result of a run.
+struct PlannerResult {
+  std::string planner;                       ///< e.g. "rrt"
+  PlannerStatus status = PlannerStatus::Timeout;
+  StopReason stop_reason = StopReason::None;  ///< what ended the last solve()
+  std::vector<geometry::Pose> path;          ///< start ... goal (empty when none)
+  bool path_certified = false;               ///< every segment certified (true only with ExactSolution)
+  std::vector<TreeVertex> tree;
+  PlannerStatistics stats;
+  std::uint64_t seed = 0;
+  std::vector<Setting> settings;             ///< every parameter, with the value actually used
+  std::string message;                       ///< detail, e.g. why a path is not certified
+};
+
+}  // namespace rrrt::planning

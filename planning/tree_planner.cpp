@@ -1,0 +1,401 @@
+#include "planning/tree_planner.h"
+
+#include "geometry/input_error.h"
+#include "planning/interpolation.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace rrrt::planning {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+bool same_pose(const geometry::Pose& a, const geometry::Pose& b) {
+  return a.translation == b.translation && a.rotation.coeffs() == b.rotation.coeffs();
+}
+
+std::string pose_text(const geometry::Pose& q) {
+  std::ostringstream o;
+  o.precision(10);
+  o << "(" << q.translation.x() << ", " << q.translation.y() << ", " << q.translation.z() << ")";
+  return o.str();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// The ExtensionContext a strategy sees: forwards to the planner's run state.
+class TreePlanner::Context : public ExtensionContext {
+ public:
+  explicit Context(TreePlanner& p) : p_(p) {}
+  const Se3Space& space() const override { return *p_.context_->space; }
+  const PlanningContext& context() const override { return *p_.context_; }
+  const PlanningQuery& query() const override { return p_.query_; }
+  const ParameterSet& parameters() const override { return p_.parameters_; }
+  LocalPlanner& local_planner() override { return *p_.local_; }
+  MeteredBackend& backend() override { return *p_.checker_; }
+  Rng& rng() override { return *p_.rng_; }
+  PlannerStatistics& statistics() override { return p_.stats_; }
+  const std::vector<TreeVertex>& vertices() const override { return p_.vertices_; }
+  Neighbor nearest(const geometry::Pose& q) override { return p_.nearest(q); }
+  std::vector<Neighbor> k_nearest(const geometry::Pose& q, std::size_t k) override {
+    const auto t0 = Clock::now();
+    auto out = p_.nn_->k_nearest(q, k);
+    for (auto& n : out) n.id = p_.nn_to_vertex_[n.id];
+    p_.stats_.nearest_time += seconds_since(t0);
+    ++p_.stats_.nearest_count;
+    return out;
+  }
+  std::vector<Neighbor> within_radius(const geometry::Pose& q, double radius) override {
+    const auto t0 = Clock::now();
+    auto out = p_.nn_->within_radius(q, radius);
+    for (auto& n : out) n.id = p_.nn_to_vertex_[n.id];
+    p_.stats_.nearest_time += seconds_since(t0);
+    ++p_.stats_.nearest_count;
+    return out;
+  }
+  std::size_t add_vertex(const geometry::Pose& q, std::size_t parent, VertexTag tag) override {
+    return p_.add_vertex(q, parent, tag);
+  }
+  Extension extend_from(std::size_t from, const geometry::Pose& target, VertexTag tag) override {
+    Extension e;
+    e.from = from;
+    const geometry::Pose start = p_.vertices_.at(from).pose;
+    const ContactSearch cs = p_.local_->find_contact(start, target);
+    if (!cs.collided) {
+      e.outcome = Extension::Outcome::Reached;
+      e.vertex = p_.add_vertex(target, from, tag);
+    } else if (cs.s_free > 0 && space().distance(start, cs.last_free) > 0) {
+      e.outcome = Extension::Outcome::Advanced;
+      e.vertex = p_.add_vertex(cs.last_free, from, VertexTag::Contact);
+    }
+    return e;
+  }
+  Extension extend(const geometry::Pose& target, VertexTag tag) override {
+    const Neighbor n = p_.nearest(target);
+    if (!(n.distance > 0)) {
+      Extension e;
+      e.from = n.id;
+      return e;  // already in the tree
+    }
+    geometry::Pose t = target;
+    if (n.distance > p_.range_) t = interpolate(p_.vertices_[n.id].pose, target, p_.range_ / n.distance);
+    return extend_from(n.id, t, tag);
+  }
+  bool should_stop() override { return p_.termination_ != nullptr && (*p_.termination_)(p_.progress()); }
+  const Termination& termination() const override {
+    static const Termination never;
+    return p_.termination_ != nullptr ? *p_.termination_ : never;
+  }
+  Progress progress() const override { return p_.progress(); }
+
+ private:
+  TreePlanner& p_;
+};
+
+// ---------------------------------------------------------------------------
+
+TreePlanner::TreePlanner(std::string name, std::shared_ptr<const PlanningContext> context, PlanningQuery query,
+                         std::unique_ptr<ExtensionStrategy> strategy, std::uint64_t seed)
+    : name_(std::move(name)), context_(std::move(context)), query_(query), strategy_(std::move(strategy)), seed_(seed) {
+  if (!context_ || !context_->space || !context_->backend) throw std::logic_error("TreePlanner: incomplete context");
+  if (!strategy_) throw std::logic_error("TreePlanner: no extension strategy");
+  auto& p = parameters_;
+  p.declare_real("goal_bias", "probability", "chance that a sample is the goal", 0.05, 0, 1);
+  p.declare_real("range", "DISP (scene units)",
+                 "longest extension step; inf extends all the way to the sample (the paper's standard extension)",
+                 std::numeric_limits<double>::infinity(), 0, std::numeric_limits<double>::infinity());
+  p.declare_auto_real("resolution", "DISP (scene units)",
+                      "discrete motion check: no robot point moves farther between two checked configurations",
+                      "1% of the position bounds' largest extent (OMPL's default)", 0,
+                      std::numeric_limits<double>::infinity());
+  p.declare_auto_real("contact_tolerance", "DISP (scene units)",
+                      "contact search: width of the final bisection bracket for q_c", "1% of resolution", 0,
+                      std::numeric_limits<double>::infinity());
+  p.declare_auto_real("certify_min_clearance", "scene units",
+                      "certification gives up where the exact distance is below this", "1e-7 x robot radius", 0,
+                      std::numeric_limits<double>::infinity());
+  p.declare_integer("certify_max_steps", "distance queries", "certification gives up after this many per motion",
+                    100000, 1, 1000000000);
+  p.declare_choice("nearest_neighbors", "nearest-neighbour structure (both exact under DISP)", "kdtree",
+                   nearest_neighbor_names());
+  strategy_->declare_parameters(p);
+  ctx_ = std::make_unique<Context>(*this);
+  result_.planner = name_;
+  result_.seed = seed_;
+  result_.settings = parameters_.snapshot();
+}
+
+TreePlanner::~TreePlanner() = default;
+
+void TreePlanner::setup() {
+  auto& p = parameters_;
+  const Se3Space& space = *context_->space;
+  goal_bias_ = p.real("goal_bias");
+  range_ = p.real("range");
+  if (!(range_ > 0)) throw InputError("parameter range: must be positive (inf for no limit), got " + p.text("range"));
+  if (p.is_auto("resolution")) p.resolve_auto("resolution", 0.01 * space.max_extent());
+  LocalPlannerSettings local;
+  local.resolution = p.real("resolution");
+  if (!(local.resolution > 0) || !std::isfinite(local.resolution))
+    throw InputError("parameter resolution: must be a positive finite DISP step, got " + p.text("resolution"));
+  if (p.is_auto("contact_tolerance")) p.resolve_auto("contact_tolerance", 0.01 * local.resolution);
+  local.contact_tolerance = p.real("contact_tolerance");
+  if (!(local.contact_tolerance > 0) || !std::isfinite(local.contact_tolerance))
+    throw InputError("parameter contact_tolerance: must be positive and finite, got " + p.text("contact_tolerance"));
+  if (p.is_auto("certify_min_clearance")) {
+    const double r = space.metric().radius() > 0 ? space.metric().radius() : space.max_extent();
+    p.resolve_auto("certify_min_clearance", 1e-7 * r);
+  }
+  local.certify_min_clearance = p.real("certify_min_clearance");
+  if (!(local.certify_min_clearance > 0) || !std::isfinite(local.certify_min_clearance))
+    throw InputError("parameter certify_min_clearance: must be positive and finite, got " +
+                     p.text("certify_min_clearance"));
+  local.certify_max_steps = static_cast<std::uint64_t>(p.integer("certify_max_steps"));
+  strategy_->setup(p, *context_);
+
+  // Fresh run state.
+  stats_ = PlannerStatistics{};
+  rng_ = std::make_unique<Rng>(seed_);
+  checker_ = std::make_unique<MeteredBackend>(*context_->backend, stats_);
+  certifier_ = std::make_unique<MeteredBackend>(context_->certifying_backend(), stats_);
+  local_ = std::make_unique<LocalPlanner>(space, *checker_, *certifier_, local, stats_);
+  nn_ = make_nearest_neighbors(p.choice("nearest_neighbors"), space.metric_ptr());
+  nn_to_vertex_.clear();
+  vertices_.clear();
+  pending_goals_.clear();
+  solution_.clear();
+  failed_path_.clear();
+  failure_message_.clear();
+  started_ = false;
+  invalid_query_ = false;
+  strategy_->clear();
+  is_setup_ = true;
+  result_ = PlannerResult{};
+  result_.planner = name_;
+  result_.seed = seed_;
+  result_.settings = parameters_.snapshot();
+}
+
+void TreePlanner::clear() {
+  if (is_setup_) setup();  // rebuilds the run state with the same settings
+}
+
+double TreePlanner::elapsed() const { return seconds_since(run_start_); }
+
+Progress TreePlanner::progress() const {
+  Progress p;
+  p.iterations = stats_.iterations;
+  p.tree_size = vertices_.size();
+  p.solution_found = !solution_.empty();
+  p.memory_bytes = vertices_.capacity() * sizeof(TreeVertex) + nn_to_vertex_.capacity() * sizeof(std::size_t) +
+                   (nn_ ? nn_->memory_bytes() : 0);
+  return p;
+}
+
+bool TreePlanner::check_query() {
+  const Se3Space& space = *context_->space;
+  struct End {
+    const geometry::Pose* pose;
+    const char* name;
+    PlannerStatus status;
+  };
+  for (const End& e : {End{&query_.start, "start", PlannerStatus::InvalidStart},
+                       End{&query_.goal, "goal", PlannerStatus::InvalidGoal}}) {
+    if (!space.satisfies_bounds(*e.pose)) {
+      query_status_ = e.status;
+      failure_message_ = std::string(e.name) + " position " + pose_text(*e.pose) + " is outside the position bounds";
+      return false;
+    }
+    geometry::CollisionRequest request;
+    request.first_hit_only = true;
+    geometry::CollisionResult hit;
+    checker_->collide(*e.pose, request, hit);
+    if (hit.in_collision || hit.status == geometry::QueryStatus::Undecided) {
+      query_status_ = e.status;
+      std::ostringstream o;
+      o << e.name << " is in collision";
+      if (hit.status == geometry::QueryStatus::Undecided) o << " (backend could not decide)";
+      else if (hit.by_containment) o << " (contained in obstacle " << hit.containing_obstacle << ")";
+      else if (!hit.pairs.empty())
+        o << " (robot triangle " << hit.pairs[0].robot_triangle << ", obstacle " << hit.pairs[0].obstacle
+          << " triangle " << hit.pairs[0].obstacle_triangle << ")";
+      failure_message_ = o.str();
+      return false;
+    }
+  }
+  return true;
+}
+
+std::size_t TreePlanner::add_vertex(const geometry::Pose& q, std::size_t parent, VertexTag tag) {
+  TreeVertex v;
+  v.pose = q;
+  v.parent = parent == kNoVertex ? -1 : static_cast<std::int64_t>(parent);
+  v.tag = tag;
+  v.time = elapsed();
+  const std::size_t id = vertices_.size();
+  if (tag != VertexTag::Start && same_pose(q, query_.goal)) {
+    v.tag = VertexTag::Goal;
+    pending_goals_.push_back(id);
+  }
+  vertices_.push_back(v);
+  nn_->add(q);
+  nn_to_vertex_.push_back(id);
+  return id;
+}
+
+Neighbor TreePlanner::nearest(const geometry::Pose& q) {
+  const auto t0 = Clock::now();
+  Neighbor n = nn_->nearest(q);
+  n.id = nn_to_vertex_[n.id];
+  stats_.nearest_time += seconds_since(t0);
+  ++stats_.nearest_count;
+  return n;
+}
+
+void TreePlanner::prune(std::size_t vertex) {
+  vertices_[vertex].pruned = true;
+  // Parents precede children, so one forward pass marks the whole subtree.
+  for (std::size_t i = vertex + 1; i < vertices_.size(); ++i) {
+    const auto parent = vertices_[i].parent;
+    if (parent >= 0 && vertices_[static_cast<std::size_t>(parent)].pruned) vertices_[i].pruned = true;
+  }
+  rebuild_nearest();
+}
+
+void TreePlanner::rebuild_nearest() {
+  nn_->clear();
+  nn_to_vertex_.clear();
+  for (std::size_t i = 0; i < vertices_.size(); ++i)
+    if (!vertices_[i].pruned) {
+      nn_->add(vertices_[i].pose);
+      nn_to_vertex_.push_back(i);
+    }
+}
+
+bool TreePlanner::try_goal(std::size_t goal_vertex) {
+  std::vector<std::size_t> chain;
+  for (std::int64_t v = static_cast<std::int64_t>(goal_vertex); v >= 0; v = vertices_[static_cast<std::size_t>(v)].parent)
+    chain.push_back(static_cast<std::size_t>(v));
+  std::reverse(chain.begin(), chain.end());
+  std::vector<geometry::Pose> poses;
+  for (std::size_t v : chain) poses.push_back(vertices_[v].pose);
+  const auto t0 = Clock::now();
+  const Progress progress_now = progress();
+  for (std::size_t i = 1; i < chain.size(); ++i) {
+    TreeVertex& child = vertices_[chain[i]];
+    if (child.certified) continue;
+    const Certification c =
+        local_->certify(vertices_[chain[i - 1]].pose, child.pose, termination_, &progress_now);
+    if (c.outcome == CertificationOutcome::Certified) {
+      child.certified = true;
+      ++stats_.certified_segments;
+      continue;
+    }
+    stats_.certification_time += seconds_since(t0);
+    failed_path_ = poses;
+    std::ostringstream o;
+    o << "segment " << i << " of " << chain.size() - 1 << " (vertex " << chain[i - 1] << " -> " << chain[i]
+      << ") " << (c.outcome == CertificationOutcome::Collision ? "collides" : "is not certified") << ": " << c.reason;
+    failure_message_ = o.str();
+    if (c.interrupted) {
+      // Out of time: keep the edge; a later solve() checks this goal again.
+      pending_goals_.insert(pending_goals_.begin(), goal_vertex);
+      return false;
+    }
+    if (c.outcome == CertificationOutcome::Collision) ++stats_.refuted_segments;
+    else ++stats_.uncertified_segments;
+    prune(chain[i]);
+    return false;
+  }
+  stats_.certification_time += seconds_since(t0);
+  solution_ = poses;
+  return true;
+}
+
+PlannerStatus TreePlanner::solve(const Termination& termination) {
+  if (!is_setup_) setup();
+  const auto t0 = Clock::now();
+  if (!started_) {
+    started_ = true;
+    run_start_ = t0;
+    if (!check_query()) {
+      invalid_query_ = true;
+    } else {
+      add_vertex(query_.start, kNoVertex, VertexTag::Start);
+      if (same_pose(query_.start, query_.goal)) solution_ = {query_.start};
+    }
+  }
+  if (invalid_query_) {
+    publish(query_status_, StopReason::None);
+    return query_status_;
+  }
+  StopReason reason = StopReason::None;
+  termination_ = &termination;
+  while (solution_.empty()) {
+    const Progress now = progress();
+    if (termination(now)) {
+      reason = termination.reason(now);
+      break;
+    }
+    ++stats_.iterations;
+    // Always draw the bias coin, then the sample: a fixed sequence per seed.
+    const bool goal_sample = rng_->bernoulli(goal_bias_);
+    const geometry::Pose q_r = goal_sample ? query_.goal : context_->space->sample_uniform(*rng_);
+    strategy_->extend(q_r, goal_sample, *ctx_);
+    while (!pending_goals_.empty() && solution_.empty()) {
+      const std::size_t g = pending_goals_.front();
+      pending_goals_.erase(pending_goals_.begin());
+      if (vertices_[g].pruned) continue;
+      if (!try_goal(g) && !pending_goals_.empty() && pending_goals_.front() == g) break;  // interrupted
+    }
+  }
+  termination_ = nullptr;
+  stats_.total_time += seconds_since(t0);
+  PlannerStatus status;
+  if (!solution_.empty()) {
+    status = PlannerStatus::ExactSolution;
+    if (reason == StopReason::None) reason = StopReason::Solution;
+  } else if (!failed_path_.empty()) {
+    status = PlannerStatus::SolvedNotCertified;
+  } else if (reason == StopReason::Memory) {
+    status = PlannerStatus::MemoryLimit;
+  } else {
+    status = PlannerStatus::Timeout;
+  }
+  publish(status, reason);
+  return status;
+}
+
+void TreePlanner::publish(PlannerStatus status, StopReason reason) {
+  result_.planner = name_;
+  result_.status = status;
+  result_.stop_reason = reason;
+  result_.path_certified = status == PlannerStatus::ExactSolution;
+  result_.path = status == PlannerStatus::ExactSolution ? solution_
+                 : status == PlannerStatus::SolvedNotCertified ? failed_path_
+                                                               : std::vector<geometry::Pose>{};
+  result_.tree = vertices_;
+  result_.stats = stats_;
+  result_.stats.tree_size = vertices_.size();
+  result_.stats.memory_bytes = progress().memory_bytes;
+  double length = 0;
+  for (std::size_t i = 1; i < result_.path.size(); ++i)
+    length += context_->space->distance(result_.path[i - 1], result_.path[i]);
+  result_.stats.path_length = length;
+  result_.seed = seed_;
+  result_.settings = parameters_.snapshot();
+  switch (status) {
+    case PlannerStatus::ExactSolution: result_.message = "path found and certified"; break;
+    case PlannerStatus::SolvedNotCertified:
+    case PlannerStatus::InvalidStart:
+    case PlannerStatus::InvalidGoal: result_.message = failure_message_; break;
+    default: result_.message = "no path yet (" + to_string(reason) + ")"; break;
+  }
+}
+
+}  // namespace rrrt::planning

@@ -1,0 +1,100 @@
+#pragma once
+// The RRT loop shared by every tree planner; the extension is a plug-in.
+#include "planning/extension_strategy.h"
+#include "planning/planner.h"
+
+#include <chrono>
+#include <memory>
+
+namespace rrrt::planning {
+
+/// A single-tree RRT (LaValle's rapidly-exploring random tree) whose growth
+/// step is an ExtensionStrategy: the standard extension makes basic RRT, the
+/// retraction-based one makes RRRT (Zhang & Manocha, "An Efficient
+/// Retraction-based RRT Planner", ICRA 2008, Alg. 1).
+///
+/// Loop (each iteration): stop if the termination condition holds; draw q_r
+/// (the goal with probability goal_bias, else uniform in the space); let the
+/// strategy extend the tree toward it; when a vertex equal to the goal was
+/// added, extract the path and certify every edge by conservative
+/// advancement (LocalPlanner::certify). An edge that fails (a collision, or
+/// a graze certification cannot pass) prunes its child's subtree from the
+/// search and the loop goes on, so a path is reported as ExactSolution only
+/// when every segment is certified. When the budget ends with only failed
+/// paths, the status is SolvedNotCertified with the last such path.
+///
+/// Parameters (declared in the constructor; the strategy adds its own):
+///   goal_bias           probability, default 0.05 (OMPL's)
+///   range               DISP, default inf: extend all the way to q_r (the paper's
+///                       standard extension); a finite value moves q_r to
+///                       parameter range / DISP(q_n, q_r) first
+///   resolution          DISP, default auto = 1% of the position bounds'
+///                       largest extent (OMPL's default motion-check resolution)
+///   contact_tolerance   DISP, default auto = 1% of resolution
+///   certify_min_clearance  scene units, default auto = 1e-7 x robot radius
+///   certify_max_steps   distance queries per certified motion, default 100000
+///   nearest_neighbors   kdtree (default) | brute
+/// Start and goal: outside the bounds or in collision gives InvalidStart /
+/// InvalidGoal from solve() (and result().message says which check failed).
+class TreePlanner : public Planner {
+ public:
+  TreePlanner(std::string name, std::shared_ptr<const PlanningContext> context, PlanningQuery query,
+              std::unique_ptr<ExtensionStrategy> strategy, std::uint64_t seed);
+  ~TreePlanner() override;
+
+  std::string name() const override { return name_; }
+  void setup() override;
+  PlannerStatus solve(const Termination& termination) override;
+  void clear() override;
+  const PlannerResult& result() const override { return result_; }
+
+  const PlanningContext& context() const { return *context_; }
+  const PlanningQuery& query() const { return query_; }
+  const ExtensionStrategy& strategy() const { return *strategy_; }
+  std::uint64_t seed() const { return seed_; }
+
+ private:
+  class Context;  // the ExtensionContext handed to the strategy
+  friend class Context;
+
+  bool check_query();
+  std::size_t add_vertex(const geometry::Pose& q, std::size_t parent, VertexTag tag);
+  bool try_goal(std::size_t goal_vertex);
+  void prune(std::size_t vertex);
+  void rebuild_nearest();
+  Neighbor nearest(const geometry::Pose& q);
+  Progress progress() const;
+  double elapsed() const;
+  void publish(PlannerStatus status, StopReason reason);
+
+  std::string name_;
+  std::shared_ptr<const PlanningContext> context_;
+  PlanningQuery query_;
+  std::unique_ptr<ExtensionStrategy> strategy_;
+  std::uint64_t seed_;
+
+  bool is_setup_ = false;
+  double goal_bias_ = 0.05;
+  double range_ = 0;
+
+  // Run state (dropped by clear()).
+  PlannerStatistics stats_;
+  std::unique_ptr<Rng> rng_;
+  std::unique_ptr<MeteredBackend> checker_, certifier_;
+  std::unique_ptr<LocalPlanner> local_;
+  std::unique_ptr<NearestNeighbors> nn_;
+  std::vector<std::size_t> nn_to_vertex_;  // nn id -> vertex id
+  std::vector<TreeVertex> vertices_;
+  std::vector<std::size_t> pending_goals_;
+  std::vector<geometry::Pose> solution_, failed_path_;
+  std::string failure_message_;
+  bool started_ = false;
+  bool invalid_query_ = false;
+  PlannerStatus query_status_ = PlannerStatus::Timeout;
+  std::chrono::steady_clock::time_point run_start_{};
+  const Termination* termination_ = nullptr;
+  std::unique_ptr<Context> ctx_;
+  PlannerResult result_;
+};
+
+}  // namespace rrrt::planning
