@@ -35,9 +35,10 @@ struct FigureStyle {
   int ghosts = 6;
   Color ghost = palette::ghost;
   float ghost_alpha = 0.55f;  ///< ghosts are translucent below 1
-  /// Draw the path over everything (it runs inside the robot's ghosts);
-  /// otherwise opaque surfaces hide it.
-  bool path_on_top = true;
+  /// Draw the path over everything. Off by default: opaque obstacles and the
+  /// start and goal robots hide it where they are in front, while it shows
+  /// over translucent ghosts and obstacles (see RenderScene's draw order).
+  bool path_on_top = false;
 
   TreeColoring tree_coloring = TreeColoring::kTag;
   float node_size_px = 3.5f;

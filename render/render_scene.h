@@ -24,7 +24,8 @@ struct MeshInstance {
   /// matrix works (normals are renormalised).
   Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();
   /// Surface colour; a < 1 makes the instance translucent (drawn after all
-  /// opaque geometry with depth writes off, unsorted).
+  /// opaque geometry with depth writes off, unsorted; lines and points are
+  /// drawn over it, see RenderScene).
   Color color = palette::obstacle;
   /// Draw feature edges (boundary, non-manifold and crease edges, see
   /// crease_angle_deg) as lines: the look of a technical drawing.
@@ -42,8 +43,8 @@ struct Polyline {
   std::vector<Eigen::Vector3d> points;
   Color color = palette::path;
   float width_px = 2.f;  ///< output-image pixels
-  /// Drawn over everything, ignoring depth (e.g. a path inside the robot's
-  /// ghosts); otherwise hidden where opaque surfaces are in front.
+  /// Drawn over everything, ignoring depth; otherwise hidden where opaque
+  /// surfaces are in front.
   bool on_top = false;
 };
 
@@ -84,8 +85,10 @@ struct Frames {
 
 /// Everything in one figure, in world coordinates.
 ///
-/// Draw order: opaque meshes, their outlines, then lines, points and frames
-/// (depth-tested), then translucent meshes, then everything marked on_top.
+/// Draw order: opaque meshes; mesh outlines; translucent meshes (no depth
+/// writes); lines, segments, frames and points, depth-tested against the
+/// opaque surfaces only (so they stay vivid inside translucent ghosts and
+/// obstacles); last, everything marked on_top, over everything.
 struct RenderScene {
   std::vector<MeshInstance> meshes;
   std::vector<Polyline> polylines;

@@ -16,8 +16,9 @@ namespace rrrt::render {
 ///
 /// Looks: per-face normals and two-sided lighting (a key, a fill and a rim
 /// light fixed to the camera, so every view is lit alike), depth test;
-/// translucent meshes drawn last without depth writes (unsorted, so
-/// overlapping translucent surfaces blend in draw order); supersampled
+/// translucent meshes drawn after opaque ones without depth writes
+/// (unsorted, so overlapping translucent surfaces blend in draw order), then
+/// lines and points (RenderScene gives the full order); supersampled
 /// antialiasing (camera.supersample^2 samples per pixel, averaged in linear
 /// light). Large images are rendered in tiles, so memory stays bounded and
 /// any size up to max_image_size works at any supersampling factor.

@@ -28,14 +28,14 @@ rrrt_add_test_area(geometry rrrt_geometry)
 rrrt_add_test_area(datasets rrrt_datasets rrrt_geometry)
 rrrt_add_test_area(planning rrrt_planning rrrt_datasets rrrt_geometry)
 rrrt_add_test_area(render rrrt_render)
-rrrt_add_test_area(apps rrrt_planning rrrt_datasets rrrt_geometry)
+rrrt_add_test_area(apps rrrt_planning rrrt_datasets rrrt_render rrrt_geometry)
 
 if(RRRT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
   if(bench_sources)
     add_executable(rrrt_microbench ${bench_sources})
-    target_link_libraries(rrrt_microbench PRIVATE rrrt_planning rrrt_datasets rrrt_geometry
+    target_link_libraries(rrrt_microbench PRIVATE rrrt_planning rrrt_datasets rrrt_render rrrt_geometry
       rrrt_test_support rrrt_warnings benchmark::benchmark benchmark::benchmark_main)
   endif()
 endif()

@@ -196,15 +196,19 @@ class Drawer {
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     for (const auto& instance : scene_.meshes)
       if (instance.mesh && instance.outline) draw_outline(instance);
-    draw_overlays(false);
 
-    // Translucent surfaces last, without depth writes, so they hide nothing.
+    // Translucent surfaces without depth writes, so they hide nothing.
     glDepthMask(GL_FALSE);
     glEnable(GL_LIGHTING);
     for (const auto& instance : scene_.meshes)
       if (instance.mesh && instance.color.a < 1.f) draw_mesh(instance);
     glDisable(GL_LIGHTING);
     glDepthMask(GL_TRUE);
+
+    // Lines and points after them: a path inside several translucent ghosts
+    // (two surface layers each) would otherwise fade away. They are still
+    // hidden by opaque surfaces in front.
+    draw_overlays(false);
 
     glDisable(GL_DEPTH_TEST);
     draw_overlays(true);

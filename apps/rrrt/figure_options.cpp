@@ -1,0 +1,99 @@
+#include "rrrt/figure_options.h"
+
+#include "geometry/input_error.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <string>
+
+namespace rrrt::app {
+
+std::vector<OptionSpec> figure_option_specs() {
+  const std::string max = std::to_string(render::max_image_size);
+  return {
+      {"--size", 1, "WxH", "image size in pixels, each 1 to " + max + " (default 1600x1200)"},
+      {"--azimuth", 1, "DEG", "camera azimuth about the up axis, degrees (default 35)"},
+      {"--elevation", 1, "DEG", "camera elevation above the horizon, degrees, -90 to 90 (default 25)"},
+      {"--zoom", 1, "Z", "magnification about the image centre after fitting, 0.01 to 100 (default 1)"},
+      {"--look-at", 3, "x y z", "point at the image centre, world frame (default: the centre of the content)"},
+      {"--up", 1, "x|y|z", "world up axis (default z)"},
+      {"--ortho", 0, "", "orthographic projection (default perspective)"},
+      {"--fov", 1, "DEG", "vertical field of view for perspective, 1 to 120 degrees (default 30)"},
+      {"--supersample", 1, "K", "antialiasing: K x K samples per pixel, 1 to " + std::to_string(render::max_supersample) +
+                                    " (default 3)"},
+      {"--transparent", 0, "", "transparent background (default white)"},
+      {"--translucent", 0, "", "translucent obstacles, so the passage shows (default opaque)"},
+      {"--ghosts", 1, "N", "robot copies along the path, 0 to 1000 (default 6)"},
+      {"--color-by", 1, "tag|time|none", "tree node colours: by tag, by insertion time (viridis), or none (default tag)"},
+      {"--frame-size", 1, "S", "length of the tree nodes' frame axes, world units (default 0.2 x robot radius)"},
+      {"--no-frames", 0, "", "no orientation frames at tree nodes"},
+      {"--no-outline", 0, "", "no feature-edge outlines on meshes"},
+      {"--line-scale", 1, "F", "multiply line widths and point sizes, 0.1 to 20 (default min(W,H)/800, at least 0.75)"},
+  };
+}
+
+namespace {
+
+int parse_dimension(const std::string& token, const std::string& whole) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(token.c_str(), &end, 10);
+  if (token.empty() || end != token.c_str() + token.size() || errno == ERANGE)
+    throw InputError("--size: '" + whole + "' is not WxH (two whole numbers, e.g. 1600x1200)");
+  if (v < 1 || v > render::max_image_size)
+    throw InputError("--size: " + whole + " is out of range (expected 1 to " + std::to_string(render::max_image_size) +
+                     " pixels each way)");
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+render::Camera camera_from_args(const Args& args) {
+  render::Camera c;
+  c.width = 1600;
+  c.height = 1200;
+  if (args.has("--size")) {
+    const std::string s = args.text("--size", "");
+    const auto x = s.find_first_of("xX");
+    if (x == std::string::npos) throw InputError("--size: '" + s + "' is not WxH (two whole numbers, e.g. 1600x1200)");
+    c.width = parse_dimension(s.substr(0, x), s);
+    c.height = parse_dimension(s.substr(x + 1), s);
+  }
+  c.azimuth_deg = args.number("--azimuth", c.azimuth_deg);
+  c.elevation_deg = args.number_in("--elevation", c.elevation_deg, -90, 90);
+  c.zoom = args.number_in("--zoom", 1.0, 0.01, 100);
+  if (args.has("--look-at")) {
+    const auto v = args.numbers("--look-at");
+    c.look_at = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  const std::string up = args.text("--up", "z");
+  if (up == "x") c.up = Eigen::Vector3d::UnitX();
+  else if (up == "y") c.up = Eigen::Vector3d::UnitY();
+  else if (up == "z") c.up = Eigen::Vector3d::UnitZ();
+  else throw InputError("--up: '" + up + "' is not an axis (expected x, y or z)");
+  c.orthographic = args.has("--ortho");
+  c.fov_deg = args.number_in("--fov", c.fov_deg, 1, 120);
+  c.supersample = static_cast<int>(args.integer("--supersample", 3, 1, render::max_supersample));
+  c.transparent_background = args.has("--transparent");
+  c.line_scale = args.has("--line-scale") ? args.number_in("--line-scale", 1, 0.1, 20)
+                                          : std::max(0.75, std::min(c.width, c.height) / 800.0);
+  return c;
+}
+
+render::FigureStyle style_from_args(const Args& args) {
+  render::FigureStyle s;
+  s.translucent_obstacles = args.has("--translucent");
+  s.ghosts = static_cast<int>(args.integer("--ghosts", s.ghosts, 0, 1000));
+  const std::string by = args.text("--color-by", "tag");
+  if (by == "tag") s.tree_coloring = render::TreeColoring::kTag;
+  else if (by == "time") s.tree_coloring = render::TreeColoring::kTime;
+  else if (by == "none") s.tree_coloring = render::TreeColoring::kUniform;
+  else throw InputError("--color-by: '" + by + "' is not a colouring (expected tag, time or none)");
+  if (args.has("--frame-size")) s.frame_size = args.number_in("--frame-size", 1, 1e-9, 1e9);
+  s.node_frames = !args.has("--no-frames");
+  s.outline = !args.has("--no-outline");
+  return s;
+}
+
+}  // namespace rrrt::app
