@@ -31,17 +31,32 @@ MeshInstance instance(const std::shared_ptr<const geometry::TriangleMesh>& mesh,
   return m;
 }
 
-void add_tree(RenderScene& scene, const TreeDrawing& tree, const FigureStyle& style, double frame_size) {
-  const auto& nodes = tree.nodes;
-  double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
-  for (const auto& n : nodes) {
-    t_min = std::min(t_min, n.time);
-    t_max = std::max(t_max, n.time);
+/// Maps finite values in [lo, hi] to [0, 1] (0 when all are equal).
+struct Range {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
   }
-  auto node_color = [&](const TreeDrawing::Node& n) {
+  double unit(double v) const { return hi > lo ? (v - lo) / (hi - lo) : 0.0; }
+};
+
+void add_tree(RenderScene& scene, const TreeDrawing& tree, const std::vector<double>& values, const FigureStyle& style,
+              double frame_size) {
+  const auto& nodes = tree.nodes;
+  if (style.tree_coloring == TreeColoring::kValue && values.size() != nodes.size())
+    throw std::invalid_argument("planning_figure: colouring by value needs one value per tree node (" +
+                                std::to_string(values.size()) + " values for " + std::to_string(nodes.size()) + " nodes)");
+  Range times, range;
+  for (const auto& n : nodes) times.add(n.time);
+  for (double v : values) range.add(v);
+  auto node_color = [&](std::size_t i) {
     switch (style.tree_coloring) {
-      case TreeColoring::kTag: return tag_color(n.tag);
-      case TreeColoring::kTime: return viridis(t_max > t_min ? (n.time - t_min) / (t_max - t_min) : 0.0);
+      case TreeColoring::kTag: return tag_color(nodes[i].tag);
+      case TreeColoring::kTime: return viridis(times.unit(nodes[i].time));
+      case TreeColoring::kValue: return std::isfinite(values[i]) ? viridis(range.unit(values[i])) : palette::tag_other;
       case TreeColoring::kUniform: break;
     }
     return palette::tree_node;
@@ -58,16 +73,16 @@ void add_tree(RenderScene& scene, const TreeDrawing& tree, const FigureStyle& st
     if (n.parent < -1 || n.parent >= static_cast<int>(i))
       throw std::invalid_argument("planning_figure: tree node " + std::to_string(i) + " has parent " +
                                   std::to_string(n.parent) + " (expected -1 or an earlier node)");
-    const Color c = node_color(n);
+    const Color c = node_color(i);
     points.positions.push_back(n.pose.translation);
     points.colors.push_back(c);
     if (n.parent >= 0) {
       edges.endpoints.push_back(nodes[static_cast<std::size_t>(n.parent)].pose.translation);
       edges.endpoints.push_back(n.pose.translation);
-      // Time colouring shades edges too (by the child's time); otherwise
-      // edges stay neutral so the node colours read.
-      edges.colors.push_back(style.tree_coloring == TreeColoring::kTime ? c.mix(palette::white, 0.25f)
-                                                                        : palette::tree_edge);
+      // Graded colourings shade edges too (by the child); otherwise edges
+      // stay neutral so the node colours read.
+      const bool graded = style.tree_coloring == TreeColoring::kTime || style.tree_coloring == TreeColoring::kValue;
+      edges.colors.push_back(graded ? c.mix(palette::white, 0.25f) : palette::tree_edge);
     }
     if (style.node_frames) frames.frames.push_back({n.pose.translation, n.pose.rotation.toRotationMatrix(), frame_size});
   }
@@ -142,7 +157,7 @@ RenderScene planning_figure(const geometry::TriangleMesh& robot, const std::vect
 
   if (data.tree && !data.tree->nodes.empty()) {
     const double frame_size = style.frame_size.value_or(radius > 0 ? 0.2 * radius : 1.0);
-    add_tree(scene, *data.tree, style, frame_size);
+    add_tree(scene, *data.tree, data.node_values, style, frame_size);
   }
   return scene;
 }

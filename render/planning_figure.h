@@ -17,6 +17,10 @@ enum class TreeColoring {
   kUniform,  ///< nodes palette::tree_node, edges palette::tree_edge
   kTag,      ///< by tag: free near black, contact orange, retracted purple, enhancement blue, other grey
   kTime,     ///< by insertion time, viridis from the earliest (dark blue) to the latest (yellow)
+  /// By PlanningFigureData::node_values (e.g. each node's distance to
+  /// contact), viridis from the smallest to the largest finite value;
+  /// non-finite values grey.
+  kValue,
 };
 
 /// The looks of a planning figure; every default is a choice for print.
@@ -59,12 +63,15 @@ struct PlanningFigureData {
   std::optional<geometry::Pose> goal;
   std::vector<geometry::Pose> path;  ///< empty: no path
   std::optional<TreeDrawing> tree;   ///< no tree: none drawn
+  /// One value per tree node for TreeColoring::kValue (any unit).
+  std::vector<double> node_values;
 };
 
 /// Builds the figure's RenderScene. The meshes are copied once into shared
 /// storage: the robot's instances (start, goal, ghosts) share one copy.
 /// Throws std::invalid_argument when a tree breaks TreeDrawing's invariants
-/// (a parent that is not -1 or an earlier node).
+/// (a parent that is not -1 or an earlier node), or for TreeColoring::kValue
+/// without one node value per node.
 RenderScene planning_figure(const geometry::TriangleMesh& robot, const std::vector<geometry::TriangleMesh>& obstacles,
                             const PlanningFigureData& data, const FigureStyle& style = {});
 

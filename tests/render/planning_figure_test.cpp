@@ -140,3 +140,26 @@ TEST(PlanningFigure, RenderedRobotColoursAndPath) {
 
 }  // namespace
 }  // namespace rrrt::render
+
+namespace rrrt::render {
+namespace {
+
+TEST(PlanningFigure, ValueColouring) {
+  PlanningFigureData data;
+  data.tree = small_tree();
+  data.node_values = {0.5, 0.0, std::nan(""), 2.0};
+  FigureStyle style;
+  style.tree_coloring = TreeColoring::kValue;
+  const auto robot = test::box(Vector3d(-1, -1, -1), Vector3d(1, 1, 1));
+  const RenderScene s = planning_figure(robot, {}, data, style);
+  const auto& c = s.points[0].colors;
+  EXPECT_EQ(c[0].g, viridis(0.25).g);
+  EXPECT_EQ(c[1].g, viridis(0).g);
+  EXPECT_EQ(c[2].g, palette::tag_other.g);
+  EXPECT_EQ(c[3].g, viridis(1).g);
+  data.node_values.pop_back();
+  EXPECT_THROW(planning_figure(robot, {}, data, style), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rrrt::render
