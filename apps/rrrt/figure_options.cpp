@@ -1,10 +1,14 @@
 #include "rrrt/figure_options.h"
 
 #include "geometry/input_error.h"
+#include "render/image.h"
+#include "render/renderer.h"
 
 #include <algorithm>
 #include <cerrno>
+#include <cctype>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 namespace rrrt::app {
@@ -17,7 +21,10 @@ std::vector<OptionSpec> figure_option_specs() {
       {"--elevation", 1, "DEG", "camera elevation above the horizon, degrees, -90 to 90 (default 25)"},
       {"--zoom", 1, "Z", "magnification about the image centre after fitting, 0.01 to 100 (default 1)"},
       {"--look-at", 3, "x y z", "point at the image centre, world frame (default: the centre of the content)"},
-      {"--up", 1, "x|y|z", "world up axis (default z)"},
+      {"--up", 1, "x|y|z", "world up axis (default z; OMPL.app scenes are y-up)"},
+      {"--fit", 1, "content|scene|bounds",
+       "camera fit: everything drawn; obstacles and robot at start and goal (the same camera for every figure of a "
+       "problem); or the problem's volume (default content)"},
       {"--ortho", 0, "", "orthographic projection (default perspective)"},
       {"--fov", 1, "DEG", "vertical field of view for perspective, 1 to 120 degrees (default 30)"},
       {"--supersample", 1, "K", "antialiasing: K x K samples per pixel, 1 to " + std::to_string(render::max_supersample) +
@@ -94,6 +101,60 @@ render::FigureStyle style_from_args(const Args& args) {
   s.node_frames = !args.has("--no-frames");
   s.outline = !args.has("--no-outline");
   return s;
+}
+
+namespace {
+std::string fit_option(const Args& args) {
+  const std::string fit = args.text("--fit", "content");
+  if (fit != "content" && fit != "scene" && fit != "bounds")
+    throw InputError("--fit: '" + fit + "' is not a fit (expected content, scene or bounds)");
+  return fit;
+}
+}  // namespace
+
+void check_figure_options(const Args& args) {
+  render::validate_camera(camera_from_args(args));
+  style_from_args(args);
+  fit_option(args);
+}
+
+void check_png_output(const std::string& out, const std::string& option) {
+  std::string ext = std::filesystem::path(out).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".png") throw InputError(option + ": '" + out + "' must name a .png file");
+  std::filesystem::path dir = std::filesystem::path(out).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw InputError(option + ": directory '" + dir.string() + "' does not exist", out);
+  if (std::filesystem::is_directory(out, ec)) throw InputError(option + ": is a directory", out);
+}
+
+render::Camera write_figure(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene,
+                            const render::PlanningFigureData& data, const std::string& out) {
+  render::Camera camera = camera_from_args(args);
+  const render::FigureStyle style = style_from_args(args);
+  const std::string fit = fit_option(args);
+  if (fit == "bounds") {
+    camera.fit = problem.bounds;
+  } else if (fit == "scene") {
+    render::PlanningFigureData ends;
+    ends.start = data.start;
+    ends.goal = data.goal;
+    const auto points = render::scene_points(render::planning_figure(scene.robot, scene.obstacles, ends, style));
+    if (!points.empty()) {
+      geometry::Bounds3 box{points.front(), points.front()};
+      for (const auto& p : points) {
+        box.min = box.min.cwiseMin(p);
+        box.max = box.max.cwiseMax(p);
+      }
+      camera.fit = box;
+    }
+  }
+  render::validate_camera(camera);
+  const render::RenderScene figure = render::planning_figure(scene.robot, scene.obstacles, data, style);
+  render::write_png(render::render(figure, camera), out);
+  return camera;
 }
 
 }  // namespace rrrt::app

@@ -3,15 +3,19 @@
 // figures too (`rrrt plan --render`).
 #include "rrrt/command.h"
 
+#include "datasets/problem_file.h"
+#include "geometry/scene.h"
 #include "render/camera.h"
 #include "render/planning_figure.h"
+
+#include <string>
 
 #include <vector>
 
 namespace rrrt::app {
 
-/// --size, --azimuth, --elevation, --zoom, --look-at, --up, --ortho, --fov,
-/// --supersample, --transparent, --translucent, --ghosts, --color-by,
+/// --size, --azimuth, --elevation, --zoom, --look-at, --up, --fit, --ortho,
+/// --fov, --supersample, --transparent, --translucent, --ghosts, --color-by,
 /// --frame-size, --no-frames, --no-outline, --line-scale, with their help
 /// (defaults and units).
 std::vector<OptionSpec> figure_option_specs();
@@ -24,5 +28,22 @@ render::Camera camera_from_args(const Args& args);
 
 /// The figure style those options describe.
 render::FigureStyle style_from_args(const Args& args);
+
+/// Parses and checks every figure option without drawing (call before
+/// loading anything, so bad options fail fast). Throws InputError.
+void check_figure_options(const Args& args);
+
+/// Checks that `out` names a .png file in an existing directory (before any
+/// work, so a bad output path fails fast). Throws InputError naming `option`.
+void check_png_output(const std::string& out, const std::string& option);
+
+/// Draws `data` (start, goal, path, tree) over `problem`'s `scene` as the
+/// figure options in `args` say, and writes the PNG to `out` atomically (no
+/// partial file on failure). --fit: "content" fits everything drawn; "scene"
+/// fits the obstacles and the robot at start and goal only, so every figure
+/// of one problem (e.g. RRRT's tree beside RRT's) gets the same camera;
+/// "bounds" fits the problem's volume. Returns the camera used.
+render::Camera write_figure(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene,
+                            const render::PlanningFigureData& data, const std::string& out);
 
 }  // namespace rrrt::app
