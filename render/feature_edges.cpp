@@ -1,5 +1,7 @@
 #include "render/feature_edges.h"
 
+#include "render/distinct_triangles.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -11,18 +13,7 @@
 namespace rrrt::render {
 
 std::vector<Eigen::Vector3d> feature_edges(const geometry::TriangleMesh& mesh, double crease_angle_deg) {
-  const auto nv = static_cast<int>(mesh.vertices.size());
-  // Weld by exact coordinates (+0.0 added so -0.0 and 0.0 coincide).
-  std::map<std::array<double, 3>, int> ids;
-  std::vector<int> weld(mesh.vertices.size(), -1);
-  std::vector<int> representative;
-  for (int i = 0; i < nv; ++i) {
-    const auto& p = mesh.vertices[static_cast<std::size_t>(i)];
-    const std::array<double, 3> key{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};
-    auto [it, inserted] = ids.emplace(key, static_cast<int>(representative.size()));
-    if (inserted) representative.push_back(i);
-    weld[static_cast<std::size_t>(i)] = it->second;
-  }
+  const std::vector<int> weld = weld_vertices(mesh);
 
   struct Incidence {
     int face;
@@ -30,9 +21,8 @@ std::vector<Eigen::Vector3d> feature_edges(const geometry::TriangleMesh& mesh, d
   };
   std::map<std::pair<int, int>, std::vector<Incidence>> edges;
   std::vector<Eigen::Vector3d> normals(mesh.triangles.size(), Eigen::Vector3d::Zero());
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+  for (const std::size_t f : distinct_triangles(mesh, weld)) {
     const auto& t = mesh.triangles[f];
-    if (std::any_of(t.begin(), t.end(), [&](int k) { return k < 0 || k >= nv; })) continue;
     const Eigen::Vector3d& a = mesh.vertices[static_cast<std::size_t>(t[0])];
     const Eigen::Vector3d& b = mesh.vertices[static_cast<std::size_t>(t[1])];
     const Eigen::Vector3d& c = mesh.vertices[static_cast<std::size_t>(t[2])];
@@ -60,8 +50,8 @@ std::vector<Eigen::Vector3d> feature_edges(const geometry::TriangleMesh& mesh, d
       feature = n0.dot(n1) < cos_crease;
     }
     if (!feature) continue;
-    out.push_back(mesh.vertices[static_cast<std::size_t>(representative[static_cast<std::size_t>(key.first)])]);
-    out.push_back(mesh.vertices[static_cast<std::size_t>(representative[static_cast<std::size_t>(key.second)])]);
+    out.push_back(mesh.vertices[static_cast<std::size_t>(key.first)]);
+    out.push_back(mesh.vertices[static_cast<std::size_t>(key.second)]);
   }
   return out;
 }

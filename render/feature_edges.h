@@ -13,7 +13,8 @@ namespace rrrt::render {
 /// normals differ by more than `crease_angle_deg`).
 ///
 /// Works on soups: vertices are identified by exact coordinates (so a soup
-/// with duplicated corner points still has shared edges), and the second
+/// with duplicated corner points still has shared edges), repeated faces
+/// count once (distinct_triangles), and the second
 /// face's normal is flipped when its orientation across the edge disagrees
 /// with the first's, so inconsistently oriented soups get no false creases.
 /// Zero-area faces (normal shorter than 1e-12 times the squared longest

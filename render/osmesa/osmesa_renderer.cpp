@@ -2,6 +2,7 @@
 // OpenGL into an offscreen OSMesa buffer (Mesa's llvmpipe), no display.
 #include "render/renderer.h"
 
+#include "render/distinct_triangles.h"
 #include "render/downsample.h"
 #include "render/feature_edges.h"
 
@@ -76,9 +77,8 @@ GLuint compile_faces(const geometry::TriangleMesh& mesh) {
   const GLuint list = glGenLists(1);
   glNewList(list, GL_COMPILE);
   glBegin(GL_TRIANGLES);
-  const auto nv = static_cast<int>(mesh.vertices.size());
-  for (const auto& t : mesh.triangles) {
-    if (t[0] < 0 || t[1] < 0 || t[2] < 0 || t[0] >= nv || t[1] >= nv || t[2] >= nv) continue;
+  for (const std::size_t f : distinct_triangles(mesh, weld_vertices(mesh))) {
+    const auto& t = mesh.triangles[f];
     const Eigen::Vector3d& a = mesh.vertices[static_cast<std::size_t>(t[0])];
     const Eigen::Vector3d& b = mesh.vertices[static_cast<std::size_t>(t[1])];
     const Eigen::Vector3d& c = mesh.vertices[static_cast<std::size_t>(t[2])];
@@ -113,7 +113,7 @@ void setup_lights() {
   // identity modelview so the lights move with the camera: every view is lit
   // alike. A key light from the upper left, a fill from the right, a weak
   // headlight so faces seen edge-on from the key do not go flat.
-  const GLfloat ambient[] = {0.24f, 0.24f, 0.25f, 1.f};
+  const GLfloat ambient[] = {0.30f, 0.30f, 0.31f, 1.f};
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
   struct Light {

@@ -1,5 +1,6 @@
 // Feature edges, colour map and downsampling: the renderer's non-GL parts.
 #include "render/color.h"
+#include "render/distinct_triangles.h"
 #include "render/downsample.h"
 #include "render/feature_edges.h"
 #include "tests/render/test_meshes.h"
@@ -29,6 +30,30 @@ TEST(FeatureEdges, DuplicatedCornersAreWelded) {
     soup.triangles.push_back({base, base + 1, base + 2});
   }
   EXPECT_EQ(feature_edges(soup, 35.0).size(), 24u);
+}
+
+TEST(FeatureEdges, DoubleSidedSoupCountsEachFaceOnce) {
+  // Every face twice, the copy reversed (as the OMPL.app environments are).
+  auto box = test::box(Vector3d(0, 0, 0), Vector3d(1, 1, 1));
+  const auto n = box.triangles.size();
+  for (std::size_t i = 0; i < n; ++i) box.triangles.push_back({box.triangles[i][0], box.triangles[i][2], box.triangles[i][1]});
+  EXPECT_EQ(feature_edges(box, 35.0).size(), 24u);
+  const auto kept = distinct_triangles(box, weld_vertices(box));
+  ASSERT_EQ(kept.size(), n);
+  for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(kept[i], i);
+}
+
+TEST(DistinctTriangles, WeldsByExactCoordinatesOnly) {
+  geometry::TriangleMesh m;
+  m.vertices = {Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(-0.0, 0, 0), Vector3d(1e-300, 0, 0)};
+  m.triangles = {{0, 1, 2}, {3, 2, 1}, {4, 1, 2}, {0, 1, 7}};
+  const auto weld = weld_vertices(m);
+  EXPECT_EQ(weld[3], 0);  // -0.0 == 0.0
+  EXPECT_EQ(weld[4], 4);  // a different point, however close
+  const auto kept = distinct_triangles(m, weld);
+  ASSERT_EQ(kept.size(), 2u);  // the repeat and the out-of-range triangle go
+  EXPECT_EQ(kept[0], 0u);
+  EXPECT_EQ(kept[1], 2u);
 }
 
 TEST(FeatureEdges, TriangleBoundaryAndDegenerateFaces) {
