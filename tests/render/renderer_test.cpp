@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <thread>
 
 namespace rrrt::render {
 namespace {
@@ -168,6 +169,21 @@ TEST(Renderer, RepeatedCallsGiveIdenticalImages) {
   scene.meshes.push_back(obstacle_box());
   const Image first = render(scene, small_camera());
   for (int i = 0; i < 5; ++i) EXPECT_EQ(render(scene, small_camera()).rgba, first.rgba);
+}
+
+TEST(Renderer, ConcurrentCallsOnTwoThreadsMatchSequentialOnes) {
+  RenderScene scene;
+  scene.meshes.push_back(obstacle_box());
+  Camera other = small_camera();
+  other.azimuth_deg = 120;
+  const Image a = render(scene, small_camera()), b = render(scene, other);
+  Image ta, tb;
+  std::thread t1([&] { ta = render(scene, small_camera()); });
+  std::thread t2([&] { tb = render(scene, other); });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(ta.rgba, a.rgba);
+  EXPECT_EQ(tb.rgba, b.rgba);
 }
 
 TEST(Renderer, TransparentBackground) {
