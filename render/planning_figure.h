@@ -17,6 +17,10 @@ enum class TreeColoring {
   kUniform,  ///< nodes palette::tree_node, edges palette::tree_edge
   kTag,      ///< by tag: free near black, contact orange, retracted purple, enhancement blue, other grey
   kTime,     ///< by insertion time, viridis from the earliest (dark blue) to the latest (yellow)
+  /// By PlanningFigureData::node_values (e.g. each node's distance to
+  /// contact), viridis from the smallest to the largest finite value;
+  /// non-finite values grey.
+  kValue,
 };
 
 /// The looks of a planning figure; every default is a choice for print.
@@ -35,9 +39,10 @@ struct FigureStyle {
   int ghosts = 6;
   Color ghost = palette::ghost;
   float ghost_alpha = 0.55f;  ///< ghosts are translucent below 1
-  /// Draw the path over everything (it runs inside the robot's ghosts);
-  /// otherwise opaque surfaces hide it.
-  bool path_on_top = true;
+  /// Draw the path over everything. Off by default: opaque obstacles and the
+  /// start and goal robots hide it where they are in front, while it shows
+  /// over translucent ghosts and obstacles (see RenderScene's draw order).
+  bool path_on_top = false;
 
   TreeColoring tree_coloring = TreeColoring::kTag;
   float node_size_px = 3.5f;
@@ -58,12 +63,15 @@ struct PlanningFigureData {
   std::optional<geometry::Pose> goal;
   std::vector<geometry::Pose> path;  ///< empty: no path
   std::optional<TreeDrawing> tree;   ///< no tree: none drawn
+  /// One value per tree node for TreeColoring::kValue (any unit).
+  std::vector<double> node_values;
 };
 
 /// Builds the figure's RenderScene. The meshes are copied once into shared
 /// storage: the robot's instances (start, goal, ghosts) share one copy.
 /// Throws std::invalid_argument when a tree breaks TreeDrawing's invariants
-/// (a parent that is not -1 or an earlier node).
+/// (a parent that is not -1 or an earlier node), or for TreeColoring::kValue
+/// without one node value per node.
 RenderScene planning_figure(const geometry::TriangleMesh& robot, const std::vector<geometry::TriangleMesh>& obstacles,
                             const PlanningFigureData& data, const FigureStyle& style = {});
 
