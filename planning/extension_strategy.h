@@ -89,8 +89,9 @@ class ExtensionStrategy {
   virtual std::string name() const = 0;
   /// Declares the strategy's parameters (once, from the planner's constructor).
   virtual void declare_parameters(ParameterSet& parameters) { (void)parameters; }
-  /// Reads and validates them (from the planner's setup(); throws InputError).
-  virtual void setup(const ParameterSet& parameters, const PlanningContext& context) {
+  /// Reads and validates them, resolving "auto" values (from the planner's
+  /// setup(); throws InputError).
+  virtual void setup(ParameterSet& parameters, const PlanningContext& context) {
     (void)parameters;
     (void)context;
   }

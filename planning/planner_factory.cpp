@@ -2,6 +2,7 @@
 
 #include "geometry/input_error.h"
 #include "planning/basic_rrt.h"
+#include "planning/rrrt_planner.h"
 
 namespace rrrt::planning {
 
@@ -10,12 +11,14 @@ namespace rrrt::planning {
 std::vector<PlannerInfo> planner_list() {
   return {
       {"rrt", "basic RRT: standard extension to the sample or to the contact configuration q_c"},
+      {"rrrt", "retraction-based RRT (Zhang & Manocha 2008): Alg. 1, Optimize, vertex enhancement"},
   };
 }
 
 std::unique_ptr<Planner> make_planner(const std::string& name, std::shared_ptr<const PlanningContext> context,
                                       const PlanningQuery& query, std::uint64_t seed) {
   if (name == "rrt") return std::make_unique<BasicRrt>(std::move(context), query, seed);
+  if (name == "rrrt") return std::make_unique<Rrrt>(std::move(context), query, seed);
   std::string known;
   for (const auto& p : planner_list()) known += (known.empty() ? "" : ", ") + p.name;
   throw InputError("unknown planner '" + name + "' (known: " + known + ")");
