@@ -29,3 +29,19 @@ bool CollisionBackend::in_collision(const Pose& robot_pose) const {
 }
 
 }  // namespace rrrt::geometry
+
+namespace rrrt::geometry {
+
+const char* feature_kind_name(FeatureKind kind) {
+  switch (kind) {
+    case FeatureKind::VertexFace: return "VF";
+    case FeatureKind::FaceVertex: return "FV";
+    case FeatureKind::EdgeEdge: return "EE";
+    case FeatureKind::VertexEdge: return "VE";
+    case FeatureKind::EdgeVertex: return "EV";
+    case FeatureKind::VertexVertex: return "VV";
+  }
+  return "?";
+}
+
+}  // namespace rrrt::geometry

@@ -75,35 +75,66 @@ struct DistanceResult {
 };
 
 /// Which features of a closest pair are involved (robot feature first).
-enum class FeatureKind { VertexFace, FaceVertex, EdgeEdge };
+///
+/// VertexFace, FaceVertex and EdgeEdge are the paper's three contact kinds.
+/// The other three are what a pair reduces to when the closest points sit
+/// at a vertex against an edge or a vertex (convex corners and edges, and
+/// the edges and points that degenerate triangles really are); their normal
+/// is the direction between the witnesses.
+enum class FeatureKind { VertexFace, FaceVertex, EdgeEdge, VertexEdge, EdgeVertex, VertexVertex };
+
+/// "VF", "FV", "EE", "VE", "EV", "VV".
+const char* feature_kind_name(FeatureKind kind);
 
 struct ContactRequest {
-  double eps = 1e-3;            ///< feature pairs closer than eps are reported (scene units)
+  double eps = 1e-3;            ///< feature pairs closer than eps are reported (scene units, >= 0)
   std::size_t max_pairs = 256;  ///< at most this many, closest first
 };
 
 /// One certified contact constraint: a robot feature near an obstacle feature.
+///
+/// The constraint is g(q) >= 0, g the signed separation of the two features
+/// along `normal` (see geometry/contact_constraint.h for g as a function of
+/// the pose, its gradient in a 6-D twist and its linearization). Which side
+/// is free is decided exactly, on the posed double coordinates, by
+/// `exact_side`; `separation` and the witnesses are floating point.
 struct ContactPair {
   FeatureKind kind = FeatureKind::VertexFace;
   TrianglePair triangles;
   /// Robot-side feature in body-frame vertex indices: a vertex (a, -1, -1), an
-  /// edge (a, b, -1) or a face (a, b, c). Obstacle side in its mesh's indices.
+  /// edge (a, b, -1) or a face (a, b, c), faces in mesh order (that order
+  /// fixes the face normal (b - a) x (c - a) that exact_side refers to).
+  /// Obstacle side in its mesh's indices (mesh triangles.obstacle).
   std::array<int, 3> robot_feature{kNone, kNone, kNone};
   std::array<int, 3> obstacle_feature{kNone, kNone, kNone};
   Eigen::Vector3d robot_point = Eigen::Vector3d::Zero();     ///< world frame witness
   Eigen::Vector3d obstacle_point = Eigen::Vector3d::Zero();  ///< world frame witness
   /// Unit normal pointing from the obstacle feature toward the free side for
   /// the robot feature: moving the robot point along +normal increases g.
+  /// Never NaN; when exact_side is 0 (features touching) it is a best-effort
+  /// unit vector (the face or edge-pair normal, else +z).
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
-  double separation = 0;  ///< g at the query pose: signed distance along normal (>= 0 when free)
-  /// Sign from the exact orientation predicate at the query pose (+1 or -1):
-  /// which side of the face plane the vertex is on, or the edge-edge orientation.
+  /// g at the query pose (scene units): the distance of the features along
+  /// `normal`, > 0 for a free pair (0 when exact_side is 0); floating point,
+  /// but its sign never contradicts the exact predicate.
+  double separation = 0;
+  /// The exact orientation predicate's sign at the query pose, on the posed
+  /// double coordinates: which side is free.
+  ///   VF: sign of CGAL::orientation(a, b, c, v), obstacle face (a, b, c) in
+  ///       mesh order, robot vertex v (+1: v is on the side of (b-a)x(c-a)).
+  ///   FV: sign of orientation(a, b, c, o), robot face (a, b, c), obstacle vertex o.
+  ///   EE: sign of orientation(q0, q1, p0, p1), robot edge (p0, p1) =
+  ///       robot_feature[0..1], obstacle edge (q0, q1), i.e. the sign of
+  ///       ((p1-p0) x (q1-q0)) . (p0-q0).
+  ///   VE, EV, VV: +1 (the distance is unsigned).
+  /// 0 when the features touch (possible only at a colliding pose).
   int exact_side = 0;
 };
 
 struct ContactResult {
-  bool in_collision = false;
-  std::vector<ContactPair> pairs;
+  bool in_collision = false;       ///< the exact collision answer at the pose
+  std::vector<ContactPair> pairs;  ///< closest first
+  bool truncated = false;          ///< more than max_pairs were found
   QueryStatus status = QueryStatus::Decided;
 };
 
