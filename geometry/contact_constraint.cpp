@@ -8,24 +8,6 @@
 
 namespace rrrt::geometry {
 
-Pose apply_twist(const Pose& pose, const Twist& xi) {
-  const Eigen::Vector3d v = xi.head<3>(), w = xi.tail<3>();
-  const double angle = w.norm();
-  Eigen::Quaterniond dq = Eigen::Quaterniond::Identity();
-  if (angle > 0) dq = Eigen::Quaterniond(Eigen::AngleAxisd(angle, w / angle));
-  return Pose(pose.translation + v, (dq * pose.rotation).normalized());
-}
-
-Twist twist_between(const Pose& from, const Pose& to) {
-  Twist xi;
-  xi.head<3>() = to.translation - from.translation;
-  Eigen::Quaterniond dq = to.rotation * from.rotation.conjugate();
-  if (dq.w() < 0) dq.coeffs() = -dq.coeffs();  // the short way round
-  const Eigen::AngleAxisd aa(dq.normalized());
-  xi.tail<3>() = aa.angle() * aa.axis();
-  return xi;
-}
-
 TwistGradient contact_jacobian(const ContactPair& pair, const Pose& pose) {
   TwistGradient j;
   j.head<3>() = pair.normal.transpose();

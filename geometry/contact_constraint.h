@@ -8,8 +8,8 @@
 //   xi.tail<3>() the world-frame rotation vector (axis times angle, radians)
 //   about that point. To first order a robot point p (world frame) moves by
 //       dp = v + w x (p - t),
-//   and apply_twist() maps a pose to the pose this describes exactly:
-//   translation t + v, rotation exp(w) * R.
+//   planning/twist.h (apply_twist, twist_between) maps a pose to the pose
+//   this describes exactly: translation t + v, rotation exp(w) * R.
 #include "geometry/collision_backend.h"
 #include "geometry/pose.h"
 #include "geometry/scene.h"
@@ -22,16 +22,6 @@ namespace rrrt::geometry {
 using Twist = Eigen::Matrix<double, 6, 1>;
 /// The gradient of a scalar function of the pose with respect to a twist.
 using TwistGradient = Eigen::Matrix<double, 1, 6>;
-
-/// The pose reached from `pose` by the twist `xi`: translation t + v and
-/// rotation exp(w) R (the rotation vector w applied in the world frame,
-/// about the body origin). A body point b goes from p = R b + t to
-/// exp(w) (p - t) + t + v, which is p + v + w x (p - t) to first order.
-Pose apply_twist(const Pose& pose, const Twist& xi);
-
-/// The twist that apply_twist() maps `from` to `to` with (the exact inverse:
-/// v = t_to - t_from, w = log(R_to R_from^-1), angle in [0, pi]).
-Twist twist_between(const Pose& from, const Pose& to);
 
 /// Gradient of the pair's separation g with respect to the twist at `pose`
 /// (the pose the contact query ran at):

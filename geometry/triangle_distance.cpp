@@ -1,6 +1,9 @@
 #include "geometry/triangle_distance.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
+#include <utility>
 
 namespace rrrt::geometry {
 
