@@ -294,8 +294,13 @@ std::vector<DegenerateCase> build_cases() {
     const TriangleMesh inner = tet_apex_down(V(0, 0, -0.25));
     b.add("containment", "robot_inside_closed_box", "robot wholly inside a closed box: no surface contact",
           inner, {closed}, true);
-    b.add("containment", "robot_inside_flipped_closed_box", "inside a closed box with every other face flipped",
-          inner, {flip_alternate(closed)}, true);
+    TriangleMesh inverted = closed;
+    for (auto& t : inverted.triangles) std::swap(t[1], t[2]);
+    b.add("containment", "robot_inside_inward_box", "inside a closed box whose faces all point inward (consistent, inverted)",
+          inner, {inverted}, true);
+    b.add("containment", "robot_inside_mixed_orientation_box",
+          "inside a box with every other face flipped: not a consistently oriented shell, so it bounds nothing (rrrt's rule)",
+          inner, {flip_alternate(closed)}, false, (1 - 0.4) * (1 - 0.4));
     b.add("containment", "robot_inside_open_box", "inside a box without its top: open, so free",
           inner, {open}, false, (1 - 0.4) * (1 - 0.4));
     b.add("containment", "obstacle_inside_closed_robot", "a small obstacle wholly inside the closed robot",

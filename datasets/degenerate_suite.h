@@ -42,8 +42,8 @@ struct DegenerateCase {
 /// 1e-20 and 1e-100; the touching cases again with every coordinate offset by
 /// 1e6 (where one ulp is 1.2e-10) including a gap of one ulp; poses with exact
 /// 180 and 120 degree rotations and a generic rotation near contact; a robot
-/// inside a closed box, inside an open box, and an obstacle inside a closed
-/// robot. about 45 cases, all with at most a few dozen triangles.
+/// inside a closed box, inside an open box, an obstacle inside a closed
+/// robot, a robot inside inward-oriented and mixed-orientation boxes. About 50 cases, all with at most a few dozen triangles.
 std::vector<DegenerateCase> degenerate_suite();
 
 /// The names of the cases, in suite order (without computing ground truth).

@@ -42,14 +42,16 @@ struct ExactReference {
 /// point, three collinear corners the segment between the two farthest, and
 /// each is tested as what it is (never dropped, never NaN).
 ///
-/// Containment (when `containment` is true): a mesh is closed when, after
-/// dropping zero-area triangles, every edge (a pair of distinct corner
-/// positions) is used by an even number of triangles, i.e. its mod-2
-/// boundary is empty; orientation and manifoldness do not matter. When the
-/// surfaces are disjoint, the robot collides by containment if a robot
-/// vertex lies inside a closed obstacle, or an obstacle vertex inside a
-/// closed robot (exact ray parity, with the ray direction re-chosen whenever
-/// it meets an edge, a vertex or a coplanar face).
+/// Containment (when `containment` is true), the rule of the exact backend:
+/// a mesh's connected components join triangles sharing a corner position;
+/// a component is closed when, over its triangles with three distinct
+/// corners, every undirected edge is used exactly once in each direction (a
+/// consistently oriented closed shell, either way round). When the surfaces
+/// are disjoint, the robot collides by containment if a robot vertex has a
+/// nonzero winding number with respect to an obstacle's closed components,
+/// or an obstacle vertex with respect to the robot's (exact ray crossings,
+/// the ray re-chosen whenever it meets an edge, a vertex or a face's plane).
+/// Open or inconsistently oriented soups bound nothing.
 ExactReference exact_reference(const Scene& scene, const Pose& pose, bool containment = true);
 
 /// Exact squared distance between two triangles given by their corners
@@ -59,8 +61,8 @@ double exact_triangle_squared_distance(const Eigen::Vector3d& a0, const Eigen::V
                                        const Eigen::Vector3d& a2, const Eigen::Vector3d& b0,
                                        const Eigen::Vector3d& b1, const Eigen::Vector3d& b2);
 
-/// Whether `mesh` is closed in the sense of exact_reference() (mod-2
-/// boundary empty after dropping zero-area triangles; at least one triangle).
+/// Whether every triangle of `mesh` is in a closed component in the sense
+/// of exact_reference() (at least one triangle).
 bool exact_mesh_is_closed(const TriangleMesh& mesh);
 
 }  // namespace rrrt::geometry

@@ -36,6 +36,9 @@ struct Prim {
   ES segment() const { return ES(p[0], p[1]); }
 };
 
+/// Poses a body-frame robot point the way the backends do.
+Eigen::Vector3d pose_point(const Pose& pose, const Eigen::Vector3d& v) { return pose.apply(v); }
+
 EP to_exact(const Eigen::Vector3d& v) { return EP(v.x(), v.y(), v.z()); }
 
 Prim classify(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
@@ -142,7 +145,7 @@ double to_double_exact(const FT& v) { return CGAL::to_double(CGAL::exact(v)); }
 std::vector<Prim> prims_of(const TriangleMesh& mesh, const Pose* pose) {
   std::vector<Eigen::Vector3d> posed(mesh.vertices.size());
   for (std::size_t i = 0; i < posed.size(); ++i)
-    posed[i] = pose ? pose->apply(mesh.vertices[i]) : mesh.vertices[i];
+    posed[i] = pose ? pose_point(*pose, mesh.vertices[i]) : mesh.vertices[i];
   std::vector<Prim> out;
   out.reserve(mesh.triangles.size());
   for (const auto& t : mesh.triangles)
@@ -157,54 +160,89 @@ std::vector<Eigen::Vector3d> used_vertices(const TriangleMesh& mesh, const Pose*
     for (int k : t) used[static_cast<std::size_t>(k)] = 1;
   std::vector<Eigen::Vector3d> out;
   for (std::size_t i = 0; i < used.size(); ++i)
-    if (used[i]) out.push_back(pose ? pose->apply(mesh.vertices[i]) : mesh.vertices[i]);
+    if (used[i]) out.push_back(pose ? pose_point(*pose, mesh.vertices[i]) : mesh.vertices[i]);
   return out;
 }
 
 using Key = std::array<double, 3>;
 Key key_of(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-bool closed_mod2(const TriangleMesh& mesh, const Pose* pose) {
-  if (mesh.triangles.empty()) return false;
-  std::map<std::pair<Key, Key>, int> edges;
-  bool any = false;
-  for (const auto& t : mesh.triangles) {
-    std::array<Eigen::Vector3d, 3> c;
-    for (int k = 0; k < 3; ++k)
-      c[static_cast<std::size_t>(k)] = pose ? pose->apply(mesh.vertices[static_cast<std::size_t>(t[k])])
-                                            : mesh.vertices[static_cast<std::size_t>(t[k])];
-    if (CGAL::collinear(to_exact(c[0]), to_exact(c[1]), to_exact(c[2]))) continue;
-    any = true;
+/// The triangles of `mesh` (posed by `pose` when given) that belong to its
+/// closed components: components connect triangles sharing a corner
+/// position; a component is closed when, over its triangles with three
+/// distinct corners, every undirected edge is used exactly once in each
+/// direction. Returned as exact primitives, in mesh orientation.
+std::vector<Prim> closed_part(const TriangleMesh& mesh, const Pose* pose) {
+  const std::size_t n = mesh.triangles.size();
+  std::vector<std::array<Eigen::Vector3d, 3>> corners(n);
+  for (std::size_t f = 0; f < n; ++f)
     for (int k = 0; k < 3; ++k) {
-      Key a = key_of(c[static_cast<std::size_t>(k)]), b = key_of(c[static_cast<std::size_t>((k + 1) % 3)]);
-      if (b < a) std::swap(a, b);
-      edges[{a, b}] ^= 1;
+      const auto& v = mesh.vertices[static_cast<std::size_t>(mesh.triangles[f][static_cast<std::size_t>(k)])];
+      corners[f][static_cast<std::size_t>(k)] = pose ? pose_point(*pose, v) : v;
+    }
+  // Union-find over triangles through shared corner positions.
+  std::vector<std::size_t> parent(n);
+  for (std::size_t f = 0; f < n; ++f) parent[f] = f;
+  auto find = [&parent](std::size_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::map<Key, std::size_t> first_at;
+  for (std::size_t f = 0; f < n; ++f)
+    for (const auto& c : corners[f]) {
+      const auto [it, inserted] = first_at.emplace(key_of(c), f);
+      if (!inserted) parent[find(f)] = find(it->second);
+    }
+  // Directed edge counts per component.
+  std::map<std::size_t, std::map<std::pair<Key, Key>, int>> directed;
+  for (std::size_t f = 0; f < n; ++f) {
+    const auto& c = corners[f];
+    if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0]) continue;
+    auto& edges = directed[find(f)];
+    for (int k = 0; k < 3; ++k) {
+      const Key a = key_of(c[static_cast<std::size_t>(k)]), b = key_of(c[static_cast<std::size_t>((k + 1) % 3)]);
+      // +1 for a->b with a < b, -1 for the reverse; closed: every edge seen
+      // exactly once each way, so count (forward, backward) separately.
+      if (a < b)
+        edges[{a, b}] += 1;
+      else
+        edges[{b, a}] += 1 << 8;
     }
   }
-  if (!any) return false;
-  for (const auto& e : edges)
-    if (e.second != 0) return false;
-  return true;
+  std::map<std::size_t, bool> closed;
+  for (const auto& [component, edges] : directed) {
+    bool ok = !edges.empty();
+    for (const auto& e : edges) ok = ok && e.second == (1 | (1 << 8));
+    closed[component] = ok;
+  }
+  std::vector<Prim> out;
+  for (std::size_t f = 0; f < n; ++f) {
+    const auto it = closed.find(find(f));
+    if (it != closed.end() && it->second) out.push_back(classify(corners[f][0], corners[f][1], corners[f][2]));
+  }
+  return out;
 }
 
-/// Exact ray parity of `p` against the non-degenerate triangles of a closed
-/// soup. `p` must not lie on the soup (the caller has ruled out contact).
+/// Exact winding number of the closed triangles `prims` about `point`,
+/// along a ray; nonzero means inside. `point` must not lie on them (the
+/// caller has ruled out contact). Rays meeting an edge, a vertex or lying in
+/// a face's plane are replaced by another.
 bool inside_closed(const std::vector<Prim>& prims, const Eigen::Vector3d& point) {
+  if (prims.empty()) return false;
   const EP p = to_exact(point);
   for (int attempt = 0; attempt < 64; ++attempt) {
-    // Directions with small-integer, pairwise unrelated components: a ray
-    // meeting an edge or lying in a face plane is rare and simply retried.
+    // Directions with small-integer, pairwise unrelated components.
     const EV d(FT(1000 + 17 * attempt), FT(271 + 31 * attempt * attempt % 577), FT(-389 + 43 * attempt));
     const EK::Ray_3 ray(p, d);
     const EP far = p + d;
     bool degenerate = false;
-    int crossings = 0;
+    int winding = 0;
     for (const Prim& t : prims) {
       if (t.kind != Prim::kTriangle) continue;
       const ET tri = t.triangle();
       if (!CGAL::do_intersect(ray, tri)) continue;
-      if (CGAL::orientation(t.p[0], t.p[1], t.p[2], p) == CGAL::COPLANAR &&
-          CGAL::orientation(t.p[0], t.p[1], t.p[2], far) == CGAL::COPLANAR) {
+      const CGAL::Orientation side = CGAL::orientation(t.p[0], t.p[1], t.p[2], p);
+      if (side == CGAL::COPLANAR && CGAL::orientation(t.p[0], t.p[1], t.p[2], far) == CGAL::COPLANAR) {
         degenerate = true;
         break;
       }
@@ -212,9 +250,9 @@ bool inside_closed(const std::vector<Prim>& prims, const Eigen::Vector3d& point)
         if (CGAL::do_intersect(ray, ES(t.p[static_cast<std::size_t>(k)], t.p[static_cast<std::size_t>((k + 1) % 3)])))
           degenerate = true;
       if (degenerate) break;
-      ++crossings;
+      winding += side == CGAL::POSITIVE ? 1 : -1;
     }
-    if (!degenerate) return (crossings % 2) == 1;
+    if (!degenerate) return winding != 0;
   }
   return false;  // unreachable in practice: 64 directions all degenerate
 }
@@ -256,19 +294,17 @@ ExactReference exact_reference(const Scene& scene, const Pose& pose, bool contai
   out.squared_distance = have_best ? to_double_exact(best) : std::numeric_limits<double>::infinity();
 
   if (containment) {
-    auto contain = [&](const TriangleMesh& outer, const std::vector<Prim>& outer_prims, const Pose* outer_pose,
-                       const TriangleMesh& inner, const Pose* inner_pose) {
-      if (!closed_mod2(outer, outer_pose)) return false;
-      const auto points = used_vertices(inner, inner_pose);
-      // Surfaces are disjoint here, so each connected piece of the inner
-      // mesh is wholly in or out: every vertex is tested (brute force).
-      for (const auto& p : points)
-        if (inside_closed(outer_prims, p)) return true;
-      return false;
-    };
+    // Surfaces are disjoint here, so each connected piece of one mesh lies
+    // wholly in or out of the other's solid: every vertex is tested anyway
+    // (brute force).
+    const std::vector<Prim> robot_solid = closed_part(scene.robot, &pose);
+    const auto robot_points = used_vertices(scene.robot, &pose);
     for (std::size_t oi = 0; oi < obstacles.size() && !out.in_collision; ++oi) {
-      if (contain(scene.obstacles[oi], obstacles[oi], nullptr, scene.robot, &pose) ||
-          contain(scene.robot, robot, &pose, scene.obstacles[oi], nullptr)) {
+      bool inside = false;
+      const std::vector<Prim> solid = closed_part(scene.obstacles[oi], nullptr);
+      for (const auto& p : robot_points) inside = inside || inside_closed(solid, p);
+      for (const auto& p : used_vertices(scene.obstacles[oi], nullptr)) inside = inside || inside_closed(robot_solid, p);
+      if (inside) {
         out.in_collision = true;
         out.by_containment = true;
         out.squared_distance = 0;
@@ -288,6 +324,8 @@ double exact_triangle_squared_distance(const Eigen::Vector3d& a0, const Eigen::V
   return to_double_exact(disjoint_squared_distance(x, y));
 }
 
-bool exact_mesh_is_closed(const TriangleMesh& mesh) { return closed_mod2(mesh, nullptr); }
+bool exact_mesh_is_closed(const TriangleMesh& mesh) {
+  return !mesh.triangles.empty() && closed_part(mesh, nullptr).size() == mesh.triangles.size();
+}
 
 }  // namespace rrrt::geometry
