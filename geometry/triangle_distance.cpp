@@ -48,7 +48,8 @@ Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& x, const Triang
 }
 
 ClosestPoints closest_points_segments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                                      const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
+                                      const Eigen::Vector3d& q0, const Eigen::Vector3d& q1, double* s_out,
+                                      double* t_out) {
   // Ericson, Real-Time Collision Detection, 5.1.9, with exact zero tests for
   // degenerate segments and a clamp-then-recompute for the parallel case.
   const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
@@ -76,6 +77,8 @@ ClosestPoints closest_points_segments(const Eigen::Vector3d& p0, const Eigen::Ve
       }
     }
   }
+  if (s_out) *s_out = s;
+  if (t_out) *t_out = t;
   ClosestPoints out;
   out.p = s == 0 ? p0 : (s == 1 ? p1 : Eigen::Vector3d(p0 + s * d1));
   out.q = t == 0 ? q0 : (t == 1 ? q1 : Eigen::Vector3d(q0 + t * d2));

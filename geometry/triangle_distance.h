@@ -28,9 +28,11 @@ Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& x, const Triang
 
 /// Closest points of the segments [p0, p1] and [q0, q1] (zero length and
 /// parallel segments allowed; for parallel segments one closest pair of the
-/// many).
+/// many). `s` and `t` (optional) get the parameters in [0, 1] of the closest
+/// points along each segment (exactly 0 or 1 at an endpoint).
 ClosestPoints closest_points_segments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                                      const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
+                                      const Eigen::Vector3d& q0, const Eigen::Vector3d& q1, double* s = nullptr,
+                                      double* t = nullptr);
 
 /// Closest points of two triangles, in floating point.
 ///
