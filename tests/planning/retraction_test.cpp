@@ -1,0 +1,156 @@
+// The retraction step and RRRT on hand-built scenes, with the exact backend.
+#include "planning/retraction.h"
+#include "planning/rrrt_planner.h"
+
+#include "geometry/collision_backend.h"
+#include "support/test_meshes.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace rrrt::planning;
+using rrrt::geometry::Bounds3;
+using rrrt::geometry::Pose;
+using rrrt::geometry::Scene;
+using rrrt::test::box_mesh;
+using V = Eigen::Vector3d;
+
+Pose at(double x, double y, double z) { return Pose(V(x, y, z), Eigen::Quaterniond::Identity()); }
+
+Bounds3 bounds(double h) {
+  Bounds3 b;
+  b.min = V(-h, -h, -h);
+  b.max = V(h, h, h);
+  return b;
+}
+
+/// A unit cube robot (body frame centred) over the given obstacle boxes.
+struct Fixture {
+  explicit Fixture(const std::vector<std::pair<V, V>>& boxes, double half_extent = 5) {
+    Scene scene;
+    scene.robot = box_mesh(V(-0.5, -0.5, -0.5), V(0.5, 0.5, 0.5));
+    for (const auto& [lo, hi] : boxes) scene.obstacles.push_back(box_mesh(lo, hi));
+    backend = rrrt::geometry::make_collision_backend("cgal", scene);
+    metric = std::make_shared<const rrrt::geometry::DispMetric>(scene.robot);
+    space = std::make_shared<const Se3Space>(bounds(half_extent), metric);
+    meter = std::make_unique<MeteredBackend>(*backend, stats);
+    LocalPlannerSettings s;
+    s.resolution = 0.02;
+    s.contact_tolerance = 1e-4;
+    local = std::make_unique<LocalPlanner>(*space, *meter, *meter, s, stats);
+  }
+
+  RetractionOutcome retract(const Pose& q_r, const Pose& q_n, CandidateStrategy strategy, int iterations) {
+    RetractionSettings s;
+    s.max_iterations = iterations;
+    s.contact_eps = 0.02;
+    s.trust_region = 0.3;
+    s.margin = 1e-4;
+    s.strategy = strategy;
+    Rng rng(11);
+    return Retraction(s).optimize(q_r, q_n, *local, *meter, *metric, rng, nullptr);
+  }
+
+  void expect_valid_sequence(const RetractionOutcome& out, const Pose& q_r) {
+    double previous = metric->distance(out.sequence.empty() ? q_r : out.sequence.front().pose, q_r) + 1;
+    for (const auto& q : out.sequence) {
+      EXPECT_FALSE(backend->in_collision(q.pose));
+      EXPECT_EQ(q.disp_to_target, metric->distance(q.pose, q_r));
+      EXPECT_LT(q.disp_to_target, previous);  // strictly decreasing
+      previous = q.disp_to_target;
+    }
+  }
+
+  PlannerStatistics stats;
+  std::unique_ptr<rrrt::geometry::CollisionBackend> backend;
+  std::shared_ptr<const rrrt::geometry::DispMetric> metric;
+  std::shared_ptr<const Se3Space> space;
+  std::unique_ptr<MeteredBackend> meter;
+  std::unique_ptr<LocalPlanner> local;
+};
+
+class RetractionStrategies : public ::testing::TestWithParam<CandidateStrategy> {};
+
+// A cube pushed 0.2 into a slab (top face z = 0): the generalized
+// penetration depth under DISP is the translational depth 0.2.
+TEST_P(RetractionStrategies, CubeInSlabConvergesToTheTranslationalDepth) {
+  Fixture f({{V(-4, -4, -1), V(4, 4, 0)}});
+  const Pose q_r = at(0.3, 0.1, 0.3);  // bottom at z = -0.2
+  ASSERT_TRUE(f.backend->in_collision(q_r));
+  const Pose guess = at(0.3, 0.1, 1.5);
+  const RetractionOutcome out = f.retract(q_r, guess, GetParam(), 50);
+  ASSERT_FALSE(out.sequence.empty());
+  f.expect_valid_sequence(out, q_r);
+  EXPECT_FALSE(out.reached_target);
+  const double pd = out.sequence.back().disp_to_target;
+  EXPECT_GE(pd, 0.2 - 1e-12);  // never below the true depth: the configuration is free
+  EXPECT_LT(pd, 0.2 + 5e-3);
+  EXPECT_GT(f.stats.contact_count, 0u);
+}
+
+// A slot 1.1 wide (x in [-0.55, 0.55], below z = 0) and a sample inside it
+// that overlaps the right wall by 0.05: the retraction slides the cube down
+// into the slot, ending within the overlap of the sample.
+TEST_P(RetractionStrategies, SlidesIntoANarrowSlot) {
+  Fixture f({{V(-3, -3, -3), V(-0.55, 3, 0)}, {V(0.55, -3, -3), V(3, 3, 0)}});
+  const Pose q_r = at(0.1, 0, -1.5);
+  ASSERT_TRUE(f.backend->in_collision(q_r));
+  const RetractionOutcome out = f.retract(q_r, at(0, 0, 1.5), GetParam(), 30);
+  ASSERT_FALSE(out.sequence.empty());
+  f.expect_valid_sequence(out, q_r);
+  int inside = 0;
+  for (const auto& q : out.sequence) inside += q.pose.translation.z() + 0.5 < 0 ? 1 : 0;  // bottom below the slot top
+  EXPECT_GE(inside, 2);
+  EXPECT_LT(out.sequence.back().disp_to_target, 0.05 + 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(Strategies, RetractionStrategies,
+                         ::testing::Values(CandidateStrategy::RandomProjection, CandidateStrategy::QuadraticProjection));
+
+TEST(Retraction, FreeReachableTargetEndsTheSequence) {
+  Fixture f({{V(-4, -4, -1), V(4, 4, 0)}});
+  const RetractionOutcome out = f.retract(at(1, 1, 2), at(0, 0, 2), CandidateStrategy::RandomProjection, 5);
+  ASSERT_EQ(out.sequence.size(), 1u);
+  EXPECT_TRUE(out.reached_target);
+  EXPECT_EQ(out.sequence.front().disp_to_target, 0.0);
+}
+
+// A wall with a slot barely wider than the cube (clearance 0.05 a side):
+// RRRT solves it from a fixed seed with a certified path, and the same seed
+// gives the same tree.
+TEST(Rrrt, SolvesANarrowSlotWithCertifiedPathAndSameSeedSameTree) {
+  const std::vector<std::pair<V, V>> wall = {{V(-0.25, -5, -5), V(0.25, -0.55, 5)},
+                                             {V(-0.25, 0.55, -5), V(0.25, 5, 5)},
+                                             {V(-0.25, -0.55, 0.55), V(0.25, 0.55, 5)},
+                                             {V(-0.25, -0.55, -5), V(0.25, 0.55, -0.55)}};
+  Fixture f(wall);
+  auto ctx = std::make_shared<PlanningContext>();
+  ctx->space = f.space;
+  ctx->backend = std::shared_ptr<const rrrt::geometry::CollisionBackend>(std::move(f.backend));
+  const PlanningQuery query{at(-3, 2, 1), at(3, -2, -1)};
+  const Termination budget = Termination::iterations(3000) || Termination::time_limit(120);
+  Rrrt a(ctx, query, 5), b(ctx, query, 5);
+  ASSERT_EQ(a.solve(budget), PlannerStatus::ExactSolution) << a.result().message;
+  ASSERT_EQ(b.solve(budget), PlannerStatus::ExactSolution);
+  const PlannerResult& ra = a.result();
+  const PlannerResult& rb = b.result();
+  EXPECT_TRUE(ra.path_certified);
+  ASSERT_EQ(ra.tree.size(), rb.tree.size());
+  for (std::size_t i = 0; i < ra.tree.size(); ++i) {
+    EXPECT_EQ(ra.tree[i].pose.translation, rb.tree[i].pose.translation) << i;
+    EXPECT_EQ(ra.tree[i].pose.rotation.coeffs(), rb.tree[i].pose.rotation.coeffs()) << i;
+    EXPECT_EQ(ra.tree[i].parent, rb.tree[i].parent);
+  }
+  // The retraction ran and produced retracted vertices; its statistics are kept.
+  EXPECT_GT(ra.stats.retraction_count, 0u);
+  EXPECT_GT(ra.stats.contact_count, 0u);
+  int retracted = 0;
+  for (const auto& v : ra.tree) retracted += v.tag == VertexTag::Retracted ? 1 : 0;
+  EXPECT_GT(retracted, 0);
+  bool has_eps = false;
+  for (const auto& s : ra.settings) has_eps = has_eps || (s.name == "contact_eps" && s.note.find("auto") != std::string::npos);
+  EXPECT_TRUE(has_eps);
+}
+
+}  // namespace
