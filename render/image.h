@@ -18,7 +18,8 @@ struct Image {
   std::uint8_t* pixel(int x, int y) { return &rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4]; }
 };
 
-/// Writes `image` as an 8-bit RGBA PNG. Atomic: written to a temporary file
+/// Writes `image` as an 8-bit PNG: RGB when every pixel is opaque, else
+/// RGBA (read_png gives back the same pixels either way). Atomic: written to a temporary file
 /// and renamed, so a failure leaves no partial PNG. Throws InputError when the
 /// file cannot be written.
 void write_png(const Image& image, const std::string& path);
