@@ -71,7 +71,10 @@ struct MeshReadInfo {
 ///   (position, normal, ...), so positions may still repeat. Only
 ///   triangles enter the soup; line and point primitives are skipped and
 ///   counted. Coordinates are exact only to float precision (assimp stores
-///   floats, and OptimizeGraph may pre-transform vertices in float).
+///   floats, and OptimizeGraph may pre-transform vertices in float). Before
+///   assimp runs, the file is checked for control characters and for index
+///   lists (<p>, <vcount>, <v>, <h>, <int_array>) holding anything but digits
+///   and whitespace: assimp 5.2 loops forever on those.
 ///
 /// MeshReadInfo::vertex_mean: for COLLADA, OMPL.app's robot origin: the mean
 /// of every vertex of every mesh in the imported scene (triangle, line and

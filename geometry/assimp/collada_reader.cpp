@@ -7,7 +7,11 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <limits>
 
 namespace rrrt::geometry::assimp {
@@ -123,9 +127,52 @@ void ompl_center_sum(const aiScene& scene, const aiNode& node, aiMatrix4x4 trans
     if (node.mChildren[c]) ompl_center_sum(scene, *node.mChildren[c], transform, sum, count, depth + 1);
 }
 
+int line_of(const std::string& text, std::size_t pos) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
+}
+
+// assimp 5.2's COLLADA parser loops forever on an index list (<p>, <vcount>,
+// ...) holding anything but digits and whitespace, and XML forbids control
+// characters anyway: both are rejected here, before assimp sees the file.
+void check_collada_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot open mesh file", path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", c);
+      throw InputError(std::string("control character ") + hex + " in a COLLADA (XML) file", path, line_of(text, i));
+    }
+  }
+  for (const char* tag : {"p", "vcount", "v", "h", "int_array"}) {
+    const std::string open = std::string("<") + tag;
+    for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+      const std::size_t after = at + open.size();
+      if (after >= text.size()) break;
+      const char next = text[after];
+      if (next != '>' && next != ' ' && next != '\t' && next != '\n' && next != '\r' && next != '/') continue;  // <param ...
+      const std::size_t close = text.find('>', after);
+      if (close == std::string::npos) break;
+      if (text[close - 1] == '/') continue;  // <p/>
+      const std::size_t end = text.find('<', close + 1);
+      const std::size_t stop = end == std::string::npos ? text.size() : end;
+      for (std::size_t i = close + 1; i < stop; ++i) {
+        const char c = text[i];
+        if ((c >= '0' && c <= '9') || c == ' ' || c == '\t' || c == '\n' || c == '\r') continue;
+        throw InputError(std::string("COLLADA <") + tag + "> holds '" + std::string(1, c) +
+                             "' (expected whitespace-separated non-negative whole numbers)",
+                         path, line_of(text, i));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 ColladaSoup read_collada(const std::string& path) {
+  check_collada_text(path);
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path, kImportFlags);
   if (!scene) {

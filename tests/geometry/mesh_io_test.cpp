@@ -447,4 +447,14 @@ TEST_F(MeshIoTest, RejectsBadCollada) {
   std::string nan = small_collada("Z_UP");
   nan.replace(nan.find("0 0 0 1 0 0 0 1 0"), 17, "0 0 0 1 0 0 0 1 nan");
   expect_error("nan.dae", nan, "non-finite");
+  // assimp 5.2 loops forever on these; they are rejected before it runs.
+  std::string letter = small_collada("Z_UP");
+  letter.replace(letter.find("<p>0 1 2</p>"), 12, "<p>0 x 2</p>");
+  expect_error("letter.dae", letter, ":\\d+: COLLADA <p> holds 'x'");
+  std::string vcount = small_collada("Z_UP");
+  vcount.replace(vcount.find("<vcount>4</vcount>"), 18, "<vcount>4.</vcount>");
+  expect_error("vcount.dae", vcount, "COLLADA <vcount> holds '.'");
+  std::string control = small_collada("Z_UP");
+  control.replace(control.find("<p>0 1 2</p>"), 12, "<p>0 1\x1f 2</p>");
+  expect_error("control.dae", control, "control character 0x1f");
 }
