@@ -8,6 +8,8 @@ packages=(
   libassimp-dev libfcl-dev libompl-dev ompl-demos
   libosmesa6-dev libpng-dev
   libgtest-dev libbenchmark-dev
+  nlohmann-json3-dev python3-matplotlib
+  libboost-filesystem-dev
   clang libclang-rt-14-dev
 )
 missing=()
