@@ -46,8 +46,11 @@ struct MeshStats {
   std::size_t inconsistent_edges = 0;
 
   /// Every edge is used by exactly two triangles (no boundary, no
-  /// non-manifold edge) and there is at least one edge. This is the
-  /// definition of "closed" rrrt uses wherever containment depends on it.
+  /// non-manifold edge) and there is at least one edge: the whole soup is a
+  /// closed surface. (The exact backend decides containment per
+  /// vertex-connected component and also requires consistent orientation:
+  /// see geometry/cgal/soup_topology.h. A soup closed here and consistently
+  /// oriented has every component closed in that sense.)
   bool closed = false;
   /// `closed` for the soup without its duplicate triangles (every triangle
   /// whose points repeat an earlier triangle's removed). Exporters such as
