@@ -95,15 +95,37 @@ GeneratedScene build(const SceneParams& params) {
   const double free_along = kTail + reach + 0.6;  // wholly past the rod's end
   s.start = on_rod(start_along);
   const geometry::Pose released = on_rod(free_along);
-  const geometry::Pose far = on_rod(free_along + 2.0);
-  // Turn 90 degrees about the rod's direction, about the loop centre.
+  // The goal is behind the obstacle's loop, on the rod's axis line, turned
+  // 90 degrees about the rod's direction: the straight motion from the start
+  // would drag the robot's loop into the obstacle's loop. The witness goes
+  // round instead: off the rod's end, sideways clear of the obstacle, back
+  // past it, and in to the goal. The obstacle lies within `behind` along the
+  // rod's direction and within `aside` of the rod sideways; the robot within
+  // `reach` along and `half_width` sideways of its pose.
+  double behind = 1e300, aside = 0, half_width = 0;
+  const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(rod);
+  for (const auto& p : piece.vertices) {
+    behind = std::min(behind, p.dot(rod));
+    aside = std::max(aside, std::abs(p.dot(side)));
+  }
+  for (const auto& p : s.robot.vertices) half_width = std::max(half_width, std::abs((hang * p).dot(side)));
+  const double goal_along = behind - reach - 1.0;
+  const Eigen::Vector3d clear_side = -(aside + half_width + 1.0) * side;
+  const geometry::Pose far = on_rod(goal_along);
   const Eigen::Quaterniond turn(Eigen::AngleAxisd(kPi / 2, rod));
-  const Eigen::Vector3d pivot = (free_along + 2.0) * rod - Eigen::Vector3d(0, 0, a.offset);
+  const Eigen::Vector3d pivot = goal_along * rod - Eigen::Vector3d(0, 0, a.offset);
   s.goal = geometry::Pose(turn * (far.translation - pivot) + pivot, (turn * hang).normalized());
-  s.witness = {s.start, released, s.goal};
+  s.witness = {s.start, released, geometry::Pose(released.translation + clear_side, hang),
+               geometry::Pose(far.translation + clear_side, hang), s.goal};
 
-  s.bounds.min = Eigen::Vector3d(-8, -8, -9);
-  s.bounds.max = Eigen::Vector3d(12, 12, 6);
+  // Bounds: the obstacle's box and every witness position, with a margin.
+  geometry::Bounds3 bounds = geometry::bounds_of(piece);
+  for (const auto& w : s.witness) {
+    bounds.min = bounds.min.cwiseMin(w.translation);
+    bounds.max = bounds.max.cwiseMax(w.translation);
+  }
+  s.bounds.min = bounds.min - Eigen::Vector3d::Constant(2.0);
+  s.bounds.max = bounds.max + Eigen::Vector3d::Constant(2.0);
 
   const double facet = kTube * (1 - std::cos(kPi / kSides));
   NarrowPassage crossing;
@@ -113,7 +135,6 @@ GeneratedScene build(const SceneParams& params) {
   // Up into the upper strand, down or sideways into the rod; each shift
   // exceeds the largest possible gap (clearance + two facet depths) twice.
   const double shift = 2 * (clearance + 2 * facet);
-  const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(rod);
   crossing.blocked_shifts = {shift * Eigen::Vector3d::UnitZ(), -shift * Eigen::Vector3d::UnitZ(), shift * side,
                              -shift * side};
   s.passages.push_back(crossing);

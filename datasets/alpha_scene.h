@@ -34,9 +34,11 @@ namespace rrrt::datasets {
 /// Parameter: clearance in [0.01, 0.3], default 0.05 (the community's alpha
 /// puzzles, as in OMPL.app's alpha-1.0 / alpha-1.5, likewise differ by
 /// clearance).
-/// Start: interlocked. Goal: the robot slid off the rod's end and turned 90
-/// degrees about the rod's direction. The witness slides it straight along
-/// the rod, then turns it.
+/// Start: interlocked, the robot's loop round the rod between the obstacle's
+/// loop and the crossing. Goal: behind the obstacle's loop on the rod's axis
+/// line, turned 90 degrees about it (the straight motion collides). The
+/// witness slides the robot along the rod, under the crossing and off the
+/// rod's end, then carries it round the obstacle to the goal.
 SceneGenerator alpha_scene_generator();
 
 }  // namespace rrrt::datasets

@@ -90,15 +90,30 @@ GeneratedScene build(const SceneParams& params) {
   s.witness = {s.start, geometry::Pose({offset.x(), offset.y(), -kTravelZ}, q),
                geometry::Pose({offset.x(), offset.y(), kTravelZ}, q), s.goal};
 
-  NarrowPassage annulus;
-  annulus.description = "annulus between tube B and A's inner rim, plate centred at z = 0";
-  annulus.pose = geometry::Pose(offset, q);
-  annulus.clearance = clearance;
-  // Toward B (+x) the inner face meets B's extreme vertex; away from it (-x)
-  // and along the annulus (+-y) the corners meet A's rim.
-  annulus.blocked_shifts = {{2 * clearance, 0, 0}, {-2 * clearance, 0, 0}, {0, 4 * clearance, 0},
-                            {0, -4 * clearance, 0}};
-  s.passages.push_back(annulus);
+  // The plate's extreme points along the annulus are its outer corner (at
+  // -y, the L's elbow) and its two arm tips (at +y; the hull edge between
+  // them crosses the L's notch, so there is no material between them). Each
+  // is tightest when it crosses z = 0, where A's rim is nearest: one probe
+  // for the elbow, one for the lower arm tip.
+  double tip_z = 1e300;
+  for (const auto& p : s.robot.vertices) {
+    const Eigen::Vector3d w = q * p + offset;
+    if (w.y() > max_y + offset.y() - 1e-9) tip_z = std::min(tip_z, w.z());
+  }
+  NarrowPassage elbow;
+  elbow.description = "annulus between tube B and A's inner rim, the L's elbow at z = 0";
+  elbow.pose = geometry::Pose(offset, q);
+  elbow.clearance = clearance;
+  // Toward B (+x) the inner face meets B's extreme vertex (-1, 0, 0); away
+  // from it (-x) and along the annulus (-y) the elbow meets A's rim.
+  elbow.blocked_shifts = {{2 * clearance, 0, 0}, {-2 * clearance, 0, 0}, {0, -4 * clearance, 0}};
+  s.passages.push_back(elbow);
+  NarrowPassage tip;
+  tip.description = "annulus between tube B and A's inner rim, an arm tip at z = 0";
+  tip.pose = geometry::Pose(offset - Eigen::Vector3d(0, 0, tip_z), q);
+  tip.clearance = clearance;
+  tip.blocked_shifts = {{-2 * clearance, 0, 0}, {0, 4 * clearance, 0}};
+  s.passages.push_back(tip);
   return s;
 }
 
