@@ -17,7 +17,7 @@ namespace rrrt::datasets {
 ///   to 7), through the whole block (y). Neighbouring blocks are 0.8 apart
 ///   (the paper's false passages). Each block is the boundary of a grid of
 ///   cells: 264 triangles, 792 together (paper: 756). The world file holds
-///   the three blocks as one soup (three OBJ objects).
+///   the three blocks as one soup (their union; nothing merged).
 /// - Bounds keep the robot's origin at least its radius (2.18 at scale 1)
 ///   inside the wall's x extent, above z = 0 and below the block tops, so
 ///   the only ways through the wall are the three corridors and the two

@@ -5,10 +5,12 @@
 #include "datasets/notch_scene.h"
 #include "datasets/torus_scene.h"
 #include "geometry/input_error.h"
+#include "geometry/mesh_io.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -32,9 +34,13 @@ std::size_t GeneratedScene::obstacle_triangles() const {
 
 namespace {
 
+// The shortest of %.15g, %.16g, %.17g that reads back as the same double.
 std::string number_text(double x) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+    if (std::strtod(buf, nullptr) == x) break;
+  }
   return buf;
 }
 
@@ -111,24 +117,7 @@ Problem scene_problem(const GeneratedScene& scene) {
 
 namespace {
 
-// Minimal OBJ text: one "o" object per mesh, 1-based indices, %.17g so the
-// doubles read back exactly. TODO(scenes): switch to geometry::write_mesh
-// once the io branch lands it on main.
-std::string obj_text(const std::vector<const geometry::TriangleMesh*>& meshes) {
-  std::ostringstream out;
-  out << "# rrrt procedural benchmark scene (datasets/scene_generator.cpp)\n";
-  std::size_t offset = 1;
-  for (const auto* mesh : meshes) {
-    out << "o " << mesh->name << "\n";
-    for (const auto& p : mesh->vertices)
-      out << "v " << number_text(p.x()) << " " << number_text(p.y()) << " " << number_text(p.z()) << "\n";
-    for (const auto& t : mesh->triangles)
-      out << "f " << t[0] + offset << " " << t[1] + offset << " " << t[2] + offset << "\n";
-    offset += mesh->vertices.size();
-  }
-  return out.str();
-}
-
+// TODO(scenes): use datasets::write_path once io's path_file.h is on main.
 std::string path_text(const std::vector<geometry::Pose>& poses) {
   std::ostringstream out;
   for (const auto& pose : poses) {
@@ -140,26 +129,6 @@ std::string path_text(const std::vector<geometry::Pose>& poses) {
   return out.str();
 }
 
-// Removes staged files (and the folder if we made it) unless released.
-class Staging {
- public:
-  Staging(fs::path dir, bool created_dir) : dir_(std::move(dir)), created_dir_(created_dir) {}
-  ~Staging() {
-    if (released_) return;
-    std::error_code ec;
-    for (const auto& f : staged_) fs::remove(f, ec);
-    if (created_dir_) fs::remove(dir_, ec);  // only if empty
-  }
-  void add(const fs::path& p) { staged_.push_back(p); }
-  void release() { released_ = true; }
-
- private:
-  fs::path dir_;
-  bool created_dir_;
-  bool released_ = false;
-  std::vector<fs::path> staged_;
-};
-
 void write_text(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw InputError("cannot write file", path.string());
@@ -167,6 +136,27 @@ void write_text(const fs::path& path, const std::string& text) {
   out.flush();
   if (!out) throw InputError("write failed (disk full?)", path.string());
 }
+
+// A hidden folder inside the output folder that receives every file first;
+// removed (with the output folder, if this run created it) unless committed.
+class Staging {
+ public:
+  Staging(fs::path dir, fs::path stage, bool created_dir)
+      : dir_(std::move(dir)), stage_(std::move(stage)), created_dir_(created_dir) {}
+  Staging(const Staging&) = delete;
+  Staging& operator=(const Staging&) = delete;
+  ~Staging() {
+    std::error_code ec;
+    fs::remove_all(stage_, ec);
+    if (!committed_ && created_dir_) fs::remove(dir_, ec);  // only if empty
+  }
+  void commit() { committed_ = true; }
+
+ private:
+  fs::path dir_, stage_;
+  bool created_dir_;
+  bool committed_ = false;
+};
 
 }  // namespace
 
@@ -185,40 +175,34 @@ SceneFiles write_scene(const GeneratedScene& scene, const std::string& dir) {
     if (created) fs::remove(folder, ec);
     throw InputError("output folder is not writable", dir);
   }
+  const fs::path stage = folder / (".rrrt-stage-" + scene.name + "-" + std::to_string(::getpid()));
+  fs::remove_all(stage, ec);
+  if (!fs::create_directory(stage, ec)) {
+    if (created) fs::remove(folder, ec);
+    throw InputError("cannot create a staging folder in the output folder: " + ec.message(), dir);
+  }
+  Staging staging(folder, stage, created);
 
   const Problem problem = scene_problem(scene);
+  const std::string cfg = scene.name + ".cfg", path = scene.name + "-witness.path";
+  geometry::TriangleMesh world;
+  world.name = scene.name + "_env";
+  for (const auto& o : scene.obstacles) geometry::append_mesh(world, o);
+  geometry::write_mesh(scene.robot, (stage / problem.robot_mesh).string());
+  geometry::write_mesh(world, (stage / problem.world_mesh).string());
+  write_text(stage / path, path_text(scene.witness));
+  write_problem(problem, (stage / cfg).string());
+
   SceneFiles files;
-  files.problem = (folder / (scene.name + ".cfg")).string();
+  files.problem = (folder / cfg).string();
   files.robot = (folder / problem.robot_mesh).string();
   files.world = (folder / problem.world_mesh).string();
-  files.witness = (folder / (scene.name + "-witness.path")).string();
-
-  const std::string stage_suffix = ".stage-" + std::to_string(::getpid());
-  Staging staging(folder, created);
-  std::vector<std::pair<fs::path, fs::path>> moves;  // staged -> final
-  const auto stage = [&](const std::string& final_path, const std::string& text) {
-    const fs::path staged = final_path + stage_suffix;
-    staging.add(staged);
-    write_text(staged, text);
-    moves.emplace_back(staged, final_path);
-  };
-  stage(files.robot, obj_text({&scene.robot}));
-  std::vector<const geometry::TriangleMesh*> obstacles;
-  for (const auto& o : scene.obstacles) obstacles.push_back(&o);
-  stage(files.world, obj_text(obstacles));
-  stage(files.witness, path_text(scene.witness));
-  {
-    const fs::path staged = files.problem + stage_suffix;
-    staging.add(staged);
-    staging.add(staged.string() + ".tmp");
-    write_problem(problem, staged.string());  // itself atomic (.tmp + rename)
-    moves.emplace_back(staged, files.problem);
+  files.witness = (folder / path).string();
+  for (const std::string& name : {problem.robot_mesh, problem.world_mesh, path, cfg}) {
+    fs::rename(stage / name, folder / name, ec);
+    if (ec) throw InputError("cannot move file into place: " + ec.message(), (folder / name).string());
   }
-  for (const auto& [from, to] : moves) {
-    fs::rename(from, to, ec);
-    if (ec) throw InputError("cannot move file into place: " + ec.message(), to.string());
-  }
-  staging.release();
+  staging.commit();
   return files;
 }
 

@@ -106,7 +106,7 @@ const SceneGenerator& scene_generator(const std::string& name);
 struct SceneFiles {
   std::string problem;  ///< DIR/NAME.cfg
   std::string robot;    ///< DIR/NAME_robot.obj
-  std::string world;    ///< DIR/NAME_env.obj (all obstacles: a soup union, one OBJ object each)
+  std::string world;    ///< DIR/NAME_env.obj (all obstacles in one file: their soup union)
   std::string witness;  ///< DIR/NAME-witness.path (OMPL: x y z qx qy qz qw per line)
 };
 
@@ -119,11 +119,14 @@ Problem scene_problem(const GeneratedScene& scene);
 
 /// Writes the scene's files into `dir` (created if missing).
 ///
-/// Nothing is left half-written: every file is written to a temporary name
-/// first and renamed into place only when all were written; on failure the
-/// temporaries (and `dir`, if this call created it) are removed and
-/// InputError names the folder or file and the reason. Existing files of the
-/// same names are replaced. Output is byte-for-byte deterministic.
+/// Nothing is left half-written: every file is written into a hidden staging
+/// folder inside `dir` first and renamed into place only when all were
+/// written; on failure the staging folder (and `dir`, if this call created
+/// it) is removed and InputError names the folder or file and the reason.
+/// Existing files of the same names are replaced. The meshes go through
+/// geometry::write_mesh (OBJ, 17 digits); output is byte-for-byte
+/// deterministic. The world file is the soup union of all obstacles (the
+/// paper's 3 notch blocks or 2 tori become one mesh; nothing is merged).
 SceneFiles write_scene(const GeneratedScene& scene, const std::string& dir);
 
 }  // namespace rrrt::datasets

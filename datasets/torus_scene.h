@@ -16,7 +16,7 @@ namespace rrrt::datasets {
 ///   other's centre like two chain links. Minor radius 1; major radius R is
 ///   derived from the clearance (about 2.6 at the default). Each is a
 ///   72 x 20 grid of quads: 2,880 triangles, 5,760 together (the paper's
-///   count). One world file holds both (two OBJ objects).
+///   count). One world file holds both (their soup union).
 /// - The only way up is through A's hole, which B's tube splits into an
 ///   annulus between B (radius 1 around the z axis) and A's inner rim
 ///   (R - 1): the bounds keep every robot point inside A's outer rim.
