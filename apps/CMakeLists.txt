@@ -7,3 +7,20 @@ target_include_directories(rrrt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rrrt PRIVATE rrrt_ompl rrrt_planning rrrt_datasets rrrt_geometry rrrt_render rrrt_warnings)
 target_compile_definitions(rrrt PRIVATE RRRT_OMPLAPP_DIR="${RRRT_OMPLAPP_DIR}")
 target_compile_definitions(rrrt PRIVATE RRRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The paper's four benchmark scenes at their default parameters (notch at
+# scale 0.95), generated into ${CMAKE_BINARY_DIR}/scenes/NAME/ by every build
+# (part of ALL; rerun whenever rrrt changes), so the main job and the tests
+# find them without a manual step.
+set(RRRT_SCENES_DIR ${CMAKE_BINARY_DIR}/scenes)
+set(rrrt_scene_files)
+foreach(scene notch torus flange alpha)
+  set(cfg ${RRRT_SCENES_DIR}/${scene}/${scene}.cfg)
+  add_custom_command(OUTPUT ${cfg}
+    COMMAND rrrt datasets generate ${scene} --out ${RRRT_SCENES_DIR}/${scene} --quiet
+    DEPENDS rrrt
+    COMMENT "Generating benchmark scene ${scene} in ${RRRT_SCENES_DIR}/${scene}"
+    VERBATIM)
+  list(APPEND rrrt_scene_files ${cfg})
+endforeach()
+add_custom_target(rrrt_scenes ALL DEPENDS ${rrrt_scene_files})

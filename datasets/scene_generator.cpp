@@ -3,6 +3,7 @@
 #include "datasets/alpha_scene.h"
 #include "datasets/flange_scene.h"
 #include "datasets/notch_scene.h"
+#include "datasets/path_file.h"
 #include "datasets/torus_scene.h"
 #include "geometry/input_error.h"
 #include "geometry/mesh_io.h"
@@ -117,26 +118,6 @@ Problem scene_problem(const GeneratedScene& scene) {
 
 namespace {
 
-// TODO(scenes): use datasets::write_path once io's path_file.h is on main.
-std::string path_text(const std::vector<geometry::Pose>& poses) {
-  std::ostringstream out;
-  for (const auto& pose : poses) {
-    const auto& t = pose.translation;
-    const auto& q = pose.rotation;
-    out << number_text(t.x()) << " " << number_text(t.y()) << " " << number_text(t.z()) << " " << number_text(q.x())
-        << " " << number_text(q.y()) << " " << number_text(q.z()) << " " << number_text(q.w()) << "\n";
-  }
-  return out.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError("cannot write file", path.string());
-  out << text;
-  out.flush();
-  if (!out) throw InputError("write failed (disk full?)", path.string());
-}
-
 // A hidden folder inside the output folder that receives every file first;
 // removed (with the output folder, if this run created it) unless committed.
 class Staging {
@@ -190,7 +171,7 @@ SceneFiles write_scene(const GeneratedScene& scene, const std::string& dir) {
   for (const auto& o : scene.obstacles) geometry::append_mesh(world, o);
   geometry::write_mesh(scene.robot, (stage / problem.robot_mesh).string());
   geometry::write_mesh(world, (stage / problem.world_mesh).string());
-  write_text(stage / path, path_text(scene.witness));
+  write_path(scene.witness, (stage / path).string());
   write_problem(problem, (stage / cfg).string());
 
   SceneFiles files;

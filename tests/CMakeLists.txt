@@ -10,7 +10,9 @@ target_compile_definitions(rrrt_test_support INTERFACE
   RRRT_OMPLAPP_DIR="${RRRT_OMPLAPP_DIR}"
   RRRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   RRRT_BINARY_DIR="${CMAKE_BINARY_DIR}"
-  RRRT_EXE="$<TARGET_FILE:rrrt>")
+  RRRT_EXE="$<TARGET_FILE:rrrt>"
+  # The default benchmark scenes the build generates (apps/CMakeLists.txt).
+  RRRT_SCENES_DIR="${CMAKE_BINARY_DIR}/scenes")
 
 function(rrrt_add_test_area area)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
@@ -29,6 +31,12 @@ rrrt_add_test_area(datasets rrrt_datasets rrrt_geometry)
 rrrt_add_test_area(planning rrrt_planning rrrt_datasets rrrt_geometry)
 rrrt_add_test_area(render rrrt_render)
 rrrt_add_test_area(apps rrrt_planning rrrt_datasets rrrt_render rrrt_geometry)
+# Tests that read the generated scenes run after the build made them.
+foreach(area datasets apps)
+  if(TARGET rrrt_${area}_tests)
+    add_dependencies(rrrt_${area}_tests rrrt_scenes)
+  endif()
+endforeach()
 
 if(RRRT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
