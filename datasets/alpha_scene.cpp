@@ -12,7 +12,7 @@ const double kPi = std::acos(-1.0);
 constexpr double kTube = 0.5;        // tube radius
 constexpr int kSides = 12;           // 12-gon cross-section
 constexpr double kHalfAngle = 25.0;  // degrees between each strand and the x axis
-constexpr double kTail = 2.5;        // strand length beyond the crossing
+constexpr double kTail = 1.8;        // strand length beyond the crossing
 constexpr int kStrandSegments = 7;
 constexpr int kArcSegments = 28;  // even: a ring sits exactly at the loop's top
 

@@ -12,7 +12,7 @@ namespace rrrt::datasets {
 /// on one side by a loop of radius Rl:
 /// - the upper strand runs at z = +h along (cos 25deg, -sin 25deg), the lower
 ///   strand at z = -h along (cos 25deg, sin 25deg); both pass over X = origin
-///   and run on 2.5 beyond it (the tails);
+///   and run on 1.8 beyond it (the tails);
 /// - the loop is a 230-degree circular arc tangent to both strands, whose
 ///   height ramps smoothly (h cos(pi t)) from +h to -h.
 /// The obstacle piece lies with X at the world origin. The robot piece (its
