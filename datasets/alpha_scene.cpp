@@ -28,8 +28,15 @@ Alpha alpha_shape(double clearance) {
   Alpha a;
   const double beta = kHalfAngle * kPi / 180;
   const double step = (kPi + 2 * beta) / kArcSegments;
-  a.loop_radius = kTube + (kTube + clearance) / std::cos(step / 2);
-  a.offset = (a.loop_radius + 2 * kTube + clearance) / 2;
+  // The sweep is a chain of prisms mitred at the rings. Each prism's inner
+  // face toward the loop's axis is loop_radius cos(step / 2) - tube from it
+  // (nearest at the segment's middle): the rod (radius tube) then clears it
+  // by `clearance`. The top ring's mitre vertex rises tube / cos(step / 2)
+  // above the centreline: the upper strand's bottom (a vertex straight down,
+  // tube below it) then clears it by `clearance`.
+  const double mitre = 1 / std::cos(step / 2);
+  a.loop_radius = (2 * kTube + clearance) * mitre;
+  a.offset = (a.loop_radius + kTube * mitre + kTube + clearance) / 2;
   a.to_tangent = a.loop_radius / std::tan(beta);
   a.upper_dir = Eigen::Vector3d(std::cos(beta), -std::sin(beta), 0);
   a.lower_dir = Eigen::Vector3d(std::cos(beta), std::sin(beta), 0);

@@ -24,12 +24,14 @@ namespace rrrt::datasets {
 /// Narrow passage and its clearance: to come apart, the robot's loop must
 /// slide along the rod, under the upper strand at the crossing, and off the
 /// rod's end (or take an equally tight way). `clearance` c sets both gaps of
-/// that tunnel: Rl = 0.5 + (0.5 + c) / cos(dpsi / 2) (dpsi: the arc's
-/// sampling step) puts the loop's inner facets c from the rod's axis-radius
-/// 0.5, and h = (Rl + 1 + c) / 2 leaves c between the loop's top and the
-/// upper strand. Faceting of the 12-gons adds up to 0.5 (1 - cos 15deg) =
-/// 0.017 per surface depending on direction, so the mesh gaps lie between c
-/// and c + 0.034.
+/// that tunnel. The sweep is a chain of prisms mitred at its rings (dpsi:
+/// the loop's sampling step): Rl = (1 + c) / cos(dpsi / 2) puts the loop's
+/// inner prism faces c from the rod (radius 0.5), and h = (Rl + 0.5 /
+/// cos(dpsi / 2) + 0.5 + c) / 2 leaves c between the loop's top mitre vertex
+/// and the upper strand's lowest edge (its 12-gon has a vertex straight
+/// down). These are the smallest gaps; depending on how the 12-gons face
+/// each other the gap elsewhere is up to 0.5 (1 - cos 15deg) = 0.017 per
+/// surface larger.
 ///
 /// Parameter: clearance in [0.01, 0.3], default 0.05 (the community's alpha
 /// puzzles, as in OMPL.app's alpha-1.0 / alpha-1.5, likewise differ by
