@@ -222,6 +222,26 @@ TEST(Scenes, EveryNarrowPassageIsOnTheWitnessAndReallyNarrow) {
   }
 }
 
+// The other side of the bracket: within the stated clearance the robot can
+// move in every probed direction and stay free (so the gap there is at least
+// the clearance, and at most the blocked shift).
+TEST(Scenes, PassagesAreFreeWithinTheirStatedClearance) {
+  for (const auto& name : kScenes) {
+    for (const SceneParams& params : {SceneParams{}, SceneParams{{name == "notch" ? "scale" : "clearance",
+                                                                  name == "notch" ? 0.80 : 0.01}}}) {
+      const GeneratedScene s = generate(name, params);
+      const auto backend = exact(s);
+      for (const auto& passage : s.passages)
+        for (const auto& shift : passage.blocked_shifts) {
+          Pose moved = passage.pose;
+          moved.translation += 0.99 * passage.clearance * shift.normalized();
+          EXPECT_FALSE(backend->in_collision(moved)) << name << ": " << passage.description << ", shift "
+                                                     << (0.99 * passage.clearance * shift.normalized()).transpose();
+        }
+    }
+  }
+}
+
 // The brief's example, spelled out: at scale 0.95 moving the plate sideways
 // by 0.05 x the corridor width (1) from inside the corridor collides, while
 // half of that does not.
