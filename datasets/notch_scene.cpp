@@ -88,7 +88,7 @@ SceneGenerator notch_scene_generator() {
   SceneGenerator g;
   g.name = "notch";
   g.summary = "G-shaped plate through one of three notch corridors (paper Fig. 6)";
-  g.parameters = {{"scale", 0.80, 0.95, 0.95, "x robot (thickness = scale x corridor width 1)",
+  g.parameters = {{"scale", 0.80, 0.95, 0.95, "relative; plate thickness = scale, corridor 1 wide",
                    "robot scale (paper Table IV); corridor clearance (1 - scale) / 2 per side"}};
   g.paper = {28, 756, 3};
   g.build = build;
