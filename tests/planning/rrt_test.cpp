@@ -221,7 +221,7 @@ class ThreeWayExtension : public ExtensionStrategy {
   int calls = 0;
   std::string name() const override { return "three-way"; }
   void declare_parameters(ParameterSet& p) override { p.declare_integer("ways", "", "extensions per sample", 3, 1, 10); }
-  void setup(const ParameterSet& p, const PlanningContext&) override { ways_ = static_cast<std::size_t>(p.integer("ways")); }
+  void setup(ParameterSet& p, const PlanningContext&) override { ways_ = static_cast<std::size_t>(p.integer("ways")); }
   void extend(const Pose& q_r, bool, ExtensionContext& ctx) override {
     ++calls;
     for (const Neighbor& n : ctx.k_nearest(q_r, ways_)) {
