@@ -68,8 +68,9 @@ Eigen::Vector3d to_eigen(const Point& p) { return Eigen::Vector3d(p.x(), p.y(), 
 
 // Winding number of the surface elements selected by the walk about `p`,
 // along rays that leave `bounds` (which holds every selected element).
-// `walk(p, q, visit)` must call visit(shape) for every selected element whose
-// box the segment may meet; visit returns true to stop.
+// `walk(p, q, visit)` must call visit(shape, weight) for every selected
+// element (nonzero winding weight) whose box the segment may meet; visit
+// returns true to stop.
 template <class Walk>
 Inside winding_inside(const Point& p, const Obb& bounds, double margin, Walk&& walk) {
   const Eigen::Vector3d pe = to_eigen(p);
@@ -91,13 +92,13 @@ Inside winding_inside(const Point& p, const Obb& bounds, double margin, Walk&& w
     const Point q(qe[0], qe[1], qe[2]);
     int winding = 0;
     bool degenerate = false, on_surface = false;
-    walk(pe, qe, [&](const Shape& s) {
+    walk(pe, qe, [&](const Shape& s, int weight) {
       const Crossing c = segment_crossing(p, q, s);
       switch (c.kind) {
         case CrossingKind::None:
           return false;
         case CrossingKind::Proper:
-          winding += c.sign;
+          winding += weight * c.sign;
           return false;
         case CrossingKind::Degenerate:
           degenerate = true;
@@ -134,8 +135,8 @@ Inside point_in_obstacle(const ExactScene& scene, std::int32_t k, const Point& p
         obs.tree, pe, qe, margin, [&](std::int32_t n) -> const Obb& { return obs.tree.node(n).box; },
         [&](std::int32_t f) {
           const auto i = static_cast<std::size_t>(f);
-          if (obs.obstacle[i] != k || !obs.closed_triangle[i]) return false;
-          return visit(obs.shapes[i]);
+          if (obs.obstacle[i] != k || obs.winding_weight[i] == 0) return false;
+          return visit(obs.shapes[i], obs.winding_weight[i]);
         });
   });
 }
@@ -148,8 +149,9 @@ Inside point_in_robot(PosedRobot& robot, const Point& p, double margin) {
     segment_walk(
         model.tree, pe, qe, margin, [&](std::int32_t n) -> const Obb& { return robot.box(n); },
         [&](std::int32_t f) {
-          if (!model.closed_triangle[static_cast<std::size_t>(f)]) return false;
-          return visit(robot.shape(f));
+          const int weight = model.winding_weight[static_cast<std::size_t>(f)];
+          if (weight == 0) return false;
+          return visit(robot.shape(f), weight);
         });
   });
 }

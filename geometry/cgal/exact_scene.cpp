@@ -56,9 +56,7 @@ std::shared_ptr<const ExactScene> ExactScene::build(const Scene& scene) {
   robot.triangles = scene.robot.triangles;
   robot.scale = max_abs(scene.robot);
   const SoupTopology rtopo = analyze_soup(scene.robot);
-  robot.closed_triangle.resize(robot.triangles.size());
-  for (std::size_t f = 0; f < robot.triangles.size(); ++f)
-    robot.closed_triangle[f] = rtopo.closed[static_cast<std::size_t>(rtopo.component[f])];
+  robot.winding_weight = rtopo.winding_weight;
   robot.component_vertex = rtopo.representative;
   robot.any_closed = rtopo.any_closed();
   std::vector<ObbTree::Corners> corners;
@@ -86,11 +84,12 @@ std::shared_ptr<const ExactScene> ExactScene::build(const Scene& scene) {
     solid.max.setConstant(-inf);
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
       const bool closed = topo.closed[static_cast<std::size_t>(topo.component[f])] != 0;
+      const std::int8_t weight = topo.winding_weight[f];
       obs.shapes.push_back(classify_triangle(to_point(mesh.corner(f, 0)), to_point(mesh.corner(f, 1)),
                                              to_point(mesh.corner(f, 2))));
       obs.obstacle.push_back(static_cast<std::int32_t>(k));
       obs.local.push_back(static_cast<std::int32_t>(f));
-      obs.closed_triangle.push_back(closed ? 1 : 0);
+      obs.winding_weight.push_back(weight);
       corners.push_back({mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)});
       if (closed) {
         solid.any_closed = true;

@@ -29,7 +29,7 @@ namespace rrrt::geometry::cgal {
 struct RobotModel {
   std::vector<Eigen::Vector3d> vertices;            ///< body frame, as in the Scene
   std::vector<std::array<int, 3>> triangles;        ///< as in the Scene
-  std::vector<std::uint8_t> closed_triangle;        ///< 1: part of a closed component
+  std::vector<std::int8_t> winding_weight;         ///< per triangle, see SoupTopology
   std::vector<std::int32_t> component_vertex;       ///< one vertex index per connected component
   bool any_closed = false;
   ObbTree tree;         ///< primitives are triangle indices
@@ -41,7 +41,7 @@ struct ObstacleModel {
   std::vector<Shape> shapes;                 ///< per combined triangle, classified once
   std::vector<std::int32_t> obstacle;        ///< per combined triangle: index into Scene::obstacles
   std::vector<std::int32_t> local;           ///< per combined triangle: index in that obstacle mesh
-  std::vector<std::uint8_t> closed_triangle; ///< 1: part of a closed component of its obstacle
+  std::vector<std::int8_t> winding_weight;   ///< per combined triangle, see SoupTopology (per obstacle)
   ObbTree tree;  ///< primitives are combined triangle indices
   double scale = 0;
 

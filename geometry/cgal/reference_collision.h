@@ -27,11 +27,14 @@ std::vector<TrianglePair> brute_force_pairs(const Scene& scene, const Pose& pose
 /// the robot's surface meets an obstacle's or, for closed meshes, one
 /// contains the other (CGAL's inclusion test: a whole mesh must be closed).
 /// Each mesh must convert to a CGAL Surface_mesh (manifold, no repeated
-/// vertices in a face): otherwise the constructor throws InputError.
+/// vertices in a face): otherwise the constructor throws InputError, or,
+/// with `repair`, passes the mesh through CGAL's repair_polygon_soup and
+/// orient_polygon_soup first (which drop degenerate and duplicate faces:
+/// then only a speed baseline, not a reference for that mesh).
 /// Not thread safe (the transformation is state).
 class StockCgalCollision {
  public:
-  explicit StockCgalCollision(const Scene& scene);
+  explicit StockCgalCollision(const Scene& scene, bool repair = false);
   ~StockCgalCollision();
   bool collides(const Pose& pose);
 

@@ -1,6 +1,9 @@
 #include "geometry/cgal/soup_topology.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
+#include <array>
 #include <numeric>
 #include <tuple>
 
@@ -56,6 +59,7 @@ SoupTopology analyze_soup(const TriangleMesh& mesh) {
   SoupTopology topo;
   const std::vector<std::int32_t> canon = canonical_vertices(mesh);
   auto cv = [&](int v) { return canon[static_cast<std::size_t>(v)]; };
+  const std::size_t nf = mesh.triangles.size();
 
   UnionFind uf(mesh.vertices.size());
   for (const auto& t : mesh.triangles) {
@@ -64,8 +68,8 @@ SoupTopology analyze_soup(const TriangleMesh& mesh) {
   }
   // Number the components in order of first appearance.
   std::vector<std::int32_t> root_to_component(mesh.vertices.size(), -1);
-  topo.component.resize(mesh.triangles.size());
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+  topo.component.resize(nf);
+  for (std::size_t f = 0; f < nf; ++f) {
     const std::int32_t root = uf.find(cv(mesh.triangles[f][0]));
     auto& c = root_to_component[static_cast<std::size_t>(root)];
     if (c < 0) {
@@ -74,39 +78,134 @@ SoupTopology analyze_soup(const TriangleMesh& mesh) {
     }
     topo.component[f] = c;
   }
+  const std::size_t nc = topo.representative.size();
+  topo.winding_weight.assign(nf, 0);
+  topo.closed.assign(nc, 0);
 
-  // Directed edges (component, min, max, +1 for min->max / -1 for max->min).
-  struct Edge {
-    std::int32_t comp, lo, hi, dir;
+  // Faces: triangles with three distinct points, grouped by point set. The
+  // key is the sorted triple; parity +1 when the triangle runs k0->k1->k2.
+  struct Tri {
+    std::array<std::int32_t, 3> key;
+    std::int8_t parity;
+    std::int32_t index;
   };
-  std::vector<Edge> edges;
-  edges.reserve(3 * mesh.triangles.size());
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const std::int32_t a = cv(mesh.triangles[f][0]), b = cv(mesh.triangles[f][1]), c = cv(mesh.triangles[f][2]);
-    if (a == b || b == c || a == c) continue;
-    const std::int32_t vs[3] = {a, b, c};
-    for (int k = 0; k < 3; ++k) {
-      const std::int32_t u = vs[k], v = vs[(k + 1) % 3];
-      edges.push_back({topo.component[f], std::min(u, v), std::max(u, v), u < v ? 1 : -1});
-    }
+  std::vector<Tri> tris;
+  for (std::size_t f = 0; f < nf; ++f) {
+    const std::array<std::int32_t, 3> v = {cv(mesh.triangles[f][0]), cv(mesh.triangles[f][1]), cv(mesh.triangles[f][2])};
+    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) continue;
+    std::array<std::int32_t, 3> k = v;
+    std::sort(k.begin(), k.end());
+    // (v0, v1, v2) is a rotation of (k0, k1, k2) exactly when it is even.
+    const bool even = (v[0] == k[0] && v[1] == k[1]) || (v[0] == k[1] && v[1] == k[2]) || (v[0] == k[2] && v[1] == k[0]);
+    tris.push_back({k, static_cast<std::int8_t>(even ? 1 : -1), static_cast<std::int32_t>(f)});
   }
-  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
-    return std::tie(x.comp, x.lo, x.hi, x.dir) < std::tie(y.comp, y.lo, y.hi, y.dir);
+  std::sort(tris.begin(), tris.end(), [](const Tri& a, const Tri& b) {
+    return std::tie(a.key, a.index) < std::tie(b.key, b.index);
   });
-  topo.closed.assign(topo.representative.size(), 0);
-  std::vector<std::uint8_t> has_edges(topo.representative.size(), 0), broken(topo.representative.size(), 0);
-  for (std::size_t i = 0; i < edges.size();) {
+  struct Face {
+    std::array<std::int32_t, 3> key;
+    std::int32_t rep;      // first triangle of the group
+    std::int8_t rep_parity;
+    std::int8_t fixed;     // +1 / -1 single-sided orientation, 0 double-sided
+    std::int32_t comp;
+  };
+  std::vector<Face> faces;
+  for (std::size_t i = 0; i < tris.size();) {
     std::size_t j = i;
-    while (j < edges.size() && edges[j].comp == edges[i].comp && edges[j].lo == edges[i].lo &&
-           edges[j].hi == edges[i].hi)
+    bool pos = false, neg = false;
+    while (j < tris.size() && tris[j].key == tris[i].key) {
+      (tris[j].parity > 0 ? pos : neg) = true;
       ++j;
-    const auto comp = static_cast<std::size_t>(edges[i].comp);
-    has_edges[comp] = 1;
-    // Exactly one use in each direction: sorted by dir, that is (-1, +1).
-    if (j - i != 2 || edges[i].dir != -1 || edges[i + 1].dir != 1) broken[comp] = 1;
+    }
+    faces.push_back({tris[i].key, tris[i].index, tris[i].parity, static_cast<std::int8_t>(pos && neg ? 0 : (pos ? 1 : -1)),
+                     topo.component[static_cast<std::size_t>(tris[i].index)]});
     i = j;
   }
-  for (std::size_t c = 0; c < topo.closed.size(); ++c) topo.closed[c] = has_edges[c] && !broken[c];
+
+  // Edges of faces; with orientation +1 a face runs k0->k1, k1->k2, k2->k0,
+  // so its edge (lo, hi) has base direction +1, +1, -1.
+  struct Edge {
+    std::int32_t lo, hi, face;
+    std::int8_t dir;
+  };
+  std::vector<Edge> edges;
+  edges.reserve(3 * faces.size());
+  for (std::size_t g = 0; g < faces.size(); ++g) {
+    const auto& k = faces[g].key;
+    const auto gi = static_cast<std::int32_t>(g);
+    edges.push_back({k[0], k[1], gi, 1});
+    edges.push_back({k[1], k[2], gi, 1});
+    edges.push_back({k[0], k[2], gi, -1});
+  }
+  std::sort(edges.begin(), edges.end(),
+            [](const Edge& a, const Edge& b) { return std::tie(a.lo, a.hi, a.face) < std::tie(b.lo, b.hi, b.face); });
+  std::vector<std::uint8_t> broken(nc, 0), has_faces(nc, 0);
+  for (const auto& f : faces) has_faces[static_cast<std::size_t>(f.comp)] = 1;
+  struct Link {
+    std::int32_t other;
+    std::int8_t sign;  // o_other = sign * o_this keeps the shared edge consistent
+  };
+  std::vector<std::vector<Link>> links(faces.size());
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
+    if (j - i != 2) {
+      for (std::size_t e = i; e < j; ++e) broken[static_cast<std::size_t>(faces[static_cast<std::size_t>(edges[e].face)].comp)] = 1;
+    } else {
+      // Opposite traversal: o_g b_g = -o_h b_h, so o_h = -b_g b_h o_g.
+      const auto sign = static_cast<std::int8_t>(-edges[i].dir * edges[i + 1].dir);
+      links[static_cast<std::size_t>(edges[i].face)].push_back({edges[i + 1].face, sign});
+      links[static_cast<std::size_t>(edges[i + 1].face)].push_back({edges[i].face, sign});
+    }
+    i = j;
+  }
+
+  // Orient each edge-connected shell of the unbroken components.
+  std::vector<std::int8_t> orient(faces.size(), 0);
+  std::vector<std::int32_t> shell;
+  for (std::size_t start = 0; start < faces.size(); ++start) {
+    const auto comp = static_cast<std::size_t>(faces[start].comp);
+    if (broken[comp] || orient[start] != 0) continue;
+    shell.assign(1, static_cast<std::int32_t>(start));
+    orient[start] = 1;
+    bool ok = true;
+    for (std::size_t q = 0; q < shell.size() && ok; ++q) {
+      const auto g = static_cast<std::size_t>(shell[q]);
+      for (const Link& l : links[g]) {
+        const auto want = static_cast<std::int8_t>(l.sign * orient[g]);
+        auto& o = orient[static_cast<std::size_t>(l.other)];
+        if (o == 0) {
+          o = want;
+          shell.push_back(l.other);
+        } else if (o != want) {
+          ok = false;  // not orientable
+          break;
+        }
+      }
+    }
+    int agree = 0, disagree = 0;
+    double volume6 = 0;
+    for (std::int32_t g : shell) {
+      const Face& f = faces[static_cast<std::size_t>(g)];
+      if (f.fixed != 0) (f.fixed == orient[static_cast<std::size_t>(g)] ? agree : disagree)++;
+      const auto& a = mesh.vertices[static_cast<std::size_t>(f.key[0])];
+      const auto& b = mesh.vertices[static_cast<std::size_t>(f.key[1])];
+      const auto& c = mesh.vertices[static_cast<std::size_t>(f.key[2])];
+      volume6 += orient[static_cast<std::size_t>(g)] * a.dot(b.cross(c));
+    }
+    if (!ok || (agree > 0 && disagree > 0)) {
+      broken[comp] = 1;
+      continue;
+    }
+    if (disagree > 0 || (agree == 0 && volume6 < 0))
+      for (std::int32_t g : shell) orient[static_cast<std::size_t>(g)] = static_cast<std::int8_t>(-orient[static_cast<std::size_t>(g)]);
+  }
+  for (std::size_t c = 0; c < nc; ++c) topo.closed[c] = has_faces[c] && !broken[c];
+  for (std::size_t g = 0; g < faces.size(); ++g) {
+    const Face& f = faces[g];
+    if (!topo.closed[static_cast<std::size_t>(f.comp)]) continue;
+    topo.winding_weight[static_cast<std::size_t>(f.rep)] = static_cast<std::int8_t>(orient[g] * f.rep_parity);
+  }
   return topo;
 }
 

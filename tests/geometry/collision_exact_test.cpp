@@ -187,6 +187,20 @@ TEST(ExactCollision, SoupBoxWithRepeatedVerticesIsClosed) {
   EXPECT_TRUE(collide(s, at(0.5, 0.5, 0.5)).by_containment);
 }
 
+TEST(ExactCollision, DoubleSidedClosedMeshesAreSolid) {
+  // OMPL.app's meshes write every triangle twice, flipped: still closed.
+  auto two_sided = [](TriangleMesh m) {
+    const std::size_t n = m.triangles.size();
+    for (std::size_t f = 0; f < n; ++f) m.triangles.push_back({m.triangles[f][0], m.triangles[f][2], m.triangles[f][1]});
+    return m;
+  };
+  const Scene s = scene_of(two_sided(box_mesh(V(-0.1, -0.1, -0.1), V(0.1, 0.1, 0.1))), {two_sided(unit_box())});
+  EXPECT_TRUE(collide(s, at(0.5, 0.5, 0.5)).by_containment);
+  EXPECT_FALSE(collide(s, at(1.5, 0.5, 0.5)).in_collision);
+  const Scene big_robot = scene_of(two_sided(box_mesh(V(-2, -2, -2), V(2, 2, 2))), {two_sided(unit_box())});
+  EXPECT_TRUE(collide(big_robot, at(0.5, 0.5, 0.5)).robot_contains);
+}
+
 TEST(ExactCollision, ObstacleInsideClosedRobotCollides) {
   const Scene s = scene_of(box_mesh(V(-2, -2, -2), V(2, 2, 2)), {unit_box()});
   const CollisionResult r = collide(s, at(0.5, 0.5, 0.5));

@@ -1,0 +1,199 @@
+// Collision query micro-benchmark: the exact backend ("cgal") against FCL
+// (OBBRSS) and CGAL's stock Rigid_triangle_mesh_collision_detection, on the
+// same random poses (uniform positions in the problem's volume, uniform
+// rotations, seed 1): alpha-1.5 and cubicles from ../shared, and a generated
+// scene (two tori) that needs no data.
+//
+//   build/tests/rrrt_microbench --benchmark_filter=Collision
+//
+// BM_CollisionRatio/<problem> times both backends over the same pose list in
+// one run (thread CPU time) and reports cgal_us and fcl_us per query and
+// their ratio (cgal / fcl), the fraction of poses in collision for each,
+// and the number of poses (of 2000) on which they disagree.
+#include "datasets/problem_file.h"
+#include "geometry/cgal/reference_collision.h"
+#include "geometry/collision_backend.h"
+#include "geometry/mesh_io.h"
+#include "support/test_meshes.h"
+
+#include <benchmark/benchmark.h>
+
+#include <ctime>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+
+namespace {
+
+using namespace rrrt::geometry;
+
+struct BenchProblem {
+  Scene scene;
+  std::vector<Pose> poses;
+  std::map<std::string, std::unique_ptr<CollisionBackend>> backends;
+  std::unique_ptr<rrrt::geometry::cgal::StockCgalCollision> stock;
+  std::string error;
+};
+
+constexpr int kPoses = 2000;
+
+std::vector<Pose> random_poses(const Bounds3& bounds, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<Pose> poses;
+  for (int i = 0; i < kPoses; ++i) {
+    Pose p = rrrt::test::random_pose(rng, 0, 1);
+    p.translation = bounds.min + p.translation.cwiseProduct(bounds.extent());
+    poses.push_back(p);
+  }
+  return poses;
+}
+
+// Scene as OMPL.app sets it up: the robot shifted by minus its vertex mean
+// (robot_origin = mean), the world as read.
+void load_problem(BenchProblem& out, const std::string& cfg) {
+  if (!std::filesystem::exists(cfg)) {
+    out.error = "shared data not found: " + cfg;
+    return;
+  }
+  const rrrt::datasets::Problem problem = rrrt::datasets::read_problem(cfg);
+  MeshReadInfo info;
+  out.scene.robot = read_mesh(problem.robot_mesh, &info);
+  if (problem.robot_origin == "mean")
+    for (auto& v : out.scene.robot.vertices) v -= info.vertex_mean;
+  out.scene.obstacles.push_back(read_mesh(problem.world_mesh));
+  out.poses = random_poses(problem.bounds, 1);
+}
+
+BenchProblem& problem(const std::string& name) {
+  static std::map<std::string, BenchProblem> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  BenchProblem& p = cache[name];
+  try {
+    if (name == "tori") {
+      p.scene.robot = rrrt::test::torus_mesh(0.6, 0.15, 48, 24);
+      p.scene.obstacles.push_back(rrrt::test::torus_mesh(1.0, 0.3, 64, 32));
+      Bounds3 b;
+      b.min = Eigen::Vector3d::Constant(-1.5);
+      b.max = Eigen::Vector3d::Constant(1.5);
+      p.poses = random_poses(b, 1);
+    } else {
+      load_problem(p, std::string(RRRT_OMPLAPP_DIR) + "/" + name + ".cfg");
+    }
+  } catch (const std::exception& e) {
+    p.error = e.what();
+  }
+  return p;
+}
+
+CollisionBackend* backend(BenchProblem& p, const std::string& name) {
+  auto& b = p.backends[name];
+  if (!b) b = make_collision_backend(name, p.scene);
+  return b.get();
+}
+
+void BM_Collision(benchmark::State& state, const std::string& name, const std::string& which) {
+  BenchProblem& p = problem(name);
+  if (!p.error.empty()) {
+    state.SkipWithError(p.error.c_str());
+    return;
+  }
+  CollisionBackend* b = backend(p, which);
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) {
+    const bool hit = b->in_collision(p.poses[i++ % p.poses.size()]);
+    hits += hit;
+    benchmark::DoNotOptimize(hit);
+  }
+  state.counters["collide_frac"] = static_cast<double>(hits) / static_cast<double>(i);
+  state.counters["robot_tris"] = static_cast<double>(p.scene.robot.num_triangles());
+  state.counters["obstacle_tris"] = static_cast<double>(p.scene.obstacles[0].num_triangles());
+}
+
+void BM_CollisionStockCgal(benchmark::State& state, const std::string& name) {
+  BenchProblem& p = problem(name);
+  if (!p.error.empty()) {
+    state.SkipWithError(p.error.c_str());
+    return;
+  }
+  try {
+    if (!p.stock) p.stock = std::make_unique<rrrt::geometry::cgal::StockCgalCollision>(p.scene, /*repair=*/true);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) {
+    const bool hit = p.stock->collides(p.poses[i++ % p.poses.size()]);
+    hits += hit;
+    benchmark::DoNotOptimize(hit);
+  }
+  state.counters["collide_frac"] = static_cast<double>(hits) / static_cast<double>(i);
+}
+
+// CPU time of this thread (immune to other processes on a loaded machine).
+double thread_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Both backends over the whole pose list per iteration, each timed as one
+// batch in thread CPU time, alternating which goes first: the ratio is from
+// one run on the same poses.
+void BM_CollisionRatio(benchmark::State& state, const std::string& name) {
+  BenchProblem& p = problem(name);
+  if (!p.error.empty()) {
+    state.SkipWithError(p.error.c_str());
+    return;
+  }
+  CollisionBackend* exact = backend(p, "cgal");
+  CollisionBackend* fcl = backend(p, "fcl");
+  const std::size_t n = p.poses.size();
+  std::vector<char> e(n), f(n);
+  auto batch = [&](CollisionBackend* b, std::vector<char>& out) {
+    const double t0 = thread_seconds();
+    for (std::size_t i = 0; i < n; ++i) out[i] = b->in_collision(p.poses[i]);
+    return thread_seconds() - t0;
+  };
+  double exact_s = 0, fcl_s = 0;
+  bool exact_first = true;
+  for (auto _ : state) {
+    if (exact_first) {
+      exact_s += batch(exact, e);
+      fcl_s += batch(fcl, f);
+    } else {
+      fcl_s += batch(fcl, f);
+      exact_s += batch(exact, e);
+    }
+    exact_first = !exact_first;
+  }
+  std::size_t exact_hits = 0, fcl_hits = 0, disagree = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    exact_hits += e[i] != 0;
+    fcl_hits += f[i] != 0;
+    disagree += (e[i] != 0) != (f[i] != 0);
+  }
+  const double queries = static_cast<double>(n) * static_cast<double>(state.iterations());
+  state.counters["cgal_us"] = 1e6 * exact_s / queries;
+  state.counters["fcl_us"] = 1e6 * fcl_s / queries;
+  state.counters["ratio"] = exact_s / fcl_s;
+  state.counters["cgal_collide_frac"] = static_cast<double>(exact_hits) / static_cast<double>(n);
+  state.counters["fcl_collide_frac"] = static_cast<double>(fcl_hits) / static_cast<double>(n);
+  state.counters["disagree"] = static_cast<double>(disagree);
+}
+
+const bool registered = [] {
+  for (const std::string name : {"alpha-1.5", "cubicles", "tori"}) {
+    for (const std::string which : {"cgal", "fcl"})
+      benchmark::RegisterBenchmark(("BM_Collision/" + name + "/" + which).c_str(), BM_Collision, name, which);
+    benchmark::RegisterBenchmark(("BM_CollisionStockCgal/" + name).c_str(), BM_CollisionStockCgal, name);
+    benchmark::RegisterBenchmark(("BM_CollisionRatio/" + name).c_str(), BM_CollisionRatio, name)
+        ->Unit(benchmark::kMillisecond);
+  }
+  return true;
+}();
+
+}  // namespace
