@@ -39,7 +39,7 @@ struct TrianglePair {
 
 struct CollisionRequest {
   /// Stop at the first intersecting pair (the planner's case). When false,
-  /// up to max_pairs witness pairs are collected.
+  /// up to max_pairs (at least 1) witness pairs are collected.
   bool first_hit_only = true;
   std::size_t max_pairs = 1;
   /// Also test containment (robot wholly inside a closed obstacle, or an

@@ -72,6 +72,7 @@ std::shared_ptr<const ExactScene> ExactScene::build(const Scene& scene) {
   corners.clear();
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
     const TriangleMesh& mesh = scene.obstacles[k];
+    obs.vertices.push_back(mesh.vertices);
     obs.scale = std::max(obs.scale, max_abs(mesh));
     const SoupTopology topo = analyze_soup(mesh);
     for (std::size_t c = 0; c < topo.num_components(); ++c) {
@@ -89,6 +90,7 @@ std::shared_ptr<const ExactScene> ExactScene::build(const Scene& scene) {
                                              to_point(mesh.corner(f, 2))));
       obs.obstacle.push_back(static_cast<std::int32_t>(k));
       obs.local.push_back(static_cast<std::int32_t>(f));
+      obs.corners.push_back(mesh.triangles[f]);
       obs.winding_weight.push_back(weight);
       corners.push_back({mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)});
       if (closed) {

@@ -41,6 +41,8 @@ struct ObstacleModel {
   std::vector<Shape> shapes;                 ///< per combined triangle, classified once
   std::vector<std::int32_t> obstacle;        ///< per combined triangle: index into Scene::obstacles
   std::vector<std::int32_t> local;           ///< per combined triangle: index in that obstacle mesh
+  std::vector<std::array<int, 3>> corners;   ///< per combined triangle: vertex indices in that obstacle mesh
+  std::vector<std::vector<Eigen::Vector3d>> vertices;  ///< per obstacle: its vertex list (world frame)
   std::vector<std::int8_t> winding_weight;   ///< per combined triangle, see SoupTopology (per obstacle)
   ObbTree tree;  ///< primitives are combined triangle indices
   double scale = 0;

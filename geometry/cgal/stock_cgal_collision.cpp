@@ -1,6 +1,12 @@
 // StockCgalCollision (declared in reference_collision.h): CGAL's own
 // Rigid_triangle_mesh_collision_detection, a correctness reference and a
 // speed baseline. Its own TU: Surface_mesh and PMP are heavy to compile.
+// GCC 12 reports a false -Wuse-after-free inside CGAL's reference-counted
+// Handle_for_virtual (Aff_transformation_3), inlined here.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12
+#pragma GCC diagnostic ignored "-Wuse-after-free"
+#endif
+
 #include "geometry/cgal/cgal_types.h"
 #include "geometry/cgal/reference_collision.h"
 #include "geometry/cgal/rigid_map.h"
