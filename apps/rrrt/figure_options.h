@@ -1,0 +1,49 @@
+#pragma once
+// The figure options `rrrt render` declares, shared with commands that draw
+// figures too (`rrrt plan --render`).
+#include "rrrt/command.h"
+
+#include "datasets/problem_file.h"
+#include "geometry/scene.h"
+#include "render/camera.h"
+#include "render/planning_figure.h"
+
+#include <string>
+
+#include <vector>
+
+namespace rrrt::app {
+
+/// --size, --azimuth, --elevation, --zoom, --look-at, --up, --fit, --ortho,
+/// --fov, --supersample, --transparent, --translucent, --ghosts, --color-by,
+/// --frame-size, --no-frames, --no-outline, --line-scale, with their help
+/// (defaults and units).
+std::vector<OptionSpec> figure_option_specs();
+
+/// The camera those options describe. --size WxH: each 1..16384 (default
+/// 1600x1200); line widths scale with the image (min(W, H) / 800, at least
+/// 0.75) unless --line-scale is given. Throws InputError naming the option
+/// and the value for anything malformed or out of range.
+render::Camera camera_from_args(const Args& args);
+
+/// The figure style those options describe.
+render::FigureStyle style_from_args(const Args& args);
+
+/// Parses and checks every figure option without drawing (call before
+/// loading anything, so bad options fail fast). Throws InputError.
+void check_figure_options(const Args& args);
+
+/// Checks that `out` names a .png file in an existing directory (before any
+/// work, so a bad output path fails fast). Throws InputError naming `option`.
+void check_png_output(const std::string& out, const std::string& option);
+
+/// Draws `data` (start, goal, path, tree) over `problem`'s `scene` as the
+/// figure options in `args` say, and writes the PNG to `out` atomically (no
+/// partial file on failure). --fit: "content" fits everything drawn; "scene"
+/// fits the obstacles and the robot at start and goal only, so every figure
+/// of one problem (e.g. RRRT's tree beside RRT's) gets the same camera;
+/// "bounds" fits the problem's volume. Returns the camera used.
+render::Camera write_figure(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene,
+                            const render::PlanningFigureData& data, const std::string& out);
+
+}  // namespace rrrt::app
