@@ -283,6 +283,20 @@ std::vector<DegenerateCase> build_cases() {
           tet, {plane()}, Pose(V(0.25, 0.25, -ra.z()), q), true);
     b.add("rotated", "rotated_generic_gap_1e-12", "the same pose raised by 1e-12 (posed gap about 1e-12 after rounding)",
           tet, {plane()}, Pose(V(0.25, 0.25, -ra.z() + 1e-12), q), false);
+    // Generic rotations far from the origin: the robot's apex is its body
+    // origin, so it lands exactly on the translation; the rest rounds.
+    const TriangleMesh origin_tet = make_mesh("tet_origin_apex", {V(0, 0, 0), q.conjugate() * V(-0.3, -0.3, 0.5),
+                                                                  q.conjugate() * V(0.3, -0.3, 0.5), q.conjugate() * V(0, 0.4, 0.5)},
+                                              {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}});
+    const TriangleMesh far_plane = shifted(plane(), V(1e6, 1e6, 1e6));
+    const double up2 = std::nextafter(std::nextafter(1e6, 2e6), 2e6);
+    const double down2 = std::nextafter(std::nextafter(1e6, 0.0), 0.0);
+    b.add("rotated", "offset_rotated_vertex_on_face", "generic rotation at offset 1e6, vertex exactly on the face",
+          origin_tet, {far_plane}, Pose(V(1e6 + 0.25, 1e6 + 0.25, 1e6), q), true);
+    b.add("rotated", "offset_rotated_gap_2ulp", "generic rotation at offset 1e6, vertex two ulps (2.3e-10) above the face",
+          origin_tet, {far_plane}, Pose(V(1e6 + 0.25, 1e6 + 0.25, up2), q), false, (up2 - 1e6) * (up2 - 1e6));
+    b.add("rotated", "offset_rotated_pierce_2ulp", "generic rotation at offset 1e6, vertex two ulps below the face",
+          origin_tet, {far_plane}, Pose(V(1e6 + 0.25, 1e6 + 0.25, down2), q), true);
   }
 
   // --- containment ---------------------------------------------------------

@@ -34,24 +34,27 @@ struct ExactReference {
 /// fast path: O(#robot triangles x #obstacle triangles) exact tests).
 ///
 /// Inputs: `scene` (robot in its body frame, obstacles in the world frame),
-/// `pose` (body to world). The pose is applied in double with Pose::apply,
-/// vertex by vertex, exactly as the backends do; from there on everything is
-/// exact rational arithmetic (CGAL Epeck) on those posed double coordinates.
+/// `pose` (body to world). The pose is applied in double vertex by vertex
+/// exactly as the exact backend does (its RigidMap: rotation matrix of the
+/// normalized quaternion, fixed evaluation order), so both see the same
+/// doubles; from there on everything is exact rational arithmetic (CGAL
+/// Epeck) on those posed coordinates.
 ///
 /// Degenerate triangles are classified exactly: three equal corners are a
 /// point, three collinear corners the segment between the two farthest, and
 /// each is tested as what it is (never dropped, never NaN).
 ///
-/// Containment (when `containment` is true), the rule of the exact backend:
-/// a mesh's connected components join triangles sharing a corner position;
-/// a component is closed when, over its triangles with three distinct
-/// corners, every undirected edge is used exactly once in each direction (a
-/// consistently oriented closed shell, either way round). When the surfaces
-/// are disjoint, the robot collides by containment if a robot vertex has a
-/// nonzero winding number with respect to an obstacle's closed components,
-/// or an obstacle vertex with respect to the robot's (exact ray crossings,
-/// the ray re-chosen whenever it meets an edge, a vertex or a face's plane).
-/// Open or inconsistently oriented soups bound nothing.
+/// Containment (when `containment` is true), by the exact backend's rule:
+/// which components of a soup are closed, and which triangle copies count
+/// with which winding weight, is cgal::analyze_soup's definition (closed,
+/// orientable shells; duplicated double-sided faces deduplicated; see
+/// geometry/cgal/soup_topology.h) — a definition, shared. The geometry is
+/// independent: when the surfaces are disjoint, the robot collides by
+/// containment if a robot vertex has a nonzero winding number with respect
+/// to an obstacle's closed components, or an obstacle vertex with respect to
+/// the robot's, counted along an exact ray (Epeck, re-chosen whenever it
+/// meets an edge, a vertex or a face's plane). Open or non-orientable soups
+/// bound nothing.
 ExactReference exact_reference(const Scene& scene, const Pose& pose, bool containment = true);
 
 /// Exact squared distance between two triangles given by their corners
@@ -62,7 +65,7 @@ double exact_triangle_squared_distance(const Eigen::Vector3d& a0, const Eigen::V
                                        const Eigen::Vector3d& b1, const Eigen::Vector3d& b2);
 
 /// Whether every triangle of `mesh` is in a closed component in the sense
-/// of exact_reference() (at least one triangle).
+/// of exact_reference() (cgal::analyze_soup; at least one triangle).
 bool exact_mesh_is_closed(const TriangleMesh& mesh);
 
 }  // namespace rrrt::geometry

@@ -20,24 +20,39 @@ Eigen::Vector3d closest_point_on_segment(const Eigen::Vector3d& x, const Eigen::
   return a + t * d;
 }
 
+namespace {
+
+/// The orthogonal projection of x onto the triangle's plane when it lies in
+/// the closed triangle, as the convex combination a + v ab + w ac (so the
+/// result is on the triangle even for slivers, where the plane's normal is
+/// ill-conditioned). False for zero-area triangles and outside projections.
+bool face_projection(const Eigen::Vector3d& x, const TriangleCorners& t, Eigen::Vector3d& out) {
+  const Eigen::Vector3d ab = t[1] - t[0], ac = t[2] - t[0], ax = x - t[0];
+  const double d00 = ab.dot(ab), d01 = ab.dot(ac), d11 = ac.dot(ac);
+  const double det = d00 * d11 - d01 * d01;
+  if (!(det > 0)) return false;
+  const double b0 = ab.dot(ax), b1 = ac.dot(ax);
+  const double v = (d11 * b0 - d01 * b1) / det, w = (d00 * b1 - d01 * b0) / det;
+  if (!(v >= 0 && w >= 0 && v + w <= 1)) return false;
+  out = t[0] + v * ab + w * ac;
+  return true;
+}
+
+}  // namespace
+
 Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& x, const TriangleCorners& t) {
-  const Eigen::Vector3d& a = t[0];
-  const Eigen::Vector3d& b = t[1];
-  const Eigen::Vector3d& c = t[2];
-  const Eigen::Vector3d n = (b - a).cross(c - a);
-  const double nn = n.squaredNorm();
-  if (nn > 0) {
-    // Inside the prism over the triangle: the three edge tests agree in sign
-    // with the normal (the projection lies in the closed triangle).
-    const bool in_ab = (b - a).cross(x - a).dot(n) >= 0;
-    const bool in_bc = (c - b).cross(x - b).dot(n) >= 0;
-    const bool in_ca = (a - c).cross(x - c).dot(n) >= 0;
-    if (in_ab && in_bc && in_ca) return x - ((x - a).dot(n) / nn) * n;
-  }
-  Eigen::Vector3d best = closest_point_on_segment(x, a, b);
+  // Every candidate lies on the triangle, so the nearest of them is never
+  // closer than the truth; the face candidate is the answer for a proper
+  // triangle, the edges for outside points and for slivers.
+  Eigen::Vector3d best = closest_point_on_segment(x, t[0], t[1]);
   double best_d = (best - x).squaredNorm();
-  for (const auto& [u, v] : {std::pair{&b, &c}, std::pair{&c, &a}}) {
-    const Eigen::Vector3d p = closest_point_on_segment(x, *u, *v);
+  Eigen::Vector3d p;
+  if (face_projection(x, t, p) && (p - x).squaredNorm() < best_d) {
+    best = p;
+    best_d = (p - x).squaredNorm();
+  }
+  for (const auto& [u, v] : {std::pair{&t[1], &t[2]}, std::pair{&t[2], &t[0]}}) {
+    p = closest_point_on_segment(x, *u, *v);
     const double d = (p - x).squaredNorm();
     if (d < best_d) {
       best_d = d;
@@ -103,8 +118,13 @@ ClosestPoints closest_points_disjoint_triangles(const TriangleCorners& a, const 
                                                       b[static_cast<std::size_t>(j)], b[static_cast<std::size_t>((j + 1) % 3)]);
       consider(c.p, c.q);
     }
-  for (const auto& v : a) consider(v, closest_point_on_triangle(v, b));
-  for (const auto& v : b) consider(closest_point_on_triangle(v, a), v);
+  // Vertex against face interior; vertex against the other's edges is
+  // already among the segment pairs (an endpoint of one segment).
+  Eigen::Vector3d p;
+  for (const auto& v : a)
+    if (face_projection(v, b, p)) consider(v, p);
+  for (const auto& v : b)
+    if (face_projection(v, a, p)) consider(p, v);
   return best;
 }
 

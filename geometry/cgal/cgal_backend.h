@@ -50,6 +50,13 @@ class CgalBackend final : public CollisionBackend {
   std::string name() const override { return "cgal"; }
   Capabilities capabilities() const override;
   void collide(const Pose& robot_pose, const CollisionRequest& request, CollisionResult& result) const override;
+  /// Minimum distance robot-obstacles with witnesses (geometry/cgal/exact_proximity.h):
+  /// 0 exactly when collide() reports collision (containment included);
+  /// otherwise the closest points of the two soups in double, never 0.
+  void distance(const Pose& robot_pose, const DistanceRequest& request, DistanceResult& result) const override;
+  /// The paper's contact query: feature pairs within eps, sides by exact
+  /// orientation predicates on the same posed coordinates as collide().
+  void contacts(const Pose& robot_pose, const ContactRequest& request, ContactResult& result) const override;
 
   /// The prepared scene, for other exact queries in geometry/cgal/.
   const cgal::ExactScene& exact_scene() const { return *scene_; }

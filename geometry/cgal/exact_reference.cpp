@@ -7,6 +7,9 @@
 // could hold the minimum).
 #include "geometry/exact_reference.h"
 
+#include "geometry/cgal/rigid_map.h"
+#include "geometry/cgal/soup_topology.h"
+
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/squared_distance_3.h>
 #include <CGAL/intersections.h>
@@ -15,7 +18,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 
 namespace rrrt::geometry {
 namespace {
@@ -36,8 +38,11 @@ struct Prim {
   ES segment() const { return ES(p[0], p[1]); }
 };
 
-/// Poses a body-frame robot point the way the backends do.
-Eigen::Vector3d pose_point(const Pose& pose, const Eigen::Vector3d& v) { return pose.apply(v); }
+/// Poses a body-frame robot point the way the exact backend does (RigidMap:
+/// the same doubles, bit for bit).
+Eigen::Vector3d pose_point(const Pose& pose, const Eigen::Vector3d& v) {
+  return cgal::RigidMap::from_pose(pose).apply(v);
+}
 
 EP to_exact(const Eigen::Vector3d& v) { return EP(v.x(), v.y(), v.z()); }
 
@@ -164,61 +169,29 @@ std::vector<Eigen::Vector3d> used_vertices(const TriangleMesh& mesh, const Pose*
   return out;
 }
 
-using Key = std::array<double, 3>;
-Key key_of(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-/// The triangles of `mesh` (posed by `pose` when given) that belong to its
-/// closed components: components connect triangles sharing a corner
-/// position; a component is closed when, over its triangles with three
-/// distinct corners, every undirected edge is used exactly once in each
-/// direction. Returned as exact primitives, in mesh orientation.
-std::vector<Prim> closed_part(const TriangleMesh& mesh, const Pose* pose) {
-  const std::size_t n = mesh.triangles.size();
-  std::vector<std::array<Eigen::Vector3d, 3>> corners(n);
-  for (std::size_t f = 0; f < n; ++f)
+/// A closed triangle with its winding weight.
+struct Weighted {
+  Prim prim;
+  int weight = 0;
+};
+
+/// The weighted triangles of `mesh`'s closed components (posed by `pose`
+/// when given). Which components are closed and each copy's weight is the
+/// backend's rule (cgal::analyze_soup, on the mesh as given: posing keeps
+/// the topology); the geometry below is computed independently.
+std::vector<Weighted> closed_part(const TriangleMesh& mesh, const Pose* pose) {
+  const cgal::SoupTopology topo = cgal::analyze_soup(mesh);
+  std::vector<Weighted> out;
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const int w = topo.winding_weight[f];
+    if (w == 0) continue;
+    std::array<Eigen::Vector3d, 3> c;
     for (int k = 0; k < 3; ++k) {
       const auto& v = mesh.vertices[static_cast<std::size_t>(mesh.triangles[f][static_cast<std::size_t>(k)])];
-      corners[f][static_cast<std::size_t>(k)] = pose ? pose_point(*pose, v) : v;
+      c[static_cast<std::size_t>(k)] = pose ? pose_point(*pose, v) : v;
     }
-  // Union-find over triangles through shared corner positions.
-  std::vector<std::size_t> parent(n);
-  for (std::size_t f = 0; f < n; ++f) parent[f] = f;
-  auto find = [&parent](std::size_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  std::map<Key, std::size_t> first_at;
-  for (std::size_t f = 0; f < n; ++f)
-    for (const auto& c : corners[f]) {
-      const auto [it, inserted] = first_at.emplace(key_of(c), f);
-      if (!inserted) parent[find(f)] = find(it->second);
-    }
-  // Directed edge counts per component.
-  std::map<std::size_t, std::map<std::pair<Key, Key>, int>> directed;
-  for (std::size_t f = 0; f < n; ++f) {
-    const auto& c = corners[f];
-    if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0]) continue;
-    auto& edges = directed[find(f)];
-    for (int k = 0; k < 3; ++k) {
-      const Key a = key_of(c[static_cast<std::size_t>(k)]), b = key_of(c[static_cast<std::size_t>((k + 1) % 3)]);
-      // +1 for a->b with a < b, -1 for the reverse; closed: every edge seen
-      // exactly once each way, so count (forward, backward) separately.
-      if (a < b)
-        edges[{a, b}] += 1;
-      else
-        edges[{b, a}] += 1 << 8;
-    }
-  }
-  std::map<std::size_t, bool> closed;
-  for (const auto& [component, edges] : directed) {
-    bool ok = !edges.empty();
-    for (const auto& e : edges) ok = ok && e.second == (1 | (1 << 8));
-    closed[component] = ok;
-  }
-  std::vector<Prim> out;
-  for (std::size_t f = 0; f < n; ++f) {
-    const auto it = closed.find(find(f));
-    if (it != closed.end() && it->second) out.push_back(classify(corners[f][0], corners[f][1], corners[f][2]));
+    out.push_back({classify(c[0], c[1], c[2]), w});
   }
   return out;
 }
@@ -227,7 +200,7 @@ std::vector<Prim> closed_part(const TriangleMesh& mesh, const Pose* pose) {
 /// along a ray; nonzero means inside. `point` must not lie on them (the
 /// caller has ruled out contact). Rays meeting an edge, a vertex or lying in
 /// a face's plane are replaced by another.
-bool inside_closed(const std::vector<Prim>& prims, const Eigen::Vector3d& point) {
+bool inside_closed(const std::vector<Weighted>& prims, const Eigen::Vector3d& point) {
   if (prims.empty()) return false;
   const EP p = to_exact(point);
   for (int attempt = 0; attempt < 64; ++attempt) {
@@ -237,7 +210,8 @@ bool inside_closed(const std::vector<Prim>& prims, const Eigen::Vector3d& point)
     const EP far = p + d;
     bool degenerate = false;
     int winding = 0;
-    for (const Prim& t : prims) {
+    for (const Weighted& wt : prims) {
+      const Prim& t = wt.prim;
       if (t.kind != Prim::kTriangle) continue;
       const ET tri = t.triangle();
       if (!CGAL::do_intersect(ray, tri)) continue;
@@ -250,7 +224,7 @@ bool inside_closed(const std::vector<Prim>& prims, const Eigen::Vector3d& point)
         if (CGAL::do_intersect(ray, ES(t.p[static_cast<std::size_t>(k)], t.p[static_cast<std::size_t>((k + 1) % 3)])))
           degenerate = true;
       if (degenerate) break;
-      winding += side == CGAL::POSITIVE ? 1 : -1;
+      winding += wt.weight * (side == CGAL::POSITIVE ? 1 : -1);
     }
     if (!degenerate) return winding != 0;
   }
@@ -297,11 +271,11 @@ ExactReference exact_reference(const Scene& scene, const Pose& pose, bool contai
     // Surfaces are disjoint here, so each connected piece of one mesh lies
     // wholly in or out of the other's solid: every vertex is tested anyway
     // (brute force).
-    const std::vector<Prim> robot_solid = closed_part(scene.robot, &pose);
+    const std::vector<Weighted> robot_solid = closed_part(scene.robot, &pose);
     const auto robot_points = used_vertices(scene.robot, &pose);
     for (std::size_t oi = 0; oi < obstacles.size() && !out.in_collision; ++oi) {
       bool inside = false;
-      const std::vector<Prim> solid = closed_part(scene.obstacles[oi], nullptr);
+      const std::vector<Weighted> solid = closed_part(scene.obstacles[oi], nullptr);
       for (const auto& p : robot_points) inside = inside || inside_closed(solid, p);
       for (const auto& p : used_vertices(scene.obstacles[oi], nullptr)) inside = inside || inside_closed(robot_solid, p);
       if (inside) {
@@ -325,7 +299,11 @@ double exact_triangle_squared_distance(const Eigen::Vector3d& a0, const Eigen::V
 }
 
 bool exact_mesh_is_closed(const TriangleMesh& mesh) {
-  return !mesh.triangles.empty() && closed_part(mesh, nullptr).size() == mesh.triangles.size();
+  if (mesh.triangles.empty()) return false;
+  const cgal::SoupTopology topo = cgal::analyze_soup(mesh);
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+    if (!topo.closed[static_cast<std::size_t>(topo.component[f])]) return false;
+  return true;
 }
 
 }  // namespace rrrt::geometry

@@ -1,4 +1,5 @@
 #include "datasets/degenerate_suite.h"
+#include "geometry/collision_backend.h"
 
 #include <gtest/gtest.h>
 
@@ -56,6 +57,44 @@ TEST(DegenerateSuite, Deterministic) {
     EXPECT_EQ(a[i].truth.in_collision, b[i].truth.in_collision);
     EXPECT_EQ(a[i].truth.squared_distance, b[i].truth.squared_distance);
     EXPECT_EQ(a[i].scene.robot.vertices, b[i].scene.robot.vertices);
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The exact backend's collision answer equals the ground truth in every case,
+// its distance is 0 exactly for the colliding cases and matches the exact
+// distance elsewhere, and its contact query never yields NaN.
+TEST(DegenerateSuite, ExactBackendMatchesGroundTruth) {
+  for (const auto& c : degenerate_suite()) {
+    SCOPED_TRACE(c.name);
+    const auto backend = rrrt::geometry::make_collision_backend("cgal", c.scene);
+    rrrt::geometry::CollisionResult cr;
+    backend->collide(c.pose, rrrt::geometry::CollisionRequest{}, cr);
+    EXPECT_EQ(cr.status, rrrt::geometry::QueryStatus::Decided);
+    EXPECT_EQ(cr.in_collision, c.truth.in_collision);
+    EXPECT_EQ(cr.by_containment, c.truth.by_containment);
+
+    rrrt::geometry::DistanceResult dr;
+    backend->distance(c.pose, rrrt::geometry::DistanceRequest{}, dr);
+    EXPECT_EQ(dr.distance == 0, c.truth.in_collision);
+    const double d = std::sqrt(c.truth.squared_distance);
+    EXPECT_NEAR(dr.distance, d, 1e-12 * (1 + d) + 1e-9 * d);
+
+    rrrt::geometry::ContactRequest req;
+    req.eps = 1e-3;
+    rrrt::geometry::ContactResult ct;
+    backend->contacts(c.pose, req, ct);
+    EXPECT_EQ(ct.in_collision, c.truth.in_collision);
+    for (const auto& p : ct.pairs) {
+      EXPECT_TRUE(p.normal.allFinite());
+      EXPECT_TRUE(std::isfinite(p.separation));
+      if (!ct.in_collision) EXPECT_NE(p.exact_side, 0);
+    }
+    // A free case within eps of contact has at least one certified pair.
+    if (!c.truth.in_collision && d < 1e-4) EXPECT_FALSE(ct.pairs.empty());
   }
 }
 

@@ -1,0 +1,35 @@
+#pragma once
+// The exact backend's distance and contact queries on a prepared scene.
+//
+// Internal to geometry/cgal/ (includes CGAL). Both walk the two OBB trees
+// with their own traversal traits (tree_walk.h) beside the collision
+// query's, and both run the exact collision query first, so that "touching"
+// means the same thing for all three.
+#include "geometry/cgal/exact_scene.h"
+#include "geometry/collision_backend.h"
+
+namespace rrrt::geometry::cgal {
+
+/// Minimum distance between the posed robot and every obstacle.
+///
+/// First the exact collision query (with containment): on collision the
+/// distance is exactly 0 (witnesses: the closest points of the first
+/// intersecting pair, approximately on the intersection; zero vectors for
+/// containment). Otherwise a best-first walk of the two trees, pruning box
+/// pairs whose distance lower bound (obb_distance_lower_bound) is not below
+/// the best distance found so far (or request.upper_bound), and computing
+/// the closest points of each surviving triangle pair in double
+/// (closest_points_disjoint_triangles, valid since the exact query proved
+/// every pair disjoint). The value is then correct to rounding (a few ulps
+/// of the coordinates' magnitude) and never 0: a gap that rounds to 0 is
+/// reported as the smallest positive double.
+void exact_distance(const ExactScene& scene, PosedRobot& robot, double margin, const DistanceRequest& request,
+                    DistanceResult& result);
+
+/// The contact query: every feature pair within request.eps (see
+/// contact_features.h), closest first, at most request.max_pairs; and the
+/// exact collision answer in result.in_collision.
+void exact_contacts(const ExactScene& scene, PosedRobot& robot, double margin, const ContactRequest& request,
+                    ContactResult& result);
+
+}  // namespace rrrt::geometry::cgal
