@@ -11,9 +11,9 @@
 // their ratio (cgal / fcl), the fraction of poses in collision for each,
 // and the number of poses (of 2000) on which they disagree.
 #include "datasets/problem_file.h"
+#include "datasets/problem_scene.h"
 #include "geometry/cgal/reference_collision.h"
 #include "geometry/collision_backend.h"
-#include "geometry/mesh_io.h"
 #include "support/test_meshes.h"
 
 #include <benchmark/benchmark.h>
@@ -50,19 +50,14 @@ std::vector<Pose> random_poses(const Bounds3& bounds, unsigned seed) {
   return poses;
 }
 
-// Scene as OMPL.app sets it up: the robot shifted by minus its vertex mean
-// (robot_origin = mean), the world as read.
+// Scene as OMPL.app sets it up (datasets::load_scene).
 void load_problem(BenchProblem& out, const std::string& cfg) {
   if (!std::filesystem::exists(cfg)) {
     out.error = "shared data not found: " + cfg;
     return;
   }
   const rrrt::datasets::Problem problem = rrrt::datasets::read_problem(cfg);
-  MeshReadInfo info;
-  out.scene.robot = read_mesh(problem.robot_mesh, &info);
-  if (problem.robot_origin == "mean")
-    for (auto& v : out.scene.robot.vertices) v -= info.vertex_mean;
-  out.scene.obstacles.push_back(read_mesh(problem.world_mesh));
+  out.scene = rrrt::datasets::load_scene(problem);
   out.poses = random_poses(problem.bounds, 1);
 }
 
