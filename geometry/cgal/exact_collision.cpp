@@ -22,14 +22,21 @@ struct CollideTraits {
   bool overlap(std::int32_t r, std::int32_t o) {
     return !obb_disjoint(scene.obstacles.tree.node(o).box, robot.box(r), margin);
   }
+  // rt, ot: group representatives; a hit stands for every member pair.
   bool leaf(std::int32_t rt, std::int32_t ot) {
     if (!shapes_intersect(robot.shape(rt), scene.obstacles.shapes[static_cast<std::size_t>(ot)])) return false;
-    TrianglePair pair;
-    pair.obstacle = scene.obstacles.obstacle[static_cast<std::size_t>(ot)];
-    pair.obstacle_triangle = scene.obstacles.local[static_cast<std::size_t>(ot)];
-    pair.robot_triangle = rt;
-    result.pairs.push_back(pair);
-    return result.pairs.size() >= max_pairs;
+    const ObstacleModel& obs = scene.obstacles;
+    const DuplicateGroups& rd = robot.robot().duplicates;
+    for (const std::int32_t* o = obs.duplicates.begin(ot); o != obs.duplicates.end(ot); ++o)
+      for (const std::int32_t* r = rd.begin(rt); r != rd.end(rt); ++r) {
+        TrianglePair pair;
+        pair.obstacle = obs.obstacle[static_cast<std::size_t>(*o)];
+        pair.obstacle_triangle = obs.local[static_cast<std::size_t>(*o)];
+        pair.robot_triangle = *r;
+        result.pairs.push_back(pair);
+        if (result.pairs.size() >= max_pairs) return true;
+      }
+    return false;
   }
 };
 

@@ -5,6 +5,8 @@
 #include "geometry/input_error.h"
 
 #include <algorithm>
+#include <array>
+#include <tuple>
 #include <cmath>
 #include <string>
 
@@ -40,6 +42,72 @@ double max_abs(const TriangleMesh& mesh) {
 
 Point to_point(const Eigen::Vector3d& p) { return Point(p[0], p[1], p[2]); }
 
+// Groups triangles by (part, sorted corner coordinates); moves the winding
+// weights of each group onto its representative (sign-adjusted for its
+// orientation).
+DuplicateGroups group_duplicates(const std::vector<ObbTree::Corners>& corners, const std::vector<std::int32_t>& part,
+                                 std::vector<std::int8_t>& weights) {
+  const std::size_t n = corners.size();
+  using Key = std::array<std::array<double, 3>, 3>;
+  std::vector<Key> keys(n);
+  std::vector<int> parity(n, 1);  // +1 when the corners run in a rotation of the sorted order
+  for (std::size_t f = 0; f < n; ++f) {
+    Key raw;
+    for (int k = 0; k < 3; ++k) {
+      const auto& p = corners[f][static_cast<std::size_t>(k)];
+      raw[static_cast<std::size_t>(k)] = {p[0] + 0.0, p[1] + 0.0, p[2] + 0.0};  // -0 -> +0
+    }
+    keys[f] = raw;
+    std::sort(keys[f].begin(), keys[f].end());
+    const Key& k = keys[f];
+    const bool even = (raw[0] == k[0] && raw[1] == k[1]) || (raw[0] == k[1] && raw[1] == k[2]) ||
+                      (raw[0] == k[2] && raw[1] == k[0]);
+    parity[f] = even ? 1 : -1;
+  }
+  std::vector<std::int32_t> idx(n);
+  for (std::size_t f = 0; f < n; ++f) idx[f] = static_cast<std::int32_t>(f);
+  auto key_less = [&](std::int32_t a, std::int32_t b) {
+    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+    return std::tie(part[ua], keys[ua], a) < std::tie(part[ub], keys[ub], b);
+  };
+  std::sort(idx.begin(), idx.end(), key_less);
+  std::vector<std::int32_t> group_rep(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto f = static_cast<std::size_t>(idx[i]);
+    const bool same = i > 0 && part[static_cast<std::size_t>(idx[i - 1])] == part[f] &&
+                      keys[static_cast<std::size_t>(idx[i - 1])] == keys[f];
+    group_rep[f] = same ? group_rep[static_cast<std::size_t>(idx[i - 1])] : idx[i];
+  }
+  DuplicateGroups g;
+  std::vector<std::int32_t> count(n, 0);
+  for (std::size_t f = 0; f < n; ++f) ++count[static_cast<std::size_t>(group_rep[f])];
+  g.offset.assign(n + 1, 0);
+  for (std::size_t f = 0; f < n; ++f) g.offset[f + 1] = g.offset[f] + count[f];
+  g.members.resize(n);
+  std::vector<std::int32_t> fill(g.offset.begin(), g.offset.end() - 1);
+  for (std::size_t f = 0; f < n; ++f) {  // in triangle order: the representative comes first
+    const auto r = static_cast<std::size_t>(group_rep[f]);
+    g.members[static_cast<std::size_t>(fill[r]++)] = static_cast<std::int32_t>(f);
+    if (r == f) {
+      g.representatives.push_back(static_cast<std::int32_t>(f));
+    } else {
+      // The representative may run the other way round: its crossings then
+      // have the opposite sign.
+      weights[r] = static_cast<std::int8_t>(weights[r] + weights[f] * parity[f] * parity[r]);
+      weights[f] = 0;
+    }
+  }
+  return g;
+}
+
+// Builds `tree` over the representatives only.
+void build_tree(ObbTree& tree, const std::vector<ObbTree::Corners>& corners, const DuplicateGroups& groups) {
+  std::vector<ObbTree::Corners> reps;
+  reps.reserve(groups.representatives.size());
+  for (std::int32_t f : groups.representatives) reps.push_back(corners[static_cast<std::size_t>(f)]);
+  tree.build(reps, kLeafSize, 0, &groups.representatives);
+}
+
 }  // namespace
 
 std::shared_ptr<const ExactScene> ExactScene::build(const Scene& scene) {
@@ -63,7 +131,8 @@ std::shared_ptr<const ExactScene> ExactScene::build(const Scene& scene) {
   corners.reserve(robot.triangles.size());
   for (std::size_t f = 0; f < robot.triangles.size(); ++f)
     corners.push_back({scene.robot.corner(f, 0), scene.robot.corner(f, 1), scene.robot.corner(f, 2)});
-  robot.tree.build(corners, kLeafSize);
+  robot.duplicates = group_duplicates(corners, std::vector<std::int32_t>(corners.size(), 0), robot.winding_weight);
+  build_tree(robot.tree, corners, robot.duplicates);
 
   // Obstacles, world frame, as one soup.
   ObstacleModel& obs = out->obstacles;
@@ -103,7 +172,8 @@ std::shared_ptr<const ExactScene> ExactScene::build(const Scene& scene) {
     }
     if (!solid.any_closed) solid.min = solid.max = Eigen::Vector3d::Zero();
   }
-  obs.tree.build(corners, kLeafSize);
+  obs.duplicates = group_duplicates(corners, obs.obstacle, obs.winding_weight);
+  build_tree(obs.tree, corners, obs.duplicates);
   return out;
 }
 

@@ -25,14 +25,32 @@
 
 namespace rrrt::geometry::cgal {
 
+/// Triangles with the same corner coordinates (as a sorted triple, within
+/// one mesh) form a group: the trees hold one representative per group, and
+/// a hit on it stands for every member (same point set, same exact answer).
+/// Double-sided soups (every triangle twice, as in OMPL.app's meshes) so
+/// cost no more than single-sided ones.
+struct DuplicateGroups {
+  /// Per triangle t: when t represents a group, its members (t first) are
+  /// members[offset[t] .. offset[t + 1]); empty for the other members.
+  std::vector<std::int32_t> offset;
+  std::vector<std::int32_t> members;
+  std::vector<std::int32_t> representatives;  ///< one per group, in triangle order
+  const std::int32_t* begin(std::int32_t rep) const { return members.data() + offset[static_cast<std::size_t>(rep)]; }
+  const std::int32_t* end(std::int32_t rep) const { return members.data() + offset[static_cast<std::size_t>(rep) + 1]; }
+};
+
 /// The robot in its body frame.
 struct RobotModel {
   std::vector<Eigen::Vector3d> vertices;            ///< body frame, as in the Scene
   std::vector<std::array<int, 3>> triangles;        ///< as in the Scene
-  std::vector<std::int8_t> winding_weight;         ///< per triangle, see SoupTopology
+  /// Per triangle, see SoupTopology, summed onto each group's
+  /// representative (the only triangle the winding walk sees).
+  std::vector<std::int8_t> winding_weight;
+  DuplicateGroups duplicates;
   std::vector<std::int32_t> component_vertex;       ///< one vertex index per connected component
   bool any_closed = false;
-  ObbTree tree;         ///< primitives are triangle indices
+  ObbTree tree;         ///< primitives are the representative triangles' indices
   double scale = 0;     ///< largest absolute body coordinate
 };
 
@@ -43,8 +61,11 @@ struct ObstacleModel {
   std::vector<std::int32_t> local;           ///< per combined triangle: index in that obstacle mesh
   std::vector<std::array<int, 3>> corners;   ///< per combined triangle: vertex indices in that obstacle mesh
   std::vector<std::vector<Eigen::Vector3d>> vertices;  ///< per obstacle: its vertex list (world frame)
-  std::vector<std::int8_t> winding_weight;   ///< per combined triangle, see SoupTopology (per obstacle)
-  ObbTree tree;  ///< primitives are combined triangle indices
+  /// Per combined triangle, see SoupTopology (per obstacle), summed onto
+  /// each group's representative.
+  std::vector<std::int8_t> winding_weight;
+  DuplicateGroups duplicates;  ///< over combined triangles, never across obstacles
+  ObbTree tree;  ///< primitives are the representative combined triangles' indices
   double scale = 0;
 
   /// Per obstacle: whether it has closed components, and their exact

@@ -51,27 +51,34 @@ inline bool obb_disjoint(const Obb& a, const Obb& b, double margin) {
   const double reach = a.radius + b.radius + margin;
   if (d.squaredNorm() > reach * reach) return true;
 
-  // b in a's frame: rotation r = a^T b, translation tt = a^T d.
-  Eigen::Matrix3d r;
-  r.noalias() = a.axes.transpose() * b.axes;
-  const Eigen::Vector3d tt = a.axes.transpose() * d;
-  const Eigen::Matrix3d ar = r.cwiseAbs();
+  // b in a's frame: rotation r = a^T b (built a row at a time, so an early
+  // exit on a's axes skips the rest), translation t = a^T d.
+  const Eigen::Matrix3d& A = a.axes;
+  const Eigen::Matrix3d& B = b.axes;
   const Eigen::Vector3d& ha = a.half;
   const Eigen::Vector3d& hb = b.half;
-
-  for (int i = 0; i < 3; ++i)
-    if (std::abs(tt[i]) > ha[i] + ar.row(i).dot(hb) + margin) return true;
+  double t[3], r[3][3], ar[3][3];
+  for (int i = 0; i < 3; ++i) {
+    t[i] = A.col(i).dot(d);
+    for (int j = 0; j < 3; ++j) {
+      r[i][j] = A.col(i).dot(B.col(j));
+      ar[i][j] = std::abs(r[i][j]);
+    }
+    if (std::abs(t[i]) > ha[i] + hb[0] * ar[i][0] + hb[1] * ar[i][1] + hb[2] * ar[i][2] + margin) return true;
+  }
   for (int j = 0; j < 3; ++j)
-    if (std::abs(tt.dot(r.col(j))) > ar.col(j).dot(ha) + hb[j] + margin) return true;
+    if (std::abs(t[0] * r[0][j] + t[1] * r[1][j] + t[2] * r[2][j]) >
+        ha[0] * ar[0][j] + ha[1] * ar[1][j] + ha[2] * ar[2][j] + hb[j] + margin)
+      return true;
 
   // a_i x b_j: with (i, i1, i2) and (j, j1, j2) cyclic.
   for (int i = 0; i < 3; ++i) {
     const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
     for (int j = 0; j < 3; ++j) {
       const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-      const double dist = std::abs(tt[i2] * r(i1, j) - tt[i1] * r(i2, j));
-      const double ra = ha[i1] * ar(i2, j) + ha[i2] * ar(i1, j);
-      const double rb = hb[j1] * ar(i, j2) + hb[j2] * ar(i, j1);
+      const double dist = std::abs(t[i2] * r[i1][j] - t[i1] * r[i2][j]);
+      const double ra = ha[i1] * ar[i2][j] + ha[i2] * ar[i1][j];
+      const double rb = hb[j1] * ar[i][j2] + hb[j2] * ar[i][j1];
       if (dist > ra + rb + margin) return true;
     }
   }

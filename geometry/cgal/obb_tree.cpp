@@ -74,7 +74,8 @@ Obb fit_obb(const std::vector<Eigen::Vector3d>& points, double scale, double mar
   return best;
 }
 
-void ObbTree::build(const std::vector<Corners>& triangles, int leaf_size, double margin) {
+void ObbTree::build(const std::vector<Corners>& triangles, int leaf_size, double margin,
+                    const std::vector<std::int32_t>* ids) {
   nodes_.clear();
   order_.clear();
   scale_ = 0;
@@ -137,6 +138,8 @@ void ObbTree::build(const std::vector<Corners>& triangles, int leaf_size, double
     tasks.push_back({node.child, task.begin, split});
     tasks.push_back({node.child + 1, split, task.end});
   }
+  if (ids)
+    for (auto& prim : order_) prim = (*ids)[static_cast<std::size_t>(prim)];
 }
 
 }  // namespace rrrt::geometry::cgal

@@ -46,8 +46,11 @@ class ObbTree {
   /// triangles per leaf. `margin` (>= 0, scene units) is added to every half
   /// extent, on top of a rounding bound computed here, so that the stored box
   /// provably contains the corners despite rounding in the fit.
+  /// `ids` (optional, same size as `triangles`): the primitive id stored for
+  /// each input triangle (default: its position in `triangles`).
   /// An empty input gives an empty tree (no nodes).
-  void build(const std::vector<Corners>& triangles, int leaf_size = 1, double margin = 0);
+  void build(const std::vector<Corners>& triangles, int leaf_size = 1, double margin = 0,
+             const std::vector<std::int32_t>* ids = nullptr);
 
   bool empty() const { return nodes_.empty(); }
   const std::vector<ObbNode>& nodes() const { return nodes_; }

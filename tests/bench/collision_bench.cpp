@@ -2,7 +2,9 @@
 // (OBBRSS) and CGAL's stock Rigid_triangle_mesh_collision_detection, on the
 // same random poses (uniform positions in the problem's volume, uniform
 // rotations, seed 1): alpha-1.5 and cubicles from ../shared, and a generated
-// scene (two tori) that needs no data.
+// scene (two tori) that needs no data. "<problem>-path" instead uses 2000
+// poses along OMPL.app's shipped solution path (narrow passages: mostly
+// free, close to contact).
 //
 //   build/tests/rrrt_microbench --benchmark_filter=Collision
 //
@@ -10,6 +12,7 @@
 // one run (thread CPU time) and reports cgal_us and fcl_us per query and
 // their ratio (cgal / fcl), the fraction of poses in collision for each,
 // and the number of poses (of 2000) on which they disagree.
+#include "datasets/path_file.h"
 #include "datasets/problem_file.h"
 #include "datasets/problem_scene.h"
 #include "geometry/cgal/reference_collision.h"
@@ -18,6 +21,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <ctime>
 #include <filesystem>
 #include <map>
@@ -61,6 +65,26 @@ void load_problem(BenchProblem& out, const std::string& cfg) {
   out.poses = random_poses(problem.bounds, 1);
 }
 
+// Poses along OMPL.app's shipped solution path (piecewise lerp + slerp):
+// a narrow-passage workload, mostly free and close to contact.
+void load_path_problem(BenchProblem& out, const std::string& base) {
+  const std::string cfg = base + ".cfg", path_file = base + ".path";
+  if (!std::filesystem::exists(cfg) || !std::filesystem::exists(path_file)) {
+    out.error = "shared data not found: " + path_file;
+    return;
+  }
+  out.scene = rrrt::datasets::load_scene(rrrt::datasets::read_problem(cfg));
+  const std::vector<Pose> way = rrrt::datasets::read_path(path_file);
+  for (int i = 0; i < kPoses; ++i) {
+    const double s = static_cast<double>(i) * static_cast<double>(way.size() - 1) / kPoses;
+    const auto k = static_cast<std::size_t>(s);
+    const double f = s - static_cast<double>(k);
+    const Pose& a = way[k];
+    const Pose& b = way[std::min(k + 1, way.size() - 1)];
+    out.poses.emplace_back((1 - f) * a.translation + f * b.translation, a.rotation.slerp(f, b.rotation));
+  }
+}
+
 BenchProblem& problem(const std::string& name) {
   static std::map<std::string, BenchProblem> cache;
   auto it = cache.find(name);
@@ -74,6 +98,8 @@ BenchProblem& problem(const std::string& name) {
       b.min = Eigen::Vector3d::Constant(-1.5);
       b.max = Eigen::Vector3d::Constant(1.5);
       p.poses = random_poses(b, 1);
+    } else if (name.size() > 5 && name.compare(name.size() - 5, 5, "-path") == 0) {
+      load_path_problem(p, std::string(RRRT_OMPLAPP_DIR) + "/" + name.substr(0, name.size() - 5));
     } else {
       load_problem(p, std::string(RRRT_OMPLAPP_DIR) + "/" + name + ".cfg");
     }
@@ -181,7 +207,7 @@ void BM_CollisionRatio(benchmark::State& state, const std::string& name) {
 }
 
 const bool registered = [] {
-  for (const std::string name : {"alpha-1.5", "cubicles", "tori"}) {
+  for (const std::string name : {"alpha-1.5", "cubicles", "tori", "alpha-1.5-path", "cubicles-path"}) {
     for (const std::string which : {"cgal", "fcl"})
       benchmark::RegisterBenchmark(("BM_Collision/" + name + "/" + which).c_str(), BM_Collision, name, which);
     benchmark::RegisterBenchmark(("BM_CollisionStockCgal/" + name).c_str(), BM_CollisionStockCgal, name);

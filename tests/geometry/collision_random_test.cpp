@@ -35,6 +35,23 @@ TEST(ExactCollisionRandom, TreeMatchesBruteForceOnRandomSoups) {
     scene.robot = rrrt::test::random_soup(rng, 25, 1.0);
     scene.obstacles.push_back(rrrt::test::random_soup(rng, 40, 2.0));
     scene.obstacles.push_back(rrrt::test::random_soup(rng, 15, 1.0));
+    // Duplicates (same and flipped orientation, own vertex copies) are
+    // grouped in the trees: every member pair must still be reported.
+    for (TriangleMesh* m : {&scene.robot, &scene.obstacles[0]}) {
+      const std::size_t n = m->triangles.size();
+      for (std::size_t f = 0; f < n; f += 3) {
+        const int base = static_cast<int>(m->vertices.size());
+        for (int k = 0; k < 3; ++k) {
+          const Eigen::Vector3d p = m->corner(f, k);
+          m->vertices.push_back(p);
+        }
+        if (f % 2) {
+          m->triangles.push_back({base, base + 2, base + 1});
+        } else {
+          m->triangles.push_back({base, base + 1, base + 2});
+        }
+      }
+    }
     CgalBackend backend(scene);
     CollisionRequest all;
     all.first_hit_only = false;
