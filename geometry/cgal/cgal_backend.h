@@ -40,6 +40,12 @@ struct ExactScene;
 /// shell is oriented opposite to the outer one. A query whose every ray
 /// is degenerate reports QueryStatus::Undecided (never free).
 ///
+/// Speed: robot vertices, node boxes and triangle shapes are posed lazily,
+/// only where the walk reaches them; triangles with identical corner
+/// coordinates (double-sided soups) share one tree leaf, and a hit on it is
+/// reported for every member. About 2-3x faster than FCL's OBBRSS on the
+/// OMPL.app problems (tests/bench/collision_bench.cpp).
+///
 /// Thread safety: queries are const and may run concurrently; per-query
 /// scratch is thread-local. Counters are atomics.
 class CgalBackend final : public CollisionBackend {
