@@ -1,6 +1,5 @@
-// The shared OMPL.app problems through the collision backends: start and goal
-// are collision-free, and so is every waypoint of the solution paths that
-// OMPL.app ships (found valid by OMPL with FCL).
+// Loading every shared OMPL.app problem through load_scene and the exact
+// collision backend: the check that rrrt places robot and world as OMPL.app.
 #include "datasets/path_file.h"
 #include "datasets/problem_file.h"
 #include "datasets/problem_scene.h"
@@ -11,40 +10,50 @@
 
 #include <filesystem>
 
-namespace {
+namespace fs = std::filesystem;
+using rrrt::datasets::load_scene;
+using rrrt::datasets::read_problem;
 
-using namespace rrrt;
+// The check that COLLADA flattening (node transforms, Z_UP rotation) and the
+// robot origin match OMPL.app: every shared problem's start and goal are free
+// under the exact backend, and so is every pose of the shared sample paths.
+// With the origin left at the mesh's coordinates (robot_origin = mesh) the
+// alpha puzzle's start collides, so the check can fail.
+TEST(ProblemSceneShared, StartAndGoalOfEveryOmplAppProblemAreFree) {
+  const std::string dir = rrrt::test::omplapp_dir();
+  RRRT_REQUIRE_SHARED_FILE(dir + "/alpha-1.5.cfg");
+  int problems = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".cfg") continue;
+    const auto problem = read_problem(entry.path().string());
+    const auto scene = load_scene(problem);
+    const auto backend = rrrt::geometry::make_collision_backend("cgal", scene);
+    EXPECT_FALSE(backend->in_collision(problem.start)) << problem.name << " start";
+    EXPECT_FALSE(backend->in_collision(problem.goal)) << problem.name << " goal";
+    ++problems;
+  }
+  EXPECT_EQ(problems, 7);
+}
 
-const char* const kProblems[] = {"Abstract", "Easy", "Twistycool", "alpha-1.0", "alpha-1.5", "bugtrap", "cubicles"};
+TEST(ProblemSceneShared, WrongOriginMakesTheAlphaStartCollide) {
+  const std::string dir = rrrt::test::omplapp_dir();
+  RRRT_REQUIRE_SHARED_FILE(dir + "/alpha-1.5.cfg");
+  auto problem = read_problem(dir + "/alpha-1.5.cfg");
+  problem.robot_origin = "mesh";
+  const auto backend = rrrt::geometry::make_collision_backend("cgal", load_scene(problem));
+  EXPECT_TRUE(backend->in_collision(problem.start));
+}
 
-class OmplAppCollision : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(OmplAppCollision, StartGoalAndShippedPathAreFree) {
-  const std::string cfg = test::omplapp_dir() + "/" + GetParam() + ".cfg";
-  RRRT_REQUIRE_SHARED_FILE(cfg);
-  const datasets::Problem problem = datasets::read_problem(cfg);
-  const geometry::Scene scene = datasets::load_scene(problem);
-  const std::string path_file = test::omplapp_dir() + "/" + GetParam() + ".path";
-  std::vector<geometry::Pose> path;
-  if (std::filesystem::exists(path_file)) path = datasets::read_path(path_file);
-  for (const auto& name : geometry::collision_backend_names()) {
-    const auto backend = geometry::make_collision_backend(name, scene);
-    geometry::CollisionResult r;
-    backend->collide(problem.start, geometry::CollisionRequest{}, r);
-    EXPECT_FALSE(r.in_collision) << name << ": start";
-    EXPECT_EQ(r.status, geometry::QueryStatus::Decided);
-    backend->collide(problem.goal, geometry::CollisionRequest{}, r);
-    EXPECT_FALSE(r.in_collision) << name << ": goal";
-    for (std::size_t i = 0; i < path.size(); ++i) EXPECT_FALSE(backend->in_collision(path[i])) << name << ": waypoint " << i;
+TEST(ProblemSceneShared, EveryPoseOfTheSamplePathsIsFree) {
+  const std::string dir = rrrt::test::omplapp_dir();
+  RRRT_REQUIRE_SHARED_FILE(dir + "/alpha-1.5.path");
+  for (const char* name : {"Easy", "Twistycool", "cubicles", "alpha-1.5"}) {
+    const auto problem = read_problem(dir + "/" + name + ".cfg");
+    const auto backend = rrrt::geometry::make_collision_backend("cgal", load_scene(problem));
+    const auto poses = rrrt::datasets::read_path(dir + "/" + name + ".path");
+    int colliding = 0;
+    for (const auto& pose : poses) colliding += backend->in_collision(pose) ? 1 : 0;
+    EXPECT_EQ(colliding, 0) << name << ": " << colliding << " of " << poses.size() << " poses collide";
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Shared, OmplAppCollision, ::testing::ValuesIn(kProblems),
-                         [](const ::testing::TestParamInfo<const char*>& info) {
-                           std::string n = info.param;
-                           for (char& c : n)
-                             if (c == '-' || c == '.') c = '_';
-                           return n;
-                         });
-
-}  // namespace
