@@ -11,7 +11,7 @@ void RetractionExtension::declare_parameters(ParameterSet& p) {
   p.declare_auto_real("contact_eps", "scene units", "contact query tolerance: feature pairs closer than this",
                       "max(2 x contact_tolerance, 2% of the robot's hull radius)", 0, 1e300);
   p.declare_auto_real("trust_region", "DISP (scene units)", "max step of a retraction candidate",
-                      "10% of the robot's hull radius", 0, 1e300);
+                      "50% of the robot's hull radius", 0, 1e300);
   p.declare_integer("candidates", "", "candidates per retraction iteration (random strategy)", 16, 1, 100000);
   p.declare_choice("candidate_strategy", "random: the paper's sampling; qp: deterministic projection", "random",
                    {"random", "qp"});
@@ -26,7 +26,7 @@ void RetractionExtension::setup(ParameterSet& p, const PlanningContext& context)
   const double radius = context.space->metric().radius();
   const double scale = radius > 0 ? radius : context.space->max_extent();
   if (p.is_auto("contact_eps")) p.resolve_auto("contact_eps", std::max(2 * p.real("contact_tolerance"), 0.02 * scale));
-  if (p.is_auto("trust_region")) p.resolve_auto("trust_region", 0.1 * scale);
+  if (p.is_auto("trust_region")) p.resolve_auto("trust_region", 0.5 * scale);
   if (p.is_auto("enhancement_radius")) p.resolve_auto("enhancement_radius", 2 * p.real("trust_region"));
   RetractionSettings s;
   s.max_iterations = static_cast<int>(p.integer("retraction_iterations"));

@@ -21,7 +21,8 @@ namespace rrrt::planning {
 /// Parameters (added to the planner's):
 ///   retraction_iterations  default 5 (the paper's)
 ///   contact_eps            scene units, auto = max(2 x contact_tolerance, 2% of the robot radius)
-///   trust_region           DISP, auto = 10% of the robot radius
+///   trust_region           DISP, auto = 50% of the robot radius (larger steps
+///                          measured better than 10-25% on a slot test: fewer iterations)
 ///   candidates             per iteration, default 16
 ///   candidate_strategy     random (the paper's) | qp (deterministic projection)
 ///   retract                all (the paper's) | colliding

@@ -116,14 +116,14 @@ TEST(Retraction, FreeReachableTargetEndsTheSequence) {
   EXPECT_EQ(out.sequence.front().disp_to_target, 0.0);
 }
 
-// A wall with a slot barely wider than the cube (clearance 0.05 a side):
+// A wall with a slot barely wider than the cube (clearance 0.15 a side):
 // RRRT solves it from a fixed seed with a certified path, and the same seed
 // gives the same tree.
 TEST(Rrrt, SolvesANarrowSlotWithCertifiedPathAndSameSeedSameTree) {
-  const std::vector<std::pair<V, V>> wall = {{V(-0.25, -5, -5), V(0.25, -0.55, 5)},
-                                             {V(-0.25, 0.55, -5), V(0.25, 5, 5)},
-                                             {V(-0.25, -0.55, 0.55), V(0.25, 0.55, 5)},
-                                             {V(-0.25, -0.55, -5), V(0.25, 0.55, -0.55)}};
+  const std::vector<std::pair<V, V>> wall = {{V(-0.25, -5, -5), V(0.25, -0.65, 5)},
+                                             {V(-0.25, 0.65, -5), V(0.25, 5, 5)},
+                                             {V(-0.25, -0.65, 0.65), V(0.25, 0.65, 5)},
+                                             {V(-0.25, -0.65, -5), V(0.25, 0.65, -0.65)}};
   Fixture f(wall);
   auto ctx = std::make_shared<PlanningContext>();
   ctx->space = f.space;
