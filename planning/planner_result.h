@@ -68,6 +68,10 @@ struct PlannerStatistics {
   std::uint64_t refuted_segments = 0;      ///< certification found a collision on the edge
   std::uint64_t uncertified_segments = 0;  ///< certification could not decide (grazing, step limit, no distance query)
 
+  double shortcut_time = 0;        ///< certified path shortcutting after the solution
+  std::uint64_t shortcut_attempts = 0;
+  std::uint64_t shortcuts_accepted = 0;
+
   std::size_t tree_size = 0;       ///< vertices, pruned ones included
   double path_length = 0;          ///< sum of DISP over the path's segments (0 without a path)
   std::size_t memory_bytes = 0;    ///< estimate of the planner's data at the end

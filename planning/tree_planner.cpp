@@ -2,6 +2,7 @@
 
 #include "geometry/input_error.h"
 #include "planning/interpolation.h"
+#include "planning/path_shortcut.h"
 
 #include <algorithm>
 #include <sstream>
@@ -123,6 +124,9 @@ TreePlanner::TreePlanner(std::string name, std::shared_ptr<const PlanningContext
                     100000, 1, 1000000000);
   p.declare_choice("nearest_neighbors", "nearest-neighbour structure (both exact under DISP)", "kdtree",
                    nearest_neighbor_names());
+  p.declare_integer("shortcut_attempts", "shortcuts",
+                    "certified random shortcuts applied to a found path (0: the path as the tree gives it)", 0, 0,
+                    1000000);
   strategy_->declare_parameters(p);
   ctx_ = std::make_unique<Context>(*this);
   result_.planner = name_;
@@ -156,6 +160,7 @@ void TreePlanner::setup() {
     throw InputError("parameter certify_min_clearance: must be positive and finite, got " +
                      p.text("certify_min_clearance"));
   local.certify_max_steps = static_cast<std::uint64_t>(p.integer("certify_max_steps"));
+  shortcut_attempts_ = static_cast<std::size_t>(p.integer("shortcut_attempts"));
   strategy_->setup(p, *context_);
 
   // Fresh run state.
@@ -313,6 +318,14 @@ bool TreePlanner::try_goal(std::size_t goal_vertex) {
     return false;
   }
   stats_.certification_time += seconds_since(t0);
+  if (shortcut_attempts_ > 0) {
+    const auto t1 = Clock::now();
+    ShortcutStats st;
+    poses = shortcut_path(std::move(poses), *local_, *rng_, shortcut_attempts_, &st, termination_, &progress_now);
+    stats_.shortcut_time += seconds_since(t1);
+    stats_.shortcut_attempts += st.attempts;
+    stats_.shortcuts_accepted += st.accepted;
+  }
   solution_ = poses;
   return true;
 }

@@ -34,6 +34,8 @@ namespace rrrt::planning {
 ///   certify_min_clearance  scene units, default auto = 1e-7 x robot radius
 ///   certify_max_steps   distance queries per certified motion, default 100000
 ///   nearest_neighbors   kdtree (default) | brute
+///   shortcut_attempts   certified random shortcuts applied to the solution,
+///                       default 0 (the paper reports unshortened paths)
 /// Start and goal: outside the bounds or in collision gives InvalidStart /
 /// InvalidGoal from solve() (and result().message says which check failed).
 class TreePlanner : public Planner {
@@ -76,6 +78,7 @@ class TreePlanner : public Planner {
   bool is_setup_ = false;
   double goal_bias_ = 0.05;
   double range_ = 0;
+  std::size_t shortcut_attempts_ = 0;
 
   // Run state (dropped by clear()).
   PlannerStatistics stats_;

@@ -168,17 +168,20 @@ TEST(BasicRrt, CoarseResolutionEdgesThroughThinPlatesAreRepaired) {
   BasicRrt p(ctx, query(), 11);
   p.parameters().set("resolution", "2");
   const PlannerStatus s = p.solve(Termination::iterations(20000));
-  if (s == PlannerStatus::ExactSolution) {
+  // Fixed seed: the run meets edges through plates and repairs them.
+  EXPECT_GT(p.result().stats.refuted_segments, 0u);
+  bool pruned = false;
+  for (const auto& v : p.result().tree) pruned = pruned || v.pruned;
+  EXPECT_TRUE(pruned);
+  ASSERT_EQ(s, PlannerStatus::ExactSolution);
+  {
     EXPECT_TRUE(p.result().path_certified);
     PlannerStatistics stats;
     MeteredBackend meter(*backend, stats);
     LocalPlanner lp(*ctx->space, meter, meter, LocalPlannerSettings{}, stats);
     for (std::size_t i = 1; i < p.result().path.size(); ++i)
       EXPECT_EQ(lp.certify(p.result().path[i - 1], p.result().path[i]).outcome, CertificationOutcome::Certified);
-  } else {
-    EXPECT_NE(s, PlannerStatus::ApproximateSolution);
   }
-  EXPECT_FALSE(s == PlannerStatus::ExactSolution && !p.result().path_certified);
 }
 
 TEST(BasicRrt, InvalidStartAndGoalAreNamed) {
@@ -243,6 +246,25 @@ TEST(TreePlanner, ExtensionStrategyIsAPlugIn) {
   EXPECT_EQ(p.solve(Termination::iterations(20000)), PlannerStatus::ExactSolution) << p.result().message;
   EXPECT_EQ(static_cast<std::uint64_t>(seen->calls), p.result().stats.iterations);
   EXPECT_EQ(p.name(), "three-way-rrt");
+}
+
+}  // namespace
+
+namespace {
+
+TEST(BasicRrt, ShortcuttingKeepsThePathCertifiedAndNoLonger) {
+  auto backend = std::make_shared<ToyBackend>(0.5, wall_with_hole());
+  const auto ctx = context_for(backend);
+  BasicRrt plain(ctx, query(), 21), shortened(ctx, query(), 21);
+  shortened.parameters().set("shortcut_attempts", "50");
+  ASSERT_EQ(plain.solve(Termination::iterations(20000)), PlannerStatus::ExactSolution);
+  ASSERT_EQ(shortened.solve(Termination::iterations(20000)), PlannerStatus::ExactSolution);
+  const PlannerResult& r = shortened.result();
+  EXPECT_LE(r.stats.path_length, plain.result().stats.path_length);
+  EXPECT_LE(r.path.size(), plain.result().path.size());
+  EXPECT_LE(r.stats.shortcut_attempts, 50u);
+  EXPECT_GT(r.stats.shortcuts_accepted, 0u);
+  expect_valid(r, *ctx);
 }
 
 }  // namespace
