@@ -75,6 +75,14 @@ std::vector<Eigen::Vector3d> referenced_vertices(const TriangleMesh& mesh) {
   return out;
 }
 
+// |m p + dt|^2 for p = (x, y, z): the one place DISP's per-vertex arithmetic is written.
+inline double displacement_sq(const Eigen::Matrix3d& m, const Eigen::Vector3d& dt, double x, double y, double z) {
+  const double dx = m(0, 0) * x + m(0, 1) * y + m(0, 2) * z + dt.x();
+  const double dy = m(1, 0) * x + m(1, 1) * y + m(1, 2) * z + dt.y();
+  const double dz = m(2, 0) * x + m(2, 1) * y + m(2, 2) * z + dt.z();
+  return dx * dx + dy * dy + dz * dz;
+}
+
 double sin_half_angle(const Pose& a, const Pose& b) {
   // |vec(q_a^* q_b)| = sin(theta / 2), accurate for small angles (unlike acos).
   const Eigen::Quaterniond r = a.rotation.conjugate() * b.rotation;
@@ -155,20 +163,14 @@ DispMetric::DispMetric(std::vector<Eigen::Vector3d> hull) : hull_(std::move(hull
 double DispMetric::distance(const Pose& a, const Pose& b) const {
   const Eigen::Matrix3d m = a.rotation.toRotationMatrix() - b.rotation.toRotationMatrix();
   const Eigen::Vector3d dt = a.translation - b.translation;
-  const double m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2);
-  const double m10 = m(1, 0), m11 = m(1, 1), m12 = m(1, 2);
-  const double m20 = m(2, 0), m21 = m(2, 1), m22 = m(2, 2);
   const double* xs = xs_.data();
   const double* ys = ys_.data();
   const double* zs = zs_.data();
   double best = 0;
   const std::size_t n = xs_.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = m00 * xs[i] + m01 * ys[i] + m02 * zs[i] + dt.x();
-    const double dy = m10 * xs[i] + m11 * ys[i] + m12 * zs[i] + dt.y();
-    const double dz = m20 * xs[i] + m21 * ys[i] + m22 * zs[i] + dt.z();
-    best = std::max(best, dx * dx + dy * dy + dz * dz);
-  }
+  // No early exit: the loop vectorizes. Same per-vertex arithmetic as
+  // distance_capped (displacement_sq), so both give the same bits.
+  for (std::size_t i = 0; i < n; ++i) best = std::max(best, displacement_sq(m, dt, xs[i], ys[i], zs[i]));
   return std::sqrt(best);
 }
 
@@ -181,10 +183,7 @@ double DispMetric::distance_capped(const Pose& a, const Pose& b, double cap) con
   double best = 0;
   const std::size_t n = xs_.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const double dx = m(0, 0) * xs_[i] + m(0, 1) * ys_[i] + m(0, 2) * zs_[i] + dt.x();
-    const double dy = m(1, 0) * xs_[i] + m(1, 1) * ys_[i] + m(1, 2) * zs_[i] + dt.y();
-    const double dz = m(2, 0) * xs_[i] + m(2, 1) * ys_[i] + m(2, 2) * zs_[i] + dt.z();
-    const double sq = dx * dx + dy * dy + dz * dz;
+    const double sq = displacement_sq(m, dt, xs_[i], ys_[i], zs_[i]);
     if (sq > cap2) return std::max(std::sqrt(sq), std::nextafter(cap, std::numeric_limits<double>::infinity()));
     best = std::max(best, sq);
   }

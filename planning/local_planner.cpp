@@ -91,10 +91,12 @@ bool LocalPlanner::check_motion(const geometry::Pose& a, const geometry::Pose& b
   const std::uint64_t n = intervals(a, b);
   // Breadth-first bisection of [0, n]: midpoints of ever finer halves.
   std::deque<std::pair<std::uint64_t, std::uint64_t>> open{{0, n}};
+  std::uint64_t checked = 0;
   while (!open.empty()) {
     const auto [lo, hi] = open.front();
     open.pop_front();
     if (hi - lo < 2) continue;
+    if (interrupted(++checked)) return false;
     const std::uint64_t mid = lo + (hi - lo) / 2;
     if (!valid_at(a, b, static_cast<double>(mid) / static_cast<double>(n))) return false;
     open.emplace_back(lo, mid);
@@ -112,6 +114,14 @@ ContactSearch LocalPlanner::find_contact(const geometry::Pose& a, const geometry
   bool hit = false;
   for (std::uint64_t k = 1; k <= n; ++k) {
     const double s = static_cast<double>(k) / static_cast<double>(n);
+    if (interrupted(k)) {
+      // Out of budget: report contact at the last configuration known valid.
+      out.collided = true;
+      out.s_free = static_cast<double>(k - 1) / static_cast<double>(n);
+      out.s_collision = s;
+      out.last_free = interpolate(a, b, out.s_free);
+      return out;
+    }
     ++out.checks;
     const bool ok = k == n ? is_valid(b) : valid_at(a, b, s);
     if (!ok) {

@@ -7,6 +7,7 @@
 #include "planning/termination.h"
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -70,6 +71,13 @@ class LocalPlanner {
                PlannerStatistics& stats);
 
   const LocalPlannerSettings& settings() const { return settings_; }
+
+  /// A check of the run's budget for long motions: check_motion and
+  /// find_contact call it every 256 configurations and, when it returns
+  /// true, stop early with a conservative answer (check_motion: not free;
+  /// find_contact: contact at the last configuration checked valid, no
+  /// bisection). Empty (the default): never interrupted.
+  void set_interrupt(std::function<bool()> interrupt) { interrupt_ = std::move(interrupt); }
   const Se3Space& space() const { return *space_; }
 
   /// In bounds and collision-free (a collision query only when in bounds).
@@ -115,6 +123,8 @@ class LocalPlanner {
   LocalPlannerSettings settings_;
   PlannerStatistics* stats_;
   double coordinate_scale_;  // for the certification's absolute rounding margin
+  std::function<bool()> interrupt_;
+  bool interrupted(std::uint64_t count) const { return interrupt_ && count % 256 == 255 && interrupt_(); }
 };
 
 }  // namespace rrrt::planning

@@ -114,6 +114,10 @@ Termination Termination::custom(std::function<bool()> fn, std::string descriptio
   return Termination(leaf(StopReason::Custom, std::move(description), [fn = std::move(fn)](const Progress&) { return fn(); }));
 }
 
+Termination Termination::watch(std::function<bool(const Progress&)> fn, std::string description) {
+  return Termination(leaf(StopReason::Custom, std::move(description), std::move(fn)));
+}
+
 bool Termination::operator()(const Progress& progress) const { return eval(*node_, progress); }
 
 StopReason Termination::reason(const Progress& progress) const { return why(*node_, progress); }

@@ -46,6 +46,9 @@ class Termination {
   static Termination memory_limit(std::size_t bytes);
   /// Fires when fn() returns true (e.g. an interrupt flag).
   static Termination custom(std::function<bool()> fn, std::string description);
+  /// Fires when fn(progress) returns true; also a hook that watches progress
+  /// (e.g. prints a progress line) and returns false.
+  static Termination watch(std::function<bool(const Progress&)> fn, std::string description);
 
   /// True when the planner should stop.
   bool operator()(const Progress& progress) const;

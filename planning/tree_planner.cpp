@@ -349,6 +349,7 @@ PlannerStatus TreePlanner::solve(const Termination& termination) {
   }
   StopReason reason = StopReason::None;
   termination_ = &termination;
+  local_->set_interrupt([this] { return termination_ != nullptr && (*termination_)(progress()); });
   while (solution_.empty()) {
     const Progress now = progress();
     if (termination(now)) {
@@ -368,6 +369,7 @@ PlannerStatus TreePlanner::solve(const Termination& termination) {
     }
   }
   termination_ = nullptr;
+  local_->set_interrupt({});
   stats_.total_time += seconds_since(t0);
   PlannerStatus status;
   if (!solution_.empty()) {
