@@ -164,6 +164,7 @@ Certification LocalPlanner::certify(const geometry::Pose& a, const geometry::Pos
   }
   if (!certifier_->capabilities().distance) {
     out.reason = "backend '" + certifier_->backend().name() + "' has no distance query";
+    out.unsupported = true;
     return out;
   }
   const double length = motion_length_bound(space_->metric(), a, b) * (1 + 1e-12);
@@ -192,6 +193,7 @@ Certification LocalPlanner::certify(const geometry::Pose& a, const geometry::Pos
     } catch (const std::logic_error& e) {
       out.s = s;
       out.reason = e.what();
+      out.unsupported = true;
       return out;
     }
     ++out.steps;
@@ -203,6 +205,7 @@ Certification LocalPlanner::certify(const geometry::Pose& a, const geometry::Pos
     if (result.guarantee == geometry::Guarantee::Approximate) {
       out.s = s;
       out.reason = "backend '" + certifier_->backend().name() + "' distance is approximate";
+      out.unsupported = true;
       return out;
     }
     const double d = result.distance;

@@ -55,6 +55,9 @@ struct Certification {
   double min_clearance = std::numeric_limits<double>::infinity();  ///< smallest distance seen (scene units)
   std::string reason;      ///< why not certified / where the collision is
   bool interrupted = false;  ///< NotCertified because the termination condition fired
+  /// NotCertified because the certifying backend cannot certify anything (no
+  /// distance query, or only an approximate one): no motion would pass.
+  bool unsupported = false;
 };
 
 /// The local planner of one run. Validity of a configuration = position in

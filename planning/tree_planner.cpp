@@ -178,6 +178,7 @@ void TreePlanner::setup() {
   failure_message_.clear();
   started_ = false;
   invalid_query_ = false;
+  cannot_certify_ = false;
   strategy_->clear();
   is_setup_ = true;
   result_ = PlannerResult{};
@@ -307,6 +308,12 @@ bool TreePlanner::try_goal(std::size_t goal_vertex) {
     o << "segment " << i << " of " << chain.size() - 1 << " (vertex " << chain[i - 1] << " -> " << chain[i]
       << ") " << (c.outcome == CertificationOutcome::Collision ? "collides" : "is not certified") << ": " << c.reason;
     failure_message_ = o.str();
+    if (c.unsupported) {
+      // No motion can be certified with this backend: keep the tree, stop.
+      ++stats_.uncertified_segments;
+      cannot_certify_ = true;
+      return false;
+    }
     if (c.interrupted) {
       // Out of time: keep the edge; a later solve() checks this goal again.
       pending_goals_.insert(pending_goals_.begin(), goal_vertex);
@@ -350,7 +357,7 @@ PlannerStatus TreePlanner::solve(const Termination& termination) {
   StopReason reason = StopReason::None;
   termination_ = &termination;
   local_->set_interrupt([this] { return termination_ != nullptr && (*termination_)(progress()); });
-  while (solution_.empty()) {
+  while (solution_.empty() && !cannot_certify_) {
     const Progress now = progress();
     if (termination(now)) {
       reason = termination.reason(now);
@@ -361,7 +368,7 @@ PlannerStatus TreePlanner::solve(const Termination& termination) {
     const bool goal_sample = rng_->bernoulli(goal_bias_);
     const geometry::Pose q_r = goal_sample ? query_.goal : context_->space->sample_uniform(*rng_);
     strategy_->extend(q_r, goal_sample, *ctx_);
-    while (!pending_goals_.empty() && solution_.empty()) {
+    while (!pending_goals_.empty() && solution_.empty() && !cannot_certify_) {
       const std::size_t g = pending_goals_.front();
       pending_goals_.erase(pending_goals_.begin());
       if (vertices_[g].pruned) continue;

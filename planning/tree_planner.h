@@ -21,7 +21,9 @@ namespace rrrt::planning {
 /// a graze certification cannot pass) prunes its child's subtree from the
 /// search and the loop goes on, so a path is reported as ExactSolution only
 /// when every segment is certified. When the budget ends with only failed
-/// paths, the status is SolvedNotCertified with the last such path.
+/// paths, the status is SolvedNotCertified with the last such path; it ends
+/// at once with that status when the certifying backend cannot certify at
+/// all (no exact distance query), since planning on could not change that.
 ///
 /// Parameters (declared in the constructor; the strategy adds its own):
 ///   goal_bias           probability, default 0.05 (OMPL's)
@@ -93,6 +95,7 @@ class TreePlanner : public Planner {
   std::string failure_message_;
   bool started_ = false;
   bool invalid_query_ = false;
+  bool cannot_certify_ = false;
   PlannerStatus query_status_ = PlannerStatus::Timeout;
   std::chrono::steady_clock::time_point run_start_{};
   const Termination* termination_ = nullptr;

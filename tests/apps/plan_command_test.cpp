@@ -1,0 +1,195 @@
+// `rrrt plan` end to end on a tiny generated problem (OBJ meshes written here).
+#include "geometry/collision_backend.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+CliRun run_rrrt(const std::string& args) {
+  CliRun r;
+  const std::string cmd = std::string(RRRT_EXE) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buffer{};
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  return r;
+}
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Appends an axis-aligned box (12 triangles, closed) to an OBJ text.
+void add_box(std::ostringstream& obj, int& base, double x0, double y0, double z0, double x1, double y1, double z1) {
+  for (int i = 0; i < 8; ++i)
+    obj << "v " << (i & 1 ? x1 : x0) << ' ' << (i & 2 ? y1 : y0) << ' ' << (i & 4 ? z1 : z0) << "\n";
+  const int f[12][3] = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                        {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  for (const auto& t : f) obj << "f " << base + t[0] + 1 << ' ' << base + t[1] + 1 << ' ' << base + t[2] + 1 << "\n";
+  base += 8;
+}
+
+class PlanCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("rrrt_plan_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    std::ostringstream robot, world;
+    int rb = 0, wb = 0;
+    add_box(robot, rb, -0.4, -0.4, -0.4, 0.4, 0.4, 0.4);
+    // A wall at x in [-0.25, 0.25] with a square hole y in [1.5, 3.5], z in [-1, 1].
+    add_box(world, wb, -0.25, -4, -4, 0.25, 1.5, 4);
+    add_box(world, wb, -0.25, 3.5, -4, 0.25, 4, 4);
+    add_box(world, wb, -0.25, 1.5, 1, 0.25, 3.5, 4);
+    add_box(world, wb, -0.25, 1.5, -4, 0.25, 3.5, -1);
+    std::ofstream(dir_ / "robot.obj") << robot.str();
+    std::ofstream(dir_ / "world.obj") << world.str();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string cfg(const std::string& start = "-3 -2 0", const std::string& goal = "3 -2 0",
+                  const std::string& min = "-4 -4 -4", const std::string& extra = "") {
+    auto xyz = [](const std::string& prefix, const std::string& v) {
+      std::istringstream in(v);
+      std::string x, y, z;
+      in >> x >> y >> z;
+      return prefix + ".x = " + x + "\n" + prefix + ".y = " + y + "\n" + prefix + ".z = " + z + "\n";
+    };
+    // One file per call: a test may build several before running them.
+    const fs::path p = dir_ / ("tiny" + std::to_string(files_++) + ".cfg");
+    std::ofstream(p) << "[problem]\nname = tiny\nrobot = robot.obj\nworld = world.obj\n"
+                     << xyz("start", start) << "start.theta = 0\nstart.axis.x = 1\nstart.axis.y = 0\nstart.axis.z = 0\n"
+                     << xyz("goal", goal) << "goal.theta = 0\ngoal.axis.x = 1\ngoal.axis.y = 0\ngoal.axis.z = 0\n"
+                     << xyz("volume.min", min) << xyz("volume.max", "4 4 4") << "\n[benchmark]\ntime_limit = 30\n"
+                     << "\n[rrrt]\nrobot_origin = mesh\n"
+                     << extra;
+    return p.string();
+  }
+  fs::path dir_;
+  int files_ = 0;
+};
+
+// Whether the exact backend can certify (its distance query).
+bool exact_backend_has_distance() {
+  rrrt::geometry::Scene scene;
+  scene.robot.vertices = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)};
+  scene.robot.triangles = {{0, 1, 2}};
+  return rrrt::geometry::make_collision_backend("cgal", scene)->capabilities().distance;
+}
+
+TEST_F(PlanCommand, SolvesWritesOutputsAndIsDeterministic) {
+  const std::string c = cfg();
+  if (!exact_backend_has_distance()) {
+    // Nothing can be certified: the planner stops at its first path, unsolved.
+    const CliRun r = run_rrrt("plan " + c + " --seed 5");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("NOT certified"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("has no distance query"), std::string::npos) << r.output;
+    return;
+  }
+  std::vector<std::string> paths, trees;
+  for (int k = 0; k < 2; ++k) {
+    const fs::path path = dir_ / ("p" + std::to_string(k) + ".path");
+    const fs::path tree = dir_ / ("t" + std::to_string(k) + ".tree");
+    const fs::path stats = dir_ / ("s" + std::to_string(k) + ".json");
+    const CliRun r = run_rrrt("plan " + c + " --planner rrt --seed 5 --path-out " + path.string() + " --tree-out " +
+                      tree.string() + " --stats-json " + stats.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("rrt on tiny (seed 5): solved in"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("certified"), std::string::npos) << r.output;
+    const std::string json = read_all(stats);
+    EXPECT_NE(json.find("\"solved\": true"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"certified\": true"), std::string::npos);
+    EXPECT_NE(json.find("\"resolution\": \"0.08\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"collision_queries\""), std::string::npos);
+    paths.push_back(read_all(path));
+    // Drop the time column (4th) of the tree file; the rest must match.
+    std::istringstream in(read_all(tree));
+    std::string line, stripped;
+    while (std::getline(in, line)) {
+      std::istringstream fields(line);
+      std::string f;
+      int i = 0;
+      while (std::getline(fields, f, ',')) {
+        if (i++ != 3) stripped += f + ",";
+      }
+      stripped += "\n";
+    }
+    trees.push_back(stripped);
+  }
+  EXPECT_EQ(paths[0], paths[1]);
+  EXPECT_EQ(trees[0], trees[1]);
+  EXPECT_EQ(paths[0].substr(0, paths[0].find('\n')), "-3 -2 0 0 0 0 1");
+  EXPECT_GT(std::count(trees[0].begin(), trees[0].end(), '\n'), 3);
+}
+
+TEST_F(PlanCommand, NotSolvedInTimeExitsOne) {
+  const CliRun r = run_rrrt("plan " + cfg() + " --time-limit 1e-9 --quiet");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(r.output.empty()) << r.output;  // --quiet
+  const CliRun s = run_rrrt("plan " + cfg() + " --time-limit 1e-9");
+  EXPECT_EQ(s.exit_code, 1);
+  EXPECT_NE(s.output.find("not solved (timeout)"), std::string::npos) << s.output;
+}
+
+TEST_F(PlanCommand, BadInputsExitTwoWithAClearMessage) {
+  struct Case {
+    std::string args;
+    std::string needle;
+  };
+  const std::vector<Case> cases = {
+      {"plan " + cfg("0 0 0"), "start is in collision (robot triangle"},
+      {"plan " + cfg("-3 -2 0", "0 2.5 3.5"), "goal is in collision"},
+      {"plan " + cfg("-3 -2 0", "5 -2 0"), "goal position (5, -2, 0) is outside the position bounds"},
+      {"plan " + cfg("-3 -2 0", "3 -2 0", "4 -4 -4"), "degenerate position bounds: volume.min.x"},
+      {"plan " + cfg() + " --time-limit 0", "--time-limit: 0 is not a positive number"},
+      {"plan " + cfg() + " --time-limit -3", "--time-limit"},
+      {"plan " + cfg() + " --planner prm", "unknown planner 'prm' (known: rrt"},
+      {"plan " + cfg() + " --goal-bias 2", "parameter goal_bias: 2 is out of range"},
+      {"plan " + cfg() + " --param nonsense=1", "unknown parameter 'nonsense'"},
+      {"plan " + cfg() + " --param range", "not NAME=VALUE"},
+      {"plan " + cfg() + " --backend octree", "octree"},
+      {"plan " + (dir_ / "missing.cfg").string(), "missing.cfg"},
+      {"plan " + cfg() + " --tree-out " + (dir_ / "no" / "such" / "dir.tree").string(), "dir.tree"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = run_rrrt(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.needle), std::string::npos) << c.args << "\n" << r.output;
+  }
+}
+
+TEST_F(PlanCommand, ListsParameters) {
+  const CliRun r = run_rrrt("plan " + cfg() + " --list-params");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("goal_bias = 0.05 (probability) in [0, 1]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("resolution = auto"), std::string::npos);
+}
+
+}  // namespace
