@@ -101,10 +101,10 @@ render::TreeDrawing tree_drawing(const PlannerResult& r) {
   return d;
 }
 
-nlohmann::json stats_json(const PlannerResult& r, const std::string& problem, const std::string& backend,
+nlohmann::ordered_json stats_json(const PlannerResult& r, const std::string& problem, const std::string& backend,
                           const std::string& certifier, double time_limit) {
   const auto& s = r.stats;
-  nlohmann::json j;
+  nlohmann::ordered_json j;
   j["problem"] = problem;
   j["planner"] = r.planner;
   j["seed"] = r.seed;
@@ -140,10 +140,10 @@ nlohmann::json stats_json(const PlannerResult& r, const std::string& problem, co
   j["shortcut_time"] = s.shortcut_time;
   j["shortcuts_accepted"] = s.shortcuts_accepted;
   j["memory_bytes"] = s.memory_bytes;
-  nlohmann::json settings = nlohmann::json::object();
+  nlohmann::ordered_json settings = nlohmann::ordered_json::object();
   for (const auto& setting : r.settings) settings[setting.name] = setting.value;
   j["settings"] = settings;
-  nlohmann::json units = nlohmann::json::object();
+  nlohmann::ordered_json units = nlohmann::ordered_json::object();
   for (const auto& setting : r.settings)
     if (!setting.note.empty()) units[setting.name] = setting.note;
   j["settings_notes"] = units;
