@@ -21,7 +21,9 @@ namespace rrrt::planning {
 /// a graze certification cannot pass) prunes its child's subtree from the
 /// search and the loop goes on, so a path is reported as ExactSolution only
 /// when every segment is certified. When the budget ends with only failed
-/// paths, the status is SolvedNotCertified with the last such path.
+/// paths, the status is SolvedNotCertified with the last such path; it ends
+/// at once with that status when the certifying backend cannot certify at
+/// all (no exact distance query), since planning on could not change that.
 ///
 /// Parameters (declared in the constructor; the strategy adds its own):
 ///   goal_bias           probability, default 0.05 (OMPL's)
@@ -34,6 +36,8 @@ namespace rrrt::planning {
 ///   certify_min_clearance  scene units, default auto = 1e-7 x robot radius
 ///   certify_max_steps   distance queries per certified motion, default 100000
 ///   nearest_neighbors   kdtree (default) | brute
+///   shortcut_attempts   certified random shortcuts applied to the solution,
+///                       default 0 (the paper reports unshortened paths)
 /// Start and goal: outside the bounds or in collision gives InvalidStart /
 /// InvalidGoal from solve() (and result().message says which check failed).
 class TreePlanner : public Planner {
@@ -76,6 +80,7 @@ class TreePlanner : public Planner {
   bool is_setup_ = false;
   double goal_bias_ = 0.05;
   double range_ = 0;
+  std::size_t shortcut_attempts_ = 0;
 
   // Run state (dropped by clear()).
   PlannerStatistics stats_;
@@ -90,6 +95,7 @@ class TreePlanner : public Planner {
   std::string failure_message_;
   bool started_ = false;
   bool invalid_query_ = false;
+  bool cannot_certify_ = false;
   PlannerStatus query_status_ = PlannerStatus::Timeout;
   std::chrono::steady_clock::time_point run_start_{};
   const Termination* termination_ = nullptr;
