@@ -2,13 +2,15 @@
 
 #include "geometry/cgal/exact_collision.h"
 #include "geometry/cgal/exact_proximity.h"
+#include "geometry/cgal/proximity_scene.h"
 #include "geometry/cgal/exact_scene.h"
 
 #include <chrono>
 
 namespace rrrt::geometry {
 
-CgalBackend::CgalBackend(const Scene& scene) : scene_(cgal::ExactScene::build(scene)) {}
+CgalBackend::CgalBackend(const Scene& scene)
+    : scene_(cgal::ExactScene::build(scene)), proximity_(cgal::ProximityScene::build(*scene_)) {}
 
 CgalBackend::~CgalBackend() = default;
 
@@ -35,7 +37,7 @@ void CgalBackend::distance(const Pose& robot_pose, const DistanceRequest& reques
   const auto start = std::chrono::steady_clock::now();
   const cgal::RigidMap map = cgal::RigidMap::from_pose(robot_pose);
   cgal::PosedRobot robot(scene_->robot, map);
-  cgal::exact_distance(*scene_, robot, scene_->margin(map.t), request, result);
+  cgal::exact_distance(*scene_, *proximity_, robot, scene_->margin(map.t), request, result);
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start);
   counters_.distance_queries.fetch_add(1, std::memory_order_relaxed);
   counters_.distance_ns.fetch_add(static_cast<std::uint64_t>(ns.count()), std::memory_order_relaxed);
@@ -45,7 +47,7 @@ void CgalBackend::contacts(const Pose& robot_pose, const ContactRequest& request
   const auto start = std::chrono::steady_clock::now();
   const cgal::RigidMap map = cgal::RigidMap::from_pose(robot_pose);
   cgal::PosedRobot robot(scene_->robot, map);
-  cgal::exact_contacts(*scene_, robot, scene_->margin(map.t), request, result);
+  cgal::exact_contacts(*scene_, *proximity_, robot, scene_->margin(map.t), request, result);
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start);
   counters_.contact_queries.fetch_add(1, std::memory_order_relaxed);
   counters_.contact_ns.fetch_add(static_cast<std::uint64_t>(ns.count()), std::memory_order_relaxed);

@@ -10,6 +10,7 @@ namespace rrrt::geometry {
 
 namespace cgal {
 struct ExactScene;
+struct ProximityScene;
 }
 
 /// Exact collision queries on triangle soups.
@@ -63,6 +64,7 @@ class CgalBackend final : public CollisionBackend {
 
  private:
   std::shared_ptr<const cgal::ExactScene> scene_;
+  std::shared_ptr<const cgal::ProximityScene> proximity_;  ///< trees for distance and contacts
 };
 
 /// make_collision_backend("cgal", scene).

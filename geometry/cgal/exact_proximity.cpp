@@ -41,28 +41,31 @@ TrianglePair pair_of(const ExactScene& scene, std::int32_t rt, std::int32_t ot) 
   return p;
 }
 
-/// Shrinking-ball distance traits: best-first, prune by box distance.
+/// Shrinking-ball distance traits: nearer pairs first, prune by box distance.
 struct DistanceTraits {
   static constexpr bool kOrdered = true;
   const ExactScene& scene;
+  const ProximityScene& prox;
   PosedRobot& robot;
+  PosedProximityBoxes& boxes;
   double margin;
-  double best_sq;  // squared distance of the best pair so far (or the cap)
+  double best_sq;  // squared distance of the best pair so far (or of the cap)
   bool found = false;
   ClosestPoints best;
   std::int32_t best_r = -1, best_o = -1;
 
-  double bound(std::int32_t r, std::int32_t o) {
-    return obb_distance_lower_bound(scene.obstacles.tree.node(o).box, robot.box(r), margin);
+  double priority(std::int32_t r, std::int32_t o) {
+    return obb_distance_lower_bound(prox.obstacle_tree.node(o).box, boxes.box(r), margin);
   }
-  double priority(std::int32_t r, std::int32_t o) { return bound(r, o); }
   bool overlap(std::int32_t r, std::int32_t o) {
-    const double b = bound(r, o);
+    const double b = priority(r, o);
     return b * b < best_sq;
   }
-  bool leaf(std::int32_t rt, std::int32_t ot) {
-    const ClosestPoints c = closest_points_disjoint_triangles(corners_of(robot.shape(rt)),
-                                                              corners_of(scene.obstacles.shapes[static_cast<std::size_t>(ot)]));
+  bool leaf(std::int32_t rp, std::int32_t op) {
+    const std::int32_t rt = prox.robot_triangle[static_cast<std::size_t>(rp)];
+    const std::int32_t ot = prox.obstacle_triangle[static_cast<std::size_t>(op)];
+    const ClosestPoints c = closest_points_disjoint_triangles(
+        corners_of(robot.shape(rt)), corners_of(scene.obstacles.shapes[static_cast<std::size_t>(ot)]));
     if (c.squared_distance < best_sq) {
       best_sq = c.squared_distance;
       best = c;
@@ -77,42 +80,43 @@ struct DistanceTraits {
 /// Collects every leaf pair's feature pairs within eps.
 struct ContactTraits {
   const ExactScene& scene;
+  const ProximityScene& prox;
   PosedRobot& robot;
+  PosedProximityBoxes& boxes;
   double margin;
   double eps;
   std::vector<ContactPair>& out;
 
   bool overlap(std::int32_t r, std::int32_t o) {
-    return obb_distance_lower_bound(scene.obstacles.tree.node(o).box, robot.box(r), margin) <= eps;
+    return obb_distance_lower_bound(prox.obstacle_tree.node(o).box, boxes.box(r), margin) <= eps;
   }
-  bool leaf(std::int32_t rt, std::int32_t ot) {
+  bool leaf(std::int32_t rp, std::int32_t op) {
+    const std::int32_t rt = prox.robot_triangle[static_cast<std::size_t>(rp)];
+    const auto ot = static_cast<std::size_t>(prox.obstacle_triangle[static_cast<std::size_t>(op)]);
     const auto& t = robot.robot().triangles[static_cast<std::size_t>(rt)];
     const FeatureSet rf = make_feature_set({robot.vertex(t[0]), robot.vertex(t[1]), robot.vertex(t[2])}, t);
-    const auto o = static_cast<std::size_t>(ot);
-    const auto& ids = scene.obstacles.corners[o];
-    const auto& v = scene.obstacles.vertices[static_cast<std::size_t>(scene.obstacles.obstacle[o])];
-    const FeatureSet of = make_feature_set({to_point(v[static_cast<std::size_t>(ids[0])]), to_point(v[static_cast<std::size_t>(ids[1])]),
+    const auto& ids = scene.obstacles.corners[ot];
+    const auto& v = scene.obstacles.vertices[static_cast<std::size_t>(scene.obstacles.obstacle[ot])];
+    const FeatureSet of = make_feature_set({to_point(v[static_cast<std::size_t>(ids[0])]),
+                                            to_point(v[static_cast<std::size_t>(ids[1])]),
                                             to_point(v[static_cast<std::size_t>(ids[2])])},
                                            ids);
-    collect_contacts(rf, of, pair_of(scene, rt, ot), eps, out);
+    collect_contacts(rf, of, pair_of(scene, rt, static_cast<std::int32_t>(ot)), eps, out);
     return false;
   }
 };
 
 }  // namespace
 
-void exact_distance(const ExactScene& scene, PosedRobot& robot, double margin, const DistanceRequest& request,
-                    DistanceResult& result) {
+void exact_distance(const ExactScene& scene, const ProximityScene& prox, PosedRobot& robot, double margin,
+                    const DistanceRequest& request, DistanceResult& result) {
   result = DistanceResult{};
-  CollisionRequest creq;
-  creq.first_hit_only = true;
-  creq.max_pairs = 1;
-  creq.containment = true;
+  CollisionRequest creq;  // first hit, with containment
   CollisionResult cres;
   exact_collide(scene, robot, margin, creq, cres);
   if (cres.status == QueryStatus::Undecided) {
     result.status = QueryStatus::Undecided;
-    result.distance = 0;  // never "free" on an undecided containment test
+    result.distance = 0;  // an undecided containment test is never "free"
     return;
   }
   if (cres.in_collision) {
@@ -131,11 +135,13 @@ void exact_distance(const ExactScene& scene, PosedRobot& robot, double margin, c
     return;
   }
   const double cap = request.upper_bound;
-  DistanceTraits traits{scene, robot, margin, std::isfinite(cap) ? cap * cap : std::numeric_limits<double>::infinity()};
-  two_tree_walk(scene.robot.tree, scene.obstacles.tree, traits);
+  PosedProximityBoxes boxes(prox.robot_tree, robot.map());
+  DistanceTraits traits{scene, prox, robot, boxes, margin,
+                        cap < std::numeric_limits<double>::infinity() ? cap * cap : std::numeric_limits<double>::infinity()};
+  two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits);
   if (!traits.found) {
     // Nothing closer than the cap (or no obstacle triangle at all).
-    result.distance = std::isfinite(cap) ? cap : std::numeric_limits<double>::infinity();
+    result.distance = cap;
     result.guarantee = Guarantee::LowerBound;
     return;
   }
@@ -146,8 +152,8 @@ void exact_distance(const ExactScene& scene, PosedRobot& robot, double margin, c
   result.pair = pair_of(scene, traits.best_r, traits.best_o);
 }
 
-void exact_contacts(const ExactScene& scene, PosedRobot& robot, double margin, const ContactRequest& request,
-                    ContactResult& result) {
+void exact_contacts(const ExactScene& scene, const ProximityScene& prox, PosedRobot& robot, double margin,
+                    const ContactRequest& request, ContactResult& result) {
   result = ContactResult{};
   CollisionRequest creq;
   CollisionResult cres;
@@ -155,8 +161,9 @@ void exact_contacts(const ExactScene& scene, PosedRobot& robot, double margin, c
   result.in_collision = cres.in_collision || cres.status == QueryStatus::Undecided;
   result.status = cres.status;
   const double eps = std::max(0.0, request.eps);
-  ContactTraits traits{scene, robot, margin, eps, result.pairs};
-  two_tree_walk(scene.robot.tree, scene.obstacles.tree, traits);
+  PosedProximityBoxes boxes(prox.robot_tree, robot.map());
+  ContactTraits traits{scene, prox, robot, boxes, margin, eps, result.pairs};
+  two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits);
   result.truncated = finish_contacts(result.pairs, request.max_pairs);
 }
 

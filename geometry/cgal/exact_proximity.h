@@ -1,11 +1,13 @@
 #pragma once
 // The exact backend's distance and contact queries on a prepared scene.
 //
-// Internal to geometry/cgal/ (includes CGAL). Both walk the two OBB trees
-// with their own traversal traits (tree_walk.h) beside the collision
-// query's, and both run the exact collision query first, so that "touching"
-// means the same thing for all three.
+// Internal to geometry/cgal/ (includes CGAL). Both walk the proximity trees
+// (proximity_scene.h: the soups without repeated triangles) with their own
+// traversal traits beside the collision query's (tree_walk.h), and both run
+// the exact collision query first on the same posed robot, so "touching"
+// means the same thing for all three queries.
 #include "geometry/cgal/exact_scene.h"
+#include "geometry/cgal/proximity_scene.h"
 #include "geometry/collision_backend.h"
 
 namespace rrrt::geometry::cgal {
@@ -15,21 +17,23 @@ namespace rrrt::geometry::cgal {
 /// First the exact collision query (with containment): on collision the
 /// distance is exactly 0 (witnesses: the closest points of the first
 /// intersecting pair, approximately on the intersection; zero vectors for
-/// containment). Otherwise a best-first walk of the two trees, pruning box
-/// pairs whose distance lower bound (obb_distance_lower_bound) is not below
-/// the best distance found so far (or request.upper_bound), and computing
-/// the closest points of each surviving triangle pair in double
-/// (closest_points_disjoint_triangles, valid since the exact query proved
-/// every pair disjoint). The value is then correct to rounding (a few ulps
-/// of the coordinates' magnitude) and never 0: a gap that rounds to 0 is
-/// reported as the smallest positive double.
-void exact_distance(const ExactScene& scene, PosedRobot& robot, double margin, const DistanceRequest& request,
-                    DistanceResult& result);
+/// containment). Otherwise a depth-first walk of the two proximity trees,
+/// nearer child pair first, pruning box pairs whose distance lower bound
+/// (obb_distance_lower_bound) is not below the best distance so far (or
+/// request.upper_bound), and computing the closest points of each remaining
+/// triangle pair in double (closest_points_disjoint_triangles, valid since
+/// the exact query proved every pair disjoint). The value is then correct to
+/// rounding (a few ulps of the coordinates' magnitude) and never 0: a gap
+/// that rounds to 0 is reported as the smallest positive double.
+void exact_distance(const ExactScene& scene, const ProximityScene& prox, PosedRobot& robot, double margin,
+                    const DistanceRequest& request, DistanceResult& result);
 
 /// The contact query: every feature pair within request.eps (see
 /// contact_features.h), closest first, at most request.max_pairs; and the
-/// exact collision answer in result.in_collision.
-void exact_contacts(const ExactScene& scene, PosedRobot& robot, double margin, const ContactRequest& request,
-                    ContactResult& result);
+/// exact collision answer in result.in_collision. Repeated triangles take
+/// part once (their first copy: that copy's corner order defines the face
+/// orientation exact_side refers to).
+void exact_contacts(const ExactScene& scene, const ProximityScene& prox, PosedRobot& robot, double margin,
+                    const ContactRequest& request, ContactResult& result);
 
 }  // namespace rrrt::geometry::cgal

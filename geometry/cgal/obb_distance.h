@@ -15,10 +15,12 @@ namespace rrrt::geometry::cgal {
 /// A lower bound (scene units, >= 0) on the Euclidean distance between the
 /// point sets of boxes `a` and `b` (same frame): the largest of the gap of
 /// the two circumscribed balls and the gaps along the six face axes (any
-/// unit axis separating two sets by g proves their distance >= g), less
+/// unit axis separating two sets by g proves their distance >= g) and of the
+/// nine edge-cross axes (below), less
 /// `margin`, the rounding bound of the projections (rounding_margin()). 0
-/// when the boxes may touch. Skips the nine edge-cross axes of the overlap
-/// test: they need normalizing and rarely tighten a distance bound.
+/// when the boxes may touch. The nine edge-cross axes of the overlap test
+/// count too, divided by their length (skipped when nearly parallel axes
+/// make that length below 1e-3), with the rounding margin scaled alike.
 inline double obb_distance_lower_bound(const Obb& a, const Obb& b, double margin) {
   const Eigen::Vector3d d = b.center - a.center;
   double best = d.norm() - a.radius - b.radius;
@@ -28,6 +30,20 @@ inline double obb_distance_lower_bound(const Obb& a, const Obb& b, double margin
   const Eigen::Matrix3d ar = r.cwiseAbs();
   for (int i = 0; i < 3; ++i) best = std::max(best, std::abs(tt[i]) - a.half[i] - ar.row(i).dot(b.half));
   for (int j = 0; j < 3; ++j) best = std::max(best, std::abs(tt.dot(r.col(j))) - ar.col(j).dot(a.half) - b.half[j]);
+  // a_i x b_j, unnormalized as in the overlap test: divide by its length.
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const double len2 = 1.0 - r(i, j) * r(i, j);
+      if (!(len2 > 1e-6)) continue;  // nearly parallel axes: no useful bound
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double dist = std::abs(tt[i2] * r(i1, j) - tt[i1] * r(i2, j));
+      const double ra = a.half[i1] * ar(i2, j) + a.half[i2] * ar(i1, j);
+      const double rb = b.half[j1] * ar(i, j2) + b.half[j2] * ar(i, j1);
+      // The projections' rounding (<= margin) is divided by the axis length too.
+      best = std::max(best, (dist - ra - rb - margin) / std::sqrt(len2) + margin);
+    }
+  }
   return std::max(0.0, best - margin);
 }
 
