@@ -137,7 +137,8 @@ void exact_distance(const ExactScene& scene, const ProximityScene& prox, PosedRo
   const double cap = request.upper_bound;
   PosedProximityBoxes boxes(prox.robot_tree, robot.map());
   DistanceTraits traits{scene, prox, robot, boxes, margin,
-                        cap < std::numeric_limits<double>::infinity() ? cap * cap : std::numeric_limits<double>::infinity()};
+                        cap < std::numeric_limits<double>::infinity() ? cap * cap : std::numeric_limits<double>::infinity(),
+                        false, ClosestPoints{}, -1, -1};
   two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits);
   if (!traits.found) {
     // Nothing closer than the cap (or no obstacle triangle at all).

@@ -91,10 +91,14 @@ TEST(DegenerateSuite, ExactBackendMatchesGroundTruth) {
     for (const auto& p : ct.pairs) {
       EXPECT_TRUE(p.normal.allFinite());
       EXPECT_TRUE(std::isfinite(p.separation));
-      if (!ct.in_collision) EXPECT_NE(p.exact_side, 0);
+      if (!ct.in_collision) {
+        EXPECT_NE(p.exact_side, 0);
+      }
     }
     // A free case within eps of contact has at least one certified pair.
-    if (!c.truth.in_collision && d < 1e-4) EXPECT_FALSE(ct.pairs.empty());
+    if (!c.truth.in_collision && d < 1e-4) {
+      EXPECT_FALSE(ct.pairs.empty());
+    }
   }
 }
 

@@ -279,7 +279,9 @@ TEST(Contacts, DegenerateTrianglesNeverGiveNaN) {
       EXPECT_GE(c.separation, 0);
       EXPECT_LE(c.separation, req.eps);
       EXPECT_TRUE(c.robot_point.allFinite() && c.obstacle_point.allFinite());
-      if (!r.in_collision) EXPECT_NE(c.exact_side, 0);
+      if (!r.in_collision) {
+        EXPECT_NE(c.exact_side, 0);
+      }
     }
     pairs += r.pairs.size();
   }
