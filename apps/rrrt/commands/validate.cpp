@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -93,6 +94,13 @@ std::string fmt(const char* format, double v) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, format, v);
   return buffer;
+}
+
+/// A distance for the tables; the smallest positive double is how the exact
+/// backend reports "free, but the gap rounds to 0 in double".
+std::string distance_text(double d) {
+  if (d == std::numeric_limits<double>::denorm_min()) return "<1 ulp (free)";
+  return fmt("%.3e", d);
 }
 
 std::string pad(std::string s, std::size_t width, bool right = false) {
@@ -271,14 +279,24 @@ int run_problem(const Args& args) {
   out << "(ratio = " << exact->name() << " time / " << fcl->name() << " time; collision over all poses)\n";
 
   if (!disagreements.empty()) {
-    out << "\ndisagreements (exact distance: the gap FCL missed for a false +, 0 for a false -):\n";
+    // How far from contact the disagreements are: the exact gap FCL missed
+    // (false +) and the separation FCL claimed where the exact answer is
+    // contact or overlap (false -).
+    double fp_max = 0, fn_max = 0;
+    for (const auto& d : disagreements) {
+      if (d.fcl && std::isfinite(d.exact_distance)) fp_max = std::max(fp_max, d.exact_distance);
+      if (!d.fcl && std::isfinite(d.fcl_distance)) fn_max = std::max(fn_max, d.fcl_distance);
+    }
+    out << "\nlargest exact gap behind an FCL false +: " << fmt("%.3e", fp_max)
+        << "; largest FCL distance behind an FCL false -: " << fmt("%.3e", fn_max) << "\n";
+    out << "disagreements (exact distance: the gap FCL missed for a false +, 0 for a false -):\n";
     out << pad("#", 7, true) << "  " << pad("set", 13) << pad("exact", 9) << pad("fcl", 9) << pad("exact distance", 16, true)
         << pad("fcl distance", 16, true) << "\n";
     const std::size_t shown = std::min<std::size_t>(disagreements.size(), 20);
     for (std::size_t k = 0; k < shown; ++k) {
       const auto& d = disagreements[k];
       out << pad(std::to_string(d.index), 7, true) << "  " << pad(d.set, 13) << pad(d.exact ? "collide" : "free", 9)
-          << pad(d.fcl ? "collide" : "free", 9) << pad(fmt("%.3e", d.exact_distance), 16, true)
+          << pad(d.fcl ? "collide" : "free", 9) << pad(distance_text(d.exact_distance), 16, true)
           << pad(fmt("%.3e", d.fcl_distance), 16, true) << "\n";
     }
     if (shown < disagreements.size()) out << "  ... " << disagreements.size() - shown << " more\n";
