@@ -54,9 +54,12 @@ std::vector<Twist> contact_space_candidates(const ContactSpaceQuery& q, const Co
   constraint_rows(q, s, a, b);
   const double r = std::max(q.hull_radius, 1e-12);
 
+  const PolyhedronProjection region(metric, a, b);
   std::vector<Twist> out;
   auto add_projection = [&](const Twist& z) {
-    const ProjectionResult p = project_onto_polyhedron(metric, z, a, b);
+    // At most 200 sweeps: a candidate that has not converged by then is
+    // dropped below unless it already satisfies the rows.
+    const ProjectionResult p = region.project(z, 200, 1e-9);
     if (p.x.allFinite() && p.max_violation <= 1e-9 * std::max(1.0, s.trust_region)) out.push_back(p.x);
   };
 

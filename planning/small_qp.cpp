@@ -7,27 +7,26 @@
 
 namespace rrrt::planning {
 
-ProjectionResult project_onto_polyhedron(const Eigen::MatrixXd& metric, const Eigen::VectorXd& z,
-                                         const Eigen::MatrixXd& a, const Eigen::VectorXd& b, int max_sweeps,
-                                         double tol) {
+PolyhedronProjection::PolyhedronProjection(const Eigen::MatrixXd& metric, const Eigen::MatrixXd& a,
+                                           const Eigen::VectorXd& b)
+    : a_(a), b_(b), s_(Eigen::LDLT<Eigen::MatrixXd>(metric).solve(a.transpose())), p_(a * s_) {}
+
+ProjectionResult PolyhedronProjection::project(const Eigen::VectorXd& z, int max_sweeps, double tol) const {
   ProjectionResult out;
-  const Eigen::LDLT<Eigen::MatrixXd> m(metric);
-  const Eigen::MatrixXd s = m.solve(a.transpose());  // M^-1 A^T, n x m
-  const Eigen::MatrixXd p = a * s;                   // m x m
-  const Eigen::VectorXd r = a * z - b;
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(a.rows());
-  Eigen::VectorXd p_lambda = Eigen::VectorXd::Zero(a.rows());
+  const Eigen::VectorXd r = a_ * z - b_;
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(a_.rows());
+  Eigen::VectorXd p_lambda = Eigen::VectorXd::Zero(a_.rows());
   out.converged = (r.array() >= 0).all();
   for (; !out.converged && out.sweeps < max_sweeps; ++out.sweeps) {
     double largest_step = 0;
     double largest_lambda = 0;
-    for (Eigen::Index i = 0; i < a.rows(); ++i) {
-      const double pii = p(i, i);
+    for (Eigen::Index i = 0; i < a_.rows(); ++i) {
+      const double pii = p_(i, i);
       if (!(pii > 0)) continue;  // a zero row: nothing to project
       const double updated = std::max(0.0, lambda[i] - (p_lambda[i] + r[i]) / pii);
       const double step = updated - lambda[i];
       if (step != 0) {
-        p_lambda += p.col(i) * step;
+        p_lambda += p_.col(i) * step;
         lambda[i] = updated;
       }
       largest_step = std::max(largest_step, std::abs(step));
@@ -35,9 +34,15 @@ ProjectionResult project_onto_polyhedron(const Eigen::MatrixXd& metric, const Ei
     }
     if (largest_step <= tol * std::max(1.0, largest_lambda)) out.converged = true;
   }
-  out.x = z + s * lambda;
-  out.max_violation = a.rows() ? (b - a * out.x).maxCoeff() : 0.0;
+  out.x = z + s_ * lambda;
+  out.max_violation = a_.rows() ? (b_ - a_ * out.x).maxCoeff() : 0.0;
   return out;
+}
+
+ProjectionResult project_onto_polyhedron(const Eigen::MatrixXd& metric, const Eigen::VectorXd& z,
+                                         const Eigen::MatrixXd& a, const Eigen::VectorXd& b, int max_sweeps,
+                                         double tol) {
+  return PolyhedronProjection(metric, a, b).project(z, max_sweeps, tol);
 }
 
 }  // namespace rrrt::planning

@@ -24,4 +24,19 @@ ProjectionResult project_onto_polyhedron(const Eigen::MatrixXd& metric, const Ei
                                          const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
                                          int max_sweeps = 500, double tol = 1e-10);
 
+/// The same projection for many points z onto one polyhedron: M^-1 A^T and
+/// P are factored once (the retraction projects every candidate onto the
+/// region of one contact query).
+class PolyhedronProjection {
+ public:
+  PolyhedronProjection(const Eigen::MatrixXd& metric, const Eigen::MatrixXd& a, const Eigen::VectorXd& b);
+  ProjectionResult project(const Eigen::VectorXd& z, int max_sweeps = 500, double tol = 1e-10) const;
+
+ private:
+  Eigen::MatrixXd a_;
+  Eigen::VectorXd b_;
+  Eigen::MatrixXd s_;  // M^-1 A^T
+  Eigen::MatrixXd p_;  // A M^-1 A^T
+};
+
 }  // namespace rrrt::planning
