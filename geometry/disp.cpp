@@ -229,6 +229,25 @@ DispMetric::Embedding DispMetric::embed(const Pose& q) const {
   return e;
 }
 
+std::vector<Eigen::Vector3d> DispMetric::anchors(std::size_t count) const {
+  std::vector<Eigen::Vector3d> out;
+  if (count == 0) return out;
+  std::vector<double> gap(hull_.size());
+  for (std::size_t i = 0; i < hull_.size(); ++i) gap[i] = (hull_[i] - center_).squaredNorm();
+  while (out.size() < std::min(count, hull_.size())) {
+    // The vertex farthest from the chosen set (from the centre for the first).
+    const std::size_t j = static_cast<std::size_t>(std::max_element(gap.begin(), gap.end()) - gap.begin());
+    if (!out.empty() && !(gap[j] > 0)) break;  // every vertex chosen
+    out.push_back(hull_[j]);
+    for (std::size_t i = 0; i < hull_.size(); ++i) {
+      const double d = (hull_[i] - hull_[j]).squaredNorm();
+      gap[i] = out.size() == 1 ? d : std::min(gap[i], d);
+    }
+    gap[j] = 0;
+  }
+  return out;
+}
+
 double disp_brute_force(const std::vector<Eigen::Vector3d>& points, const Pose& a, const Pose& b) {
   double best = 0;
   for (const auto& p : points) best = std::max(best, (a.apply(p) - b.apply(p)).squaredNorm());

@@ -105,6 +105,15 @@ class DispMetric {
   /// The weighted centroid c (body frame) used by embed().
   const Eigen::Vector3d& center() const { return center_; }
 
+  /// Up to `count` hull vertices spread over the hull (body frame): the
+  /// vertex farthest from center(), then repeatedly the vertex farthest from
+  /// those chosen (farthest-point sampling; ties to the lexicographically
+  /// first). DISP restricted to them is a lower bound that is exact for pure
+  /// translations: max_k |a(p_k) - b(p_k)| <= DISP(a, b), a maximum over a
+  /// subset of the same vertices. Nearest-neighbour search indexes the
+  /// anchors' world positions.
+  std::vector<Eigen::Vector3d> anchors(std::size_t count) const;
+
  private:
   explicit DispMetric(std::vector<Eigen::Vector3d> hull);
   double rms(const Eigen::Matrix3d& m, const Eigen::Vector3d& dt) const;

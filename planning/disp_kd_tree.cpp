@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <vector>
 #include <stdexcept>
 
 namespace rrrt::planning {
@@ -16,60 +17,87 @@ constexpr double kRel = 1e-12;
 
 }  // namespace
 
-/// One query: the query's embedding and the discard rule.
+/// One query: the anchors' positions at q and the discard rule, in squared
+/// distances (no square roots in the walk).
 class DispKdTree::Search {
  public:
-  Search(const geometry::DispMetric& metric, const geometry::Pose& q, double scale) {
-    const auto e = metric.embed(q);
-    double m = scale;
-    for (int k = 0; k < kDim; ++k) {
-      e_[static_cast<std::size_t>(k)] = e[static_cast<std::size_t>(k)];
-      m = std::max(m, std::abs(e[static_cast<std::size_t>(k)]));
-    }
+  Search(const DispKdTree& tree, const geometry::Pose& q) : dim_(tree.dim_) {
+    tree.anchor_coords(q, x_.data());
+    double m = tree.scale_;
+    for (std::size_t k = 0; k < dim_; ++k) m = std::max(m, std::abs(x_[k]));
     abs_margin_ = kRel * m;
   }
-  /// True when a lower bound lb of DISP proves DISP > bound.
-  bool discards(double lb, double bound) const { return lb * (1 - kRel) - abs_margin_ > bound; }
-  double point_distance(const double* p) const {
-    double s = 0;
-    for (int k = 0; k < kDim; ++k) {
-      const double d = p[k] - e_[static_cast<std::size_t>(k)];
-      s += d * d;
-    }
-    return std::sqrt(s);
+  /// Squared bound above which a squared lower bound proves DISP > bound:
+  /// lb (1 - rel) - abs > bound.
+  double threshold(double bound) const {
+    if (std::isinf(bound)) return kInf;
+    const double t = (bound + abs_margin_) / (1 - kRel);
+    return t * t;
   }
-  double box_distance(const Node& n) const {
-    double s = 0;
-    for (int k = 0; k < kDim; ++k) {
-      const double x = e_[static_cast<std::size_t>(k)];
-      const double lo = n.lo[static_cast<std::size_t>(k)], hi = n.hi[static_cast<std::size_t>(k)];
-      const double d = x < lo ? lo - x : (x > hi ? x - hi : 0.0);
-      s += d * d;
+  /// max over anchors of the squared distance to stored coordinates p; stops
+  /// (returning a value > limit) at the first anchor beyond `limit`.
+  double point_bound(const double* p, double limit) const {
+    double worst = 0;
+    for (std::size_t k = 0; k < dim_; k += 3) {
+      const double dx = p[k] - x_[k], dy = p[k + 1] - x_[k + 1], dz = p[k + 2] - x_[k + 2];
+      const double d = dx * dx + dy * dy + dz * dz;
+      if (d > limit) return d;
+      worst = std::max(worst, d);
     }
-    return std::sqrt(s);
+    return worst;
+  }
+  /// max over anchors of the squared distance to the box's 3-D slice.
+  double box_bound(const double* lo, const double* hi) const {
+    double worst = 0;
+    for (std::size_t k = 0; k < dim_; k += 3) {
+      double d = 0;
+      for (std::size_t j = k; j < k + 3; ++j) {
+        const double o = x_[j] < lo[j] ? lo[j] - x_[j] : (x_[j] > hi[j] ? x_[j] - hi[j] : 0.0);
+        d += o * o;
+      }
+      worst = std::max(worst, d);
+    }
+    return worst;
   }
 
  private:
-  std::array<double, kDim> e_{};
+  std::size_t dim_;
+  std::array<double, 3 * kMaxAnchors> x_{};
   double abs_margin_ = 0;
 };
 
-DispKdTree::DispKdTree(std::shared_ptr<const geometry::DispMetric> metric) : metric_(std::move(metric)) {
+DispKdTree::DispKdTree(std::shared_ptr<const geometry::DispMetric> metric, std::size_t anchors)
+    : metric_(std::move(metric)) {
   if (!metric_) throw std::logic_error("DispKdTree: no metric");
+  if (anchors < 1 || anchors > kMaxAnchors) throw std::logic_error("DispKdTree: anchors must be 1..8");
+  anchors_ = metric_->anchors(anchors);
+  dim_ = 3 * anchors_.size();
+}
+
+void DispKdTree::anchor_coords(const geometry::Pose& q, double* out) const {
+  const Eigen::Matrix3d r = q.rotation.toRotationMatrix();
+  for (std::size_t k = 0; k < anchors_.size(); ++k) {
+    const Eigen::Vector3d p = r * anchors_[k] + q.translation;
+    out[3 * k] = p.x();
+    out[3 * k + 1] = p.y();
+    out[3 * k + 2] = p.z();
+  }
 }
 
 void DispKdTree::clear() {
   poses_.clear();
-  embeddings_.clear();
+  coords_.clear();
   buffer_.clear();
   trees_.clear();
   scale_ = 0;
 }
 
 std::size_t DispKdTree::memory_bytes() const {
-  std::size_t b = poses_.capacity() * sizeof(geometry::Pose) + embeddings_.capacity() * sizeof(double) +
+  std::size_t b = poses_.capacity() * sizeof(geometry::Pose) + coords_.capacity() * sizeof(double) +
                   buffer_.capacity() * sizeof(std::uint32_t);
-  for (const auto& t : trees_) b += t.ids.capacity() * sizeof(std::uint32_t) + t.nodes.capacity() * sizeof(Node);
+  for (const auto& t : trees_)
+    b += t.ids.capacity() * sizeof(std::uint32_t) + t.nodes.capacity() * sizeof(Node) +
+         t.boxes.capacity() * sizeof(double);
   return b;
 }
 
@@ -77,11 +105,10 @@ void DispKdTree::add(const geometry::Pose& q) {
   if (poses_.size() >= std::numeric_limits<std::uint32_t>::max()) throw std::length_error("DispKdTree: too many poses");
   const auto id = static_cast<std::uint32_t>(poses_.size());
   poses_.push_back(q);
-  const auto e = metric_->embed(q);
-  for (double x : e) {
-    embeddings_.push_back(x);
-    scale_ = std::max(scale_, std::abs(x));
-  }
+  const std::size_t at = coords_.size();
+  coords_.resize(at + dim_);
+  anchor_coords(q, &coords_[at]);
+  for (std::size_t k = 0; k < dim_; ++k) scale_ = std::max(scale_, std::abs(coords_[at + k]));
   buffer_.push_back(id);
   if (buffer_.size() < kBufferSize) return;
   // Binary counter: merge the buffer with trees 0, 1, ... until an empty slot.
@@ -100,41 +127,46 @@ void DispKdTree::build(Tree& tree, std::vector<std::uint32_t> ids) const {
   tree.ids = std::move(ids);
   std::sort(tree.ids.begin(), tree.ids.end());  // the structure does not depend on merge order
   tree.nodes.clear();
-  tree.nodes.reserve(2 * tree.ids.size() / kLeafSize + 2);
+  tree.boxes.clear();
+  const std::size_t expected = 2 * tree.ids.size() / kLeafSize + 2;
+  tree.nodes.reserve(expected);
+  tree.boxes.reserve(expected * 2 * dim_);
   build_node(tree, 0, static_cast<std::uint32_t>(tree.ids.size()));
 }
 
 std::int32_t DispKdTree::build_node(Tree& tree, std::uint32_t begin, std::uint32_t end) const {
   const auto index = static_cast<std::int32_t>(tree.nodes.size());
   tree.nodes.emplace_back();
+  const std::size_t box_at = tree.boxes.size();
+  tree.boxes.resize(box_at + 2 * dim_);
+  double* lo = &tree.boxes[box_at];
+  double* hi = lo + dim_;
+  std::fill(lo, lo + dim_, kInf);
+  std::fill(hi, hi + dim_, -kInf);
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const double* p = coords(tree.ids[i]);
+    for (std::size_t k = 0; k < dim_; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  }
+  std::size_t dim = 0;
+  double spread = -1;
+  for (std::size_t k = 0; k < dim_; ++k)
+    if (hi[k] - lo[k] > spread) {
+      spread = hi[k] - lo[k];
+      dim = k;
+    }
   Node n;
   n.begin = begin;
   n.end = end;
-  n.lo.fill(kInf);
-  n.hi.fill(-kInf);
-  for (std::uint32_t i = begin; i < end; ++i) {
-    const double* p = emb(tree.ids[i]);
-    for (int k = 0; k < kDim; ++k) {
-      n.lo[static_cast<std::size_t>(k)] = std::min(n.lo[static_cast<std::size_t>(k)], p[k]);
-      n.hi[static_cast<std::size_t>(k)] = std::max(n.hi[static_cast<std::size_t>(k)], p[k]);
-    }
-  }
-  int dim = 0;
-  double spread = -1;
-  for (int k = 0; k < kDim; ++k) {
-    const double s = n.hi[static_cast<std::size_t>(k)] - n.lo[static_cast<std::size_t>(k)];
-    if (s > spread) {
-      spread = s;
-      dim = k;
-    }
-  }
   if (end - begin > kLeafSize && spread > 0) {
     const std::uint32_t mid = begin + (end - begin) / 2;
-    auto first = tree.ids.begin() + begin;
-    std::nth_element(first, tree.ids.begin() + mid, tree.ids.begin() + end, [&](std::uint32_t a, std::uint32_t b) {
-      const double va = emb(a)[dim], vb = emb(b)[dim];
-      return va < vb || (va == vb && a < b);
-    });
+    std::nth_element(tree.ids.begin() + begin, tree.ids.begin() + mid, tree.ids.begin() + end,
+                     [&](std::uint32_t a, std::uint32_t b) {
+                       const double va = coords(a)[dim], vb = coords(b)[dim];
+                       return va < vb || (va == vb && a < b);
+                     });
     n.left = build_node(tree, begin, mid);
     n.right = build_node(tree, mid, end);
   }
@@ -143,41 +175,51 @@ std::int32_t DispKdTree::build_node(Tree& tree, std::uint32_t begin, std::uint32
 }
 
 template <class Visit>
-void DispKdTree::search(const geometry::Pose&, Search& s, Visit&& visit) const {
+void DispKdTree::search(const geometry::Pose& q, Visit& visit) const {
+  const Search s(*this, q);
   auto candidate = [&](std::uint32_t id) {
     ++counters_.embedded_distances;
-    if (s.discards(s.point_distance(emb(id)), visit.bound())) return;
+    const double limit = s.threshold(visit.bound());
+    if (s.point_bound(coords(id), limit) > limit) return;
     ++counters_.exact_distances;
     visit.consider(id);
   };
   for (std::uint32_t id : buffer_) candidate(id);
 
+  // Best first over the nodes of all trees, by their bound.
   struct Entry {
-    double lb;
+    double lb2;  // squared lower bound
     std::uint32_t tree;
     std::int32_t node;
     bool operator>(const Entry& o) const {
-      if (lb != o.lb) return lb > o.lb;
+      if (lb2 != o.lb2) return lb2 > o.lb2;
       if (tree != o.tree) return tree > o.tree;
       return node > o.node;
     }
   };
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  std::vector<Entry> storage;
+  storage.reserve(64);
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open(std::greater<Entry>(), std::move(storage));
+  auto box = [&](const Tree& t, std::int32_t node) {
+    const double* lo = &t.boxes[static_cast<std::size_t>(node) * 2 * dim_];
+    return s.box_bound(lo, lo + dim_);
+  };
   for (std::size_t t = 0; t < trees_.size(); ++t)
-    if (!trees_[t].empty()) open.push({s.box_distance(trees_[t].nodes[0]), static_cast<std::uint32_t>(t), 0});
+    if (!trees_[t].empty()) open.push({box(trees_[t], 0), static_cast<std::uint32_t>(t), 0});
   while (!open.empty()) {
     const Entry top = open.top();
     open.pop();
-    if (s.discards(top.lb, visit.bound())) break;  // every remaining node is at least this far
+    if (top.lb2 > s.threshold(visit.bound())) break;  // every remaining node is at least this far
     const Tree& tree = trees_[top.tree];
     const Node& n = tree.nodes[static_cast<std::size_t>(top.node)];
     if (n.left < 0) {
       for (std::uint32_t i = n.begin; i < n.end; ++i) candidate(tree.ids[i]);
       continue;
     }
+    const double limit = s.threshold(visit.bound());
     for (std::int32_t c : {n.left, n.right}) {
-      const double lb = s.box_distance(tree.nodes[static_cast<std::size_t>(c)]);
-      if (!s.discards(lb, visit.bound())) open.push({lb, top.tree, c});
+      const double lb2 = box(tree, c);
+      if (!(lb2 > limit)) open.push({lb2, top.tree, c});
     }
   }
 }
@@ -195,8 +237,7 @@ Neighbor DispKdTree::nearest(const geometry::Pose& q) const {
       if (n < best) best = n;
     }
   } visit{*this, q};
-  Search s(*metric_, q, scale_);
-  search(q, s, visit);
+  search(q, visit);
   return visit.best;
 }
 
@@ -219,8 +260,7 @@ std::vector<Neighbor> DispKdTree::k_nearest(const geometry::Pose& q, std::size_t
       }
     }
   } visit{*this, q, k, {}};
-  Search s(*metric_, q, scale_);
-  search(q, s, visit);
+  search(q, visit);
   std::vector<Neighbor> out;
   out.reserve(visit.heap.size());
   while (!visit.heap.empty()) {
@@ -233,6 +273,7 @@ std::vector<Neighbor> DispKdTree::k_nearest(const geometry::Pose& q, std::size_t
 
 std::vector<Neighbor> DispKdTree::within_radius(const geometry::Pose& q, double radius) const {
   ++counters_.queries;
+  if (!(radius >= 0)) return {};
   struct Visit {
     const DispKdTree& self;
     const geometry::Pose& q;
@@ -244,9 +285,7 @@ std::vector<Neighbor> DispKdTree::within_radius(const geometry::Pose& q, double 
       if (d <= radius) found.push_back({id, d});
     }
   } visit{*this, q, radius, {}};
-  if (!(radius >= 0)) return {};
-  Search s(*metric_, q, scale_);
-  search(q, s, visit);
+  search(q, visit);
   std::sort(visit.found.begin(), visit.found.end());
   return visit.found;
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -200,6 +201,37 @@ TEST(Disp, OnlyReferencedVerticesCount) {
   m.vertices.emplace_back(100, 100, 100);  // unreferenced
   const DispMetric d(m);
   EXPECT_EQ(d.hull_vertices().size(), 8u);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Disp, AnchorsAreSpreadHullVerticesAndBoundDispFromBelow) {
+  std::mt19937_64 rng(31);
+  const TriangleMesh mesh = random_mesh(rng, 300, 5, 1, 0.5);
+  const DispMetric d(mesh);
+  const auto anchors = d.anchors(4);
+  ASSERT_EQ(anchors.size(), 4u);
+  for (const auto& a : anchors)
+    EXPECT_NE(std::find(d.hull_vertices().begin(), d.hull_vertices().end(), a), d.hull_vertices().end());
+  // The first is the farthest from the centre; the second the farthest from it.
+  double far = 0;
+  for (const auto& p : d.hull_vertices()) far = std::max(far, (p - d.center()).norm());
+  EXPECT_EQ((anchors[0] - d.center()).norm(), far);
+  double far2 = 0;
+  for (const auto& p : d.hull_vertices()) far2 = std::max(far2, (p - anchors[0]).norm());
+  EXPECT_EQ((anchors[1] - anchors[0]).norm(), far2);
+  for (int i = 0; i < 1000; ++i) {
+    const Pose a = random_pose(rng, 3), b = random_pose(rng, 3);
+    double bound = 0;
+    for (const auto& p : anchors) bound = std::max(bound, (a.apply(p) - b.apply(p)).norm());
+    EXPECT_LE(bound, d.distance(a, b) * (1 + 1e-12) + 1e-12);
+  }
+  // More anchors than vertices: every vertex once.
+  const DispMetric tri = DispMetric::from_points({V(0, 0, 0), V(1, 0, 0), V(0, 1, 0)});
+  EXPECT_EQ(tri.anchors(8).size(), 3u);
+  EXPECT_TRUE(tri.anchors(0).empty());
 }
 
 }  // namespace
