@@ -68,12 +68,21 @@ struct DistanceRequest {
 };
 
 struct DistanceResult {
-  /// Minimum Euclidean distance between robot surface and obstacle surfaces;
-  /// 0 exactly when the exact collision query reports collision.
+  /// Minimum Euclidean distance between robot surface and obstacle surfaces
+  /// (scene units); 0 exactly when the exact collision query reports
+  /// collision (containment included). The exact backend decides zero/non-
+  /// zero exactly and computes the value in double (correct to a few ulps of
+  /// the coordinates' magnitude); a free pose whose gap rounds to 0 gets the
+  /// smallest positive double, never 0. FCL's value is approximate.
   double distance = std::numeric_limits<double>::infinity();
-  Eigen::Vector3d robot_point = Eigen::Vector3d::Zero();     ///< world frame
-  Eigen::Vector3d obstacle_point = Eigen::Vector3d::Zero();  ///< world frame
-  TrianglePair pair;
+  /// Closest points, world frame: robot_point on the posed robot's surface,
+  /// obstacle_point on the obstacle's (on collision: the closest points of
+  /// the first intersecting pair; zero vectors for containment).
+  Eigen::Vector3d robot_point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d obstacle_point = Eigen::Vector3d::Zero();
+  TrianglePair pair;  ///< the triangles holding the witnesses (kNone fields when there are none)
+  /// Exact (cgal): as described at `distance`; LowerBound: nothing closer
+  /// than DistanceRequest::upper_bound, distance = upper_bound; Approximate: FCL.
   Guarantee guarantee = Guarantee::Exact;
   QueryStatus status = QueryStatus::Decided;
 };
@@ -91,7 +100,7 @@ enum class FeatureKind { VertexFace, FaceVertex, EdgeEdge, VertexEdge, EdgeVerte
 const char* feature_kind_name(FeatureKind kind);
 
 struct ContactRequest {
-  double eps = 1e-3;            ///< feature pairs closer than eps are reported (scene units, >= 0)
+  double eps = 1e-3;            ///< feature pairs at distance <= eps are reported (scene units, >= 0)
   std::size_t max_pairs = 256;  ///< at most this many, closest first
 };
 

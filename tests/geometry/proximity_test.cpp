@@ -10,6 +10,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <thread>
 
 namespace {
 
@@ -193,6 +194,33 @@ TEST(Contacts, CrossedEdgesGiveOneEdgeEdgePair) {
   EXPECT_EQ(std::set<int>(c.obstacle_feature.begin(), c.obstacle_feature.begin() + 2), (std::set<int>{0, 1}));
 }
 
+TEST(Contacts, RobotFaceAboveObstacleApexIsFaceVertex) {
+  const double gap = 2e-4;
+  Scene scene;
+  // Counter-clockwise seen from above: normal +z; the obstacle apex is below it.
+  scene.robot = make_mesh({V(-1, -1, gap), V(1, -1, gap), V(0, 1, gap)}, {{0, 1, 2}});
+  scene.obstacles.push_back(make_mesh({V(0, 0, 0), V(-0.3, -0.3, -0.5), V(0.3, -0.3, -0.5), V(0, 0.4, -0.5)},
+                                      {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}}));
+  const auto backend = make_collision_backend("cgal", scene);
+  ContactResult r;
+  backend->contacts(Pose(), ContactRequest{}, r);
+  ASSERT_EQ(r.pairs.size(), 1u);
+  const ContactPair& c = r.pairs[0];
+  EXPECT_EQ(c.kind, FeatureKind::FaceVertex);
+  EXPECT_EQ(c.exact_side, -1);                  // the apex is on the face's negative side
+  EXPECT_TRUE(c.normal.isApprox(V::UnitZ()));   // from the obstacle apex up to the robot face
+  EXPECT_NEAR(c.separation, gap, 1e-15);
+  EXPECT_TRUE(c.robot_point.isApprox(V(0, 0, gap)));
+  EXPECT_EQ(c.obstacle_feature[0], 0);
+  // The constraint: raising the robot (v = +z) increases g at rate 1.
+  const TwistGradient j = contact_jacobian(c, Pose());
+  EXPECT_NEAR(j[2], 1, 1e-12);
+  Twist down = Twist::Zero();
+  down[2] = -2 * gap;
+  EXPECT_LT(linearized_separation(c, Pose(), down), 0);
+  EXPECT_LT(contact_separation(c, scene, Pose(V(0, 0, -2 * gap), Eigen::Quaterniond::Identity())), 0);
+}
+
 TEST(Contacts, VertexNearConvexEdgeIsVertexEdge) {
   Scene scene;
   // A tetrahedron whose apex points at the top front edge of a box, from outside.
@@ -256,6 +284,7 @@ TEST(Contacts, LinearizedConstraintPredictsTheSignAfterASmallTwist) {
   }
   EXPECT_GT(checked, 200);
   EXPECT_TRUE(kinds.count(FeatureKind::VertexFace));
+  EXPECT_TRUE(kinds.count(FeatureKind::EdgeEdge));
   (void)kinds_seen;
 }
 
@@ -286,6 +315,37 @@ TEST(Contacts, DegenerateTrianglesNeverGiveNaN) {
     pairs += r.pairs.size();
   }
   EXPECT_GT(pairs, 0u);
+}
+
+TEST(Proximity, ConcurrentQueriesMatchSequentialOnes) {
+  std::mt19937_64 rng(21);
+  Scene scene;
+  scene.robot = random_soup(rng, 40, V::Zero(), 0.6, 0.4);
+  scene.obstacles.push_back(random_soup(rng, 80, V::Zero(), 1.5, 0.5));
+  const auto backend = make_collision_backend("cgal", scene);
+  std::vector<Pose> poses;
+  for (int i = 0; i < 64; ++i) poses.push_back(random_pose(rng, 2.0));
+  auto run = [&](std::size_t begin, std::size_t step, std::vector<double>& d, std::vector<std::size_t>& n) {
+    for (std::size_t i = begin; i < poses.size(); i += step) {
+      DistanceResult r;
+      backend->distance(poses[i], DistanceRequest{}, r);
+      d[i] = r.distance;
+      ContactRequest req;
+      req.eps = 0.05;
+      ContactResult c;
+      backend->contacts(poses[i], req, c);
+      n[i] = c.pairs.size();
+    }
+  };
+  std::vector<double> d1(poses.size()), d2(poses.size());
+  std::vector<std::size_t> n1(poses.size()), n2(poses.size());
+  run(0, 1, d1, n1);
+  std::thread a([&] { run(0, 2, d2, n2); });
+  std::thread b([&] { run(1, 2, d2, n2); });
+  a.join();
+  b.join();
+  EXPECT_EQ(d1, d2);
+  EXPECT_EQ(n1, n2);
 }
 
 }  // namespace
