@@ -402,7 +402,7 @@ const CommandRegistrar reg({
         {"--seed", 1, "S", "random seed (default 1)"},
         {"--csv", 1, "FILE", "write the disagreeing poses with both answers and distances (or the suite table) as CSV"},
         {"--path-out", 1, "FILE", "write the disagreeing poses as an OMPL.app .path file (rrrt check --path replays it)"},
-        {"--suite", 1, "NAME", "run a generated suite instead of a problem: degenerate"},
+        {"--suite", 1, "NAME", "run a generated suite instead of a problem: degenerate (exit 1 if cgal disagrees with its exact ground truth)"},
         quiet_option(),
     },
     run,
