@@ -2,6 +2,7 @@
 
 #include "geometry/input_error.h"
 #include "planning/interpolation.h"
+#include "planning/path_shortcut.h"
 
 #include <algorithm>
 #include <sstream>
@@ -123,6 +124,9 @@ TreePlanner::TreePlanner(std::string name, std::shared_ptr<const PlanningContext
                     100000, 1, 1000000000);
   p.declare_choice("nearest_neighbors", "nearest-neighbour structure (both exact under DISP)", "kdtree",
                    nearest_neighbor_names());
+  p.declare_integer("shortcut_attempts", "shortcuts",
+                    "certified random shortcuts applied to a found path (0: the path as the tree gives it)", 0, 0,
+                    1000000);
   strategy_->declare_parameters(p);
   ctx_ = std::make_unique<Context>(*this);
   result_.planner = name_;
@@ -156,6 +160,7 @@ void TreePlanner::setup() {
     throw InputError("parameter certify_min_clearance: must be positive and finite, got " +
                      p.text("certify_min_clearance"));
   local.certify_max_steps = static_cast<std::uint64_t>(p.integer("certify_max_steps"));
+  shortcut_attempts_ = static_cast<std::size_t>(p.integer("shortcut_attempts"));
   strategy_->setup(p, *context_);
 
   // Fresh run state.
@@ -173,6 +178,7 @@ void TreePlanner::setup() {
   failure_message_.clear();
   started_ = false;
   invalid_query_ = false;
+  cannot_certify_ = false;
   strategy_->clear();
   is_setup_ = true;
   result_ = PlannerResult{};
@@ -302,6 +308,12 @@ bool TreePlanner::try_goal(std::size_t goal_vertex) {
     o << "segment " << i << " of " << chain.size() - 1 << " (vertex " << chain[i - 1] << " -> " << chain[i]
       << ") " << (c.outcome == CertificationOutcome::Collision ? "collides" : "is not certified") << ": " << c.reason;
     failure_message_ = o.str();
+    if (c.unsupported) {
+      // No motion can be certified with this backend: keep the tree, stop.
+      ++stats_.uncertified_segments;
+      cannot_certify_ = true;
+      return false;
+    }
     if (c.interrupted) {
       // Out of time: keep the edge; a later solve() checks this goal again.
       pending_goals_.insert(pending_goals_.begin(), goal_vertex);
@@ -313,6 +325,14 @@ bool TreePlanner::try_goal(std::size_t goal_vertex) {
     return false;
   }
   stats_.certification_time += seconds_since(t0);
+  if (shortcut_attempts_ > 0) {
+    const auto t1 = Clock::now();
+    ShortcutStats st;
+    poses = shortcut_path(std::move(poses), *local_, *rng_, shortcut_attempts_, &st, termination_, &progress_now);
+    stats_.shortcut_time += seconds_since(t1);
+    stats_.shortcut_attempts += st.attempts;
+    stats_.shortcuts_accepted += st.accepted;
+  }
   solution_ = poses;
   return true;
 }
@@ -336,7 +356,8 @@ PlannerStatus TreePlanner::solve(const Termination& termination) {
   }
   StopReason reason = StopReason::None;
   termination_ = &termination;
-  while (solution_.empty()) {
+  local_->set_interrupt([this] { return termination_ != nullptr && (*termination_)(progress()); });
+  while (solution_.empty() && !cannot_certify_) {
     const Progress now = progress();
     if (termination(now)) {
       reason = termination.reason(now);
@@ -347,7 +368,7 @@ PlannerStatus TreePlanner::solve(const Termination& termination) {
     const bool goal_sample = rng_->bernoulli(goal_bias_);
     const geometry::Pose q_r = goal_sample ? query_.goal : context_->space->sample_uniform(*rng_);
     strategy_->extend(q_r, goal_sample, *ctx_);
-    while (!pending_goals_.empty() && solution_.empty()) {
+    while (!pending_goals_.empty() && solution_.empty() && !cannot_certify_) {
       const std::size_t g = pending_goals_.front();
       pending_goals_.erase(pending_goals_.begin());
       if (vertices_[g].pruned) continue;
@@ -355,6 +376,7 @@ PlannerStatus TreePlanner::solve(const Termination& termination) {
     }
   }
   termination_ = nullptr;
+  local_->set_interrupt({});
   stats_.total_time += seconds_since(t0);
   PlannerStatus status;
   if (!solution_.empty()) {
