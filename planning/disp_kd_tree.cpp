@@ -97,7 +97,7 @@ std::size_t DispKdTree::memory_bytes() const {
                   buffer_.capacity() * sizeof(std::uint32_t);
   for (const auto& t : trees_)
     b += t.ids.capacity() * sizeof(std::uint32_t) + t.nodes.capacity() * sizeof(Node) +
-         t.boxes.capacity() * sizeof(double);
+         (t.boxes.capacity() + t.coords.capacity()) * sizeof(double);
   return b;
 }
 
@@ -132,6 +132,9 @@ void DispKdTree::build(Tree& tree, std::vector<std::uint32_t> ids) const {
   tree.nodes.reserve(expected);
   tree.boxes.reserve(expected * 2 * dim_);
   build_node(tree, 0, static_cast<std::uint32_t>(tree.ids.size()));
+  tree.coords.resize(tree.ids.size() * dim_);
+  for (std::size_t i = 0; i < tree.ids.size(); ++i)
+    std::copy_n(coords(tree.ids[i]), dim_, &tree.coords[i * dim_]);
 }
 
 std::int32_t DispKdTree::build_node(Tree& tree, std::uint32_t begin, std::uint32_t end) const {
@@ -177,14 +180,14 @@ std::int32_t DispKdTree::build_node(Tree& tree, std::uint32_t begin, std::uint32
 template <class Visit>
 void DispKdTree::search(const geometry::Pose& q, Visit& visit) const {
   const Search s(*this, q);
-  auto candidate = [&](std::uint32_t id) {
+  auto candidate = [&](std::uint32_t id, const double* p) {
     ++counters_.embedded_distances;
     const double limit = s.threshold(visit.bound());
-    if (s.point_bound(coords(id), limit) > limit) return;
+    if (s.point_bound(p, limit) > limit) return;
     ++counters_.exact_distances;
     visit.consider(id);
   };
-  for (std::uint32_t id : buffer_) candidate(id);
+  for (std::uint32_t id : buffer_) candidate(id, coords(id));
 
   // Best first over the nodes of all trees, by their bound.
   struct Entry {
@@ -213,7 +216,7 @@ void DispKdTree::search(const geometry::Pose& q, Visit& visit) const {
     const Tree& tree = trees_[top.tree];
     const Node& n = tree.nodes[static_cast<std::size_t>(top.node)];
     if (n.left < 0) {
-      for (std::uint32_t i = n.begin; i < n.end; ++i) candidate(tree.ids[i]);
+      for (std::uint32_t i = n.begin; i < n.end; ++i) candidate(tree.ids[i], &tree.coords[i * dim_]);
       continue;
     }
     const double limit = s.threshold(visit.bound());

@@ -54,7 +54,7 @@ class DispKdTree : public NearestNeighbors {
   std::size_t memory_bytes() const override;
 
   /// Points per leaf and in the unindexed buffer.
-  static constexpr std::size_t kLeafSize = 8;
+  static constexpr std::size_t kLeafSize = 32;
   static constexpr std::size_t kBufferSize = 32;
   static constexpr std::size_t kMaxAnchors = 8;
 
@@ -67,6 +67,7 @@ class DispKdTree : public NearestNeighbors {
     std::vector<std::uint32_t> ids;
     std::vector<Node> nodes;    // nodes[0] is the root
     std::vector<double> boxes;  // per node: dim lows, then dim highs
+    std::vector<double> coords; // dim per entry of ids, in ids order (leaves scan memory in order)
     bool empty() const { return ids.empty(); }
   };
   class Search;  // one query's state: anchor positions and the discard rule
