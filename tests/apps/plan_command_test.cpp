@@ -152,7 +152,9 @@ TEST_F(PlanCommand, SolvesWritesOutputsAndIsDeterministic) {
 TEST_F(PlanCommand, NotSolvedInTimeExitsOne) {
   const CliRun r = run_rrrt("plan " + cfg() + " --time-limit 1e-9 --quiet");
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_TRUE(r.output.empty()) << r.output;  // --quiet
+  // --quiet drops only the progress line (never shown off a terminal anyway).
+  EXPECT_NE(r.output.find("not solved (timeout)"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 2) << r.output;
   const CliRun s = run_rrrt("plan " + cfg() + " --time-limit 1e-9");
   EXPECT_EQ(s.exit_code, 1);
   EXPECT_NE(s.output.find("not solved (timeout)"), std::string::npos) << s.output;

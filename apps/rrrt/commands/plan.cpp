@@ -285,10 +285,8 @@ int run_plan(const Args& args) {
   if (args.has("--stats-json"))
     write_atomically(args.text("--stats-json", ""), "statistics",
                      stats_json(result, problem.name, backend_name, certifier_name, time_limit).dump(2) + "\n");
-  if (!quiet) {
-    std::cout << summary_line(result, problem.name) << "\n";
-    if (!planning::solved(status) && !result.message.empty()) std::cout << "  " << result.message << "\n";
-  }
+  std::cout << summary_line(result, problem.name) << "\n";
+  if (!planning::solved(status) && !result.message.empty()) std::cout << "  " << result.message << "\n";
   return planning::solved(status) ? 0 : 1;
 }
 
