@@ -1,5 +1,6 @@
 #include "datasets/path_file.h"
 
+#include "geometry/atomic_file.h"
 #include "geometry/input_error.h"
 
 #include <cerrno>
@@ -84,24 +85,7 @@ void write_path(const std::vector<geometry::Pose>& poses, const std::string& pat
         << format_number(q.x()) << ' ' << format_number(q.y()) << ' ' << format_number(q.z()) << ' '
         << format_number(q.w()) << '\n';
   }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
-    if (!file) throw InputError("cannot write path file (cannot create " + tmp + ")", path);
-    file << out.str();
-    file.flush();
-    if (!file) {
-      file.close();
-      fs::remove(tmp);
-      throw InputError("write failed (disk full?)", path);
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError("cannot move path file into place: " + ec.message(), path);
-  }
+  write_file_atomically(path, out.str(), "path file");
 }
 
 }  // namespace rrrt::datasets

@@ -1,5 +1,6 @@
 #include "datasets/problem_file.h"
 
+#include "geometry/atomic_file.h"
 #include "geometry/input_error.h"
 
 #include <cerrno>
@@ -184,19 +185,7 @@ void write_problem(const Problem& problem, const std::string& path) {
     out << "\n[" << section << "]\n";
     for (const auto& [key, value] : keys) out << key << " = " << value << "\n";
   }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream file(tmp);
-    if (!file) throw InputError("cannot write problem file", path);
-    file << out.str();
-    if (!file) throw InputError("write failed", path);
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp);
-    throw InputError("cannot move problem file into place: " + ec.message(), path);
-  }
+  write_file_atomically(path, out.str(), "problem file");
 }
 
 }  // namespace rrrt::datasets

@@ -2,6 +2,7 @@
 
 #include "geometry/assimp/collada_reader.h"
 #include "geometry/cgal/mesh_readers.h"
+#include "geometry/atomic_file.h"
 #include "geometry/input_error.h"
 #include "geometry/mesh_file_checks.h"
 
@@ -174,24 +175,7 @@ void write_mesh(const TriangleMesh& mesh, const std::string& path) {
     for (const auto& t : mesh.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
   }
 
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
-    if (!file) throw InputError("cannot write mesh file (cannot create " + tmp + ")", path);
-    file << out.str();
-    file.flush();
-    if (!file) {
-      file.close();
-      fs::remove(tmp);
-      throw InputError("write failed (disk full?)", path);
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError("cannot move mesh file into place: " + ec.message(), path);
-  }
+  write_file_atomically(path, out.str(), "mesh file");
 }
 
 }  // namespace rrrt::geometry

@@ -6,6 +6,7 @@
 #include "rrrt/subprocess.h"
 
 #include "datasets/problem_file.h"
+#include "geometry/atomic_file.h"
 #include "geometry/input_error.h"
 
 #include <nlohmann/json.hpp>
@@ -192,13 +193,9 @@ int run_bench(const Args& args) {
   setup.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   auto write = [&](const fs::path& path, auto&& body) {
-    const fs::path tmp = path.string() + ".tmp";
-    {
-      std::ofstream out(tmp);
-      body(out);
-      if (!out) throw InputError("write failed", path.string());
-    }
-    fs::rename(tmp, path);
+    std::ostringstream text;
+    body(text);
+    write_file_atomically(path.string(), text.str(), "benchmark output");
   };
   write(dir / "results.json", [&](std::ostream& o) { write_json(setup, results, o); });
   fs::create_directories(dir / "ompl");

@@ -7,6 +7,7 @@
 #include "datasets/problem_scene.h"
 #include "geometry/collision_backend.h"
 #include "geometry/disp.h"
+#include "geometry/atomic_file.h"
 #include "geometry/input_error.h"
 #include "planning/planner_factory.h"
 #include "planning/planning_context.h"
@@ -51,27 +52,6 @@ std::string num(double x, int digits = 6) {
   return buffer;
 }
 
-// Writes through a temporary file renamed into place: no half-written output.
-void write_atomically(const std::string& path, const std::string& what, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("cannot write " + what + " (expected a writable path)", path);
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw InputError("cannot write " + what, path);
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError("cannot write " + what + ": " + ec.message(), path);
-  }
-}
 
 // The tree file's integer tags (render/tree_drawing.h): roots and reached
 // samples (start, goal included) are free samples.
@@ -283,8 +263,9 @@ int run_plan(const Args& args) {
     }
   }
   if (args.has("--stats-json"))
-    write_atomically(args.text("--stats-json", ""), "statistics",
-                     stats_json(result, problem.name, backend_name, certifier_name, time_limit).dump(2) + "\n");
+    write_file_atomically(args.text("--stats-json", ""),
+                          stats_json(result, problem.name, backend_name, certifier_name, time_limit).dump(2) + "\n",
+                          "statistics");
   if (!quiet) {
     std::cout << summary_line(result, problem.name) << "\n";
     if (!planning::solved(status) && !result.message.empty()) std::cout << "  " << result.message << "\n";

@@ -8,6 +8,7 @@
 #include "datasets/problem_file.h"
 #include "datasets/problem_scene.h"
 #include "geometry/collision_backend.h"
+#include "geometry/atomic_file.h"
 #include "geometry/input_error.h"
 
 #include <algorithm>
@@ -116,22 +117,6 @@ std::string pose_text(const Pose& p) {
   return out.str();
 }
 
-/// Writes `text` to `path` atomically (temporary file renamed into place).
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError("cannot write the output file (check the folder exists and is writable)", path);
-    out << text;
-    if (!out) throw InputError("cannot write the output file", path);
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError("cannot move the output file into place", path);
-  }
-}
 
 struct Disagreement {
   std::string set;
@@ -312,7 +297,7 @@ int run_problem(const Args& args) {
       text << pose << ',' << d.set << ',' << d.index << ',' << (d.exact ? "collide" : "free") << ','
            << (d.fcl ? "collide" : "free") << ',' << d.exact_distance << ',' << d.fcl_distance << "\n";
     }
-    write_atomically(csv, text.str());
+    write_file_atomically(csv, text.str(), "CSV file");
     out << "\nwrote " << disagreements.size() << " disagreeing poses to " << csv << "\n";
   }
   if (!path_out.empty()) {
@@ -384,7 +369,7 @@ int run_suite(const Args& args) {
       text << r.c->name << ',' << r.c->category << ',' << answer(r.c->truth.in_collision) << ','
            << r.c->truth.squared_distance << ',' << answer(r.exact) << ',' << r.exact_distance << ',' << answer(r.fcl)
            << ',' << r.fcl_distance << "\n";
-    write_atomically(csv, text.str());
+    write_file_atomically(csv, text.str(), "CSV file");
     out << "wrote " << csv << "\n";
   }
   // The exact backend disagreeing with the ground truth is a defect: exit 1.
