@@ -1,6 +1,7 @@
 // rrrt plan PROBLEM.cfg: plans a path with one of rrrt's planners, certifies
 // it, and writes the path, the tree and the run's statistics.
 #include "rrrt/command.h"
+#include "rrrt/figure_options.h"
 
 #include "datasets/path_file.h"
 #include "datasets/problem_file.h"
@@ -190,6 +191,11 @@ int run_plan(const Args& args) {
   const auto seed = static_cast<std::uint64_t>(args.integer("--seed", 1, 0, (1LL << 62)));
   const std::string backend_name = args.text("--backend", "cgal");
 
+  if (args.has("--render")) {
+    // Bad figure options fail before any planning.
+    check_png_output(args.text("--render", ""), "--render");
+    check_figure_options(args);
+  }
   LoadedProblem loaded = load_problem(cfg);
   const datasets::Problem& problem = loaded.problem;
   double time_limit = problem.time_limit.value_or(kDefaultTimeLimit);
@@ -266,6 +272,14 @@ int run_plan(const Args& args) {
     write_file_atomically(args.text("--stats-json", ""),
                           stats_json(result, problem.name, backend_name, certifier_name, time_limit).dump(2) + "\n",
                           "statistics");
+  if (args.has("--render")) {
+    render::PlanningFigureData figure;
+    figure.start = problem.start;
+    figure.goal = problem.goal;
+    figure.path = result.path;
+    figure.tree = tree_drawing(result);
+    write_figure(args, problem, loaded.scene, figure, args.text("--render", ""));
+  }
   if (!quiet) {
     std::cout << summary_line(result, problem.name) << "\n";
     if (!planning::solved(status) && !result.message.empty()) std::cout << "  " << result.message << "\n";
@@ -279,11 +293,18 @@ std::string planner_help() {
   return "planner: " + names + " (default rrt)";
 }
 
+std::vector<OptionSpec> plan_options();
+
 const CommandRegistrar reg({
     "plan",
     "plan a certified path for a problem (exit 0 solved, 1 not solved in time, 2 bad input)",
     "PROBLEM.cfg [options]",
-    {
+    plan_options(),
+    run_plan,
+});
+
+std::vector<OptionSpec> plan_options() {
+  std::vector<OptionSpec> specs = {
         {"--planner", 1, "NAME", planner_help()},
         {"--seed", 1, "N", "random seed (default 1); same seed, same tree"},
         {"--time-limit", 1, "S", "seconds (default: the cfg's [benchmark] time_limit, else 60)"},
@@ -297,10 +318,12 @@ const CommandRegistrar reg({
         {"--resolution", 1, "R", "discrete check step, DISP (default: 1% of the bounds' largest extent)"},
         {"--param", 1, "NAME=V,...", "set any planner parameter (see --list-params)"},
         {"--list-params", 0, "", "print the planner's parameters with units, defaults and ranges"},
+        {"--render", 1, "IMAGE.png", "draw the problem, the path and the tree (figure options as in rrrt render)"},
         quiet_option(),
-    },
-    run_plan,
-});
+  };
+  for (auto& spec : figure_option_specs()) specs.push_back(std::move(spec));
+  return specs;
+}
 
 }  // namespace
 }  // namespace rrrt::app
