@@ -193,3 +193,32 @@ TEST_F(PlanCommand, ListsParameters) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(PlanCommand, RunsOmplPlannersWithExactCertification) {
+  const fs::path path = dir_ / "ompl.path";
+  const CliRun r = run_rrrt("plan " + cfg() + " --planner ompl:RRTConnect --seed 3 --time-limit 30 --path-out " +
+                            path.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("ompl:RRTConnect on tiny (seed 3): solved in"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("certified"), std::string::npos) << r.output;
+  EXPECT_EQ(read_all(path).substr(0, read_all(path).find('\n')), "-3 -2 0 0 0 0 1");
+  const CliRun bad = run_rrrt("plan " + cfg() + " --planner ompl:Nope");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("unknown OMPL planner 'ompl:Nope' (expected one of: BKPIECE1"), std::string::npos)
+      << bad.output;
+}
+
+TEST_F(PlanCommand, RendersTheRunToAPng) {
+  const fs::path png = dir_ / "run.png";
+  const CliRun r = run_rrrt("plan " + cfg() + " --planner rrt --seed 5 --render " + png.string() + " --size 64x48");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_TRUE(fs::exists(png));
+  EXPECT_GT(fs::file_size(png), 100u);
+  const CliRun bad = run_rrrt("plan " + cfg() + " --render " + (dir_ / "run.txt").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_FALSE(fs::exists(dir_ / "run.txt"));
+}
+
+}  // namespace

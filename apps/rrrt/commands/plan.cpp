@@ -10,6 +10,8 @@
 #include "geometry/disp.h"
 #include "geometry/atomic_file.h"
 #include "geometry/input_error.h"
+#include "planning/ompl/ompl_bridge.h"
+#include "planning/ompl/ompl_planner.h"
 #include "planning/planner_factory.h"
 #include "planning/planning_context.h"
 #include "render/tree_file.h"
@@ -225,7 +227,10 @@ int run_plan(const Args& args) {
   }
 
   const planning::PlanningQuery query{problem.start, problem.goal};
-  auto planner = planning::make_planner(planner_name, context, query, seed);
+  std::unique_ptr<planning::Planner> planner =
+      ompl_bridge::is_ompl_planner_name(planner_name)
+          ? std::make_unique<ompl_bridge::OmplPlanner>(planner_name.substr(5), context, query, seed)
+          : planning::make_planner(planner_name, context, query, seed);
   if (args.has("--list-params")) {
     list_parameters(*planner, std::cout);
     return 0;
@@ -290,7 +295,9 @@ int run_plan(const Args& args) {
 std::string planner_help() {
   std::string names;
   for (const auto& p : planning::planner_list()) names += (names.empty() ? "" : ", ") + p.name;
-  return "planner: " + names + " (default rrt)";
+  std::string ompl;
+  for (const auto& n : ompl_bridge::planner_names()) ompl += (ompl.empty() ? "" : ", ") + n;
+  return "planner: " + names + " (default rrt), or ompl:NAME with NAME one of " + ompl;
 }
 
 std::vector<OptionSpec> plan_options();
