@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/cli_run.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,23 +18,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-CliRun run(const std::string& args) {
-  CliRun r;
-  const std::string command = std::string("'") + RRRT_EXE + "' " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
-}
+using rrrt::test::CliRun;
+CliRun run(const std::string& args) { return rrrt::test::run_rrrt(args); }
 
 bool matches(const std::string& text, const std::string& pattern) { return std::regex_search(text, std::regex(pattern)); }
 

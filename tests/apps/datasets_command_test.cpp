@@ -1,6 +1,8 @@
 // rrrt datasets list / generate, run as a program.
 #include <gtest/gtest.h>
 
+#include "support/cli_run.h"
+
 #include <sys/wait.h>
 
 #include <array>
@@ -13,23 +15,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-RunResult run(const std::string& args) {
-  RunResult r;
-  const std::string command = std::string(RRRT_EXE) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int raw = ::pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + (WIFSIGNALED(raw) ? WTERMSIG(raw) : 0);
-  return r;
-}
+using rrrt::test::CliRun;
+CliRun run(const std::string& args) { return rrrt::test::run_rrrt(args); }
 
 fs::path temp_dir() {
   const fs::path p = fs::temp_directory_path() / ("rrrt_datasets_cmd_" + std::to_string(::getpid()) + "_" +
@@ -41,7 +28,7 @@ fs::path temp_dir() {
 }  // namespace
 
 TEST(DatasetsCommand, ListShowsEveryScenePaperCountsAndParameters) {
-  const RunResult r = run("datasets list");
+  const CliRun r = run("datasets list");
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* name : {"notch:", "torus:", "flange:", "alpha:"}) EXPECT_NE(r.output.find(name), std::string::npos);
   EXPECT_NE(r.output.find("--scale 0.8 to 0.95, default 0.95"), std::string::npos) << r.output;
@@ -51,14 +38,14 @@ TEST(DatasetsCommand, ListShowsEveryScenePaperCountsAndParameters) {
 
 TEST(DatasetsCommand, GenerateWritesTheFourFiles) {
   const fs::path out = temp_dir();
-  const RunResult r = run("datasets generate notch --scale 0.9 --out " + out.string());
+  const CliRun r = run("datasets generate notch --scale 0.9 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* f : {"notch.cfg", "notch_robot.obj", "notch_env.obj", "notch-witness.path"})
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   std::size_t entries = 0;
   for (const auto& e : fs::directory_iterator(out)) entries += e.is_regular_file() || e.is_directory() ? 1 : 0;
   EXPECT_EQ(entries, 4u);
-  const RunResult check = run("mesh-info " + (out / "notch_env.obj").string());
+  const CliRun check = run("mesh-info " + (out / "notch_env.obj").string());
   EXPECT_EQ(check.status, 0) << check.output;
   EXPECT_NE(check.output.find("triangles:              792"), std::string::npos) << check.output;
   fs::remove_all(out);
@@ -79,7 +66,7 @@ TEST(DatasetsCommand, BadInputExitsTwoAndWritesNothing) {
       {"datasets generate notch --out /proc/rrrt_no/out", "cannot create output folder"},
   };
   for (const auto& [args, message] : cases) {
-    const RunResult r = run(args);
+    const CliRun r = run(args);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
     EXPECT_FALSE(fs::exists(out)) << args;

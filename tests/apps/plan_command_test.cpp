@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/cli_run.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,23 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CliRun run_rrrt(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string(RRRT_EXE) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  return r;
-}
+using rrrt::test::CliRun;
+using rrrt::test::run_rrrt;
 
 std::string read_all(const fs::path& p) {
   std::ifstream in(p);
@@ -108,7 +95,7 @@ TEST_F(PlanCommand, SolvesWritesOutputsAndIsDeterministic) {
   if (!exact_backend_has_distance()) {
     // Nothing can be certified: the planner stops at its first path, unsolved.
     const CliRun r = run_rrrt("plan " + c + " --seed 5");
-    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find("NOT certified"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("has no distance query"), std::string::npos) << r.output;
     return;
@@ -120,7 +107,7 @@ TEST_F(PlanCommand, SolvesWritesOutputsAndIsDeterministic) {
     const fs::path stats = dir_ / ("s" + std::to_string(k) + ".json");
     const CliRun r = run_rrrt("plan " + c + " --planner rrt --seed 5 --path-out " + path.string() + " --tree-out " +
                       tree.string() + " --stats-json " + stats.string());
-    ASSERT_EQ(r.exit_code, 0) << r.output;
+    ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("rrt on tiny (seed 5): solved in"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("certified"), std::string::npos) << r.output;
     const std::string json = read_all(stats);
@@ -151,10 +138,10 @@ TEST_F(PlanCommand, SolvesWritesOutputsAndIsDeterministic) {
 
 TEST_F(PlanCommand, NotSolvedInTimeExitsOne) {
   const CliRun r = run_rrrt("plan " + cfg() + " --time-limit 1e-9 --quiet");
-  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_TRUE(r.output.empty()) << r.output;  // --quiet
   const CliRun s = run_rrrt("plan " + cfg() + " --time-limit 1e-9");
-  EXPECT_EQ(s.exit_code, 1);
+  EXPECT_EQ(s.status, 1);
   EXPECT_NE(s.output.find("not solved (timeout)"), std::string::npos) << s.output;
 }
 
@@ -180,14 +167,14 @@ TEST_F(PlanCommand, BadInputsExitTwoWithAClearMessage) {
   };
   for (const auto& c : cases) {
     const CliRun r = run_rrrt(c.args);
-    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.needle), std::string::npos) << c.args << "\n" << r.output;
   }
 }
 
 TEST_F(PlanCommand, ListsParameters) {
   const CliRun r = run_rrrt("plan " + cfg() + " --list-params");
-  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("goal_bias = 0.05 (probability) in [0, 1]"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("resolution = auto"), std::string::npos);
 }
@@ -200,12 +187,12 @@ TEST_F(PlanCommand, RunsOmplPlannersWithExactCertification) {
   const fs::path path = dir_ / "ompl.path";
   const CliRun r = run_rrrt("plan " + cfg() + " --planner ompl:RRTConnect --seed 3 --time-limit 30 --path-out " +
                             path.string());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("ompl:RRTConnect on tiny (seed 3): solved in"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("certified"), std::string::npos) << r.output;
   EXPECT_EQ(read_all(path).substr(0, read_all(path).find('\n')), "-3 -2 0 0 0 0 1");
   const CliRun bad = run_rrrt("plan " + cfg() + " --planner ompl:Nope");
-  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_EQ(bad.status, 2) << bad.output;
   EXPECT_NE(bad.output.find("unknown OMPL planner 'ompl:Nope' (expected one of: BKPIECE1"), std::string::npos)
       << bad.output;
 }
@@ -213,11 +200,11 @@ TEST_F(PlanCommand, RunsOmplPlannersWithExactCertification) {
 TEST_F(PlanCommand, RendersTheRunToAPng) {
   const fs::path png = dir_ / "run.png";
   const CliRun r = run_rrrt("plan " + cfg() + " --planner rrt --seed 5 --render " + png.string() + " --size 64x48");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_EQ(r.status, 0) << r.output;
   ASSERT_TRUE(fs::exists(png));
   EXPECT_GT(fs::file_size(png), 100u);
   const CliRun bad = run_rrrt("plan " + cfg() + " --render " + (dir_ / "run.txt").string());
-  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_EQ(bad.status, 2) << bad.output;
   EXPECT_FALSE(fs::exists(dir_ / "run.txt"));
 }
 
