@@ -1,13 +1,17 @@
 // rrrt plan PROBLEM.cfg: plans a path with one of rrrt's planners, certifies
 // it, and writes the path, the tree and the run's statistics.
 #include "rrrt/command.h"
+#include "rrrt/figure_options.h"
 
 #include "datasets/path_file.h"
 #include "datasets/problem_file.h"
 #include "datasets/problem_scene.h"
 #include "geometry/collision_backend.h"
 #include "geometry/disp.h"
+#include "geometry/atomic_file.h"
 #include "geometry/input_error.h"
+#include "planning/ompl/ompl_bridge.h"
+#include "planning/ompl/ompl_planner.h"
 #include "planning/planner_factory.h"
 #include "planning/planning_context.h"
 #include "render/tree_file.h"
@@ -51,27 +55,6 @@ std::string num(double x, int digits = 6) {
   return buffer;
 }
 
-// Writes through a temporary file renamed into place: no half-written output.
-void write_atomically(const std::string& path, const std::string& what, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("cannot write " + what + " (expected a writable path)", path);
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw InputError("cannot write " + what, path);
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError("cannot write " + what + ": " + ec.message(), path);
-  }
-}
 
 // The tree file's integer tags (render/tree_drawing.h): roots and reached
 // samples (start, goal included) are free samples.
@@ -210,6 +193,11 @@ int run_plan(const Args& args) {
   const auto seed = static_cast<std::uint64_t>(args.integer("--seed", 1, 0, (1LL << 62)));
   const std::string backend_name = args.text("--backend", "cgal");
 
+  if (args.has("--render")) {
+    // Bad figure options fail before any planning.
+    check_png_output(args.text("--render", ""), "--render");
+    check_figure_options(args);
+  }
   LoadedProblem loaded = load_problem(cfg);
   const datasets::Problem& problem = loaded.problem;
   double time_limit = problem.time_limit.value_or(kDefaultTimeLimit);
@@ -239,7 +227,10 @@ int run_plan(const Args& args) {
   }
 
   const planning::PlanningQuery query{problem.start, problem.goal};
-  auto planner = planning::make_planner(planner_name, context, query, seed);
+  std::unique_ptr<planning::Planner> planner =
+      ompl_bridge::is_ompl_planner_name(planner_name)
+          ? std::make_unique<ompl_bridge::OmplPlanner>(planner_name.substr(5), context, query, seed)
+          : planning::make_planner(planner_name, context, query, seed);
   if (args.has("--list-params")) {
     list_parameters(*planner, std::cout);
     return 0;
@@ -283,8 +274,17 @@ int run_plan(const Args& args) {
     }
   }
   if (args.has("--stats-json"))
-    write_atomically(args.text("--stats-json", ""), "statistics",
-                     stats_json(result, problem.name, backend_name, certifier_name, time_limit).dump(2) + "\n");
+    write_file_atomically(args.text("--stats-json", ""),
+                          stats_json(result, problem.name, backend_name, certifier_name, time_limit).dump(2) + "\n",
+                          "statistics");
+  if (args.has("--render")) {
+    render::PlanningFigureData figure;
+    figure.start = problem.start;
+    figure.goal = problem.goal;
+    figure.path = result.path;
+    figure.tree = tree_drawing(result);
+    write_figure(args, problem, loaded.scene, figure, args.text("--render", ""));
+  }
   std::cout << summary_line(result, problem.name) << "\n";
   if (!planning::solved(status) && !result.message.empty()) std::cout << "  " << result.message << "\n";
   return planning::solved(status) ? 0 : 1;
@@ -293,14 +293,23 @@ int run_plan(const Args& args) {
 std::string planner_help() {
   std::string names;
   for (const auto& p : planning::planner_list()) names += (names.empty() ? "" : ", ") + p.name;
-  return "planner: " + names + " (default rrt)";
+  std::string ompl;
+  for (const auto& n : ompl_bridge::planner_names()) ompl += (ompl.empty() ? "" : ", ") + n;
+  return "planner: " + names + " (default rrt), or ompl:NAME with NAME one of " + ompl;
 }
+
+std::vector<OptionSpec> plan_options();
 
 const CommandRegistrar reg({
     "plan",
     "plan a certified path for a problem (exit 0 solved, 1 not solved in time, 2 bad input)",
     "PROBLEM.cfg [options]",
-    {
+    plan_options(),
+    run_plan,
+});
+
+std::vector<OptionSpec> plan_options() {
+  std::vector<OptionSpec> specs = {
         {"--planner", 1, "NAME", planner_help()},
         {"--seed", 1, "N", "random seed (default 1); same seed, same tree"},
         {"--time-limit", 1, "S", "seconds (default: the cfg's [benchmark] time_limit, else 60)"},
@@ -314,10 +323,12 @@ const CommandRegistrar reg({
         {"--resolution", 1, "R", "discrete check step, DISP (default: 1% of the bounds' largest extent)"},
         {"--param", 1, "NAME=V,...", "set any planner parameter (see --list-params)"},
         {"--list-params", 0, "", "print the planner's parameters with units, defaults and ranges"},
+        {"--render", 1, "IMAGE.png", "draw the problem, the path and the tree (figure options as in rrrt render)"},
         quiet_option(),
-    },
-    run_plan,
-});
+  };
+  for (auto& spec : figure_option_specs()) specs.push_back(std::move(spec));
+  return specs;
+}
 
 }  // namespace
 }  // namespace rrrt::app
