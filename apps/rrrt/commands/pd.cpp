@@ -2,6 +2,7 @@
 // retraction run to convergence from a free guess (the paper's ref. [5]).
 #include "rrrt/command.h"
 
+#include "datasets/path_file.h"
 #include "datasets/problem_file.h"
 #include "datasets/problem_scene.h"
 #include "geometry/collision_backend.h"
@@ -11,6 +12,8 @@
 #include "planning/retraction.h"
 #include "planning/se3_space.h"
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <iostream>
 
@@ -19,11 +22,16 @@ namespace {
 
 using geometry::Pose;
 
+/// A 7-value pose option, checked as path-file poses are (one rule for both).
 Pose pose_option(const Args& args, const std::string& name) {
   const auto v = args.numbers(name);
-  const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
-  if (!(q.norm() > 0)) throw InputError(name + ": the quaternion is zero (expected x y z qx qy qz qw)");
-  return Pose(Eigen::Vector3d(v[0], v[1], v[2]), q.normalized());
+  std::array<double, 7> values{};
+  std::copy(v.begin(), v.end(), values.begin());
+  try {
+    return datasets::pose_from_values(values);
+  } catch (const InputError& e) {
+    throw InputError(name + ": " + e.what());
+  }
 }
 
 std::string pose_text(const Pose& p) {
