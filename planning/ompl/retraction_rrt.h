@@ -1,0 +1,124 @@
+#pragma once
+// RRRT as an OMPL planner: rrrt's retraction-based RRT (or any planner of
+// planning/planner_factory.h) behind ompl::base::Planner, for OMPL users'
+// own SimpleSetup, Benchmark and SpaceInformation on SE(3). This header
+// includes OMPL; link rrrt::ompl.
+#include "geometry/collision_backend.h"
+#include "geometry/scene.h"
+#include "planning/parameter_set.h"
+#include "planning/planner.h"
+#include "planning/planning_context.h"
+
+#include <ompl/base/Planner.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rrrt::ompl_bridge {
+
+/// The robot position bounds of an SE(3) SpaceInformation (world frame).
+/// Throws InputError when the SI's state space is not an SE3StateSpace.
+geometry::Bounds3 se3_bounds(const ompl::base::SpaceInformation& si);
+
+/// A PlanningContext for `scene` (robot mesh in its body frame, obstacles in
+/// the world frame, scene units) with position bounds `bounds`: the DISP
+/// metric over the robot's hull, the search backend `backend` ("cgal",
+/// exact, the default; or "fcl") and, when that backend is not exact, the
+/// exact "cgal" backend as certifier, so returned paths are always certified
+/// exactly. Throws InputError for an unusable scene or an unknown backend.
+std::shared_ptr<const planning::PlanningContext> make_planning_context(const geometry::Bounds3& bounds,
+                                                                       const geometry::Scene& scene,
+                                                                       const std::string& backend = "cgal");
+
+/// Short description: RRRT (L. Zhang and D. Manocha, "An Efficient
+/// Retraction-based RRT Planner", ICRA 2008, doi:10.1109/ROBOT.2008.4543782)
+/// as an ompl::base::Planner on SE(3).
+///
+/// RRRT needs exact contact queries (the closest feature pairs and which
+/// side of them is free), which an OMPL StateValidityChecker cannot give, so
+/// the planner takes rrrt's model of the robot and the obstacles besides
+/// the SpaceInformation: a PlanningContext (backends and DISP metric), or a
+/// Scene of meshes from which it builds one (make_planning_context). The
+/// search and the certification use that model only; the SI's validity
+/// checker and motion validator are not consulted (OMPL's Benchmark still
+/// uses them for its "correct solution" columns). Give the SI a
+/// BackendValidityChecker over the same backend to keep both views alike.
+///
+/// - Space: the SI's state space must be an SE3StateSpace; its position
+///   bounds replace the context's (read in setup()). States map to poses by
+///   to_pose()/to_state() (world frame pose of the robot's body frame).
+/// - Query: the ProblemDefinition's first start state (others are ignored,
+///   with a warning) and its goal: a GoalState, or one state sampled from a
+///   GoalSampleableRegion. The path ends exactly at that goal state.
+/// - Termination: the PlannerTerminationCondition, wrapped in an rrrt
+///   Termination (evaluated every iteration and inside the retraction and
+///   the certification loops).
+/// - Result: EXACT_SOLUTION only with a path whose every segment the
+///   context's certifying (exact) backend certified by conservative
+///   advancement; that path is added to the ProblemDefinition as a
+///   geometric::PathGeometric. A path that could not be certified is not
+///   returned (TIMEOUT, with a warning naming the failing segment). Start or
+///   goal in collision or out of bounds: INVALID_START / INVALID_GOAL.
+///   Exceptions from rrrt (bad parameter values) become ABORT with an
+///   OMPL_ERROR message. solve() again resumes the search; clear() drops it.
+/// - Parameters: every parameter of the rrrt planner, as OMPL string
+///   parameters of the same snake_case name (values checked by rrrt:
+///   a bad value throws InputError from setParam), plus "seed". OMPL's
+///   Benchmark records them as the planner's settings. Changing one after a
+///   solve() restarts the search at the next solve().
+/// - Seed: "seed" = 0 (the default) draws each run's seed from an
+///   ompl::RNG, so ompl::RNG::setSeed() makes a whole benchmark
+///   reproducible and successive runs differ; a non-zero seed makes every
+///   run after clear() repeat the same search.
+/// - PlannerData: the tree, pruned subtrees (whose edge failed
+///   certification) left out; vertex tags are planning::VertexTag values,
+///   edge weights DISP. Its properties hold the run's rrrt statistics
+///   ("rrrt seed INTEGER", "rrrt retraction time REAL", ...), which OMPL's
+///   Benchmark copies into each run's row.
+/// Limitations: one start and one goal per search; not multithreaded.
+class RetractionRrt : public ompl::base::Planner {
+ public:
+  /// `planner` names the rrrt planner (planning::planner_list(): "rrrt",
+  /// "rrt", ...); OMPL's name is "RRRT" for "rrrt", "rrrt_NAME" otherwise.
+  RetractionRrt(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const planning::PlanningContext> context,
+                const std::string& planner = "rrrt");
+  /// From meshes: make_planning_context(se3_bounds(*si), scene, backend).
+  RetractionRrt(const ompl::base::SpaceInformationPtr& si, const geometry::Scene& scene,
+                const std::string& backend = "cgal", const std::string& planner = "rrrt");
+  ~RetractionRrt() override;
+
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void clear() override;
+  void setup() override;
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+
+  /// The rrrt parameters (the values OMPL's setParam writes).
+  planning::ParameterSet& rrrtParameters() { return settings_; }
+  /// The last search's rrrt result (tree, path, statistics, settings, seed);
+  /// empty before the first solve() and after clear().
+  const planning::PlannerResult& rrrtResult() const;
+  /// The model the planner searches in (bounds from the SI after setup()).
+  const planning::PlanningContext& context() const { return *context_; }
+
+ private:
+  void declare_ompl_parameters();
+  void set_setting(const std::string& name, const std::string& value);
+  const ompl::base::State* tree_state(std::size_t vertex) const;
+  void free_tree_states();
+
+  std::string planner_;                                      // rrrt name
+  std::shared_ptr<const planning::PlanningContext> context_;
+  planning::ParameterSet settings_;                          // declared by the rrrt planner
+  std::uint64_t seed_ = 0;                                   // 0: draw from rng_
+  ompl::RNG rng_;
+  std::unique_ptr<planning::Planner> search_;                // the current search (null: none)
+  planning::PlanningQuery query_;                            // the search's query
+  std::uint64_t run_seed_ = 0;
+  planning::PlannerResult empty_result_;
+  mutable std::vector<ompl::base::State*> tree_states_;      // PlannerData's states, by tree vertex
+};
+
+}  // namespace rrrt::ompl_bridge
