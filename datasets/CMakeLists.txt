@@ -3,4 +3,4 @@ file(GLOB RRRT_DATASETS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_library(rrrt_datasets ${RRRT_DATASETS_SOURCES})
 add_library(rrrt::datasets ALIAS rrrt_datasets)
 target_include_directories(rrrt_datasets PUBLIC $<BUILD_INTERFACE:${RRRT_INCLUDE_ROOT}>)
-target_link_libraries(rrrt_datasets PUBLIC rrrt_geometry PRIVATE rrrt_warnings)
+target_link_libraries(rrrt_datasets PUBLIC rrrt_geometry PRIVATE $<BUILD_INTERFACE:rrrt_warnings>)

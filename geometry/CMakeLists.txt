@@ -10,4 +10,4 @@ add_library(rrrt::geometry ALIAS rrrt_geometry)
 target_include_directories(rrrt_geometry PUBLIC $<BUILD_INTERFACE:${RRRT_INCLUDE_ROOT}>)
 target_link_libraries(rrrt_geometry
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE rrrt_warnings CGAL::CGAL assimp::assimp fcl)
+  PRIVATE $<BUILD_INTERFACE:rrrt_warnings> CGAL::CGAL assimp::assimp fcl)

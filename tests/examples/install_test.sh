@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# ctest: `cmake --install` into a temporary prefix, then the examples built
+# as a project of their own against the installed package
+# (find_package(rrrt), rrrt::planning, rrrt::ompl) and run.
+# usage: install_test.sh BUILD_DIR SOURCE_DIR WORKDIR RRRT
+set -euo pipefail
+build=$1 src=$2 work=$3 rrrt=$4
+prefix=$work/prefix
+rm -rf "$prefix" "$work/run"
+mkdir -p "$work/run"
+cmake --install "$build" --prefix "$prefix" > "$work/install.log"
+
+# The include layout of the source tree, and the quarantine: installed
+# headers include only installed headers, the standard library, Eigen and
+# (planning/ompl/ only) OMPL.
+test -f "$prefix/include/planning/planner.h"
+test -f "$prefix/include/planning/ompl/retraction_rrt.h"
+config=$(find "$prefix" -name rrrtConfig.cmake)
+test -n "$config" && test -f "$(dirname "$config")/rrrtConfigVersion.cmake"
+python3 - "$prefix/include" <<'PY'
+import os, re, sys
+root = sys.argv[1]
+bad, count = [], 0
+for folder, _, files in os.walk(root):
+    for name in files:
+        path = os.path.join(folder, name)
+        rel = os.path.relpath(path, root)
+        count += 1
+        for line in open(path):
+            m = re.match(r'\s*#\s*include\s*([<"])([^>"]+)[>"]', line)
+            if not m:
+                continue
+            kind, inc = m.groups()
+            if kind == '"':
+                ok = os.path.isfile(os.path.join(root, inc))
+            else:
+                ok = ("/" not in inc and "." not in inc) or inc.startswith("Eigen/") or \
+                     (rel.startswith("planning/ompl/") and inc.startswith("ompl/"))
+            if not ok:
+                bad.append(f"{rel}: #include {kind}{inc}")
+for b in bad:
+    print("FAIL:", b)
+print(count, "headers installed")
+sys.exit(1 if bad or count == 0 else 0)
+PY
+
+export CCACHE_BASEDIR=$work
+cmake -S "$src/examples" -B "$work/examples-build" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER_LAUNCHER=ccache > "$work/configure.log"
+cmake --build "$work/examples-build" -j2
+"$rrrt" datasets generate notch --scale 0.8 --out "$work/run/notch" --quiet
+# exit 0 solved, 1 not solved in time: both mean it ran
+status=0; "$work/examples-build/rrrt_plan_example" "$work/run/notch/notch.cfg" 20 || status=$?
+test "$status" -le 1
+"$work/examples-build/ompl_rrrt_example" "$work/run/notch/notch.cfg" --time 1 --runs 1 --log "$work/run/benchmark.log"
+test -s "$work/run/benchmark.log"
