@@ -30,6 +30,7 @@ rrrt_add_test_area(geometry rrrt_geometry)
 rrrt_add_test_area(datasets rrrt_datasets rrrt_geometry)
 rrrt_add_test_area(planning rrrt_planning rrrt_datasets rrrt_geometry)
 rrrt_add_test_area(render rrrt_render)
+rrrt_add_test_area(ompl rrrt_ompl rrrt_planning rrrt_datasets rrrt_geometry)
 rrrt_add_test_area(apps rrrt_planning rrrt_datasets rrrt_render rrrt_geometry)
 # Tests that read the generated scenes run after the build made them.
 foreach(area datasets apps)

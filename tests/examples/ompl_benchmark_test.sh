@@ -10,7 +10,7 @@ example=$1 rrrt=$2 statistics=$3 work=$4
 rm -rf "$work"
 mkdir -p "$work"
 "$rrrt" datasets generate notch --scale 0.8 --out "$work/notch" --quiet
-"$example" "$work/notch/notch.cfg" --time 2 --runs 2 --seed 7 --log "$work/benchmark.log"
+"$example" "$work/notch/notch.cfg" --time 3 --runs 2 --seed 7 --log "$work/benchmark.log"
 test -s "$work/benchmark.log" || { echo "FAIL: no log written"; exit 1; }
 # The script exits 0 even on some parse errors (it prints a traceback), so
 # both are checked.

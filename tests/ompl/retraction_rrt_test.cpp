@@ -1,0 +1,154 @@
+#include "planning/ompl/retraction_rrt.h"
+
+#include "geometry/input_error.h"
+#include "planning/ompl/ompl_bridge.h"
+#include "support/test_meshes.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using rrrt::geometry::Pose;
+using rrrt::test::box_mesh;
+using V = Eigen::Vector3d;
+
+// A cube robot (side 0.6) and a wall at x in [-0.25, 0.25] across the box
+// [-4, 4]^3 with one square hole (y in [1.5, 3.5], z in [-1, 1]); start and
+// goal on either side at y = -2, so the straight line is blocked.
+rrrt::geometry::Scene wall_scene() {
+  rrrt::geometry::Scene s;
+  s.robot = box_mesh(V(-0.3, -0.3, -0.3), V(0.3, 0.3, 0.3));
+  s.obstacles = {box_mesh(V(-0.25, -4, -4), V(0.25, 1.5, 4)), box_mesh(V(-0.25, 3.5, -4), V(0.25, 4, 4)),
+                 box_mesh(V(-0.25, 1.5, 1), V(0.25, 3.5, 4)), box_mesh(V(-0.25, 1.5, -4), V(0.25, 3.5, -1))};
+  return s;
+}
+
+Pose at(double x, double y, double z = 0) { return Pose(V(x, y, z), Eigen::Quaterniond::Identity()); }
+
+struct WallProblem {
+  std::shared_ptr<ob::SE3StateSpace> space = std::make_shared<ob::SE3StateSpace>();
+  std::unique_ptr<og::SimpleSetup> ss;
+  std::shared_ptr<rrrt::ompl_bridge::RetractionRrt> planner;
+
+  explicit WallProblem(const Pose& start = at(-3, -2), const Pose& goal = at(3, -2)) {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ob::RealVectorBounds b(3);
+    b.setLow(-4);
+    b.setHigh(4);
+    space->setBounds(b);
+    ss = std::make_unique<og::SimpleSetup>(space);
+    ss->setStateValidityChecker([](const ob::State*) { return true; });  // RRRT uses its own backend
+    ob::ScopedState<> s(space), g(space);
+    rrrt::ompl_bridge::to_state(start, s.get());
+    rrrt::ompl_bridge::to_state(goal, g.get());
+    ss->setStartAndGoalStates(s, g);
+    planner = std::make_shared<rrrt::ompl_bridge::RetractionRrt>(ss->getSpaceInformation(), wall_scene());
+    ss->setPlanner(planner);
+    ss->setup();
+  }
+};
+
+TEST(RetractionRrt, SolvesThroughTheHoleWithACertifiedPathAndFillsPlannerData) {
+  WallProblem s;
+  EXPECT_EQ(s.planner->getName(), "RRRT");
+  s.planner->params().setParam("seed", "3");
+  ASSERT_EQ(s.ss->solve(ob::timedPlannerTerminationCondition(60.0)), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_TRUE(s.ss->haveExactSolutionPath());
+  const og::PathGeometric& path = s.ss->getSolutionPath();
+  const auto& r = s.planner->rrrtResult();
+  EXPECT_TRUE(r.path_certified);
+  EXPECT_EQ(r.seed, 3u);
+  ASSERT_EQ(path.getStateCount(), r.path.size());
+  const Pose first = rrrt::ompl_bridge::to_pose(path.getState(0));
+  const Pose last = rrrt::ompl_bridge::to_pose(path.getState(static_cast<unsigned>(path.getStateCount() - 1)));
+  EXPECT_EQ(first.translation, V(-3, -2, 0));
+  EXPECT_EQ(last.translation, V(3, -2, 0));
+  // The path crosses the wall's plane, so it went through the hole.
+  bool crossed_in_hole = false;
+  for (std::size_t i = 1; i < r.path.size(); ++i)
+    if ((r.path[i - 1].translation.x() < 0) != (r.path[i].translation.x() < 0))
+      crossed_in_hole = crossed_in_hole || r.path[i].translation.y() > 1.0 || r.path[i - 1].translation.y() > 1.0;
+  EXPECT_TRUE(crossed_in_hole);
+
+  ob::PlannerData data(s.ss->getSpaceInformation());
+  s.planner->getPlannerData(data);
+  std::size_t live = 0;
+  for (const auto& v : r.tree) live += v.pruned ? 0 : 1;
+  EXPECT_GT(data.numVertices(), 2u);
+  EXPECT_LE(data.numVertices(), live);
+  EXPECT_EQ(data.numStartVertices(), 1u);
+  EXPECT_EQ(data.numGoalVertices(), 1u);
+  EXPECT_EQ(data.numEdges(), data.numVertices() - 1);  // a tree
+  EXPECT_EQ(data.properties.at("rrrt seed INTEGER"), "3");
+  EXPECT_EQ(data.properties.at("rrrt certified BOOLEAN"), "1");
+}
+
+TEST(RetractionRrt, FixedSeedRepeatsAfterClearAndSeedZeroDrawsNewSeeds) {
+  WallProblem s;
+  s.planner->params().setParam("seed", "5");
+  const auto budget = [] { return ob::timedPlannerTerminationCondition(60.0); };
+  ASSERT_EQ(s.planner->solve(budget()), ob::PlannerStatus::EXACT_SOLUTION);
+  const auto first = s.planner->rrrtResult();
+  s.planner->clear();
+  s.ss->getProblemDefinition()->clearSolutionPaths();
+  ASSERT_EQ(s.planner->solve(budget()), ob::PlannerStatus::EXACT_SOLUTION);
+  const auto& second = s.planner->rrrtResult();
+  ASSERT_EQ(first.path.size(), second.path.size());
+  for (std::size_t i = 0; i < first.path.size(); ++i)
+    EXPECT_EQ(first.path[i].translation, second.path[i].translation);
+  EXPECT_EQ(first.tree.size(), second.tree.size());
+
+  s.planner->params().setParam("seed", "0");
+  s.planner->clear();
+  s.planner->solve(budget());
+  const std::uint64_t a = s.planner->rrrtResult().seed;
+  s.planner->clear();
+  s.planner->solve(budget());
+  EXPECT_NE(a, s.planner->rrrtResult().seed);
+}
+
+TEST(RetractionRrt, DeclaresRrrtParametersForOmpl) {
+  WallProblem s;
+  auto& params = s.planner->params();
+  for (const char* name : {"goal_bias", "range", "retraction_iterations", "resolution", "seed"})
+    EXPECT_TRUE(params.hasParam(name)) << name;
+  EXPECT_TRUE(params.setParam("goal_bias", "0.2"));
+  EXPECT_EQ(s.planner->rrrtParameters().real("goal_bias"), 0.2);
+  EXPECT_EQ(params.getParam("goal_bias")->getValue(), "0.2");
+  EXPECT_THROW(params.setParam("goal_bias", "1.5"), rrrt::InputError);
+  EXPECT_THROW(params.setParam("seed", "-1"), rrrt::InputError);
+  std::map<std::string, std::string> all;
+  params.getParams(all);  // what OMPL's Benchmark records
+  EXPECT_EQ(all.at("goal_bias"), "0.2");
+  EXPECT_EQ(all.at("resolution"), "auto");
+}
+
+TEST(RetractionRrt, StartInCollisionIsInvalidStartAndAnImmediateStopIsATimeoutWithoutPath) {
+  {
+    WallProblem s(at(0, 0), at(3, -2));  // inside the wall
+    EXPECT_EQ(s.planner->solve(ob::timedPlannerTerminationCondition(10.0)), ob::PlannerStatus::INVALID_START);
+  }
+  WallProblem s;
+  EXPECT_EQ(s.planner->solve(ob::PlannerTerminationCondition([] { return true; })), ob::PlannerStatus::TIMEOUT);
+  EXPECT_FALSE(s.ss->getProblemDefinition()->hasSolution());
+}
+
+TEST(RetractionRrt, RejectsASpaceThatIsNotSe3) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+  space->setBounds(-1, 1);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  EXPECT_THROW(rrrt::ompl_bridge::RetractionRrt(si, wall_scene()), rrrt::InputError);
+}
+
+}  // namespace
