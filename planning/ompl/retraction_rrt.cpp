@@ -96,6 +96,11 @@ RetractionRrt::RetractionRrt(const ob::SpaceInformationPtr& si,
   // to read them (no search is run; the query is never looked at).
   settings_ = planning::make_planner(planner_, context_, planning::PlanningQuery{}, 1)->parameters();
   declare_ompl_parameters();
+  // Named as the final statistics in getPlannerData(), which overwrite
+  // them there (OMPL copies progress properties into PlannerData; a name
+  // like Benchmark's own "solved BOOLEAN" would overwrite its run column).
+  addPlannerProgressProperty("rrrt iterations INTEGER", [this] { return std::to_string(progress_iterations_.load()); });
+  addPlannerProgressProperty("rrrt tree size INTEGER", [this] { return std::to_string(progress_tree_size_.load()); });
 }
 
 RetractionRrt::RetractionRrt(const ob::SpaceInformationPtr& si, const geometry::Scene& scene,
@@ -145,6 +150,8 @@ void RetractionRrt::clear() {
   ob::Planner::clear();
   search_.reset();
   free_tree_states();
+  progress_iterations_ = 0;
+  progress_tree_size_ = 0;
 }
 
 const planning::PlannerResult& RetractionRrt::rrrtResult() const {
@@ -188,8 +195,15 @@ ob::PlannerStatus RetractionRrt::solve(const ob::PlannerTerminationCondition& pt
       search_->parameters() = settings_;
       search_->setup();
     }
-    const auto termination =
-        planning::Termination::custom([&ptc] { return ptc(); }, "OMPL PlannerTerminationCondition");
+    // The watch (never fires) publishes progress; then OMPL's condition.
+    const auto termination = planning::Termination::watch(
+                                 [this](const planning::Progress& p) {
+                                   progress_iterations_ = p.iterations;
+                                   progress_tree_size_ = p.tree_size;
+                                   return false;
+                                 },
+                                 "progress") ||
+                             planning::Termination::custom([&ptc] { return ptc(); }, "OMPL PlannerTerminationCondition");
     const planning::PlannerStatus status = search_->solve(termination);
     const planning::PlannerResult& result = search_->result();
     if (status == planning::PlannerStatus::SolvedNotCertified)
@@ -197,6 +211,8 @@ ob::PlannerStatus RetractionRrt::solve(const ob::PlannerTerminationCondition& pt
                 result.message.c_str());
     if (status == planning::PlannerStatus::InvalidStart || status == planning::PlannerStatus::InvalidGoal)
       OMPL_ERROR("%s: %s", getName().c_str(), result.message.c_str());
+    // Not certified and not stopped by OMPL: the backend cannot certify.
+    if (status == planning::PlannerStatus::SolvedNotCertified && !ptc()) return ob::PlannerStatus::ABORT;
     if (status != planning::PlannerStatus::ExactSolution) return to_ompl(status);
     auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
     ob::State* state = si_->allocState();

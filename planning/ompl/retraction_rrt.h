@@ -12,6 +12,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -60,7 +61,8 @@ std::shared_ptr<const planning::PlanningContext> make_planning_context(const geo
 ///   context's certifying (exact) backend certified by conservative
 ///   advancement; that path is added to the ProblemDefinition as a
 ///   geometric::PathGeometric. A path that could not be certified is not
-///   returned (TIMEOUT, with a warning naming the failing segment). Start or
+///   returned (TIMEOUT; ABORT when the condition had not fired, i.e. the
+///   certifier cannot certify at all; a warning names the reason). Start or
 ///   goal in collision or out of bounds: INVALID_START / INVALID_GOAL.
 ///   Exceptions from rrrt (bad parameter values) become ABORT with an
 ///   OMPL_ERROR message. solve() again resumes the search; clear() drops it.
@@ -78,6 +80,9 @@ std::shared_ptr<const planning::PlanningContext> make_planning_context(const geo
 ///   edge weights DISP. Its properties hold the run's rrrt statistics
 ///   ("rrrt seed INTEGER", "rrrt retraction time REAL", ...), which OMPL's
 ///   Benchmark copies into each run's row.
+/// - Progress properties "rrrt iterations INTEGER" and "rrrt tree size
+///   INTEGER", read by OMPL's Benchmark while solve() runs (from another
+///   thread: atomics the search updates every iteration).
 /// Limitations: one start and one goal per search; not multithreaded.
 class RetractionRrt : public ompl::base::Planner {
  public:
@@ -119,6 +124,9 @@ class RetractionRrt : public ompl::base::Planner {
   std::uint64_t run_seed_ = 0;
   planning::PlannerResult empty_result_;
   mutable std::vector<ompl::base::State*> tree_states_;      // PlannerData's states, by tree vertex
+  // Progress of the running search, for OMPL's progress properties.
+  std::atomic<std::uint64_t> progress_iterations_{0};
+  std::atomic<std::size_t> progress_tree_size_{0};
 };
 
 }  // namespace rrrt::ompl_bridge

@@ -34,9 +34,15 @@ for c in ("rrrt_seed", "rrrt_certified", "rrrt_retraction_time", "rrrt_contact_q
 settings = db.execute("SELECT settings FROM plannerConfigs WHERE name = 'geometric_RRRT'").fetchone()[0]
 for p in ("goal_bias", "seed"):
     assert p in settings, f"parameter {p} not in RRRT's settings: {settings}"
-# RRRT returns only certified paths; each run drew its own seed.
+# Benchmark's "solved" agrees with the status (6: exact solution; no
+# property of ours overwrites its columns); RRRT returns only certified
+# paths; each run drew its own seed; progress was sampled during the runs.
+assert runs("geometric_RRRT", "AND (runs.status = 6) != (runs.solved = 1)") == 0, "solved and status disagree"
 assert runs("geometric_RRRT", "AND runs.solved = 1 AND runs.rrrt_certified != 1") == 0, "a solved RRRT run is not certified"
 seeds = [r[0] for r in db.execute("SELECT rrrt_seed FROM runs WHERE rrrt_seed IS NOT NULL")]
 assert len(seeds) == 2 and len(set(seeds)) == 2, f"RRRT runs' seeds: {seeds}"
+progress = db.execute("SELECT COUNT(*), MAX(rrrt_iterations) FROM progress").fetchone()
+print("progress rows:", progress[0], "max iterations:", progress[1])
+assert progress[0] > 0 and progress[1] > 0, "no progress recorded"
 print("database ok:", sorted(c for c in columns if c.startswith("rrrt_")))
 PY
