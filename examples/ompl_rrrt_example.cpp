@@ -10,7 +10,7 @@
 // OMPL's planners see the scene through the SI's validity checker (rrrt's
 // backend `--checker`, default fcl as OMPL.app uses); RRRT searches with
 // the exact backend and certifies its paths exactly. Exit 0 when the log was
-// written, 2 for bad input.
+// written, 1 when OMPL failed, 2 for bad input.
 #include "datasets/problem_file.h"
 #include "datasets/problem_scene.h"
 #include "geometry/collision_backend.h"
@@ -45,7 +45,7 @@ struct Options {
   unsigned long seed = 1;
 };
 
-double positive_number(const std::string& flag, const std::string& text) {
+double positive_number(const std::string& flag, const std::string& text, bool integer = false) {
   std::size_t used = 0;
   double x = 0;
   try {
@@ -53,8 +53,8 @@ double positive_number(const std::string& flag, const std::string& text) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != text.size() || !(x > 0) || x > 1e9)
-    throw rrrt::InputError(flag + ": '" + text + "' is not a positive number");
+  if (used != text.size() || !(x > 0) || x > 1e9 || (integer && x != static_cast<double>(static_cast<long>(x))))
+    throw rrrt::InputError(flag + ": '" + text + "' is not a positive " + (integer ? "integer" : "number"));
   return x;
 }
 
@@ -67,10 +67,10 @@ Options parse(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--time") o.time = positive_number(a, value());
-    else if (a == "--runs") o.runs = static_cast<unsigned>(positive_number(a, value()));
+    else if (a == "--runs") o.runs = static_cast<unsigned>(positive_number(a, value(), true));
     else if (a == "--log") o.log = value();
     else if (a == "--checker") o.checker = value();
-    else if (a == "--seed") o.seed = static_cast<unsigned long>(positive_number(a, value()));
+    else if (a == "--seed") o.seed = static_cast<unsigned long>(positive_number(a, value(), true));
     else if (!a.empty() && a[0] == '-') throw rrrt::InputError("unknown option '" + a + "'");
     else if (o.problem.empty()) o.problem = a;
     else throw rrrt::InputError("one problem file expected, got '" + o.problem + "' and '" + a + "'");
@@ -155,5 +155,8 @@ int main(int argc, char** argv) {
   } catch (const rrrt::InputError& e) {
     std::cerr << "ompl_rrrt_example: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "ompl_rrrt_example: " << e.what() << "\n";
+    return 1;
   }
 }

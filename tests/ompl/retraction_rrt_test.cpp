@@ -144,6 +144,17 @@ TEST(RetractionRrt, StartInCollisionIsInvalidStartAndAnImmediateStopIsATimeoutWi
   EXPECT_FALSE(s.ss->getProblemDefinition()->hasSolution());
 }
 
+TEST(RetractionRrt, RunsOtherRrrtPlannersByNameAndRejectsUnknownOnes) {
+  WallProblem s;
+  auto rrt = std::make_shared<rrrt::ompl_bridge::RetractionRrt>(s.ss->getSpaceInformation(), wall_scene(), "cgal", "rrt");
+  EXPECT_EQ(rrt->getName(), "rrrt_rrt");
+  EXPECT_FALSE(rrt->params().hasParam("retraction_iterations"));  // basic RRT has no retraction
+  EXPECT_TRUE(rrt->params().hasParam("goal_bias"));
+  EXPECT_THROW(rrrt::ompl_bridge::RetractionRrt(s.ss->getSpaceInformation(), wall_scene(), "cgal", "nope"),
+               rrrt::InputError);
+  EXPECT_THROW(rrrt::ompl_bridge::RetractionRrt(s.ss->getSpaceInformation(), wall_scene(), "nope"), rrrt::InputError);
+}
+
 TEST(RetractionRrt, RejectsASpaceThatIsNotSe3) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(3);
   space->setBounds(-1, 1);
