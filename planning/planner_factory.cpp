@@ -12,6 +12,8 @@ std::vector<PlannerInfo> planner_list() {
   return {
       {"rrt", "basic RRT: standard extension to the sample or to the contact configuration q_c"},
       {"rrrt", "retraction-based RRT (Zhang & Manocha 2008): Alg. 1, Optimize, vertex enhancement"},
+      {"birrt", "bidirectional basic RRT: start and goal trees, standard extension, connect step"},
+      {"birrrt", "bidirectional RRRT: start and goal trees, retraction-based extension and connect step"},
   };
 }
 
@@ -19,6 +21,12 @@ std::unique_ptr<Planner> make_planner(const std::string& name, std::shared_ptr<c
                                       const PlanningQuery& query, std::uint64_t seed) {
   if (name == "rrt") return std::make_unique<BasicRrt>(std::move(context), query, seed);
   if (name == "rrrt") return std::make_unique<Rrrt>(std::move(context), query, seed);
+  if (name == "birrt")
+    return std::make_unique<TreePlanner>("birrt", std::move(context), query, std::make_unique<StandardExtension>(),
+                                         seed, TreeMode::Bidirectional);
+  if (name == "birrrt")
+    return std::make_unique<TreePlanner>("birrrt", std::move(context), query, std::make_unique<RetractionExtension>(),
+                                         seed, TreeMode::Bidirectional);
   std::string known;
   for (const auto& p : planner_list()) known += (known.empty() ? "" : ", ") + p.name;
   throw InputError("unknown planner '" + name + "' (known: " + known + ")");

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace rrrt::planning {
 
@@ -11,38 +13,88 @@ PolyhedronProjection::PolyhedronProjection(const Eigen::MatrixXd& metric, const 
                                            const Eigen::VectorXd& b)
     : a_(a), b_(b), s_(Eigen::LDLT<Eigen::MatrixXd>(metric).solve(a.transpose())), p_(a * s_) {}
 
-ProjectionResult PolyhedronProjection::project(const Eigen::VectorXd& z, int max_sweeps, double tol) const {
+// Goldfarb-Idnani with x = z + S lambda throughout (lambda: the multipliers,
+// nonzero on the active set K only). With the rows K active, adding row p
+// moves x along d = S_p - S_K r, r = P_KK^-1 P_Kp, which keeps every active
+// row's value and changes row p's at the rate P_pp - P_pK r; the multipliers
+// move as lambda_K -= t r, lambda_p += t. Everything comes from P and S, and
+// |K| <= n, so each step solves one small dense system afresh.
+ProjectionResult PolyhedronProjection::project(const Eigen::VectorXd& z, int max_steps, double tol) const {
   ProjectionResult out;
-  const Eigen::VectorXd r = a_ * z - b_;
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(a_.rows());
-  Eigen::VectorXd p_lambda = Eigen::VectorXd::Zero(a_.rows());
-  out.converged = (r.array() >= 0).all();
-  for (; !out.converged && out.sweeps < max_sweeps; ++out.sweeps) {
-    double largest_step = 0;
-    double largest_lambda = 0;
-    for (Eigen::Index i = 0; i < a_.rows(); ++i) {
-      const double pii = p_(i, i);
-      if (!(pii > 0)) continue;  // a zero row: nothing to project
-      const double updated = std::max(0.0, lambda[i] - (p_lambda[i] + r[i]) / pii);
-      const double step = updated - lambda[i];
-      if (step != 0) {
-        p_lambda += p_.col(i) * step;
-        lambda[i] = updated;
-      }
-      largest_step = std::max(largest_step, std::abs(step));
-      largest_lambda = std::max(largest_lambda, updated);
+  const Eigen::Index m = a_.rows();
+  const Eigen::Index n = s_.rows();
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
+  Eigen::VectorXd x = z;
+  const double feasible_to = tol * std::max(1.0, m ? (a_ * z - b_).cwiseAbs().maxCoeff() : 0.0);
+  std::vector<Eigen::Index> active;
+  out.converged = true;
+  for (;;) {
+    Eigen::Index p = -1;
+    double worst = -feasible_to;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      if (!(p_(i, i) > 0)) continue;  // a zero row: nothing to project
+      const double value = a_.row(i).dot(x) - b_[i];
+      if (value < worst) worst = value, p = i;
     }
-    if (largest_step <= tol * std::max(1.0, largest_lambda)) out.converged = true;
+    if (p < 0) break;
+    bool added = false;
+    while (!added && out.converged) {
+      if (out.sweeps >= max_steps) {
+        out.converged = false;
+        break;
+      }
+      ++out.sweeps;
+      const auto k = static_cast<Eigen::Index>(active.size());
+      Eigen::VectorXd r = Eigen::VectorXd::Zero(k);
+      if (k > 0) {
+        Eigen::MatrixXd pkk(k, k);
+        Eigen::VectorXd pkp(k);
+        for (Eigen::Index u = 0; u < k; ++u) {
+          pkp[u] = p_(active[u], p);
+          for (Eigen::Index v = 0; v < k; ++v) pkk(u, v) = p_(active[u], active[v]);
+        }
+        r = pkk.ldlt().solve(pkp);
+      }
+      Eigen::VectorXd d = s_.col(p);
+      for (Eigen::Index u = 0; u < k; ++u) d -= s_.col(active[u]) * r[u];
+      const double rate = p_(p, p) - (k > 0 ? r.dot(Eigen::VectorXd(p_.row(p)(active))) : 0.0);
+      // Full step: row p becomes active. None when p depends on the active rows.
+      const double violation = b_[p] - a_.row(p).dot(x);
+      const double t_full = rate > 1e-12 * p_(p, p) ? violation / rate : std::numeric_limits<double>::infinity();
+      // Partial step: the first active multiplier to reach zero.
+      double t_part = std::numeric_limits<double>::infinity();
+      Eigen::Index drop = -1;
+      for (Eigen::Index u = 0; u < k; ++u)
+        if (r[u] > 0 && lambda[active[u]] / r[u] < t_part) t_part = lambda[active[u]] / r[u], drop = u;
+      const double t = std::min(t_full, t_part);
+      if (!std::isfinite(t)) {
+        out.converged = false;  // infeasible: row p cannot be met with the active rows kept
+        break;
+      }
+      if (std::isfinite(t_full)) x += t * d;  // else a pure dual step: row p depends on the active rows
+      for (Eigen::Index u = 0; u < k; ++u) lambda[active[u]] = std::max(0.0, lambda[active[u]] - t * r[u]);
+      lambda[p] += t;
+      if (t == t_full) {
+        active.push_back(p);
+        added = true;
+        if (static_cast<Eigen::Index>(active.size()) > n) out.converged = false;  // rounding made them dependent
+
+      } else {
+        lambda[active[static_cast<std::size_t>(drop)]] = 0;
+        active.erase(active.begin() + drop);
+      }
+    }
+    if (!out.converged) break;
   }
   out.x = z + s_ * lambda;
-  out.max_violation = a_.rows() ? (b_ - a_ * out.x).maxCoeff() : 0.0;
+  out.max_violation = m ? (b_ - a_ * out.x).maxCoeff() : 0.0;
   return out;
 }
 
 ProjectionResult project_onto_polyhedron(const Eigen::MatrixXd& metric, const Eigen::VectorXd& z,
-                                         const Eigen::MatrixXd& a, const Eigen::VectorXd& b, int max_sweeps,
+                                         const Eigen::MatrixXd& a, const Eigen::VectorXd& b, int max_steps,
                                          double tol) {
-  return PolyhedronProjection(metric, a, b).project(z, max_sweeps, tol);
+  return PolyhedronProjection(metric, a, b).project(z, max_steps, tol);
 }
 
 }  // namespace rrrt::planning

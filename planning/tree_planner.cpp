@@ -41,20 +41,20 @@ class TreePlanner::Context : public ExtensionContext {
   MeteredBackend& backend() override { return *p_.checker_; }
   Rng& rng() override { return *p_.rng_; }
   PlannerStatistics& statistics() override { return p_.stats_; }
-  const std::vector<TreeVertex>& vertices() const override { return p_.vertices_; }
+  const std::vector<TreeVertex>& vertices() const override { return p_.trees_[p_.active_].vertices; }
   Neighbor nearest(const geometry::Pose& q) override { return p_.nearest(q); }
   std::vector<Neighbor> k_nearest(const geometry::Pose& q, std::size_t k) override {
     const auto t0 = Clock::now();
-    auto out = p_.nn_->k_nearest(q, k);
-    for (auto& n : out) n.id = p_.nn_to_vertex_[n.id];
+    auto out = p_.active().nn->k_nearest(q, k);
+    for (auto& n : out) n.id = p_.active().nn_to_vertex[n.id];
     p_.stats_.nearest_time += seconds_since(t0);
     ++p_.stats_.nearest_count;
     return out;
   }
   std::vector<Neighbor> within_radius(const geometry::Pose& q, double radius) override {
     const auto t0 = Clock::now();
-    auto out = p_.nn_->within_radius(q, radius);
-    for (auto& n : out) n.id = p_.nn_to_vertex_[n.id];
+    auto out = p_.active().nn->within_radius(q, radius);
+    for (auto& n : out) n.id = p_.active().nn_to_vertex[n.id];
     p_.stats_.nearest_time += seconds_since(t0);
     ++p_.stats_.nearest_count;
     return out;
@@ -65,7 +65,7 @@ class TreePlanner::Context : public ExtensionContext {
   Extension extend_from(std::size_t from, const geometry::Pose& target, VertexTag tag) override {
     Extension e;
     e.from = from;
-    const geometry::Pose start = p_.vertices_.at(from).pose;
+    const geometry::Pose start = p_.active().vertices.at(from).pose;
     const ContactSearch cs = p_.local_->find_contact(start, target);
     if (!cs.collided) {
       e.outcome = Extension::Outcome::Reached;
@@ -84,7 +84,7 @@ class TreePlanner::Context : public ExtensionContext {
       return e;  // already in the tree
     }
     geometry::Pose t = target;
-    if (n.distance > p_.range_) t = interpolate(p_.vertices_[n.id].pose, target, p_.range_ / n.distance);
+    if (n.distance > p_.range_) t = interpolate(p_.active().vertices[n.id].pose, target, p_.range_ / n.distance);
     return extend_from(n.id, t, tag);
   }
   bool should_stop() override { return p_.termination_ != nullptr && (*p_.termination_)(p_.progress()); }
@@ -101,8 +101,13 @@ class TreePlanner::Context : public ExtensionContext {
 // ---------------------------------------------------------------------------
 
 TreePlanner::TreePlanner(std::string name, std::shared_ptr<const PlanningContext> context, PlanningQuery query,
-                         std::unique_ptr<ExtensionStrategy> strategy, std::uint64_t seed)
-    : name_(std::move(name)), context_(std::move(context)), query_(query), strategy_(std::move(strategy)), seed_(seed) {
+                         std::unique_ptr<ExtensionStrategy> strategy, std::uint64_t seed, TreeMode mode)
+    : name_(std::move(name)),
+      context_(std::move(context)),
+      query_(query),
+      strategy_(std::move(strategy)),
+      seed_(seed),
+      mode_(mode) {
   if (!context_ || !context_->space || !context_->backend) throw std::logic_error("TreePlanner: incomplete context");
   if (!strategy_) throw std::logic_error("TreePlanner: no extension strategy");
   auto& p = parameters_;
@@ -169,10 +174,14 @@ void TreePlanner::setup() {
   checker_ = std::make_unique<MeteredBackend>(*context_->backend, stats_);
   certifier_ = std::make_unique<MeteredBackend>(context_->certifying_backend(), stats_);
   local_ = std::make_unique<LocalPlanner>(space, *checker_, *certifier_, local, stats_);
-  nn_ = make_nearest_neighbors(p.choice("nearest_neighbors"), space.metric_ptr());
-  nn_to_vertex_.clear();
-  vertices_.clear();
-  pending_goals_.clear();
+  for (Tree& t : trees_) {
+    t.nn = make_nearest_neighbors(p.choice("nearest_neighbors"), space.metric_ptr());
+    t.nn_to_vertex.clear();
+    t.vertices.clear();
+  }
+  active_ = 0;
+  connect_target_ = nullptr;
+  pending_joins_.clear();
   solution_.clear();
   failed_path_.clear();
   failure_message_.clear();
@@ -196,10 +205,12 @@ double TreePlanner::elapsed() const { return seconds_since(run_start_); }
 Progress TreePlanner::progress() const {
   Progress p;
   p.iterations = stats_.iterations;
-  p.tree_size = vertices_.size();
   p.solution_found = !solution_.empty();
-  p.memory_bytes = vertices_.capacity() * sizeof(TreeVertex) + nn_to_vertex_.capacity() * sizeof(std::size_t) +
-                   (nn_ ? nn_->memory_bytes() : 0);
+  for (const Tree& t : trees_) {
+    p.tree_size += t.vertices.size();
+    p.memory_bytes += t.vertices.capacity() * sizeof(TreeVertex) + t.nn_to_vertex.capacity() * sizeof(std::size_t) +
+                      (t.nn ? t.nn->memory_bytes() : 0);
+  }
   return p;
 }
 
@@ -238,65 +249,104 @@ bool TreePlanner::check_query() {
 }
 
 std::size_t TreePlanner::add_vertex(const geometry::Pose& q, std::size_t parent, VertexTag tag) {
+  Tree& t = active();
   TreeVertex v;
   v.pose = q;
   v.parent = parent == kNoVertex ? -1 : static_cast<std::int64_t>(parent);
   v.tag = tag;
   v.time = elapsed();
-  const std::size_t id = vertices_.size();
-  if (tag != VertexTag::Start && same_pose(q, query_.goal)) {
-    v.tag = VertexTag::Goal;
-    pending_goals_.push_back(id);
+  const std::size_t id = t.vertices.size();
+  if (tag != VertexTag::Start && tag != VertexTag::Goal) {
+    if (mode_ == TreeMode::Single) {
+      if (same_pose(q, query_.goal)) {
+        v.tag = VertexTag::Goal;
+        pending_joins_.push_back({id, kNoVertex});
+      }
+    } else {
+      // Reaching the other tree: the connect step's target, or its root (a
+      // goal-biased sample).
+      const Tree& other = trees_[1 - active_];
+      std::size_t peer = kNoVertex;
+      if (connect_target_ != nullptr && same_pose(q, *connect_target_)) peer = connect_peer_;
+      else if (!other.vertices.empty() && same_pose(q, other.vertices[0].pose)) peer = 0;
+      if (peer != kNoVertex) pending_joins_.push_back(active_ == 0 ? Join{id, peer} : Join{peer, id});
+    }
   }
-  vertices_.push_back(v);
-  nn_->add(q);
-  nn_to_vertex_.push_back(id);
+  t.vertices.push_back(v);
+  t.nn->add(q);
+  t.nn_to_vertex.push_back(id);
   return id;
 }
 
 Neighbor TreePlanner::nearest(const geometry::Pose& q) {
   const auto t0 = Clock::now();
-  Neighbor n = nn_->nearest(q);
-  n.id = nn_to_vertex_[n.id];
+  Neighbor n = active().nn->nearest(q);
+  n.id = active().nn_to_vertex[n.id];
   stats_.nearest_time += seconds_since(t0);
   ++stats_.nearest_count;
   return n;
 }
 
-void TreePlanner::prune(std::size_t vertex) {
-  vertices_[vertex].pruned = true;
+void TreePlanner::prune(int tree, std::size_t vertex) {
+  std::vector<TreeVertex>& vs = trees_[tree].vertices;
+  vs[vertex].pruned = true;
   // Parents precede children, so one forward pass marks the whole subtree.
-  for (std::size_t i = vertex + 1; i < vertices_.size(); ++i) {
-    const auto parent = vertices_[i].parent;
-    if (parent >= 0 && vertices_[static_cast<std::size_t>(parent)].pruned) vertices_[i].pruned = true;
+  for (std::size_t i = vertex + 1; i < vs.size(); ++i) {
+    const auto parent = vs[i].parent;
+    if (parent >= 0 && vs[static_cast<std::size_t>(parent)].pruned) vs[i].pruned = true;
   }
-  rebuild_nearest();
+  rebuild_nearest(trees_[tree]);
 }
 
-void TreePlanner::rebuild_nearest() {
-  nn_->clear();
-  nn_to_vertex_.clear();
-  for (std::size_t i = 0; i < vertices_.size(); ++i)
-    if (!vertices_[i].pruned) {
-      nn_->add(vertices_[i].pose);
-      nn_to_vertex_.push_back(i);
+void TreePlanner::rebuild_nearest(Tree& tree) {
+  tree.nn->clear();
+  tree.nn_to_vertex.clear();
+  for (std::size_t i = 0; i < tree.vertices.size(); ++i)
+    if (!tree.vertices[i].pruned) {
+      tree.nn->add(tree.vertices[i].pose);
+      tree.nn_to_vertex.push_back(i);
     }
 }
 
-bool TreePlanner::try_goal(std::size_t goal_vertex) {
+std::vector<std::size_t> TreePlanner::chain_to(int tree, std::size_t vertex) const {
   std::vector<std::size_t> chain;
-  for (std::int64_t v = static_cast<std::int64_t>(goal_vertex); v >= 0; v = vertices_[static_cast<std::size_t>(v)].parent)
+  const std::vector<TreeVertex>& vs = trees_[tree].vertices;
+  for (std::int64_t v = static_cast<std::int64_t>(vertex); v >= 0; v = vs[static_cast<std::size_t>(v)].parent)
     chain.push_back(static_cast<std::size_t>(v));
   std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+TreePlanner::JoinOutcome TreePlanner::try_join(const Join& join) {
+  // The path: start-tree root -> join vertex, then (bidirectional) back down
+  // the goal tree to its root. Edges in path order; a motion is certified in
+  // either direction, so goal-tree edges are checked parent -> child.
+  struct Edge {
+    int tree;
+    std::size_t parent, child;
+  };
+  std::vector<Edge> edges;
   std::vector<geometry::Pose> poses;
-  for (std::size_t v : chain) poses.push_back(vertices_[v].pose);
+  const std::vector<std::size_t> a = chain_to(0, join.start_vertex);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    poses.push_back(trees_[0].vertices[a[i]].pose);
+    if (i > 0) edges.push_back({0, a[i - 1], a[i]});
+  }
+  if (join.goal_vertex != kNoVertex) {
+    const std::vector<std::size_t> b = chain_to(1, join.goal_vertex);
+    for (std::size_t i = b.size(); i-- > 1;) {
+      poses.push_back(trees_[1].vertices[b[i - 1]].pose);
+      edges.push_back({1, b[i - 1], b[i]});
+    }
+  }
   const auto t0 = Clock::now();
   const Progress progress_now = progress();
-  for (std::size_t i = 1; i < chain.size(); ++i) {
-    TreeVertex& child = vertices_[chain[i]];
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    const Edge& e = edges[k];
+    TreeVertex& child = trees_[e.tree].vertices[e.child];
     if (child.certified) continue;
     const Certification c =
-        local_->certify(vertices_[chain[i - 1]].pose, child.pose, termination_, &progress_now);
+        local_->certify(trees_[e.tree].vertices[e.parent].pose, child.pose, termination_, &progress_now);
     if (c.outcome == CertificationOutcome::Certified) {
       child.certified = true;
       ++stats_.certified_segments;
@@ -305,24 +355,25 @@ bool TreePlanner::try_goal(std::size_t goal_vertex) {
     stats_.certification_time += seconds_since(t0);
     failed_path_ = poses;
     std::ostringstream o;
-    o << "segment " << i << " of " << chain.size() - 1 << " (vertex " << chain[i - 1] << " -> " << chain[i]
-      << ") " << (c.outcome == CertificationOutcome::Collision ? "collides" : "is not certified") << ": " << c.reason;
+    o << "segment " << k + 1 << " of " << edges.size() << " (" << (e.tree == 1 ? "goal-tree " : "") << "vertex "
+      << e.parent << " -> " << e.child << ") "
+      << (c.outcome == CertificationOutcome::Collision ? "collides" : "is not certified") << ": " << c.reason;
     failure_message_ = o.str();
     if (c.unsupported) {
       // No motion can be certified with this backend: keep the tree, stop.
       ++stats_.uncertified_segments;
       cannot_certify_ = true;
-      return false;
+      return JoinOutcome::Refuted;
     }
     if (c.interrupted) {
-      // Out of time: keep the edge; a later solve() checks this goal again.
-      pending_goals_.insert(pending_goals_.begin(), goal_vertex);
-      return false;
+      // Out of time: keep the edge; a later solve() checks this join again.
+      pending_joins_.insert(pending_joins_.begin(), join);
+      return JoinOutcome::Interrupted;
     }
     if (c.outcome == CertificationOutcome::Collision) ++stats_.refuted_segments;
     else ++stats_.uncertified_segments;
-    prune(chain[i]);
-    return false;
+    prune(e.tree, e.child);
+    return JoinOutcome::Refuted;
   }
   stats_.certification_time += seconds_since(t0);
   if (shortcut_attempts_ > 0) {
@@ -334,9 +385,19 @@ bool TreePlanner::try_goal(std::size_t goal_vertex) {
     stats_.shortcuts_accepted += st.accepted;
   }
   solution_ = poses;
-  return true;
+  return JoinOutcome::Solved;
 }
 
+void TreePlanner::connect_step(std::size_t new_vertex) {
+  const int grown = active_;
+  const geometry::Pose target = trees_[grown].vertices[new_vertex].pose;  // a copy: the vector may grow
+  active_ = 1 - grown;
+  connect_target_ = &target;
+  connect_peer_ = new_vertex;
+  strategy_->extend(target, false, *ctx_);
+  connect_target_ = nullptr;
+  active_ = grown;
+}
 PlannerStatus TreePlanner::solve(const Termination& termination) {
   if (!is_setup_) setup();
   const auto t0 = Clock::now();
@@ -346,7 +407,13 @@ PlannerStatus TreePlanner::solve(const Termination& termination) {
     if (!check_query()) {
       invalid_query_ = true;
     } else {
+      active_ = 0;
       add_vertex(query_.start, kNoVertex, VertexTag::Start);
+      if (mode_ == TreeMode::Bidirectional) {
+        active_ = 1;
+        add_vertex(query_.goal, kNoVertex, VertexTag::Goal);
+        active_ = 0;
+      }
       if (same_pose(query_.start, query_.goal)) solution_ = {query_.start};
     }
   }
@@ -364,15 +431,25 @@ PlannerStatus TreePlanner::solve(const Termination& termination) {
       break;
     }
     ++stats_.iterations;
+    // The trees alternate (bidirectional mode), start tree first.
+    active_ = mode_ == TreeMode::Bidirectional && stats_.iterations % 2 == 0 ? 1 : 0;
     // Always draw the bias coin, then the sample: a fixed sequence per seed.
     const bool goal_sample = rng_->bernoulli(goal_bias_);
-    const geometry::Pose q_r = goal_sample ? query_.goal : context_->space->sample_uniform(*rng_);
+    const geometry::Pose& target = mode_ == TreeMode::Single ? query_.goal : trees_[1 - active_].vertices[0].pose;
+    const geometry::Pose q_r = goal_sample ? target : context_->space->sample_uniform(*rng_);
+    const std::size_t before = active().vertices.size();
     strategy_->extend(q_r, goal_sample, *ctx_);
-    while (!pending_goals_.empty() && solution_.empty() && !cannot_certify_) {
-      const std::size_t g = pending_goals_.front();
-      pending_goals_.erase(pending_goals_.begin());
-      if (vertices_[g].pruned) continue;
-      if (!try_goal(g) && !pending_goals_.empty() && pending_goals_.front() == g) break;  // interrupted
+    if (mode_ == TreeMode::Bidirectional && pending_joins_.empty() && active().vertices.size() > before &&
+        !ctx_->should_stop())
+      connect_step(active().vertices.size() - 1);
+    active_ = 0;
+    while (!pending_joins_.empty() && solution_.empty() && !cannot_certify_) {
+      const Join j = pending_joins_.front();
+      pending_joins_.erase(pending_joins_.begin());
+      if (trees_[0].vertices[j.start_vertex].pruned ||
+          (j.goal_vertex != kNoVertex && trees_[1].vertices[j.goal_vertex].pruned))
+        continue;
+      if (try_join(j) == JoinOutcome::Interrupted) break;
     }
   }
   termination_ = nullptr;
@@ -401,9 +478,15 @@ void TreePlanner::publish(PlannerStatus status, StopReason reason) {
   result_.path = status == PlannerStatus::ExactSolution ? solution_
                  : status == PlannerStatus::SolvedNotCertified ? failed_path_
                                                                : std::vector<geometry::Pose>{};
-  result_.tree = vertices_;
+  // The start tree, then the goal tree with its parents offset.
+  result_.tree = trees_[0].vertices;
+  const auto offset = static_cast<std::int64_t>(trees_[0].vertices.size());
+  for (TreeVertex v : trees_[1].vertices) {
+    if (v.parent >= 0) v.parent += offset;
+    result_.tree.push_back(v);
+  }
   result_.stats = stats_;
-  result_.stats.tree_size = vertices_.size();
+  result_.stats.tree_size = result_.tree.size();
   result_.stats.memory_bytes = progress().memory_bytes;
   double length = 0;
   for (std::size_t i = 1; i < result_.path.size(); ++i)

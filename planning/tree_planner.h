@@ -40,10 +40,23 @@ namespace rrrt::planning {
 ///                       default 0 (the paper reports unshortened paths)
 /// Start and goal: outside the bounds or in collision gives InvalidStart /
 /// InvalidGoal from solve() (and result().message says which check failed).
+///
+/// Bidirectional mode (TreeMode::Bidirectional, beyond the paper; RRT-Connect's
+/// structure with the same extension strategy in both trees): one tree is
+/// rooted at the start, one at the goal. Each iteration grows one tree toward
+/// the sample with the strategy (the trees alternate), then the connect step
+/// grows the other tree toward the newest vertex q_new with the same strategy:
+/// when it adds q_new itself (a free motion reached it) the trees are joined,
+/// and the joined path is certified edge by edge as above. A goal-biased
+/// sample is the other tree's root. result().tree lists the start tree, then
+/// the goal tree (its parents offset, its root tagged Goal).
+/// One tree or two (see the class comment).
+enum class TreeMode { Single, Bidirectional };
+
 class TreePlanner : public Planner {
  public:
   TreePlanner(std::string name, std::shared_ptr<const PlanningContext> context, PlanningQuery query,
-              std::unique_ptr<ExtensionStrategy> strategy, std::uint64_t seed);
+              std::unique_ptr<ExtensionStrategy> strategy, std::uint64_t seed, TreeMode mode = TreeMode::Single);
   ~TreePlanner() override;
 
   std::string name() const override { return name_; }
@@ -56,16 +69,36 @@ class TreePlanner : public Planner {
   const PlanningQuery& query() const { return query_; }
   const ExtensionStrategy& strategy() const { return *strategy_; }
   std::uint64_t seed() const { return seed_; }
+  TreeMode mode() const { return mode_; }
 
  private:
   class Context;  // the ExtensionContext handed to the strategy
   friend class Context;
 
+  /// One search tree: its vertices and their nearest-neighbour structure.
+  struct Tree {
+    std::vector<TreeVertex> vertices;
+    std::unique_ptr<NearestNeighbors> nn;
+    std::vector<std::size_t> nn_to_vertex;  // nn id -> vertex id
+  };
+  /// A found join: a start-tree vertex and the goal-tree vertex at the same
+  /// pose (kNoVertex in single mode, where the start-tree vertex is the goal).
+  struct Join {
+    std::size_t start_vertex;
+    std::size_t goal_vertex;
+  };
+
   bool check_query();
+  Tree& active() { return trees_[active_]; }
   std::size_t add_vertex(const geometry::Pose& q, std::size_t parent, VertexTag tag);
-  bool try_goal(std::size_t goal_vertex);
-  void prune(std::size_t vertex);
-  void rebuild_nearest();
+  /// The vertices from the root of `tree` to `vertex`, root first.
+  std::vector<std::size_t> chain_to(int tree, std::size_t vertex) const;
+  enum class JoinOutcome { Solved, Refuted, Interrupted };
+  /// Certifies the joined path edge by edge; a failing edge prunes its child.
+  JoinOutcome try_join(const Join& join);
+  void connect_step(std::size_t new_vertex);
+  void prune(int tree, std::size_t vertex);
+  void rebuild_nearest(Tree& tree);
   Neighbor nearest(const geometry::Pose& q);
   Progress progress() const;
   double elapsed() const;
@@ -76,6 +109,7 @@ class TreePlanner : public Planner {
   PlanningQuery query_;
   std::unique_ptr<ExtensionStrategy> strategy_;
   std::uint64_t seed_;
+  TreeMode mode_;
 
   bool is_setup_ = false;
   double goal_bias_ = 0.05;
@@ -87,10 +121,13 @@ class TreePlanner : public Planner {
   std::unique_ptr<Rng> rng_;
   std::unique_ptr<MeteredBackend> checker_, certifier_;
   std::unique_ptr<LocalPlanner> local_;
-  std::unique_ptr<NearestNeighbors> nn_;
-  std::vector<std::size_t> nn_to_vertex_;  // nn id -> vertex id
-  std::vector<TreeVertex> vertices_;
-  std::vector<std::size_t> pending_goals_;
+  Tree trees_[2];  // [0] rooted at the start; [1] at the goal (bidirectional mode only)
+  int active_ = 0;  // the tree the strategy grows now
+  // The connect step's target: a vertex added to the active tree at exactly
+  // this pose joins the trees (with connect_peer_ of the other tree).
+  const geometry::Pose* connect_target_ = nullptr;
+  std::size_t connect_peer_ = 0;
+  std::vector<Join> pending_joins_;
   std::vector<geometry::Pose> solution_, failed_path_;
   std::string failure_message_;
   bool started_ = false;

@@ -125,6 +125,24 @@ TEST(BasicRrt, SolvesATinySceneWithCertifiedPathAndSameSeedSameTree) {
   EXPECT_TRUE(has_contact);
 }
 
+TEST(BidirectionalRrt, JoinsTheTreesThroughTheHole) {
+  auto backend = std::make_shared<ToyBackend>(0.5, wall_with_hole());
+  const auto ctx = context_for(backend);
+  const auto a = make_planner("birrt", ctx, query(), 7), b = make_planner("birrt", ctx, query(), 7);
+  const Termination budget = Termination::iterations(20000) || Termination::time_limit(60);
+  ASSERT_EQ(a->solve(budget), PlannerStatus::ExactSolution) << a->result().message;
+  ASSERT_EQ(b->solve(budget), PlannerStatus::ExactSolution);
+  const PlannerResult& r = a->result();
+  EXPECT_TRUE(same(r.path.front(), query().start));
+  EXPECT_TRUE(same(r.path.back(), query().goal));
+  expect_valid(r, *ctx);  // the goal tree's edges too: their parents are offset into one list
+  std::size_t goal_tree = 0;
+  for (const auto& v : r.tree) goal_tree += v.parent < 0 && v.tag == VertexTag::Goal ? 1 : 0;
+  EXPECT_EQ(goal_tree, 1u);
+  ASSERT_EQ(r.tree.size(), b->result().tree.size());
+  for (std::size_t i = 0; i < r.tree.size(); ++i) EXPECT_TRUE(same(r.tree[i].pose, b->result().tree[i].pose)) << i;
+}
+
 TEST(BasicRrt, BudgetEndsWithTimeoutOrMemoryLimitAndResumes) {
   auto backend = std::make_shared<ToyBackend>(0.5, wall_with_hole());
   const auto ctx = context_for(backend);
