@@ -5,7 +5,11 @@
 // `ompl_benchmark_statistics LOG -d DB` turns into a Planner Arena database.
 //
 //   ompl_rrrt_example PROBLEM.cfg [--time S] [--runs N] [--log FILE]
-//                     [--checker cgal|fcl] [--seed N]
+//                     [--checker cgal|fcl] [--seed N] [--planners A,B,...]
+//
+// --planners (default RRRT,RRTConnect): RRRT and BiRRRT (rrrt's, through
+// RetractionRrt) and OMPL's RRT, RRTConnect, KPIECE1, BKPIECE1, LBKPIECE1,
+// BiTRRT, EST, SBL, STRIDE, PRM.
 //
 // OMPL's planners see the scene through the SI's validity checker (rrrt's
 // backend `--checker`, default fcl as OMPL.app uses); RRRT searches with
@@ -20,16 +24,17 @@
 
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -43,7 +48,20 @@ struct Options {
   std::string log = "ompl_rrrt_benchmark.log";
   std::string checker = "fcl";
   unsigned long seed = 1;
+  std::vector<std::string> planners = {"RRRT", "RRTConnect"};
 };
+
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> out;
+  std::size_t begin = 0;
+  while (begin <= list.size()) {
+    const std::size_t end = std::min(list.find(',', begin), list.size());
+    if (end > begin) out.push_back(list.substr(begin, end - begin));
+    begin = end + 1;
+  }
+  if (out.empty()) throw rrrt::InputError("--planners: no planner named in '" + list + "'");
+  return out;
+}
 
 double positive_number(const std::string& flag, const std::string& text, bool integer = false) {
   std::size_t used = 0;
@@ -70,6 +88,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--runs") o.runs = static_cast<unsigned>(positive_number(a, value(), true));
     else if (a == "--log") o.log = value();
     else if (a == "--checker") o.checker = value();
+    else if (a == "--planners") o.planners = split(value());
     else if (a == "--seed") o.seed = static_cast<unsigned long>(positive_number(a, value(), true));
     else if (!a.empty() && a[0] == '-') throw rrrt::InputError("unknown option '" + a + "'");
     else if (o.problem.empty()) o.problem = a;
@@ -77,7 +96,7 @@ Options parse(int argc, char** argv) {
   }
   if (o.problem.empty())
     throw rrrt::InputError("usage: ompl_rrrt_example PROBLEM.cfg [--time S] [--runs N] [--log FILE] "
-                           "[--checker cgal|fcl] [--seed N]");
+                           "[--checker cgal|fcl] [--seed N] [--planners A,B,...]");
   return o;
 }
 
@@ -112,13 +131,18 @@ int run(const Options& o) {
   setup.setStartAndGoalStates(start, goal);
   setup.setup();
 
-  // RRRT needs the meshes (exact contact queries), besides the SI.
-  auto rrrt = std::make_shared<rrrt::ompl_bridge::RetractionRrt>(si, scene);
-  rrrt->params().setParam("goal_bias", "0.05");  // any rrrt parameter, by OMPL's name
-
   ompl::tools::Benchmark benchmark(setup, problem.name);
-  benchmark.addPlanner(rrrt);
-  benchmark.addPlanner(std::make_shared<og::RRTConnect>(si));
+  for (const auto& name : o.planners) {
+    if (name == "RRRT" || name == "BiRRRT") {
+      // RRRT needs the meshes (exact contact queries), besides the SI.
+      auto planner = std::make_shared<rrrt::ompl_bridge::RetractionRrt>(si, scene, "cgal",
+                                                                        name == "RRRT" ? "rrrt" : "birrrt");
+      planner->params().setParam("goal_bias", "0.05");  // any rrrt parameter, by OMPL's name
+      benchmark.addPlanner(planner);
+    } else {
+      benchmark.addPlanner(rrrt::ompl_bridge::make_planner(name, si));  // OMPL's, by name
+    }
+  }
   ompl::tools::Benchmark::Request request(o.time, 4096.0, o.runs);
   request.displayProgress = false;
   request.saveConsoleOutput = false;

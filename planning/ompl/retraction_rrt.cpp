@@ -21,7 +21,13 @@ namespace ob = ompl::base;
 namespace rrrt::ompl_bridge {
 namespace {
 
-std::string ompl_name(const std::string& planner) { return planner == "rrrt" ? "RRRT" : "rrrt_" + planner; }
+// OMPL's names: "RRRT", "BiRRRT"; the baselines get a prefix so that "rrt"
+// does not pass for OMPL's own RRT in a benchmark log.
+std::string ompl_name(const std::string& planner) {
+  if (planner == "rrrt") return "RRRT";
+  if (planner == "birrrt") return "BiRRRT";
+  return "rrrt_" + planner;
+}
 
 bool same_pose(const geometry::Pose& a, const geometry::Pose& b) {
   return a.translation == b.translation && a.rotation.coeffs() == b.rotation.coeffs();

@@ -75,7 +75,8 @@ std::shared_ptr<const planning::PlanningContext> make_planning_context(const geo
 ///   ompl::RNG, so ompl::RNG::setSeed() makes a whole benchmark
 ///   reproducible and successive runs differ; a non-zero seed makes every
 ///   run after clear() repeat the same search.
-/// - PlannerData: the tree, pruned subtrees (whose edge failed
+/// - PlannerData: the tree (two for the bidirectional planners: the goal
+///   tree's root is a goal vertex), pruned subtrees (whose edge failed
 ///   certification) left out; vertex tags are planning::VertexTag values,
 ///   edge weights DISP. Its properties hold the run's rrrt statistics
 ///   ("rrrt seed INTEGER", "rrrt retraction time REAL", ...), which OMPL's
@@ -87,7 +88,8 @@ std::shared_ptr<const planning::PlanningContext> make_planning_context(const geo
 class RetractionRrt : public ompl::base::Planner {
  public:
   /// `planner` names the rrrt planner (planning::planner_list(): "rrrt",
-  /// "rrt", ...); OMPL's name is "RRRT" for "rrrt", "rrrt_NAME" otherwise.
+  /// "birrrt", "rrt", "birrt"); OMPL's name is "RRRT", "BiRRRT", else
+  /// "rrrt_NAME" (so rrrt's basic RRT is not taken for OMPL's RRT).
   RetractionRrt(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const planning::PlanningContext> context,
                 const std::string& planner = "rrrt");
   /// From meshes: make_planning_context(se3_bounds(*si), scene, backend).

@@ -144,6 +144,21 @@ TEST(RetractionRrt, StartInCollisionIsInvalidStartAndAnImmediateStopIsATimeoutWi
   EXPECT_FALSE(s.ss->getProblemDefinition()->hasSolution());
 }
 
+TEST(RetractionRrt, BidirectionalRrrtGivesTwoTreesInPlannerData) {
+  WallProblem s;
+  auto bi = std::make_shared<rrrt::ompl_bridge::RetractionRrt>(s.ss->getSpaceInformation(), wall_scene(), "cgal", "birrrt");
+  EXPECT_EQ(bi->getName(), "BiRRRT");
+  bi->setProblemDefinition(s.ss->getProblemDefinition());
+  bi->params().setParam("seed", "2");
+  ASSERT_EQ(bi->solve(ob::timedPlannerTerminationCondition(60.0)), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_TRUE(bi->rrrtResult().path_certified);
+  ob::PlannerData data(s.ss->getSpaceInformation());
+  bi->getPlannerData(data);
+  EXPECT_EQ(data.numStartVertices(), 1u);
+  EXPECT_EQ(data.numGoalVertices(), 1u);
+  EXPECT_EQ(data.numEdges(), data.numVertices() - 2);  // two trees
+}
+
 TEST(RetractionRrt, RunsOtherRrrtPlannersByNameAndRejectsUnknownOnes) {
   WallProblem s;
   auto rrt = std::make_shared<rrrt::ompl_bridge::RetractionRrt>(s.ss->getSpaceInformation(), wall_scene(), "cgal", "rrt");
