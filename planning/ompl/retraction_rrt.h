@@ -102,7 +102,8 @@ class RetractionRrt : public ompl::base::Planner {
   void setup() override;
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
-  /// The rrrt parameters (the values OMPL's setParam writes).
+  /// The rrrt parameters (the values OMPL's setParam writes). Changed here,
+  /// they take effect at the next new search (after clear()).
   planning::ParameterSet& rrrtParameters() { return settings_; }
   /// The last search's rrrt result (tree, path, statistics, settings, seed);
   /// empty before the first solve() and after clear().

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # ctest: `cmake --install` into a temporary prefix, then the examples built
 # as a project of their own against the installed package
-# (find_package(rrrt), rrrt::planning, rrrt::ompl) and run.
-# usage: install_test.sh BUILD_DIR SOURCE_DIR WORKDIR RRRT
+# (find_package(rrrt), rrrt::planning, rrrt::ompl) and run, on a scene the
+# installed rrrt program generates.
+# usage: install_test.sh BUILD_DIR SOURCE_DIR WORKDIR
 set -euo pipefail
-build=$1 src=$2 work=$3 rrrt=$4
+build=$1 src=$2 work=$3
 prefix=$work/prefix
 rm -rf "$prefix" "$work/run"
 mkdir -p "$work/run"
@@ -48,7 +49,7 @@ export CCACHE_BASEDIR=$work
 cmake -S "$src/examples" -B "$work/examples-build" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER_LAUNCHER=ccache > "$work/configure.log"
 cmake --build "$work/examples-build" -j2
-"$rrrt" datasets generate notch --scale 0.8 --out "$work/run/notch" --quiet
+"$prefix/bin/rrrt" datasets generate notch --scale 0.8 --out "$work/run/notch" --quiet
 # exit 0 solved, 1 not solved in time: both mean it ran
 status=0; "$work/examples-build/rrrt_plan_example" "$work/run/notch/notch.cfg" 20 || status=$?
 test "$status" -le 1
