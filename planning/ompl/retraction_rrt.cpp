@@ -275,24 +275,28 @@ void RetractionRrt::getPlannerData(ob::PlannerData& data) const {
       data.addEdge(index[parent], index[i], ob::PlannerDataEdge(),
                    ob::Cost(space.distance(r.tree[parent].pose, v.pose)));
   }
-  const auto& s = r.stats;
+  // Typed names as OMPL's Benchmark writes them ("NAME TYPE"); they become
+  // columns rrrt_NAME of ompl_benchmark_statistics' runs table.
   auto& p = data.properties;
-  p["rrrt seed INTEGER"] = std::to_string(r.seed);
+  auto integer = [&p](const std::string& name, std::uint64_t n) { p["rrrt " + name + " INTEGER"] = std::to_string(n); };
+  auto real = [&p](const std::string& name, double x) { p["rrrt " + name + " REAL"] = planning::format_number(x); };
+  const auto& s = r.stats;
   p["rrrt status STRING"] = planning::to_string(r.status);
   p["rrrt certified BOOLEAN"] = r.path_certified ? "1" : "0";
-  p["rrrt iterations INTEGER"] = std::to_string(s.iterations);
-  p["rrrt tree size INTEGER"] = std::to_string(s.tree_size);
-  p["rrrt total time REAL"] = planning::format_number(s.total_time);
-  p["rrrt retraction time REAL"] = planning::format_number(s.retraction_time);
-  p["rrrt retraction count INTEGER"] = std::to_string(s.retraction_count);
-  p["rrrt linking time REAL"] = planning::format_number(s.linking_time);
-  p["rrrt collision queries INTEGER"] = std::to_string(s.collision_count);
-  p["rrrt collision time REAL"] = planning::format_number(s.collision_time);
-  p["rrrt contact queries INTEGER"] = std::to_string(s.contact_count);
-  p["rrrt contact time REAL"] = planning::format_number(s.contact_time);
-  p["rrrt distance queries INTEGER"] = std::to_string(s.distance_count);
-  p["rrrt certification time REAL"] = planning::format_number(s.certification_time);
-  p["rrrt path length disp REAL"] = planning::format_number(s.path_length);
+  integer("seed", r.seed);
+  integer("iterations", s.iterations);
+  integer("tree size", s.tree_size);
+  integer("retraction count", s.retraction_count);
+  integer("collision queries", s.collision_count);
+  integer("contact queries", s.contact_count);
+  integer("distance queries", s.distance_count);
+  real("total time", s.total_time);
+  real("retraction time", s.retraction_time);
+  real("linking time", s.linking_time);
+  real("collision time", s.collision_time);
+  real("contact time", s.contact_time);
+  real("certification time", s.certification_time);
+  real("path length disp", s.path_length);
 }
 
 }  // namespace rrrt::ompl_bridge
