@@ -18,7 +18,6 @@ endif()
 
 option(RRRT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RRRT_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
-option(RRRT_BUILD_EXAMPLES "Build the examples of rrrt as a library (examples/)" ON)
 
 # Warnings on for our code only (CGAL and FCL headers are included as SYSTEM).
 add_library(rrrt_warnings INTERFACE)
@@ -47,6 +46,7 @@ add_subdirectory(datasets)
 add_subdirectory(planning)
 add_subdirectory(render)
 add_subdirectory(apps)
+option(RRRT_BUILD_EXAMPLES "Build the examples of rrrt as a library (examples/)" ON)
 if(RRRT_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

@@ -4,6 +4,27 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The examples (examples/): OMPL's Benchmark runs RRRT and its log loads
+# into ompl_benchmark_statistics' database (Debian ompl-demos); and the
+# installed package builds the examples as a project of its own.
+if(RRRT_BUILD_EXAMPLES)
+  find_program(RRRT_OMPL_BENCHMARK_STATISTICS NAMES ompl_benchmark_statistics ompl_benchmark_statistics.py
+    PATHS /usr/share/ompl/demos /usr/share/ompl/scripts)
+  if(RRRT_OMPL_BENCHMARK_STATISTICS)
+    add_test(NAME examples.ompl_benchmark_log
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/ompl_benchmark_test.sh
+        $<TARGET_FILE:ompl_rrrt_example> $<TARGET_FILE:rrrt> ${RRRT_OMPL_BENCHMARK_STATISTICS}
+        ${CMAKE_CURRENT_BINARY_DIR}/ompl_benchmark_test)
+    set_tests_properties(examples.ompl_benchmark_log PROPERTIES TIMEOUT 300)
+  else()
+    message(WARNING "ompl_benchmark_statistics not found (Debian package ompl-demos): test examples.ompl_benchmark_log skipped")
+  endif()
+  add_test(NAME examples.installed_package
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/install_test.sh
+      ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test)
+  set_tests_properties(examples.installed_package PROPERTIES TIMEOUT 900)
+endif()
+
 add_library(rrrt_test_support INTERFACE)
 target_include_directories(rrrt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rrrt_test_support INTERFACE
@@ -49,23 +70,3 @@ if(RRRT_BUILD_BENCHMARKS)
   endif()
 endif()
 
-# The examples (examples/): OMPL's Benchmark runs RRRT and its log loads
-# into ompl_benchmark_statistics' database (Debian ompl-demos); and the
-# installed package builds the examples as a project of its own.
-if(RRRT_BUILD_EXAMPLES)
-  find_program(RRRT_OMPL_BENCHMARK_STATISTICS NAMES ompl_benchmark_statistics ompl_benchmark_statistics.py
-    PATHS /usr/share/ompl/demos /usr/share/ompl/scripts)
-  if(RRRT_OMPL_BENCHMARK_STATISTICS)
-    add_test(NAME examples.ompl_benchmark_log
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/ompl_benchmark_test.sh
-        $<TARGET_FILE:ompl_rrrt_example> $<TARGET_FILE:rrrt> ${RRRT_OMPL_BENCHMARK_STATISTICS}
-        ${CMAKE_CURRENT_BINARY_DIR}/ompl_benchmark_test)
-    set_tests_properties(examples.ompl_benchmark_log PROPERTIES TIMEOUT 300)
-  else()
-    message(WARNING "ompl_benchmark_statistics not found (Debian package ompl-demos): test examples.ompl_benchmark_log skipped")
-  endif()
-  add_test(NAME examples.installed_package
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/install_test.sh
-      ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test)
-  set_tests_properties(examples.installed_package PROPERTIES TIMEOUT 900)
-endif()
