@@ -69,4 +69,3 @@ if(RRRT_BUILD_BENCHMARKS)
       rrrt_test_support rrrt_warnings benchmark::benchmark benchmark::benchmark_main)
   endif()
 endif()
-
