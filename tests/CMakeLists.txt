@@ -21,7 +21,7 @@ if(RRRT_BUILD_EXAMPLES)
   endif()
   add_test(NAME examples.installed_package
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/install_test.sh
-      ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test)
+      ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test ${CMAKE_CXX_COMPILER})
   set_tests_properties(examples.installed_package PROPERTIES TIMEOUT 900)
 endif()
 

@@ -3,9 +3,9 @@
 # as a project of their own against the installed package
 # (find_package(rrrt), rrrt::planning, rrrt::ompl) and run, on a scene the
 # installed rrrt program generates.
-# usage: install_test.sh BUILD_DIR SOURCE_DIR WORKDIR
+# usage: install_test.sh BUILD_DIR SOURCE_DIR WORKDIR CXX_COMPILER
 set -euo pipefail
-build=$1 src=$2 work=$3
+build=$1 src=$2 work=$3 cxx=$4
 prefix=$work/prefix
 rm -rf "$prefix" "$work/run"
 mkdir -p "$work/run"
@@ -46,7 +46,7 @@ sys.exit(1 if bad or count == 0 else 0)
 PY
 
 export CCACHE_BASEDIR=$work
-cmake -S "$src/examples" -B "$work/examples-build" -DCMAKE_BUILD_TYPE=Release \
+cmake -S "$src/examples" -B "$work/examples-build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" \
   -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER_LAUNCHER=ccache > "$work/configure.log"
 cmake --build "$work/examples-build" -j2
 "$prefix/bin/rrrt" datasets generate notch --scale 0.8 --out "$work/run/notch" --quiet
