@@ -1,0 +1,380 @@
+#!/usr/bin/python3
+"""Reproduces the tables and Figure 6 of Zhang & Manocha, "An Efficient
+Retraction-based RRT Planner" (ICRA 2008) with rrrt, and writes a Markdown
+report that puts our numbers beside the paper's.
+
+  Table I    four benchmarks (notch 0.95, torus, flange, alpha), RRRT vs basic
+             RRT, plus bidirectional RRRT and OMPL's RRTConnect and KPIECE1 on
+             our exact checker, measured in the same run
+  Table III  RRRT's time breakdown (retraction / linking, collision / contact)
+  Table IV   notch with the robot scaled 0.80 ... 0.95, RRRT vs basic RRT
+  Figure 6   the RRRT and basic-RRT trees on notch 0.95
+
+Every run is an isolated `rrrt plan` child of `rrrt bench` with a seed; the
+same options give the same trees (OMPL's planners excepted: they stop on the
+clock). Unsolved runs count at the time limit. Defaults finish in well under
+30 minutes on 2 cores; --full uses the paper's scale (hours).
+
+usage: python3 papers/reproduce.py [--rrrt build/apps/rrrt] [--out papers/reproduction] [options]
+"""
+import argparse
+import csv
+import json
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+from datetime import datetime, timezone
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+SCALES = ["0.80", "0.85", "0.90", "0.91", "0.92", "0.93", "0.94", "0.95"]
+BENCHMARKS = ["notch", "torus", "flange", "alpha"]
+
+# The paper's numbers (2.8 GHz PC, 2008), from its Tables I, III and IV.
+PAPER_TABLE_I = {  # problem: (RRRT s, RRRT nodes, RRT s, RRT nodes); ">" = not solved
+    "notch": ("25.4", "1,401", "> 1,232.2", "> 105,987"),
+    "torus": ("44.9", "1,471", "4,920.9", "43,512"),
+    "flange": ("25.0", "119", "680.1", "9,5xx (garbled in the text)"),
+    "alpha": ("4,130.5", "103,121", "> 40,747.1", "> 282,197"),
+}
+PAPER_TABLE_III = {  # t_all, t_retr, #retr, t_link, #link, t_cd, #cd, t_contact
+    "notch": (25.4, 11.0, 625, 14.2, 1587, 18.5, 91958, 0.9),
+    "torus": (44.9, 22.1, 1203, 18.9, 2920, 32.1, 133580, 2.0),
+    "flange": (25.0, 16.1, 232, 6.6, 303, 19.3, 20794, 2.9),
+    "alpha": (4130.5, 2655.8, 61650, 1343.1, 164242, 3273.0, 14453046, 479.2),
+}
+PAPER_TABLE_IV_RRT = ["11.6", "31.2", "120.8", "143.4", "184.7", "292.7", "306.3", "> 1,232.2"]
+PAPER_TABLE_IV_RRRT = ["6.6", "7.0", "9.4", "14.0", "8.1", "26.1", "23.6", "25.4"]
+
+
+def parse_args():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--rrrt", default=os.path.join(ROOT, "build", "apps", "rrrt"), help="the rrrt program")
+    p.add_argument("--out", default=os.path.join(HERE, "reproduction"), help="report folder (replaced)")
+    p.add_argument("--work", default=None, help="raw bench output and scenes (default build/reproduction-work)")
+    p.add_argument("--runs", type=int, default=3, help="seeds per problem and planner, Table I (default 3)")
+    p.add_argument("--time-limit", type=float, default=30, help="seconds per run, Table I (default 30)")
+    p.add_argument("--scale-runs", type=int, default=3, help="seeds per scale and planner, Table IV (default 3)")
+    p.add_argument("--scale-time-limit", type=float, default=20, help="seconds per run, Table IV (default 20)")
+    p.add_argument("--ompl", default="RRTConnect,KPIECE1", help="OMPL planners for Table I ('' for none)")
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel runs (default: cores)")
+    p.add_argument("--seed", type=int, default=1, help="first seed (default 1)")
+    p.add_argument("--full", action="store_true",
+                   help="the paper's scale: 10 runs of up to 1500 s (Table I) and 10 of up to 1500 s (Table IV)")
+    p.add_argument("--quiet", action="store_true", help="no stage lines")
+    a = p.parse_args()
+    if a.full:
+        a.runs, a.time_limit, a.scale_runs, a.scale_time_limit = 10, 1500, 10, 1500
+    if a.runs < 1 or a.scale_runs < 1 or a.jobs < 1:
+        p.error("--runs, --scale-runs and --jobs must be at least 1")
+    if not (a.time_limit > 0 and a.scale_time_limit > 0):
+        p.error("time limits must be positive")
+    if not os.access(a.rrrt, os.X_OK):
+        p.error(f"{a.rrrt}: not an executable rrrt program (build first: bash .ci/build.sh)")
+    a.work = a.work or os.path.join(ROOT, "build", "reproduction-work")
+    return a
+
+
+def say(args, text):
+    if not args.quiet:
+        print(f"[{time.strftime('%H:%M:%S')}] {text}", file=sys.stderr, flush=True)
+
+
+def run(cmd, ok=(0,)):
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if r.returncode not in ok:
+        sys.exit(f"reproduce: command failed ({r.returncode}): {' '.join(cmd)}\n{r.stderr}")
+    return r.stdout
+
+
+def generate(args, name, folder, scale=None):
+    cmd = [args.rrrt, "datasets", "generate", name, "--out", folder, "--quiet"]
+    if scale is not None:
+        cmd += ["--scale", scale]
+    run(cmd)
+    return os.path.join(folder, name + ".cfg")
+
+
+def bench(args, cfgs, planners, runs, limit, out):
+    run([args.rrrt, "bench", *cfgs, "--planners", ",".join(planners), "--runs", str(runs), "--seed",
+         str(args.seed), "--time-limit", str(limit), "--jobs", str(args.jobs), "--out", out, "--quiet"])
+    with open(os.path.join(out, "results.csv")) as f:
+        f.readline()  # the header comment
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        path = os.path.join(out, "runs", f"{r['problem']}-{r['planner']}-{r['seed']}.json")
+        r["stats"] = json.load(open(path)) if os.path.exists(path) else {}
+    return rows
+
+
+def group(rows, problem, planner):
+    return [r for r in rows if r["problem"] == problem and r["planner"] == planner]
+
+
+def cell(runs, limit):
+    """'solved/n, median s (min-max), median nodes' with unsolved runs at the limit."""
+    if not runs:
+        return "-", "-"
+    times = [float(r["time"]) if r["solved"] == "1" else limit for r in runs]
+    solved = sum(r["solved"] == "1" for r in runs)
+    med = statistics.median(times)
+    nodes = statistics.median(int(r["nodes"]) for r in runs)
+    prefix = "> " if solved * 2 <= len(runs) else ""  # the median is an unsolved run
+    return f"{solved}/{len(runs)}, {prefix}{med:.1f} s", f"{nodes:,.0f}"
+
+
+def median_time(runs, limit):
+    return statistics.median(float(r["time"]) if r["solved"] == "1" else limit for r in runs)
+
+
+def median_unsolved(runs):
+    return sum(r["solved"] == "1" for r in runs) * 2 <= len(runs)
+
+
+def speedup(ours, baseline, limit):
+    """baseline's median time over ours: '>= ' when the baseline's median is
+    an unsolved run (then the ratio is a lower bound), '-' when ours is too."""
+    if not ours or not baseline or median_unsolved(ours):
+        return "-"
+    a, b = median_time(ours, limit), median_time(baseline, limit)
+    return ("&ge; " if median_unsolved(baseline) else "") + f"{b / a:.1f}x"
+
+
+def ratio(a, b):
+    return f"{b / a:.1f}x" if a > 0 else "-"
+
+
+def table_i(rows, planners, limit):
+    lines = ["| | " + " | ".join(BENCHMARKS) + " |", "|---" * (len(BENCHMARKS) + 1) + "|"]
+    for pl in planners:
+        cells = [cell(group(rows, b, pl), limit) for b in BENCHMARKS]
+        lines.append(f"| {pl}: solved, median time | " + " | ".join(c[0] for c in cells) + " |")
+        lines.append(f"| {pl}: median nodes | " + " | ".join(c[1] for c in cells) + " |")
+    lines.append("| paper RRRT: time, nodes | " + " | ".join(f"{PAPER_TABLE_I[b][0]} s, {PAPER_TABLE_I[b][1]}"
+                                                        for b in BENCHMARKS) + " |")
+    lines.append("| paper basic RRT: time, nodes | " + " | ".join(f"{PAPER_TABLE_I[b][2]} s, {PAPER_TABLE_I[b][3]}"
+                                                             for b in BENCHMARKS) + " |")
+    speed = [speedup(group(rows, b, "rrrt"), group(rows, b, "rrt"), limit) for b in BENCHMARKS]
+    lines.append("| basic RRT / RRRT median time (ours) | " + " | ".join(speed) + " |")
+    paper = []
+    for b in BENCHMARKS:
+        t_rrrt = float(PAPER_TABLE_I[b][0].replace(",", ""))
+        t_rrt = float(PAPER_TABLE_I[b][2].replace(",", "").replace("> ", ""))
+        paper.append(("&ge; " if PAPER_TABLE_I[b][2].startswith(">") else "") + ratio(t_rrrt, t_rrt))
+    lines.append("| basic RRT / RRRT (paper) | " + " | ".join(paper) + " |")
+    return "\n".join(lines)
+
+
+def table_iii(rows):
+    """RRRT's breakdown, means over its solved runs; the paper's beside."""
+    def mean(runs, key):
+        return statistics.mean(float(r["stats"].get(key, 0)) for r in runs) if runs else 0.0
+
+    header = "| | " + " | ".join(f"{b} (ours) | {b} (paper)" for b in BENCHMARKS) + " |"
+    lines = [header, "|---" * (2 * len(BENCHMARKS) + 1) + "|"]
+    solved = {b: [r for r in group(rows, b, "rrrt") if r["solved"] == "1" and r["stats"]] for b in BENCHMARKS}
+    spec = [  # label, our value from the runs, the paper's from its tuple
+        ("t_all (s)", lambda s: mean(s, "time"), lambda p: p[0], "{:.2f}"),
+        ("t_retraction (s)", lambda s: mean(s, "retraction_time"), lambda p: p[1], "{:.2f}"),
+        ("# retraction", lambda s: mean(s, "retraction_count"), lambda p: p[2], "{:,.0f}"),
+        ("t per retraction (ms)", lambda s: 1e3 * mean(s, "retraction_time") / max(1, mean(s, "retraction_count")),
+         lambda p: 1e3 * p[1] / p[2], "{:.3f}"),
+        ("t_retraction / t_all", lambda s: mean(s, "retraction_time") / max(1e-12, mean(s, "time")),
+         lambda p: p[1] / p[0], "{:.1%}"),
+        ("t_linking (s)", lambda s: mean(s, "linking_time"), lambda p: p[3], "{:.2f}"),
+        ("# linking", lambda s: mean(s, "linking_count"), lambda p: p[4], "{:,.0f}"),
+        ("t_linking / t_all", lambda s: mean(s, "linking_time") / max(1e-12, mean(s, "time")),
+         lambda p: p[3] / p[0], "{:.1%}"),
+        ("t_cd (s)", lambda s: mean(s, "collision_time"), lambda p: p[5], "{:.2f}"),
+        ("# cd", lambda s: mean(s, "collision_queries"), lambda p: p[6], "{:,.0f}"),
+        ("t per cd (ms)", lambda s: 1e3 * mean(s, "collision_time") / max(1, mean(s, "collision_queries")),
+         lambda p: 1e3 * p[5] / p[6], "{:.4f}"),
+        ("t_cd / t_all", lambda s: mean(s, "collision_time") / max(1e-12, mean(s, "time")),
+         lambda p: p[5] / p[0], "{:.1%}"),
+        ("t_contact (s)", lambda s: mean(s, "contact_time"), lambda p: p[7], "{:.2f}"),
+        ("# contact", lambda s: mean(s, "contact_queries"), None, "{:,.0f}"),
+        ("t_certify (s, ours only)", lambda s: mean(s, "certification_time"), None, "{:.2f}"),
+        ("t_nearest (s, ours only)", lambda s: mean(s, "nearest_time"), None, "{:.2f}"),
+    ]
+    for label, ours, paper, fmt in spec:
+        cells = []
+        for b in BENCHMARKS:
+            cells.append(fmt.format(ours(solved[b])) if solved[b] else "-")
+            cells.append(fmt.format(paper(PAPER_TABLE_III[b])) if paper else "-")
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    lines.append("| RRRT runs averaged (solved) | " + " | ".join(f"{len(solved[b])} | not stated" for b in BENCHMARKS) + " |")
+    return "\n".join(lines)
+
+
+def table_iv(rows, limit):
+    lines = ["| robot scale | " + " | ".join(SCALES) + " |", "|---" * (len(SCALES) + 1) + "|"]
+    for pl, label in (("rrt", "basic RRT"), ("rrrt", "RRRT")):
+        cells = [cell(group(rows, f"notch-{s}", pl), limit) for s in SCALES]
+        lines.append(f"| {label}: solved, median time | " + " | ".join(c[0] for c in cells) + " |")
+        lines.append(f"| {label}: median nodes | " + " | ".join(c[1] for c in cells) + " |")
+    lines.append("| paper basic RRT (s) | " + " | ".join(PAPER_TABLE_IV_RRT) + " |")
+    lines.append("| paper RRRT (s) | " + " | ".join(PAPER_TABLE_IV_RRRT) + " |")
+    speed = [speedup(group(rows, f"notch-{s}", "rrrt"), group(rows, f"notch-{s}", "rrt"), limit) for s in SCALES]
+    lines.append("| basic RRT / RRRT (ours) | " + " | ".join(speed) + " |")
+    return "\n".join(lines)
+
+
+def machine():
+    cpu = platform.processor() or "unknown cpu"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    mem = ""
+    try:
+        with open("/proc/meminfo") as f:
+            mem = f"{int(f.readline().split()[1]) / 2**20:.0f} GiB"
+    except (OSError, ValueError, IndexError):
+        pass
+    return f"{cpu}, {os.cpu_count()} cores, {mem}, {platform.system()} {platform.release()}"
+
+
+def revision():
+    try:
+        return subprocess.run(["git", "-C", ROOT, "describe", "--always", "--dirty"], stdout=subprocess.PIPE,
+                              stderr=subprocess.DEVNULL, text=True).stdout.strip() or "unknown"
+    except OSError:
+        return "unknown"
+
+
+def figure_6(args, notch_cfg, out):
+    """RRRT's tree and path, and basic RRT's tree after the same budget (the paper's Fig. 6)."""
+    common = ["--fit", "scene", "--translucent", "--size", "800x600", "--quiet"]
+    text = {}
+    for pl in ("rrrt", "rrt"):
+        png = os.path.join(out, f"fig6-notch-{pl}.png")
+        stdout = run([args.rrrt, "plan", notch_cfg, "--planner", pl, "--seed", str(args.seed), "--time-limit",
+                      str(args.time_limit), "--render", png, *common], ok=(0, 1))  # 1: not solved
+        text[pl] = stdout.strip().splitlines()[0] if stdout.strip() else ""
+    return text
+
+
+def write_report(args, out, t1, t4, fig, started, elapsed, planners):
+    cmd = "python3 papers/reproduce.py " + " ".join(sys.argv[1:])
+    omplers = [pl for pl in planners if pl.startswith("ompl:")]
+    headline = []
+    for b in BENCHMARKS:
+        ours = group(t1, b, "rrrt")
+        line = f"- **{b}**: basic RRT / RRRT median time {speedup(ours, group(t1, b, 'rrt'), args.time_limit)}"
+        if omplers:
+            best = min(omplers, key=lambda pl: median_time(group(t1, b, pl), args.time_limit))
+            line += f"; best OMPL planner ({best}) / RRRT {speedup(ours, group(t1, b, best), args.time_limit)}"
+        if "birrrt" in planners:
+            line += (f"; bidirectional RRRT: {cell(group(t1, b, 'birrrt'), args.time_limit)[0]}, "
+                     f"RRRT: {cell(ours, args.time_limit)[0]}")
+        headline.append(line)
+    with open(os.path.join(out, "report.md"), "w") as f:
+        f.write(f"""# Reproduction of Zhang & Manocha, ICRA 2008, with rrrt
+
+Generated by `{cmd}` on {started} (revision {revision()}), in {elapsed / 60:.1f} minutes.
+Machine: {machine()}; {args.jobs} runs in parallel.
+
+Runs: Table I {args.runs} seeds per problem and planner (seeds {args.seed}..{args.seed + args.runs - 1}), at most
+{args.time_limit:g} s each; Table IV {args.scale_runs} seeds, at most {args.scale_time_limit:g} s each. A median
+with "> " is an unsolved run's time limit (unsolved runs count at the limit). Every solved path is certified
+exactly (conservative advancement on the exact CGAL backend) before it counts; the paper's planner used a discrete
+check. Scenes are ours (`rrrt datasets`), built to the paper's descriptions: the same clearances and shapes, not its
+meshes. The paper ran on a 2.8 GHz PC of 2008 and reports one number per cell; read its columns for the ratio, not
+the seconds. OMPL planners run on our exact checker with OMPL's discrete motion check; their time limit is OMPL's
+own clock.
+
+## Headline
+
+{chr(10).join(headline)}
+
+## Table I: RRRT against basic RRT (and others measured in the same run)
+
+{table_i(t1, planners, args.time_limit)}
+
+Success over time and the time distributions (from `rrrt bench`):
+
+![success over time](table1-success.png)
+![times](table1-times.png)
+
+## Table III: RRRT's time breakdown (means over solved RRRT runs)
+
+Retraction and linking split the planning time; collision (`cd`) and contact queries are counted inside both.
+Certification (exact distance queries on the returned path) is ours only: the paper did not certify.
+
+{table_iii(t1)}
+
+## Table IV: notch, robot scale 0.80 to 0.95
+
+{table_iv(t4, args.scale_time_limit)}
+
+![notch scales, success over time](table4-success.png)
+
+## Figure 6: the trees on notch 0.95 (seed {args.seed})
+
+RRRT (left): {fig.get('rrrt', '')}. Basic RRT (right), same budget: {fig.get('rrt', '')}.
+
+<img src="fig6-notch-rrrt.png" width="49%"> <img src="fig6-notch-rrt.png" width="49%">
+
+Raw per-run CSVs: `table1.csv`, `table4.csv` (one row per run: status, time, nodes, queries, memory).
+""")
+
+
+def copy_outputs(bench_dir, out, prefix):
+    shutil.copy(os.path.join(bench_dir, "results.csv"), os.path.join(out, f"{prefix}.csv"))
+    for name in ("success.png", "times.png"):
+        src = os.path.join(bench_dir, name)
+        if os.path.exists(src):
+            shutil.copy(src, os.path.join(out, f"{prefix}-{name}"))
+
+
+def main():
+    args = parse_args()
+    started = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    t0 = time.time()
+    shutil.rmtree(args.work, ignore_errors=True)
+    os.makedirs(args.work)
+    scenes = os.path.join(args.work, "scenes")
+    cfgs = [generate(args, b, os.path.join(scenes, b)) for b in BENCHMARKS]
+    planners = ["rrrt", "rrt", "birrrt"] + [f"ompl:{p}" for p in args.ompl.split(",") if p]
+    say(args, f"Table I: {len(BENCHMARKS)} problems x {len(planners)} planners x {args.runs} runs, "
+              f"<= {args.time_limit:g} s each")
+    t1 = bench(args, cfgs, planners, args.runs, args.time_limit, os.path.join(args.work, "table1"))
+    say(args, f"Table IV: {len(SCALES)} scales x 2 planners x {args.scale_runs} runs, <= {args.scale_time_limit:g} s each")
+    scale_cfgs = []
+    for s in SCALES:
+        folder = os.path.join(scenes, f"notch-{s}")
+        cfg = generate(args, "notch", folder, s)
+        # One problem name per scale: bench names rows by the cfg's [problem] name.
+        named = os.path.join(folder, f"notch-{s}.cfg")
+        with open(cfg) as f:
+            text = f.read().replace("name = notch\n", f"name = notch-{s}\n", 1)
+        with open(named, "w") as f:
+            f.write(text)
+        scale_cfgs.append(named)
+    t4 = bench(args, scale_cfgs, ["rrt", "rrrt"], args.scale_runs, args.scale_time_limit,
+               os.path.join(args.work, "table4"))
+    tmp_out = args.out.rstrip("/") + ".tmp"
+    shutil.rmtree(tmp_out, ignore_errors=True)
+    os.makedirs(tmp_out)
+    say(args, "Figure 6: RRRT and basic RRT trees on notch 0.95")
+    fig = figure_6(args, cfgs[0], tmp_out)
+    copy_outputs(os.path.join(args.work, "table1"), tmp_out, "table1")
+    copy_outputs(os.path.join(args.work, "table4"), tmp_out, "table4")
+    write_report(args, tmp_out, t1, t4, fig, started, time.time() - t0, planners)
+    # Replace the report folder only once everything is written.
+    shutil.rmtree(args.out, ignore_errors=True)
+    os.replace(tmp_out, args.out)
+    say(args, f"wrote {os.path.join(args.out, 'report.md')} in {(time.time() - t0) / 60:.1f} min")
+
+
+if __name__ == "__main__":
+    main()
