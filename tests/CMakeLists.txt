@@ -47,3 +47,12 @@ if(RRRT_BUILD_BENCHMARKS)
       rrrt_test_support rrrt_warnings benchmark::benchmark benchmark::benchmark_main)
   endif()
 endif()
+
+# The paper's reproduction command at its smallest settings (about a minute).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME papers.reproduce_smoke
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/papers/reproduce_smoke_test.py
+            $<TARGET_FILE:rrrt> ${CMAKE_BINARY_DIR}/reproduce-smoke)
+  set_tests_properties(papers.reproduce_smoke PROPERTIES TIMEOUT 900)
+endif()
