@@ -178,24 +178,21 @@ def table_iii(rows):
     header = "| | " + " | ".join(f"{b} (ours) | {b} (paper)" for b in BENCHMARKS) + " |"
     lines = [header, "|---" * (2 * len(BENCHMARKS) + 1) + "|"]
     solved = {b: [r for r in group(rows, b, "rrrt") if r["solved"] == "1" and r["stats"]] for b in BENCHMARKS}
-    spec = [  # label, our value from the runs, the paper's from its tuple
-        ("t_all (s)", lambda s: mean(s, "time"), lambda p: p[0], "{:.2f}"),
-        ("t_retraction (s)", lambda s: mean(s, "retraction_time"), lambda p: p[1], "{:.2f}"),
-        ("# retraction", lambda s: mean(s, "retraction_count"), lambda p: p[2], "{:,.0f}"),
-        ("t per retraction (ms)", lambda s: 1e3 * mean(s, "retraction_time") / max(1, mean(s, "retraction_count")),
-         lambda p: 1e3 * p[1] / p[2], "{:.3f}"),
-        ("t_retraction / t_all", lambda s: mean(s, "retraction_time") / max(1e-12, mean(s, "time")),
-         lambda p: p[1] / p[0], "{:.1%}"),
-        ("t_linking (s)", lambda s: mean(s, "linking_time"), lambda p: p[3], "{:.2f}"),
-        ("# linking", lambda s: mean(s, "linking_count"), lambda p: p[4], "{:,.0f}"),
-        ("t_linking / t_all", lambda s: mean(s, "linking_time") / max(1e-12, mean(s, "time")),
-         lambda p: p[3] / p[0], "{:.1%}"),
-        ("t_cd (s)", lambda s: mean(s, "collision_time"), lambda p: p[5], "{:.2f}"),
-        ("# cd", lambda s: mean(s, "collision_queries"), lambda p: p[6], "{:,.0f}"),
-        ("t per cd (ms)", lambda s: 1e3 * mean(s, "collision_time") / max(1, mean(s, "collision_queries")),
-         lambda p: 1e3 * p[5] / p[6], "{:.4f}"),
-        ("t_cd / t_all", lambda s: mean(s, "collision_time") / max(1e-12, mean(s, "time")),
-         lambda p: p[5] / p[0], "{:.1%}"),
+    spec = [("t_all (s)", lambda s: mean(s, "time"), lambda p: p[0], "{:.2f}")]
+    # label, our time and count keys, the paper's time and count positions, per-call unit
+    for name, t_key, n_key, t_at, n_at, unit, fmt in (
+            ("retraction", "retraction_time", "retraction_count", 1, 2, "ms", "{:.3f}"),
+            ("linking", "linking_time", "linking_count", 3, 4, "ms", "{:.3f}"),
+            ("cd", "collision_time", "collision_queries", 5, 6, "ms", "{:.4f}")):
+        spec += [
+            (f"t_{name} (s)", lambda s, k=t_key: mean(s, k), lambda p, a=t_at: p[a], "{:.2f}"),
+            (f"# {name}", lambda s, k=n_key: mean(s, k), lambda p, a=n_at: p[a], "{:,.0f}"),
+            (f"t per {name} ({unit})", lambda s, k=t_key, n=n_key: 1e3 * mean(s, k) / max(1, mean(s, n)),
+             lambda p, a=t_at, b=n_at: 1e3 * p[a] / p[b], fmt),
+            (f"t_{name} / t_all", lambda s, k=t_key: mean(s, k) / max(1e-12, mean(s, "time")),
+             lambda p, a=t_at: p[a] / p[0], "{:.1%}"),
+        ]
+    spec += [
         ("t_contact (s)", lambda s: mean(s, "contact_time"), lambda p: p[7], "{:.2f}"),
         ("# contact", lambda s: mean(s, "contact_queries"), None, "{:,.0f}"),
         ("t_certify (s, ours only)", lambda s: mean(s, "certification_time"), None, "{:.2f}"),
