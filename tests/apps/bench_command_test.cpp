@@ -1,0 +1,114 @@
+// `rrrt bench` end to end on a generated scene: every output it promises, and
+// an OMPL log that OMPL's own ompl_benchmark_statistics loads.
+#include <gtest/gtest.h>
+
+#include "support/cli_run.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using rrrt::test::run_rrrt;
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+class BenchCommand : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::path(RRRT_BINARY_DIR) / "tests" / "bench_command";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    // Notch at robot scale 0.80: RRRT solves it in a few seconds; basic RRT
+    // may or may not within the limit.
+    const auto gen = run_rrrt("datasets generate notch --scale 0.8 --out '" + (dir_ / "notch").string() + "' --quiet");
+    ASSERT_EQ(gen.status, 0) << gen.output;
+    run_ = run_rrrt("bench '" + (dir_ / "notch" / "notch.cfg").string() +
+                    "' --planners rrt,rrrt --runs 2 --time-limit 5 --jobs 2 --no-plots --quiet --out '" +
+                    (dir_ / "out").string() + "'");
+  }
+  static fs::path dir_;
+  static rrrt::test::CliRun run_;
+};
+
+fs::path BenchCommand::dir_;
+rrrt::test::CliRun BenchCommand::run_;
+
+TEST_F(BenchCommand, WritesOneRowPerRunAndASummary) {
+  ASSERT_EQ(run_.status, 0) << run_.output;
+  const auto csv = lines_of(read_all(dir_ / "out" / "results.csv"));
+  ASSERT_EQ(csv.size(), 2u + 4u) << "a comment line, the header, 2 planners x 2 seeds";
+  EXPECT_EQ(csv[0].rfind("# rrrt bench", 0), 0u) << csv[0];
+  EXPECT_EQ(csv[1].rfind("problem,planner,seed,status,solved,time", 0), 0u) << csv[1];
+  const auto json = nlohmann::json::parse(read_all(dir_ / "out" / "results.json"));
+  ASSERT_EQ(json.at("runs").size(), 4u);
+  for (const auto& r : json.at("runs")) {
+    EXPECT_EQ(r.at("problem"), "notch");
+    if (r.at("planner") == "rrrt") {
+      EXPECT_TRUE(r.at("solved").get<bool>()) << r.dump();
+    }
+    // Exit 0 exactly when solved (1: a defined negative outcome), the time
+    // limit honoured within 5%, the memory measured.
+    EXPECT_EQ(r.at("exit_code"), r.at("solved").get<bool>() ? 0 : 1) << r.dump();
+    EXPECT_GT(r.at("max_rss_kb").get<long>(), 0);
+    EXPECT_LE(r.at("time").get<double>(), 5 * 1.05);
+  }
+  const std::string summary = read_all(dir_ / "out" / "summary.txt");
+  EXPECT_NE(summary.find("rrrt"), std::string::npos);
+  EXPECT_NE(summary.find("rrrt                      2/2"), std::string::npos) << summary;
+}
+
+TEST_F(BenchCommand, OmplLogLoadsInOmplBenchmarkStatistics) {
+  ASSERT_EQ(run_.status, 0) << run_.output;
+  const fs::path log = dir_ / "out" / "ompl" / "notch.log";
+  ASSERT_TRUE(fs::exists(log));
+  const fs::path db = dir_ / "notch.db";
+  fs::remove(db);
+  const std::string script = "/usr/bin/ompl_benchmark_statistics";
+  ASSERT_TRUE(fs::exists(script)) << "Debian package ompl-demos provides it (.ci/install-deps.sh)";
+  const std::string out = (dir_ / "statistics.out").string();
+  const int loaded = std::system(("python3 " + script + " '" + log.string() + "' -d '" + db.string() + "' > '" + out +
+                                  "' 2>&1").c_str());
+  const std::string text = read_all(out);
+  ASSERT_EQ(loaded, 0) << text;
+  EXPECT_EQ(text.find("Traceback"), std::string::npos) << text;
+  // The database holds both planners' runs; RRRT solved both.
+  const std::string query = "python3 -c \"import sqlite3,sys; d=sqlite3.connect(sys.argv[1]); "
+                            "print(*d.execute('SELECT plannerConfigs.name, COUNT(*), SUM(runs.solved) FROM runs JOIN "
+                            "plannerConfigs ON runs.plannerid = plannerConfigs.id GROUP BY plannerConfigs.name "
+                            "ORDER BY plannerConfigs.name').fetchall())\" '" +
+                            db.string() + "' > '" + out + "' 2>&1";
+  ASSERT_EQ(std::system(query.c_str()), 0) << read_all(out);
+  const std::string rows = read_all(out);
+  EXPECT_NE(rows.find("'rrrt', 2, 2"), std::string::npos) << rows;
+  EXPECT_NE(rows.find("'rrt', 2, "), std::string::npos) << rows;
+}
+
+TEST_F(BenchCommand, RefusesAnOutputFolderWithResults) {
+  ASSERT_EQ(run_.status, 0) << run_.output;
+  const auto again = run_rrrt("bench '" + (dir_ / "notch" / "notch.cfg").string() +
+                              "' --runs 1 --time-limit 1 --quiet --out '" + (dir_ / "out").string() + "'");
+  EXPECT_EQ(again.status, 2) << again.output;
+  EXPECT_NE(again.output.find((dir_ / "out").string()), std::string::npos) << again.output;
+}
+
+}  // namespace
