@@ -399,6 +399,7 @@ def main():
         shutil.copy(os.path.join(args.work, "fig6", f"fig6-notch-{pl}.png"), tmp_out)
     copy_outputs(os.path.join(args.work, "table1"), tmp_out, "table1")
     copy_outputs(os.path.join(args.work, "table4"), tmp_out, "table4")
+    shutil.copy(meta_path, tmp_out)
     write_report(args, tmp_out, t1, t4, meta)
     # Replace the report folder only once everything is written.
     shutil.rmtree(args.out, ignore_errors=True)
