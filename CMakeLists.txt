@@ -18,6 +18,7 @@ endif()
 
 option(RRRT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RRRT_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+include(cmake/sanitizers.cmake)
 
 # Warnings on for our code only (CGAL and FCL headers are included as SYSTEM).
 add_library(rrrt_warnings INTERFACE)

@@ -62,7 +62,9 @@ std::vector<geometry::Pose> read_path(const std::string& path) {
       char* end = nullptr;
       errno = 0;
       values[k] = std::strtod(begin, &end);
-      if (end != begin + t[k].size() || errno == ERANGE || !std::isfinite(values[k]))
+      // ERANGE also flags underflow (0 or a subnormal: a fine value); overflow
+      // gives inf, rejected as not finite.
+      if (end != begin + t[k].size() || !std::isfinite(values[k]))
         throw InputError(std::string("column ") + kColumns[k] + ": '" + t[k] + "' is not a finite number", path, number);
     }
     try {

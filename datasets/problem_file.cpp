@@ -82,8 +82,12 @@ class Reader {
     char* end = nullptr;
     errno = 0;
     const double x = std::strtod(begin, &end);
-    if (v.text.empty() || end != begin + v.text.size() || errno == ERANGE)
+    if (v.text.empty() || end != begin + v.text.size())
       throw InputError("key '" + key + "': '" + v.text + "' is not a number", path_, v.line);
+    // ERANGE on underflow gives 0 or a subnormal, a fine value; on overflow
+    // +-HUGE_VAL, which must not pass as a number.
+    if (errno == ERANGE && std::isinf(x))
+      throw InputError("key '" + key + "': '" + v.text + "' is beyond the range of a double", path_, v.line);
     if (!std::isfinite(x)) throw InputError("key '" + key + "': '" + v.text + "' is not a finite number", path_, v.line);
     return x;
   }
@@ -110,9 +114,14 @@ class Reader {
     const RawValue& v = require("problem", key);
     if (v.text.empty()) throw InputError("key '" + key + "' is empty (expected a mesh file)", path_, v.line);
     fs::path p(v.text);
-    if (p.is_relative()) p = fs::path(path_).parent_path() / p;
-    if (!fs::is_regular_file(p))
+    // Resolved against the .cfg's folder and normalized, so messages name
+    // the mesh as "dir/mesh.obj", not "dir/sub/../mesh.obj".
+    if (p.is_relative()) p = (fs::path(path_).parent_path() / p).lexically_normal();
+    std::error_code ec;
+    if (!fs::exists(p, ec))
       throw InputError("key '" + key + "': mesh file '" + p.string() + "' does not exist", path_, v.line);
+    if (!fs::is_regular_file(p, ec))
+      throw InputError("key '" + key + "': '" + p.string() + "' is not a regular file (expected a mesh file)", path_, v.line);
     return p.string();
   }
 

@@ -524,8 +524,16 @@ void check_obj_file(const std::string& path) {
       ++faces;
       for (std::size_t k = 1; k < t.size(); ++k) {
         long long index = 0;
+        if (t[k][0] == '#') break;  // a comment after the corners
         const std::string lead = t[k].substr(0, t[k].find('/'));
-        if (!parse_integer(lead, index)) break;  // CGAL stops reading the face here
+        // CGAL stops reading a face at a token it cannot parse and keeps the
+        // corners before it: a silently different face, so reject it here.
+        if (!parse_integer(lead, index)) {
+          if (!lead.empty() && lead.find_first_not_of("0123456789+-") == std::string::npos)
+            throw InputError("face index " + quoted(lead) + " is out of range", path, number);
+          throw InputError("face corner " + quoted(t[k]) + " is not a vertex index (expected i, i/t, i//n or i/t/n)",
+                           path, number);
+        }
         if (index == 0) throw InputError("face index 0 (OBJ indices start at 1)", path, number);
         if (index < 0 && vertices + index < 0)
           throw InputError("relative face index " + std::to_string(index) + " refers before the first vertex", path, number);

@@ -48,6 +48,10 @@ std::string file_index(MeshFormat format, std::size_t index) {
     if (index > static_cast<std::size_t>(std::numeric_limits<int>::max())) return "before the first vertex";
     return std::to_string(index + 1) + " (OBJ counts from 1)";
   }
+  // CGAL reads a negative index of a signed PLY property into size_t: show
+  // the value the file holds.
+  if (index > static_cast<std::size_t>(std::numeric_limits<long long>::max()))
+    return std::to_string(static_cast<long long>(index)) + " (negative)";
   return std::to_string(index);
 }
 

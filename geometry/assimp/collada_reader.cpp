@@ -71,17 +71,24 @@ class Flattener {
     const std::size_t base = vertices.size();
     if (base + mesh.mNumVertices > static_cast<std::size_t>(std::numeric_limits<int>::max()))
       throw InputError("COLLADA scene has more vertices than rrrt can index", path_);
+    if (!transform.allFinite())
+      throw InputError("COLLADA mesh " + std::to_string(mesh_index) + " has a non-finite node transform", path_);
+    // Affine node transforms have (0 0 0 1) as last row; a projective one
+    // would need the division, which we do not silently perform.
+    if (transform.row(3) != Eigen::RowVector4d(0, 0, 0, 1))
+      throw InputError("COLLADA mesh " + std::to_string(mesh_index) + " has a non-affine node transform", path_);
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D& p = mesh.mVertices[v];
-      const Eigen::Vector4d world = transform * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
-      // Affine node transforms have (0 0 0 1) as last row; a projective one
-      // would need the division, which we do not silently perform.
-      if (world.w() != 1.0)
-        throw InputError("COLLADA mesh " + std::to_string(mesh_index) + " has a non-affine node transform", path_);
-      const Eigen::Vector3d q = world.head<3>();
-      if (!q.allFinite())
+      // Checked before the transform: a NaN there would poison every
+      // coordinate and read as a bad transform.
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
         throw InputError("COLLADA mesh " + std::to_string(mesh_index) + " vertex " + std::to_string(v) +
                              " has a non-finite coordinate",
+                         path_);
+      const Eigen::Vector3d q = (transform * Eigen::Vector4d(p.x, p.y, p.z, 1.0)).head<3>();
+      if (!q.allFinite())
+        throw InputError("COLLADA mesh " + std::to_string(mesh_index) + " vertex " + std::to_string(v) +
+                             " is not finite after its node transforms (coordinates too large)",
                          path_);
       vertices.push_back(q);
     }

@@ -8,6 +8,9 @@
 #include "datasets/problem_file.h"
 #include "geometry/atomic_file.h"
 #include "geometry/input_error.h"
+#include "planning/ompl/ompl_bridge.h"
+#include "planning/ompl/ompl_planner.h"
+#include "planning/planner_factory.h"
 
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -101,6 +104,16 @@ int run_bench(const Args& args) {
   if (out_dir.empty()) throw InputError("--out DIR is required");
   const auto planners = split(args.text("--planners", "rrrt,rrt"), ',');
   if (planners.empty()) throw InputError("--planners: expected a comma-separated list");
+  // Unknown names fail here, before any run (each run would only record an error).
+  for (const auto& planner : planners) {
+    bool known = false;
+    if (ompl_bridge::is_ompl_planner_name(planner)) {
+      for (const auto& n : ompl_bridge::planner_names()) known = known || "ompl:" + n == planner;
+    } else {
+      for (const auto& p : planning::planner_list()) known = known || p.name == planner;
+    }
+    if (!known) throw InputError("--planners: unknown planner '" + planner + "' (see rrrt plan --help)");
+  }
   const int runs = static_cast<int>(args.integer("--runs", 10, 1, 100000));
   const auto first_seed = static_cast<std::uint64_t>(args.integer("--seed", 1, 0, (1LL << 62)));
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());

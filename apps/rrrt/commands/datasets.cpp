@@ -43,7 +43,7 @@ int generate(const Args& args) {
   if (pos.size() < 2) throw InputError("rrrt datasets generate: missing scene NAME (see 'rrrt datasets list')");
   if (pos.size() > 2) throw InputError("rrrt datasets generate: unexpected argument '" + pos[2] + "'");
   const datasets::SceneGenerator& gen = datasets::scene_generator(pos[1]);
-  if (!args.has("--out")) throw InputError("rrrt datasets generate: missing --out DIR");
+  if (!args.has("--out")) throw InputError("generate: missing --out DIR");
   datasets::SceneParams params;
   for (const char* name : {"scale", "clearance"}) {
     const std::string option = std::string("--") + name;

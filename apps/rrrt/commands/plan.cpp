@@ -186,6 +186,21 @@ void apply_params(planning::Planner& planner, const std::string& list) {
   }
 }
 
+// An output file's folder must exist before the planner runs: a run of
+// minutes must not end in "cannot write" (nor leave the outputs written
+// before the failing one).
+void check_output_file(const Args& args, const std::string& option) {
+  if (!args.has(option)) return;
+  const std::string out = args.text(option, "");
+  if (out.empty()) throw InputError(option + ": empty file name");
+  std::filesystem::path dir = std::filesystem::path(out).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw InputError(option + ": directory '" + dir.string() + "' does not exist", out);
+  if (std::filesystem::is_directory(out, ec)) throw InputError(option + ": is a directory", out);
+}
+
 int run_plan(const Args& args) {
   const std::string cfg = args.single_positional("PROBLEM.cfg");
   const bool quiet = args.has("--quiet");
@@ -193,6 +208,7 @@ int run_plan(const Args& args) {
   const auto seed = static_cast<std::uint64_t>(args.integer("--seed", 1, 0, (1LL << 62)));
   const std::string backend_name = args.text("--backend", "cgal");
 
+  for (const char* option : {"--path-out", "--tree-out", "--stats-json"}) check_output_file(args, option);
   if (args.has("--render")) {
     // Bad figure options fail before any planning.
     check_png_output(args.text("--render", ""), "--render");
@@ -212,10 +228,19 @@ int run_plan(const Args& args) {
     if (!(*memory_mb > 0))
       throw InputError("--memory-limit: " + args.text("--memory-limit", "") + " is not a positive number of MB");
   }
+  // An iteration budget makes a run independent of the machine's speed (the
+  // time limit does not), so the same seed gives the same tree bit for bit.
+  std::optional<std::uint64_t> max_iterations;
+  if (args.has("--max-iterations"))
+    max_iterations = static_cast<std::uint64_t>(args.integer("--max-iterations", 0, 1, (1LL << 62)));
 
   auto context = std::make_shared<planning::PlanningContext>();
   auto metric = std::make_shared<const geometry::DispMetric>(loaded.scene.robot);
-  context->space = std::make_shared<const planning::Se3Space>(problem.bounds, metric);
+  try {
+    context->space = std::make_shared<const planning::Se3Space>(problem.bounds, metric);
+  } catch (const InputError& e) {
+    throw InputError(e.what(), cfg);  // e.g. degenerate bounds: a fault of the problem file
+  }
   context->backend = std::shared_ptr<const geometry::CollisionBackend>(
       geometry::make_collision_backend(backend_name, loaded.scene));
   // Certification always uses the exact backend.
@@ -246,6 +271,7 @@ int run_plan(const Args& args) {
   auto last_print = std::chrono::steady_clock::now();
   Termination termination = Termination::time_limit(time_limit);
   if (memory_mb) termination = termination || Termination::memory_limit(static_cast<std::size_t>(*memory_mb * 1048576.0));
+  if (max_iterations) termination = termination || Termination::iterations(*max_iterations);
   if (progress_line)
     termination = termination || Termination::watch(
                                      [&](const planning::Progress& p) {
@@ -314,6 +340,8 @@ std::vector<OptionSpec> plan_options() {
         {"--seed", 1, "N", "random seed (default 1); same seed, same tree"},
         {"--time-limit", 1, "S", "seconds (default: the cfg's [benchmark] time_limit, else 60)"},
         {"--memory-limit", 1, "MB", "stop when the planner's data exceed this (default: none)"},
+        {"--max-iterations", 1, "N", "stop after N iterations of the planner's loop (default: none); with a time limit "
+                                     "that does not fire, runs are reproducible bit for bit"},
         {"--path-out", 1, "FILE", "write the path (x y z qx qy qz qw per line) when there is one"},
         {"--tree-out", 1, "FILE", "write the tree (render/tree_file.h format)"},
         {"--stats-json", 1, "FILE", "write the run's statistics and settings as JSON"},

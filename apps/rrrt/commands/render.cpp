@@ -37,7 +37,7 @@ void warn_outside(const std::vector<geometry::Pose>& poses, const geometry::Boun
 int run(const Args& args) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string cfg = args.single_positional("PROBLEM.cfg");
-  if (!args.has("--out")) throw InputError("rrrt render: missing --out IMAGE.png");
+  if (!args.has("--out")) throw InputError("missing --out IMAGE.png");
   const std::string out = args.text("--out", "");
   check_png_output(out, "--out");
   // Parse every option before loading anything: bad options fail fast.

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# Sanitizer runs (issue #9), each in its own build folder, with ccache:
+#   build-asan  clang, AddressSanitizer + UBSan (UB fatal), -O1 with
+#               assertions on, plus the libFuzzer targets (.ci/fuzz-smoke.sh
+#               runs them): the geometry, datasets and planning unit tests.
+#   build-tsan  clang, ThreadSanitizer: one backend (exact and FCL) queried
+#               from four threads, and `rrrt bench --jobs 2` on a tiny matrix.
+# Usage: bash .ci/sanitize.sh [asan|tsan]... (default both). Expects ./build
+# (the Release build of .ci/build.sh) for the benchmark scene of the TSan run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export CCACHE_BASEDIR="$PWD"
+jobs="$(nproc)"
+steps=("$@")
+[ ${#steps[@]} -gt 0 ] || steps=(asan tsan)
+common=(-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O1 -g"
+        -DRRRT_BUILD_BENCHMARKS=OFF)
+seconds() { date +%s; }
+
+run_asan() {
+  local t0; t0="$(seconds)"
+  cmake -S . -B build-asan "${common[@]}" -DRRRT_SANITIZE=address,undefined -DRRRT_FUZZ=ON \
+    -DRRRT_LIBRARY_TESTS_ONLY=ON >/dev/null
+  cmake --build build-asan -j "$jobs" --target rrrt_geometry_tests rrrt_datasets_tests rrrt_planning_tests rrrt_fuzzers
+  local t1; t1="$(seconds)"
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  # Everything but the test that reads the scenes the rrrt program generates
+  # (not built here) and the all-problems OMPL.app sweep (minutes under ASan;
+  # the Release run covers it).
+  local pids=() failed=0
+  build-asan/tests/rrrt_geometry_tests --gtest_brief=1 > build-asan/geometry-tests.log 2>&1 & pids+=($!)
+  build-asan/tests/rrrt_datasets_tests --gtest_brief=1 \
+    --gtest_filter='-Scenes.BuildGeneratedTheDefaultScenes' > build-asan/datasets-tests.log 2>&1 & pids+=($!)
+  for p in "${pids[@]}"; do wait "$p" || failed=1; done
+  build-asan/tests/rrrt_planning_tests --gtest_brief=1 > build-asan/planning-tests.log 2>&1 || failed=1
+  for log in build-asan/{geometry,datasets,planning}-tests.log; do
+    echo "== $log"; grep -E '^\[  (PASSED|FAILED|SKIPPED) |^\[==========\]|ERROR: (Address|Leak)Sanitizer|runtime error' "$log" || true
+  done
+  if [ "$failed" != 0 ]; then
+    echo "sanitize: ASan/UBSan unit tests FAILED (logs in build-asan/*-tests.log)"; exit 1
+  fi
+  echo "sanitize: asan build $((t1 - t0)) s, tests $(( $(seconds) - t1 )) s"
+}
+
+run_tsan() {
+  local t0; t0="$(seconds)"
+  cmake -S . -B build-tsan "${common[@]}" -DRRRT_SANITIZE=thread -DRRRT_LIBRARY_TESTS_ONLY=ON >/dev/null
+  cmake --build build-tsan -j "$jobs" --target rrrt rrrt_geometry_tests
+  local t1; t1="$(seconds)"
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
+  build-tsan/tests/rrrt_geometry_tests --gtest_filter='ConcurrentQueries.*'
+  local out; out="$(mktemp -d)"
+  # A tiny matrix: 2 problems x 2 planners x 2 seeds, each run an iteration
+  # budget; the bench process's worker threads and every child run under TSan.
+  build-tsan/apps/rrrt bench tests/bad_inputs/good/good.cfg build/scenes/notch/notch.cfg --planners rrt,rrrt \
+    --runs 2 --jobs 2 --time-limit 120 --plan-args "--max-iterations 200" --no-plots --quiet --out "$out/bench"
+  local bad
+  bad="$(grep -c -E ',(crashed|killed|error),' "$out/bench/results.csv" || true)"
+  if grep -l 'ThreadSanitizer' "$out"/bench/runs/*.log 2>/dev/null; then
+    echo "sanitize: ThreadSanitizer reports in the bench runs above"; exit 1
+  fi
+  if [ "$bad" != 0 ]; then
+    cat "$out/bench/results.csv"; echo "sanitize: $bad bench runs crashed or failed under TSan"; exit 1
+  fi
+  rm -rf "$out"
+  echo "sanitize: tsan build $((t1 - t0)) s, runs $(( $(seconds) - t1 )) s"
+}
+
+for step in "${steps[@]}"; do
+  case "$step" in
+    asan) run_asan ;;
+    tsan) run_tsan ;;
+    *) echo "sanitize: unknown step '$step' (expected asan or tsan)"; exit 2 ;;
+  esac
+done
