@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -56,9 +57,9 @@ TEST_F(ResourceLimits, PlanStopsCleanlyAtTheMemoryLimit) {
   // Checked every iteration: the overshoot is at most one growth step of the
   // tree's arrays (they double).
   EXPECT_LT(bytes, 3 * limit);
-  // The tree is written whole: a header plus one line per node.
+  // The tree is written whole: a comment and a header line, then one line per node.
   const std::string tree = read_file(dir_ / "t.tree");
-  EXPECT_EQ(static_cast<long long>(std::count(tree.begin(), tree.end(), '\n')), stats["tree_size"].get<long long>() + 1);
+  EXPECT_EQ(static_cast<long long>(std::count(tree.begin(), tree.end(), '\n')), stats["tree_size"].get<long long>() + 2);
 }
 
 TEST_F(ResourceLimits, BenchReportsPeakMemoryAndTheMemoryStop) {
