@@ -26,14 +26,17 @@ run_asan() {
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   # Everything but the test that reads the scenes the rrrt program generates
-  # (not built here) and the all-problems OMPL.app sweep (minutes under ASan;
-  # the Release run covers it).
+  # (not built here).
+  # Planning: all but the one test that must solve within a wall-clock
+  # budget (ASan makes it several times slower; the Release run covers it).
   local pids=() failed=0
-  build-asan/tests/rrrt_geometry_tests --gtest_brief=1 > build-asan/geometry-tests.log 2>&1 & pids+=($!)
+  (build-asan/tests/rrrt_geometry_tests --gtest_brief=1 > build-asan/geometry-tests.log 2>&1 &&
+   build-asan/tests/rrrt_planning_tests --gtest_brief=1 \
+     --gtest_filter='-Rrrt.SolvesANarrowSlotWithCertifiedPathAndSameSeedSameTree' \
+     > build-asan/planning-tests.log 2>&1) & pids+=($!)
   build-asan/tests/rrrt_datasets_tests --gtest_brief=1 \
     --gtest_filter='-Scenes.BuildGeneratedTheDefaultScenes' > build-asan/datasets-tests.log 2>&1 & pids+=($!)
   for p in "${pids[@]}"; do wait "$p" || failed=1; done
-  build-asan/tests/rrrt_planning_tests --gtest_brief=1 > build-asan/planning-tests.log 2>&1 || failed=1
   for log in build-asan/{geometry,datasets,planning}-tests.log; do
     echo "== $log"; grep -E '^\[  (PASSED|FAILED|SKIPPED) |^\[==========\]|ERROR: (Address|Leak)Sanitizer|runtime error' "$log" || true
   done

@@ -54,7 +54,9 @@ std::string short_number(double x) {
 SceneParams SceneGenerator::resolve(const SceneParams& given) const {
   SceneParams out;
   for (const auto& [key, value] : given) {
-    auto spec = std::find_if(parameters.begin(), parameters.end(), [&](const SceneParameter& p) { return p.name == key; });
+    // C++17 lambdas cannot capture a structured binding (clang rejects it).
+    const std::string& wanted = key;
+    auto spec = std::find_if(parameters.begin(), parameters.end(), [&](const SceneParameter& p) { return p.name == wanted; });
     if (spec == parameters.end()) {
       std::string known;
       for (const auto& p : parameters) known += (known.empty() ? "--" : ", --") + p.name;

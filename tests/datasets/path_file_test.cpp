@@ -102,3 +102,11 @@ TEST(PathFileShared, ReadsTheSharedPaths) {
   EXPECT_EQ(read_path(dir + "/cubicles.path").size(), 211u);
   EXPECT_EQ(read_path(dir + "/alpha-1.5.path").size(), 103u);
 }
+
+// Regression (bad-input corpus): a subnormal value is a value; strtod's
+// ERANGE for underflow once rejected it as "not a finite number".
+TEST_F(PathFileTest, SubnormalValuesAreRead) {
+  const auto poses = read_path(write("1e-320 0 0 0 0 0 1\n"));
+  ASSERT_EQ(poses.size(), 1u);
+  EXPECT_EQ(poses[0].translation.x(), 1e-320);
+}

@@ -130,3 +130,21 @@ TEST(ProblemFileShared, ReadsEveryOmplAppProblem) {
   }
   EXPECT_EQ(count, 7);
 }
+
+// Regressions of the bad-input corpus (tests/bad_inputs): strtod's ERANGE
+// flags overflow (rejected, named as such) and underflow (a valid tiny
+// value, once wrongly rejected as "not a number"); mesh paths are
+// normalized; a folder named as a mesh is called a folder.
+TEST_F(ProblemFileTest, OverflowIsRejectedUnderflowIsAValue) {
+  expect_error(replace(valid_body(), "start.y = 2", "start.y = 1e999"), "'1e999' is beyond the range of a double");
+  expect_error(replace(valid_body(), "start.y = 2", "start.y = -1e999"), "'-1e999' is beyond the range of a double");
+  const auto p = read_problem(write(replace(valid_body(), "start.y = 2", "start.y = 1e-320")));
+  EXPECT_EQ(p.start.translation.y(), 1e-320);
+}
+
+TEST_F(ProblemFileTest, MeshPathsAreNormalizedAndFoldersNamed) {
+  fs::create_directories(dir_ / "sub");
+  const auto p = read_problem(write(replace(valid_body(), "robot = robot.obj", "robot = sub/../robot.obj")));
+  EXPECT_EQ(p.robot_mesh, (dir_ / "robot.obj").string());
+  expect_error(replace(valid_body(), "robot = robot.obj", "robot = sub"), "'.*sub' is not a regular file");
+}

@@ -29,7 +29,14 @@ TriangleMesh box_mesh(const V& lo, const V& hi) {
 TriangleMesh random_mesh(std::mt19937_64& rng, int n, double sx, double sy, double sz) {
   std::normal_distribution<double> g(0, 1);
   TriangleMesh m;
-  for (int i = 0; i < n; ++i) m.vertices.emplace_back(sx * g(rng), sy * g(rng), sz * g(rng));
+  for (int i = 0; i < n; ++i) {
+    // In sequence: the order of a call's argument evaluations is unspecified
+    // (gcc and clang differ), and the mesh must be the same with both.
+    const double x = sx * g(rng);
+    const double y = sy * g(rng);
+    const double z = sz * g(rng);
+    m.vertices.emplace_back(x, y, z);
+  }
   for (int i = 0; i + 2 < n; i += 3) m.triangles.push_back({i, i + 1, i + 2});
   return m;
 }
@@ -84,7 +91,10 @@ TEST(Disp, SymmetryAndTriangleInequalityOnRandomPairs) {
 TEST(Disp, EqualsBruteForceOverAllMeshVertices) {
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < 4; ++trial) {
-    const TriangleMesh mesh = random_mesh(rng, 400, 1 + trial, 2, 0.3);
+    // 402 vertices, all in a triangle: DISP covers the robot's referenced
+    // vertices only, so an unreferenced one (vertex 399 of 400, found by the
+    // clang sanitizer build) must not enter the brute force either.
+    const TriangleMesh mesh = random_mesh(rng, 402, 1 + trial, 2, 0.3);
     const DispMetric d(mesh);
     EXPECT_LT(d.hull_vertices().size(), mesh.vertices.size());
     for (int i = 0; i < 500; ++i) {

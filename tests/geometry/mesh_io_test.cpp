@@ -223,6 +223,20 @@ TEST_F(MeshIoTest, ReadsObjRelativeIndices) {
   EXPECT_EQ(m.triangles, expected);
 }
 
+// Regression (bad-input corpus): CGAL's OBJ reader stops a face at a token
+// it cannot parse and keeps the corners before it, so "f 1 2 3x 4" used to
+// load as the triangle (1 2 3) without a word; an overflowing index loaded
+// as a face of fewer corners. Both are errors now; a trailing comment and
+// the v/vt/vn forms still read.
+TEST_F(MeshIoTest, ObjFaceTokensAreIndicesOrErrors) {
+  const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n";
+  expect_error("x.obj", v + "f 1 2 3x 4\n", ":5: face corner '3x' is not a vertex index");
+  expect_error("h.obj", v + "f 1 2 99999999999999999999\n", ":5: face index '99999999999999999999' is out of range");
+  const TriangleMesh m = read_mesh(write("ok.obj", v + "f 1/1 2//1 3/1/1 # a comment\n"));
+  const std::vector<TriangleMesh::Triangle> expected{{0, 1, 2}};
+  EXPECT_EQ(m.triangles, expected);
+}
+
 // ---------------------------------------------------------------- COLLADA
 
 namespace {
