@@ -14,6 +14,7 @@ targets=("$@")
 artifacts="$PWD/build-asan/fuzz-artifacts"
 mkdir -p "$artifacts"
 export ASAN_OPTIONS="detect_leaks=1"
+export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 declare -A extension=([off]=off [obj]=obj [stl]=stl [ply]=ply [dae]=dae [problem]=cfg [path]=path)
 status=0

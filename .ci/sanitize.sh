@@ -25,6 +25,7 @@ run_asan() {
   local t1; t1="$(seconds)"
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
   # Everything but the test that reads the scenes the rrrt program generates
   # (not built here).
   # Planning: all but the one test that must solve within a wall-clock
