@@ -52,3 +52,6 @@ if(RRRT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Sanitizers for selected targets only (cmake/sanitizers.cmake).
+rrrt_apply_sanitizer_targets()

@@ -3,8 +3,9 @@
 #   build-asan  clang, AddressSanitizer + UBSan (UB fatal), -O1 with
 #               assertions on, plus the libFuzzer targets (.ci/fuzz-smoke.sh
 #               runs them): the geometry, datasets and planning unit tests.
-#   build-tsan  clang, ThreadSanitizer: one backend (exact and FCL) queried
-#               from four threads, and `rrrt bench --jobs 2` on a tiny matrix.
+#   build-tsan  gcc, ThreadSanitizer on the collision backends and the rrrt
+#               program: one backend (exact and FCL) queried from four
+#               threads, and `rrrt bench --jobs 2` on a tiny matrix.
 # Usage: bash .ci/sanitize.sh [asan|tsan]... (default both). Expects ./build
 # (the Release build of .ci/build.sh) for the benchmark scene of the TSan run.
 set -euo pipefail
@@ -49,7 +50,11 @@ run_asan() {
 
 run_tsan() {
   local t0; t0="$(seconds)"
-  cmake -S . -B build-tsan "${common[@]}" -DRRRT_SANITIZE=thread -DRRRT_LIBRARY_TESTS_ONLY=ON >/dev/null
+  # gcc with the Release flags, and only the collision backends (rrrt_geometry)
+  # and the rrrt program (bench's worker threads) instrumented: every other
+  # object compiles exactly as in ./build, so ccache has it already.
+  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DRRRT_BUILD_BENCHMARKS=OFF -DRRRT_SANITIZE=thread \
+    -DRRRT_SANITIZE_TARGETS="rrrt_geometry;rrrt" -DRRRT_LIBRARY_TESTS_ONLY=ON >/dev/null
   cmake --build build-tsan -j "$jobs" --target rrrt rrrt_geometry_tests
   local t1; t1="$(seconds)"
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
