@@ -47,6 +47,13 @@ add_subdirectory(datasets)
 add_subdirectory(planning)
 add_subdirectory(render)
 add_subdirectory(apps)
+option(RRRT_BUILD_EXAMPLES "Build the examples of rrrt as a library (examples/)" ON)
+if(RRRT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+# cmake --install: libraries, public headers, the rrrt program, CMake package.
+include(cmake/rrrt_install.cmake)
 
 if(RRRT_BUILD_TESTS)
   enable_testing()

@@ -15,7 +15,7 @@ jobs="$(nproc)"
 steps=("$@")
 [ ${#steps[@]} -gt 0 ] || steps=(asan tsan)
 common=(-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O1 -g"
-        -DRRRT_BUILD_BENCHMARKS=OFF)
+        -DRRRT_BUILD_BENCHMARKS=OFF -DRRRT_BUILD_EXAMPLES=OFF)
 seconds() { date +%s; }
 
 run_asan() {
@@ -53,7 +53,7 @@ run_tsan() {
   # gcc with the Release flags, and only the collision backends (rrrt_geometry)
   # and the rrrt program (bench's worker threads) instrumented: every other
   # object compiles exactly as in ./build, so ccache has it already.
-  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DRRRT_BUILD_BENCHMARKS=OFF -DRRRT_SANITIZE=thread \
+  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DRRRT_BUILD_BENCHMARKS=OFF -DRRRT_BUILD_EXAMPLES=OFF -DRRRT_SANITIZE=thread \
     -DRRRT_SANITIZE_TARGETS="rrrt_geometry;rrrt" -DRRRT_LIBRARY_TESTS_ONLY=ON >/dev/null
   cmake --build build-tsan -j "$jobs" --target rrrt rrrt_geometry_tests
   local t1; t1="$(seconds)"
