@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 namespace rrrt::app {
 
@@ -124,5 +125,15 @@ const std::vector<Command>& registered_commands() {
 }
 
 OptionSpec quiet_option() { return {"--quiet", 0, "", "no progress line"}; }
+
+void check_output_file(const std::string& path, const std::string& option) {
+  if (path.empty()) throw InputError(option + ": empty file name");
+  std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw InputError(option + ": directory '" + dir.string() + "' does not exist", path);
+  if (std::filesystem::is_directory(path, ec)) throw InputError(option + ": is a directory", path);
+}
 
 }  // namespace rrrt::app

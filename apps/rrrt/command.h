@@ -72,4 +72,10 @@ struct CommandRegistrar {
 /// Options every command shares.
 OptionSpec quiet_option();
 
+/// Checks, before any work, that `path` (the value of `option`) can be an
+/// output file: not empty, its folder exists, and it is not a folder itself.
+/// Throws InputError naming the option and the path, so that a long run
+/// never ends in "cannot write" with some outputs already written.
+void check_output_file(const std::string& path, const std::string& option);
+
 }  // namespace rrrt::app

@@ -122,12 +122,7 @@ void check_png_output(const std::string& out, const std::string& option) {
   std::string ext = std::filesystem::path(out).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext != ".png") throw InputError(option + ": '" + out + "' must name a .png file");
-  std::filesystem::path dir = std::filesystem::path(out).parent_path();
-  if (dir.empty()) dir = ".";
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec))
-    throw InputError(option + ": directory '" + dir.string() + "' does not exist", out);
-  if (std::filesystem::is_directory(out, ec)) throw InputError(option + ": is a directory", out);
+  check_output_file(out, option);
 }
 
 render::Camera write_figure(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene,

@@ -2,6 +2,8 @@
 // an OMPL log that OMPL's own ompl_benchmark_statistics loads.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include "support/cli_run.h"
 
 #include <nlohmann/json.hpp>
@@ -35,7 +37,9 @@ std::vector<std::string> lines_of(const std::string& text) {
 class BenchCommand : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::path(RRRT_BINARY_DIR) / "tests" / "bench_command";
+    // One folder per process: ctest -j runs this suite's tests as parallel
+    // processes, and a shared folder was removed under a running bench.
+    dir_ = fs::path(RRRT_BINARY_DIR) / "tests" / ("bench_command_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     // Notch at robot scale 0.80: RRRT solves it in a few seconds; basic RRT
@@ -46,6 +50,7 @@ class BenchCommand : public ::testing::Test {
                     "' --planners rrt,rrrt --runs 2 --time-limit 5 --jobs 2 --no-plots --quiet --out '" +
                     (dir_ / "out").string() + "'");
   }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
   static fs::path dir_;
   static rrrt::test::CliRun run_;
 };

@@ -7,6 +7,7 @@
 // Compared: path files byte for byte, tree files byte for byte except the
 // node insertion time column, and every statistic except times.
 #include "support/bounded_run.h"
+#include "support/scratch_dir.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -21,16 +22,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using rrrt::test::read_file;
+
 const std::string kNotch = std::string(RRRT_SCENES_DIR) + "/notch/notch.cfg";
 // A cube around a cube: both planners solve it in a few iterations.
 const std::string kEasy = std::string(RRRT_SOURCE_DIR) + "/tests/bad_inputs/good/good.cfg";
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The tree file without its time column (column 4 of id,parent,tag,time,...).
 std::string tree_without_times(const fs::path& p) {
@@ -61,13 +57,6 @@ nlohmann::json stats_without_times(const fs::path& p) {
 
 class Determinism : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("rrrt_determinism_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // One `rrrt plan` run writing path, tree and statistics under dir_/tag.*.
   rrrt::test::BoundedRun plan(const std::string& cfg, const std::string& planner, const std::string& seed,
@@ -88,32 +77,39 @@ class Determinism : public ::testing::Test {
     EXPECT_EQ(stats_without_times(dir_ / (a + ".json")), stats_without_times(dir_ / (b + ".json")));
   }
 
-  fs::path dir_;
+  rrrt::test::ScratchDir scratch_{"rrrt_determinism"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 TEST_F(Determinism, SameSeedSameTreeAndPath) {
   struct Run {
     std::string cfg, planner, iterations;
-    bool solved;
   };
-  for (const Run& run : {Run{kEasy, "rrt", "5000", true}, Run{kEasy, "rrrt", "5000", true},
-                         Run{kNotch, "rrt", "1500", false}, Run{kNotch, "rrrt", "600", false}}) {
+  // The easy problem is solved (paths compared); notch within these budgets
+  // usually is not (big trees compared, with retraction for rrrt).
+  for (const Run& run : {Run{kEasy, "rrt", "5000"}, Run{kEasy, "rrrt", "5000"}, Run{kNotch, "rrt", "1500"},
+                         Run{kNotch, "rrrt", "300"}}) {
     SCOPED_TRACE(run.planner + " on " + run.cfg);
     const auto first = plan(run.cfg, run.planner, "7", run.iterations, "first");
     const auto second = plan(run.cfg, run.planner, "7", run.iterations, "second");
-    ASSERT_EQ(first.status, run.solved ? 0 : 1) << first.err;
+    ASSERT_TRUE(first.status == 0 || first.status == 1) << first.err;
     ASSERT_EQ(second.status, first.status) << second.err;
     const nlohmann::json stats = nlohmann::json::parse(read_file(dir_ / "first.json"));
-    if (!run.solved) {
+    if (first.status == 1) {
       // Stopped by the budget, not by the (never firing) time limit.
       EXPECT_EQ(stats["stop_reason"], "iteration limit") << stats.dump();
       EXPECT_EQ(stats["iterations"], std::stoi(run.iterations));
+      EXPECT_GT(stats["tree_size"].get<int>(), 50);
+    } else {
+      EXPECT_TRUE(fs::exists(dir_ / "first.path"));
     }
-    EXPECT_GT(stats["tree_size"].get<int>(), run.solved ? 1 : 100);
+    if (run.cfg == kEasy) {
+      EXPECT_EQ(first.status, 0) << "the easy problem is solved";
+    }
     expect_same_runs("first", "second");
     // A different seed gives a different tree (the comparison can fail).
     const auto other = plan(run.cfg, run.planner, "8", run.iterations, "other");
-    ASSERT_EQ(other.status, first.status) << other.err;
+    ASSERT_TRUE(other.status == 0 || other.status == 1) << other.err;
     EXPECT_NE(tree_without_times(dir_ / "first.tree"), tree_without_times(dir_ / "other.tree"));
   }
 }

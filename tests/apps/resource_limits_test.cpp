@@ -2,6 +2,7 @@
 // defined outcome, exit 1, every output written) once its data exceed the
 // limit, and `rrrt bench` reports each run's peak memory (max_rss_kb).
 #include "support/bounded_run.h"
+#include "support/scratch_dir.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -17,26 +18,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using rrrt::test::read_file;
+
 const std::string kNotch = std::string(RRRT_SCENES_DIR) + "/notch/notch.cfg";
 constexpr double kLimitMb = 0.25;
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 class ResourceLimits : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("rrrt_resources_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  rrrt::test::ScratchDir scratch_{"rrrt_resources"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 // Basic RRT does not solve notch 0.95 (README): it grows its tree until the

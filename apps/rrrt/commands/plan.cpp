@@ -186,21 +186,6 @@ void apply_params(planning::Planner& planner, const std::string& list) {
   }
 }
 
-// An output file's folder must exist before the planner runs: a run of
-// minutes must not end in "cannot write" (nor leave the outputs written
-// before the failing one).
-void check_output_file(const Args& args, const std::string& option) {
-  if (!args.has(option)) return;
-  const std::string out = args.text(option, "");
-  if (out.empty()) throw InputError(option + ": empty file name");
-  std::filesystem::path dir = std::filesystem::path(out).parent_path();
-  if (dir.empty()) dir = ".";
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec))
-    throw InputError(option + ": directory '" + dir.string() + "' does not exist", out);
-  if (std::filesystem::is_directory(out, ec)) throw InputError(option + ": is a directory", out);
-}
-
 int run_plan(const Args& args) {
   const std::string cfg = args.single_positional("PROBLEM.cfg");
   const bool quiet = args.has("--quiet");
@@ -208,7 +193,9 @@ int run_plan(const Args& args) {
   const auto seed = static_cast<std::uint64_t>(args.integer("--seed", 1, 0, (1LL << 62)));
   const std::string backend_name = args.text("--backend", "cgal");
 
-  for (const char* option : {"--path-out", "--tree-out", "--stats-json"}) check_output_file(args, option);
+  // Output locations fail before any planning.
+  for (const char* option : {"--path-out", "--tree-out", "--stats-json"})
+    if (args.has(option)) check_output_file(args.text(option, ""), option);
   if (args.has("--render")) {
     // Bad figure options fail before any planning.
     check_png_output(args.text("--render", ""), "--render");
