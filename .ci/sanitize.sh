@@ -29,12 +29,13 @@ run_asan() {
   export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
   # Everything but the test that reads the scenes the rrrt program generates
   # (not built here).
-  # Planning: all but the one test that must solve within a wall-clock
-  # budget (ASan makes it several times slower; the Release run covers it).
+  # Planning: all but the two tests that must plan through a slot within a
+  # wall-clock budget (ASan makes them several times slower; the Release run
+  # covers them).
   local pids=() failed=0
   (build-asan/tests/rrrt_geometry_tests --gtest_brief=1 > build-asan/geometry-tests.log 2>&1 &&
    build-asan/tests/rrrt_planning_tests --gtest_brief=1 \
-     --gtest_filter='-Rrrt.SolvesANarrowSlotWithCertifiedPathAndSameSeedSameTree' \
+     --gtest_filter='-Rrrt.SolvesANarrowSlot*:Bidirectional.TwoTreesJoinThroughTheSlot*' \
      > build-asan/planning-tests.log 2>&1) & pids+=($!)
   build-asan/tests/rrrt_datasets_tests --gtest_brief=1 \
     --gtest_filter='-Scenes.BuildGeneratedTheDefaultScenes' > build-asan/datasets-tests.log 2>&1 & pids+=($!)
