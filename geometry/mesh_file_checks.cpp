@@ -85,6 +85,18 @@ class CommentedLines {
 // ---------------------------------------------------------------- OFF
 
 void check_off_file(const std::string& path) {
+  {
+    // CGAL's OFF reader skips only whole-line comments; a '#' after data on
+    // a line is read as data there, so this check and CGAL would see
+    // different counts (found by the off fuzzer: "OFF#303 0 2000000000 ...").
+    std::ifstream raw(path, std::ios::binary);
+    std::string line;
+    for (int number = 1; std::getline(raw, line); ++number) {
+      const std::size_t hash = line.find('#');
+      if (hash != std::string::npos && line.find_first_not_of(" \t\r") < hash)
+        throw InputError("'#' after data (OFF comments must be whole lines)", path, number);
+    }
+  }
   CommentedLines lines(path);
   std::vector<std::string> t;
   if (!lines.next(t)) throw InputError("empty OFF file (expected the header 'OFF')", path);
@@ -105,6 +117,12 @@ void check_off_file(const std::string& path) {
     throw InputError("malformed OFF counts line (expected three whole numbers 'vertices faces edges')", path,
                      lines.line());
   const long long int_max = std::numeric_limits<int>::max();
+  // CGAL reads the edge count as an int and doubles it (signed overflow for
+  // counts above INT_MAX / 2; found by the off fuzzer).
+  if (ne > int_max / 2)
+    throw InputError("OFF header declares " + std::to_string(ne) + " edges (expected at most " +
+                         std::to_string(int_max / 2) + ")",
+                     path, lines.line());
   if (nv > int_max || nf > int_max)
     throw InputError("OFF header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
                          " faces (more than rrrt can index)",
@@ -216,7 +234,9 @@ PlyHeader parse_ply_header(const std::string& path, const std::string& data) {
     std::size_t eol = data.find('\n', pos);
     if (eol == std::string::npos) eol = data.size();
     const std::string line = data.substr(pos, eol - pos);
-    pos = eol + 1;
+    // A last line without '\n' ends at the end of the data, not one past it
+    // (found by the ply fuzzer: the body offset overran the file).
+    pos = eol < data.size() ? eol + 1 : data.size();
     ++number;
     const auto t = split(line);
     if (number == 1) {

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -152,6 +154,26 @@ void check_collada_text(const std::string& path) {
       std::snprintf(hex, sizeof hex, "0x%02x", c);
       throw InputError(std::string("control character ") + hex + " in a COLLADA (XML) file", path, line_of(text, i));
     }
+  }
+  // assimp 5.2 dereferences a null pointer on a <float_array> without a
+  // count attribute (found by the dae fuzzer): require it, and require it to
+  // match the values listed.
+  for (std::size_t at = text.find("<float_array"); at != std::string::npos; at = text.find("<float_array", at + 1)) {
+    const std::size_t close = text.find('>', at);
+    if (close == std::string::npos) break;
+    const std::string tag_text = text.substr(at, close - at);
+    const std::size_t c = tag_text.find(" count=\"");
+    if (c == std::string::npos)
+      throw InputError("COLLADA <float_array> has no count attribute", path, line_of(text, at));
+    const long long declared = std::atoll(tag_text.c_str() + c + 8);
+    const std::size_t end = text.find('<', close + 1);
+    std::istringstream values(text.substr(close + 1, (end == std::string::npos ? text.size() : end) - close - 1));
+    long long listed = 0;
+    for (std::string token; values >> token;) ++listed;
+    if (declared != listed)
+      throw InputError("COLLADA <float_array> declares count " + std::to_string(declared) + " but lists " +
+                           std::to_string(listed) + " values",
+                       path, line_of(text, at));
   }
   for (const char* tag : {"p", "vcount", "v", "h", "int_array"}) {
     const std::string open = std::string("<") + tag;
