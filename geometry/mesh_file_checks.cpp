@@ -85,6 +85,16 @@ class CommentedLines {
 // ---------------------------------------------------------------- OFF
 
 void check_off_file(const std::string& path) {
+  CommentedLines lines(path);
+  std::vector<std::string> t;
+  if (!lines.next(t)) throw InputError("empty OFF file (expected the header 'OFF')", path);
+  if (t[0] != "OFF") {
+    if (t[0].size() > 3 && t[0].compare(t[0].size() - 3, 3, "OFF") == 0)
+      throw InputError("unsupported OFF variant " + quoted(t[0]) +
+                           " (rrrt reads plain ASCII OFF: 'OFF', then 'vertices faces edges')",
+                       path, lines.line());
+    throw InputError("not an OFF file: it starts with " + quoted(t[0]) + " (expected 'OFF')", path, lines.line());
+  }
   {
     // CGAL's OFF reader skips only whole-line comments; a '#' after data on
     // a line is read as data there, so this check and CGAL would see
@@ -96,16 +106,6 @@ void check_off_file(const std::string& path) {
       if (hash != std::string::npos && line.find_first_not_of(" \t\r") < hash)
         throw InputError("'#' after data (OFF comments must be whole lines)", path, number);
     }
-  }
-  CommentedLines lines(path);
-  std::vector<std::string> t;
-  if (!lines.next(t)) throw InputError("empty OFF file (expected the header 'OFF')", path);
-  if (t[0] != "OFF") {
-    if (t[0].size() > 3 && t[0].compare(t[0].size() - 3, 3, "OFF") == 0)
-      throw InputError("unsupported OFF variant " + quoted(t[0]) +
-                           " (rrrt reads plain ASCII OFF: 'OFF', then 'vertices faces edges')",
-                       path, lines.line());
-    throw InputError("not an OFF file: it starts with " + quoted(t[0]) + " (expected 'OFF')", path, lines.line());
   }
   std::vector<std::string> counts(t.begin() + 1, t.end());
   if (counts.empty() && !lines.next(counts)) throw InputError("OFF file ends after its header (expected 'vertices faces edges')", path);
