@@ -95,6 +95,18 @@ void check_off_file(const std::string& path) {
                        path, lines.line());
     throw InputError("not an OFF file: it starts with " + quoted(t[0]) + " (expected 'OFF')", path, lines.line());
   }
+  {
+    // CGAL's OFF reader skips only whole-line comments; a '#' after data on
+    // a line is read as data there, so this check and CGAL would see
+    // different counts (found by the off fuzzer: "OFF#303 0 2000000000 ...").
+    std::ifstream raw(path, std::ios::binary);
+    std::string line;
+    for (int number = 1; std::getline(raw, line); ++number) {
+      const std::size_t hash = line.find('#');
+      if (hash != std::string::npos && line.find_first_not_of(" \t\r") < hash)
+        throw InputError("'#' after data (OFF comments must be whole lines)", path, number);
+    }
+  }
   std::vector<std::string> counts(t.begin() + 1, t.end());
   if (counts.empty() && !lines.next(counts)) throw InputError("OFF file ends after its header (expected 'vertices faces edges')", path);
   if (counts[0] == "BINARY")
@@ -105,6 +117,12 @@ void check_off_file(const std::string& path) {
     throw InputError("malformed OFF counts line (expected three whole numbers 'vertices faces edges')", path,
                      lines.line());
   const long long int_max = std::numeric_limits<int>::max();
+  // CGAL reads the edge count as an int and doubles it (signed overflow for
+  // counts above INT_MAX / 2; found by the off fuzzer).
+  if (ne > int_max / 2)
+    throw InputError("OFF header declares " + std::to_string(ne) + " edges (expected at most " +
+                         std::to_string(int_max / 2) + ")",
+                     path, lines.line());
   if (nv > int_max || nf > int_max)
     throw InputError("OFF header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
                          " faces (more than rrrt can index)",
@@ -216,7 +234,9 @@ PlyHeader parse_ply_header(const std::string& path, const std::string& data) {
     std::size_t eol = data.find('\n', pos);
     if (eol == std::string::npos) eol = data.size();
     const std::string line = data.substr(pos, eol - pos);
-    pos = eol + 1;
+    // A last line without '\n' ends at the end of the data, not one past it
+    // (found by the ply fuzzer: the body offset overran the file).
+    pos = eol < data.size() ? eol + 1 : data.size();
     ++number;
     const auto t = split(line);
     if (number == 1) {
@@ -524,8 +544,16 @@ void check_obj_file(const std::string& path) {
       ++faces;
       for (std::size_t k = 1; k < t.size(); ++k) {
         long long index = 0;
+        if (t[k][0] == '#') break;  // a comment after the corners
         const std::string lead = t[k].substr(0, t[k].find('/'));
-        if (!parse_integer(lead, index)) break;  // CGAL stops reading the face here
+        // CGAL stops reading a face at a token it cannot parse and keeps the
+        // corners before it: a silently different face, so reject it here.
+        if (!parse_integer(lead, index)) {
+          if (!lead.empty() && lead.find_first_not_of("0123456789+-") == std::string::npos)
+            throw InputError("face index " + quoted(lead) + " is out of range", path, number);
+          throw InputError("face corner " + quoted(t[k]) + " is not a vertex index (expected i, i/t, i//n or i/t/n)",
+                           path, number);
+        }
         if (index == 0) throw InputError("face index 0 (OBJ indices start at 1)", path, number);
         if (index < 0 && vertices + index < 0)
           throw InputError("relative face index " + std::to_string(index) + " refers before the first vertex", path, number);

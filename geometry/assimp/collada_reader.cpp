@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -71,17 +73,24 @@ class Flattener {
     const std::size_t base = vertices.size();
     if (base + mesh.mNumVertices > static_cast<std::size_t>(std::numeric_limits<int>::max()))
       throw InputError("COLLADA scene has more vertices than rrrt can index", path_);
+    if (!transform.allFinite())
+      throw InputError("COLLADA mesh " + std::to_string(mesh_index) + " has a non-finite node transform", path_);
+    // Affine node transforms have (0 0 0 1) as last row; a projective one
+    // would need the division, which we do not silently perform.
+    if (transform.row(3) != Eigen::RowVector4d(0, 0, 0, 1))
+      throw InputError("COLLADA mesh " + std::to_string(mesh_index) + " has a non-affine node transform", path_);
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D& p = mesh.mVertices[v];
-      const Eigen::Vector4d world = transform * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
-      // Affine node transforms have (0 0 0 1) as last row; a projective one
-      // would need the division, which we do not silently perform.
-      if (world.w() != 1.0)
-        throw InputError("COLLADA mesh " + std::to_string(mesh_index) + " has a non-affine node transform", path_);
-      const Eigen::Vector3d q = world.head<3>();
-      if (!q.allFinite())
+      // Checked before the transform: a NaN there would poison every
+      // coordinate and read as a bad transform.
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
         throw InputError("COLLADA mesh " + std::to_string(mesh_index) + " vertex " + std::to_string(v) +
                              " has a non-finite coordinate",
+                         path_);
+      const Eigen::Vector3d q = (transform * Eigen::Vector4d(p.x, p.y, p.z, 1.0)).head<3>();
+      if (!q.allFinite())
+        throw InputError("COLLADA mesh " + std::to_string(mesh_index) + " vertex " + std::to_string(v) +
+                             " is not finite after its node transforms (coordinates too large)",
                          path_);
       vertices.push_back(q);
     }
@@ -145,6 +154,26 @@ void check_collada_text(const std::string& path) {
       std::snprintf(hex, sizeof hex, "0x%02x", c);
       throw InputError(std::string("control character ") + hex + " in a COLLADA (XML) file", path, line_of(text, i));
     }
+  }
+  // assimp 5.2 dereferences a null pointer on a <float_array> without a
+  // count attribute (found by the dae fuzzer): require it, and require it to
+  // match the values listed.
+  for (std::size_t at = text.find("<float_array"); at != std::string::npos; at = text.find("<float_array", at + 1)) {
+    const std::size_t close = text.find('>', at);
+    if (close == std::string::npos) break;
+    const std::string tag_text = text.substr(at, close - at);
+    const std::size_t c = tag_text.find(" count=\"");
+    if (c == std::string::npos)
+      throw InputError("COLLADA <float_array> has no count attribute", path, line_of(text, at));
+    const long long declared = std::atoll(tag_text.c_str() + c + 8);
+    const std::size_t end = text.find('<', close + 1);
+    std::istringstream values(text.substr(close + 1, (end == std::string::npos ? text.size() : end) - close - 1));
+    long long listed = 0;
+    for (std::string token; values >> token;) ++listed;
+    if (declared != listed)
+      throw InputError("COLLADA <float_array> declares count " + std::to_string(declared) + " but lists " +
+                           std::to_string(listed) + " values",
+                       path, line_of(text, at));
   }
   for (const char* tag : {"p", "vcount", "v", "h", "int_array"}) {
     const std::string open = std::string("<") + tag;
