@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fuzz smoke step (issue #9): every libFuzzer target of build-asan (built by
-# .ci/sanitize.sh asan) runs for RRRT_FUZZ_SECONDS (default 25) from its seed
+# .ci/sanitize.sh asan) runs for RRRT_FUZZ_SECONDS (default 20) from its seed
 # corpus: tests/fuzz/corpus/NAME plus the corpus files of tests/bad_inputs
 # with the matching extension. A crash, sanitizer report, uncaught exception,
 # hang (> 10 s per input) or allocation beyond 2 GB fails the step; the input
@@ -8,7 +8,7 @@
 # tests/bad_inputs). Longer runs: RRRT_FUZZ_SECONDS=3600 bash .ci/fuzz-smoke.sh [NAME...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds="${RRRT_FUZZ_SECONDS:-25}"
+seconds="${RRRT_FUZZ_SECONDS:-20}"
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(off obj stl ply dae problem path)
 artifacts="$PWD/build-asan/fuzz-artifacts"

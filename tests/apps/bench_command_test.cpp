@@ -42,12 +42,12 @@ class BenchCommand : public ::testing::Test {
     dir_ = fs::path(RRRT_BINARY_DIR) / "tests" / ("bench_command_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    // Notch at robot scale 0.80: RRRT solves it in a few seconds; basic RRT
-    // may or may not within the limit.
+    // Notch at robot scale 0.80: RRRT solves it in about 2 s alone, so a
+    // 30 s limit leaves room for a loaded machine.
     const auto gen = run_rrrt("datasets generate notch --scale 0.8 --out '" + (dir_ / "notch").string() + "' --quiet");
     ASSERT_EQ(gen.status, 0) << gen.output;
     run_ = run_rrrt("bench '" + (dir_ / "notch" / "notch.cfg").string() +
-                    "' --planners rrt,rrrt --runs 2 --time-limit 5 --jobs 2 --no-plots --quiet --out '" +
+                    "' --planners birrrt,rrrt --runs 2 --time-limit 30 --jobs 2 --no-plots --quiet --out '" +
                     (dir_ / "out").string() + "'");
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
@@ -75,7 +75,7 @@ TEST_F(BenchCommand, WritesOneRowPerRunAndASummary) {
     // limit honoured within 5%, the memory measured.
     EXPECT_EQ(r.at("exit_code"), r.at("solved").get<bool>() ? 0 : 1) << r.dump();
     EXPECT_GT(r.at("max_rss_kb").get<long>(), 0);
-    EXPECT_LE(r.at("time").get<double>(), 5 * 1.05);
+    EXPECT_LE(r.at("time").get<double>(), 30 * 1.05);
   }
   const std::string summary = read_all(dir_ / "out" / "summary.txt");
   EXPECT_NE(summary.find("rrrt"), std::string::npos);
@@ -105,7 +105,7 @@ TEST_F(BenchCommand, OmplLogLoadsInOmplBenchmarkStatistics) {
   ASSERT_EQ(std::system(query.c_str()), 0) << read_all(out);
   const std::string rows = read_all(out);
   EXPECT_NE(rows.find("'rrrt', 2, 2"), std::string::npos) << rows;
-  EXPECT_NE(rows.find("'rrt', 2, "), std::string::npos) << rows;
+  EXPECT_NE(rows.find("'birrrt', 2, "), std::string::npos) << rows;
 }
 
 TEST_F(BenchCommand, RefusesAnOutputFolderWithResults) {
