@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "support/cli_run.h"
+#include "support/scratch_dir.h"
 
 #include <nlohmann/json.hpp>
 
@@ -18,14 +19,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using rrrt::test::run_rrrt;
+using rrrt::test::read_file;
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rrrt::test::run_rrrt;
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
@@ -60,11 +56,11 @@ rrrt::test::CliRun BenchCommand::run_;
 
 TEST_F(BenchCommand, WritesOneRowPerRunAndASummary) {
   ASSERT_EQ(run_.status, 0) << run_.output;
-  const auto csv = lines_of(read_all(dir_ / "out" / "results.csv"));
+  const auto csv = lines_of(read_file(dir_ / "out" / "results.csv"));
   ASSERT_EQ(csv.size(), 2u + 4u) << "a comment line, the header, 2 planners x 2 seeds";
   EXPECT_EQ(csv[0].rfind("# rrrt bench", 0), 0u) << csv[0];
   EXPECT_EQ(csv[1].rfind("problem,planner,seed,status,solved,time", 0), 0u) << csv[1];
-  const auto json = nlohmann::json::parse(read_all(dir_ / "out" / "results.json"));
+  const auto json = nlohmann::json::parse(read_file(dir_ / "out" / "results.json"));
   ASSERT_EQ(json.at("runs").size(), 4u);
   for (const auto& r : json.at("runs")) {
     EXPECT_EQ(r.at("problem"), "notch");
@@ -77,7 +73,7 @@ TEST_F(BenchCommand, WritesOneRowPerRunAndASummary) {
     EXPECT_GT(r.at("max_rss_kb").get<long>(), 0);
     EXPECT_LE(r.at("time").get<double>(), 30 * 1.05);
   }
-  const std::string summary = read_all(dir_ / "out" / "summary.txt");
+  const std::string summary = read_file(dir_ / "out" / "summary.txt");
   EXPECT_NE(summary.find("rrrt"), std::string::npos);
   EXPECT_NE(summary.find("rrrt                      2/2"), std::string::npos) << summary;
 }
@@ -93,7 +89,7 @@ TEST_F(BenchCommand, OmplLogLoadsInOmplBenchmarkStatistics) {
   const std::string out = (dir_ / "statistics.out").string();
   const int loaded = std::system(("python3 " + script + " '" + log.string() + "' -d '" + db.string() + "' > '" + out +
                                   "' 2>&1").c_str());
-  const std::string text = read_all(out);
+  const std::string text = read_file(out);
   ASSERT_EQ(loaded, 0) << text;
   EXPECT_EQ(text.find("Traceback"), std::string::npos) << text;
   // The database holds both planners' runs; RRRT solved both.
@@ -102,8 +98,8 @@ TEST_F(BenchCommand, OmplLogLoadsInOmplBenchmarkStatistics) {
                             "plannerConfigs ON runs.plannerid = plannerConfigs.id GROUP BY plannerConfigs.name "
                             "ORDER BY plannerConfigs.name').fetchall())\" '" +
                             db.string() + "' > '" + out + "' 2>&1";
-  ASSERT_EQ(std::system(query.c_str()), 0) << read_all(out);
-  const std::string rows = read_all(out);
+  ASSERT_EQ(std::system(query.c_str()), 0) << read_file(out);
+  const std::string rows = read_file(out);
   EXPECT_NE(rows.find("'rrrt', 2, 2"), std::string::npos) << rows;
   EXPECT_NE(rows.find("'birrrt', 2, "), std::string::npos) << rows;
 }

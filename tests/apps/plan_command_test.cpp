@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "support/cli_run.h"
+#include "support/scratch_dir.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,15 +21,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using rrrt::test::read_file;
+
 using rrrt::test::CliRun;
 using rrrt::test::run_rrrt;
-
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Appends an axis-aligned box (12 triangles, closed) to an OBJ text.
 void add_box(std::ostringstream& obj, int& base, double x0, double y0, double z0, double x1, double y1, double z1) {
@@ -110,14 +106,14 @@ TEST_F(PlanCommand, SolvesWritesOutputsAndIsDeterministic) {
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("rrt on tiny (seed 5): solved in"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("certified"), std::string::npos) << r.output;
-    const std::string json = read_all(stats);
+    const std::string json = read_file(stats);
     EXPECT_NE(json.find("\"solved\": true"), std::string::npos) << json;
     EXPECT_NE(json.find("\"certified\": true"), std::string::npos);
     EXPECT_NE(json.find("\"resolution\": \"0.08\""), std::string::npos) << json;
     EXPECT_NE(json.find("\"collision_queries\""), std::string::npos);
-    paths.push_back(read_all(path));
+    paths.push_back(read_file(path));
     // Drop the time column (4th) of the tree file; the rest must match.
-    std::istringstream in(read_all(tree));
+    std::istringstream in(read_file(tree));
     std::string line, stripped;
     while (std::getline(in, line)) {
       std::istringstream fields(line);
@@ -192,7 +188,7 @@ TEST_F(PlanCommand, RunsOmplPlannersWithExactCertification) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("ompl:RRTConnect on tiny (seed 3): solved in"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("certified"), std::string::npos) << r.output;
-  EXPECT_EQ(read_all(path).substr(0, read_all(path).find('\n')), "-3 -2 0 0 0 0 1");
+  EXPECT_EQ(read_file(path).substr(0, read_file(path).find('\n')), "-3 -2 0 0 0 0 1");
   const CliRun bad = run_rrrt("plan " + cfg() + " --planner ompl:Nope");
   EXPECT_EQ(bad.status, 2) << bad.output;
   EXPECT_NE(bad.output.find("unknown OMPL planner 'ompl:Nope' (expected one of: BKPIECE1"), std::string::npos)

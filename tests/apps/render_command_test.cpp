@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -14,19 +16,14 @@
 
 namespace {
 
+using rrrt::test::read_file;
+
 namespace fs = std::filesystem;
 
 struct CommandRun {
   int status = -1;
   std::string out, err;
 };
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class RenderCommand : public ::testing::Test {
  protected:
@@ -67,8 +64,8 @@ class RenderCommand : public ::testing::Test {
     CommandRun r;
     const int raw = std::system(cmd.c_str());
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-    r.out = slurp(dir_ / "stdout");
-    r.err = slurp(dir_ / "stderr");
+    r.out = read_file(dir_ / "stdout");
+    r.err = read_file(dir_ / "stderr");
     return r;
   }
 
@@ -148,7 +145,7 @@ TEST_F(RenderCommand, BadInput) {
   expect_bad_input(cfg + out + " --tree " + path("missing.tree"), "missing.tree: cannot open tree file");
   write("bad.tree", "id,parent,tag,time,x,y,z,qx,qy,qz,qw\n0,3,0,0,0,0,0,0,0,0,1\n");
   expect_bad_input(cfg + out + " --tree " + path("bad.tree"), "bad.tree:2: node 0: parent 3");
-  write("nomesh.cfg", slurp(dir_ / "problem.cfg").replace(slurp(dir_ / "problem.cfg").find("world.off"), 9, "nothere.off"));
+  write("nomesh.cfg", read_file(dir_ / "problem.cfg").replace(read_file(dir_ / "problem.cfg").find("world.off"), 9, "nothere.off"));
   expect_bad_input(path("nomesh.cfg") + out, "nothere.off");
   expect_bad_input(cfg + " --out " + path("no/such/dir/out.png"), "no/such/dir.*does not exist");
   expect_bad_input(cfg + " --out " + path("out.jpg"), "must name a .png file");

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +28,8 @@ using rrrt::datasets::SceneParams;
 using rrrt::geometry::Pose;
 
 namespace {
+
+using rrrt::test::read_file;
 
 const std::vector<std::string> kScenes = {"notch", "torus", "flange", "alpha"};
 
@@ -86,13 +90,6 @@ bool on_witness(const GeneratedScene& s, const Pose& pose) {
       return true;
   }
   return false;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
 }
 
 class TempDir {
