@@ -11,6 +11,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CCACHE_BASEDIR="$PWD"
+# -g builds: do not hash the working directory, so a fresh clone elsewhere hits the cache.
+export CCACHE_NOHASHDIR=1
 jobs="$(nproc)"
 steps=("$@")
 [ ${#steps[@]} -gt 0 ] || steps=(asan tsan)
