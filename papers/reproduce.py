@@ -176,15 +176,15 @@ def table_iii(rows):
     lines = [header, "|---" * (2 * len(BENCHMARKS) + 1) + "|"]
     solved = {b: [r for r in group(rows, b, "rrrt") if r["solved"] == "1" and r["stats"]] for b in BENCHMARKS}
     spec = [("t_all (s)", lambda s: mean(s, "time"), lambda p: p[0], "{:.2f}")]
-    # label, our time and count keys, the paper's time and count positions, per-call unit
-    for name, t_key, n_key, t_at, n_at, unit, fmt in (
-            ("retraction", "retraction_time", "retraction_count", 1, 2, "ms", "{:.3f}"),
-            ("linking", "linking_time", "linking_count", 3, 4, "ms", "{:.3f}"),
-            ("cd", "collision_time", "collision_queries", 5, 6, "ms", "{:.4f}")):
+    # label, our time and count keys, the paper's time and count positions, per-call format
+    for name, t_key, n_key, t_at, n_at, fmt in (
+            ("retraction", "retraction_time", "retraction_count", 1, 2, "{:.3f}"),
+            ("linking", "linking_time", "linking_count", 3, 4, "{:.3f}"),
+            ("cd", "collision_time", "collision_queries", 5, 6, "{:.4f}")):
         spec += [
             (f"t_{name} (s)", lambda s, k=t_key: mean(s, k), lambda p, a=t_at: p[a], "{:.2f}"),
             (f"# {name}", lambda s, k=n_key: mean(s, k), lambda p, a=n_at: p[a], "{:,.0f}"),
-            (f"t per {name} ({unit})", lambda s, k=t_key, n=n_key: 1e3 * mean(s, k) / max(1, mean(s, n)),
+            (f"t per {name} (ms)", lambda s, k=t_key, n=n_key: 1e3 * mean(s, k) / max(1, mean(s, n)),
              lambda p, a=t_at, b=n_at: 1e3 * p[a] / p[b], fmt),
             (f"t_{name} / t_all", lambda s, k=t_key: mean(s, k) / max(1e-12, mean(s, "time")),
              lambda p, a=t_at: p[a] / p[0], "{:.1%}"),

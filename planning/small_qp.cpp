@@ -45,7 +45,9 @@ ProjectionResult PolyhedronProjection::project(const Eigen::VectorXd& z, int max
       }
       ++out.sweeps;
       const auto k = static_cast<Eigen::Index>(active.size());
+      // P is symmetric, so P_pK = P_Kp^T: rate = P_pp - P_Kp . r.
       Eigen::VectorXd r = Eigen::VectorXd::Zero(k);
+      double rate = p_(p, p);
       if (k > 0) {
         Eigen::MatrixXd pkk(k, k);
         Eigen::VectorXd pkp(k);
@@ -54,10 +56,10 @@ ProjectionResult PolyhedronProjection::project(const Eigen::VectorXd& z, int max
           for (Eigen::Index v = 0; v < k; ++v) pkk(u, v) = p_(active[u], active[v]);
         }
         r = pkk.ldlt().solve(pkp);
+        rate -= pkp.dot(r);
       }
       Eigen::VectorXd d = s_.col(p);
       for (Eigen::Index u = 0; u < k; ++u) d -= s_.col(active[u]) * r[u];
-      const double rate = p_(p, p) - (k > 0 ? r.dot(Eigen::VectorXd(p_.row(p)(active))) : 0.0);
       // Full step: row p becomes active. None when p depends on the active rows.
       const double violation = b_[p] - a_.row(p).dot(x);
       const double t_full = rate > 1e-12 * p_(p, p) ? violation / rate : std::numeric_limits<double>::infinity();
