@@ -11,6 +11,8 @@ void QueryCounters::reset() {
   distance_ns = 0;
   contact_queries = 0;
   contact_ns = 0;
+  clearance_queries = 0;
+  clearance_ns = 0;
 }
 
 void CollisionBackend::distance(const Pose&, const DistanceRequest&, DistanceResult&) const {
@@ -19,6 +21,10 @@ void CollisionBackend::distance(const Pose&, const DistanceRequest&, DistanceRes
 
 void CollisionBackend::contacts(const Pose&, const ContactRequest&, ContactResult&) const {
   throw std::logic_error("backend '" + name() + "' does not support contact queries");
+}
+
+void CollisionBackend::clearance(const Pose&, const ClearanceRequest&, ClearanceResult&) const {
+  throw std::logic_error("backend '" + name() + "' does not support clearance queries");
 }
 
 bool CollisionBackend::in_collision(const Pose& robot_pose) const {

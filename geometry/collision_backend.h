@@ -87,6 +87,40 @@ struct DistanceResult {
   QueryStatus status = QueryStatus::Decided;
 };
 
+/// The certification query ("is the distance at least r?"), with a
+/// clearance r(p) that may grow with a robot point's distance from an axis:
+/// the bound on how far the point p (body frame) moves during a motion
+/// (translation + angular * |axis x p|; see planning/interpolation.h).
+/// Surfaces only: containment is not tested (the certifier decides it once
+/// per motion, since it cannot change while the surfaces stay apart).
+struct ClearanceRequest {
+  double translation = 0;  ///< scene units, >= 0
+  double angular = 0;      ///< scene units per unit of distance from the axis, >= 0
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< body-frame unit axis through the body origin
+};
+
+struct ClearanceResult {
+  /// Every robot surface point p is farther than translation + angular *
+  /// |axis x p| from every obstacle surface point. The exact backend proves
+  /// it by bounding-volume lower bounds and, where those do not suffice, by
+  /// the exact triangle-intersection predicate plus the closest points of
+  /// the (then proven disjoint) triangles in double, compared with a
+  /// relative rounding allowance of 1e-9 (see CgalBackend::clearance).
+  bool clear = false;
+  /// A triangle pair was found intersecting (touching included), decided by
+  /// the exact predicate: the pose is in collision. Not clear then.
+  bool in_collision = false;
+  /// When clear: a factor >= 1 by which translation and angular may both
+  /// grow and the answer stays clear (infinity when nothing is near).
+  double reach = 0;
+  /// When not clear: the pair found closer than required, and its distance
+  /// (0 when in_collision).
+  TrianglePair pair;
+  double pair_distance = 0;
+  Guarantee guarantee = Guarantee::Exact;
+  QueryStatus status = QueryStatus::Decided;
+};
+
 /// Which features of a closest pair are involved (robot feature first).
 ///
 /// VertexFace, FaceVertex and EdgeEdge are the paper's three contact kinds.
@@ -157,6 +191,7 @@ struct Capabilities {
   bool distance = false;
   bool contacts = false;
   bool containment = false;  ///< tests containment for closed meshes
+  bool clearance = false;    ///< answers clearance() (the certification query)
 };
 
 /// Query counts and time, kept where the work happens (thread safe).
@@ -167,6 +202,8 @@ struct QueryCounters {
   std::atomic<std::uint64_t> distance_ns{0};
   std::atomic<std::uint64_t> contact_queries{0};
   std::atomic<std::uint64_t> contact_ns{0};
+  std::atomic<std::uint64_t> clearance_queries{0};
+  std::atomic<std::uint64_t> clearance_ns{0};
   void reset();
 };
 
@@ -188,6 +225,8 @@ class CollisionBackend {
                         DistanceResult& result) const;
   virtual void contacts(const Pose& robot_pose, const ContactRequest& request,
                         ContactResult& result) const;
+  virtual void clearance(const Pose& robot_pose, const ClearanceRequest& request,
+                         ClearanceResult& result) const;
 
   /// Convenience: first-hit collision test with containment.
   bool in_collision(const Pose& robot_pose) const;

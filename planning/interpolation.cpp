@@ -40,13 +40,21 @@ geometry::Pose interpolate(const geometry::Pose& a, const geometry::Pose& b, dou
   return geometry::Pose(a.translation + s * (b.translation - a.translation), q);
 }
 
-double motion_length_bound(const geometry::DispMetric& metric, const geometry::Pose& a, const geometry::Pose& b) {
+MotionRates motion_rates(const geometry::Pose& a, const geometry::Pose& b) {
   const RelativeRotation rel = relative(a.rotation, b.rotation);
-  const double theta = 2 * rel.half_angle;
+  MotionRates out;
+  out.translation = (b.translation - a.translation).norm();
+  out.angular = 2 * rel.half_angle;
+  out.axis = rel.axis;
+  return out;
+}
+
+double motion_length_bound(const geometry::DispMetric& metric, const geometry::Pose& a, const geometry::Pose& b) {
+  const MotionRates rates = motion_rates(a, b);
   double arm = 0;
-  if (theta > 0)
-    for (const auto& p : metric.hull_vertices()) arm = std::max(arm, rel.axis.cross(p).norm());
-  return (b.translation - a.translation).norm() + theta * arm;
+  if (rates.angular > 0)
+    for (const auto& p : metric.hull_vertices()) arm = std::max(arm, rates.axis.cross(p).norm());
+  return rates.translation + rates.angular * arm;
 }
 
 }  // namespace rrrt::planning

@@ -22,4 +22,15 @@ geometry::Pose interpolate(const geometry::Pose& a, const geometry::Pose& b, dou
 /// (s1 - s0) * motion_length_bound (conservative advancement uses this).
 double motion_length_bound(const geometry::DispMetric& metric, const geometry::Pose& a, const geometry::Pose& b);
 
+/// The motion a -> b's speeds per unit of s, point by point: a robot point p
+/// (body frame) moves at speed at most translation + angular * |axis x p|
+/// (the proof above, before the maximum over the hull). Certification asks
+/// each part of the robot for the clearance its own points need.
+struct MotionRates {
+  double translation = 0;                            ///< |t_b - t_a|, scene units
+  double angular = 0;                                ///< theta, the relative rotation angle (radians)
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();   ///< its unit body-frame axis
+};
+MotionRates motion_rates(const geometry::Pose& a, const geometry::Pose& b);
+
 }  // namespace rrrt::planning

@@ -17,10 +17,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Rounding allowance of certification (see LocalPlanner::certify).
-constexpr double kCertRel = 1e-9;
-constexpr double kCertAbs = 1e-12;
-
 // Adds the wall time of a scope to a statistic and counts it.
 class ScopedLinking {
  public:
@@ -37,37 +33,22 @@ class ScopedLinking {
   Clock::time_point t0_;
 };
 
-std::string at(double s) {
-  std::ostringstream o;
-  o.precision(6);
-  o << "s = " << s;
-  return o.str();
-}
-
 }  // namespace
-
-std::string to_string(CertificationOutcome outcome) {
-  switch (outcome) {
-    case CertificationOutcome::Certified: return "certified";
-    case CertificationOutcome::Collision: return "collision";
-    case CertificationOutcome::NotCertified: return "not certified";
-  }
-  return "unknown";
-}
 
 LocalPlanner::LocalPlanner(const Se3Space& space, MeteredBackend& checker, MeteredBackend& certifier,
                            LocalPlannerSettings settings, PlannerStatistics& stats)
-    : space_(&space), checker_(&checker), certifier_(&certifier), settings_(settings), stats_(&stats) {
+    : space_(&space),
+      checker_(&checker),
+      settings_(settings),
+      stats_(&stats),
+      certifier_(space, certifier.backend(), CertifierSettings{settings.certify_min_clearance, settings.certify_max_steps}) {
   auto positive = [](double v, const char* name) {
     if (!(v > 0) || !std::isfinite(v))
       throw InputError(std::string("local planner: ") + name + " must be a positive finite number, got " + format_number(v));
   };
   positive(settings_.resolution, "resolution");
   positive(settings_.contact_tolerance, "contact_tolerance");
-  positive(settings_.certify_min_clearance, "certify_min_clearance");
-  if (settings_.certify_max_steps == 0) throw InputError("local planner: certify_max_steps must be at least 1");
-  const auto& b = space.bounds();
-  coordinate_scale_ = std::max(b.min.cwiseAbs().maxCoeff(), b.max.cwiseAbs().maxCoeff()) + space.metric().radius();
+  if (settings_.certify_threads == 0) throw InputError("local planner: certify_threads must be at least 1");
 }
 
 bool LocalPlanner::is_valid(const geometry::Pose& q) {
@@ -153,98 +134,30 @@ ContactSearch LocalPlanner::find_contact(const geometry::Pose& a, const geometry
   return out;
 }
 
+void LocalPlanner::record(const Certification& c) {
+  stats_->clearance_count += c.steps;
+  stats_->clearance_time += c.clearance_time;
+  stats_->collision_count += c.collision_queries;
+  stats_->collision_time += c.collision_time;
+}
+
 Certification LocalPlanner::certify(const geometry::Pose& a, const geometry::Pose& b, const Termination* stop,
                                     const Progress* progress) {
-  Certification out;
-  if (!space_->satisfies_bounds(a) || !space_->satisfies_bounds(b)) {
-    out.outcome = CertificationOutcome::Collision;
-    out.s = space_->satisfies_bounds(a) ? 1 : 0;
-    out.reason = "an end of the motion is outside the position bounds";
-    return out;
-  }
-  if (!certifier_->capabilities().distance) {
-    out.reason = "backend '" + certifier_->backend().name() + "' has no distance query";
-    out.unsupported = true;
-    return out;
-  }
-  const double length = motion_length_bound(space_->metric(), a, b) * (1 + 1e-12);
-  const double abs_margin = kCertAbs * coordinate_scale_;
-  double s = 0;
-  for (;;) {
-    if (out.steps >= settings_.certify_max_steps) {
-      out.s = s;
-      out.reason = "step limit " + std::to_string(settings_.certify_max_steps) + " reached at " + at(s);
-      return out;
-    }
-    if (stop != nullptr && progress != nullptr && out.steps % 64 == 63 && (*stop)(*progress)) {
-      out.s = s;
-      out.reason = "interrupted by the termination condition at " + at(s);
-      out.interrupted = true;
-      return out;
-    }
-    const geometry::Pose q = interpolate(a, b, s);
-    const double remaining = length * (1 - s);
-    geometry::DistanceRequest request;
-    // Anything at least this far certifies the rest at once: no need to resolve it.
-    request.upper_bound = (remaining + abs_margin) * (1 + 2 * kCertRel) + settings_.certify_min_clearance;
-    geometry::DistanceResult result;
-    try {
-      certifier_->distance(q, request, result);
-    } catch (const std::logic_error& e) {
-      out.s = s;
-      out.reason = e.what();
-      out.unsupported = true;
-      return out;
-    }
-    ++out.steps;
-    if (result.status == geometry::QueryStatus::Undecided) {
-      out.s = s;
-      out.reason = "distance query undecided at " + at(s);
-      return out;
-    }
-    if (result.guarantee == geometry::Guarantee::Approximate) {
-      out.s = s;
-      out.reason = "backend '" + certifier_->backend().name() + "' distance is approximate";
-      out.unsupported = true;
-      return out;
-    }
-    const double d = result.distance;
-    out.min_clearance = std::min(out.min_clearance, d);
-    if (!(d > 0)) {
-      out.outcome = CertificationOutcome::Collision;
-      out.s = s;
-      out.reason = "in collision at " + at(s);
-      return out;
-    }
-    const double step = d * (1 - kCertRel) - abs_margin;
-    if (step > remaining) {
-      out.outcome = CertificationOutcome::Certified;
-      out.s = 1;
-      return out;
-    }
-    if (step < settings_.certify_min_clearance) {
-      // Stalled against an obstacle. Probe just ahead (geometrically growing
-      // steps, exact collision checks) to tell a hit from a graze.
-      for (double ahead = settings_.certify_min_clearance / length; ahead <= 1e6 * settings_.certify_min_clearance / length;
-           ahead *= 4) {
-        const double sp = std::min(1.0, s + ahead);
-        if (!valid_at(a, b, sp)) {
-          out.outcome = CertificationOutcome::Collision;
-          out.s = sp;
-          out.reason = "in collision at " + at(sp);
-          return out;
-        }
-        if (sp >= 1) break;
-      }
-      out.s = s;
-      std::ostringstream o;
-      o << "clearance " << d << " below certify_min_clearance " << settings_.certify_min_clearance << " at " << at(s);
-      out.reason = o.str();
-      return out;
-    }
-    const double next = s + step / length;
-    s = next < 1 ? next : 1;
-  }
+  std::function<bool()> check;
+  if (stop != nullptr && progress != nullptr) check = [stop, progress] { return (*stop)(*progress); };
+  Certification c = certifier_.certify(a, b, check);
+  record(c);
+  return c;
+}
+
+std::vector<Certification> LocalPlanner::certify_in_order(
+    const std::vector<std::pair<geometry::Pose, geometry::Pose>>& motions, const Termination* stop,
+    const Progress* progress) {
+  std::function<bool()> check;
+  if (stop != nullptr && progress != nullptr) check = [stop, progress] { return (*stop)(*progress); };
+  std::vector<Certification> out = certifier_.certify_in_order(motions, settings_.certify_threads, check);
+  for (const Certification& c : out) record(c);
+  return out;
 }
 
 }  // namespace rrrt::planning

@@ -3,6 +3,7 @@
 // the contact search (q_c), and certification by conservative advancement.
 #include "geometry/pose.h"
 #include "planning/metered_backend.h"
+#include "planning/motion_certifier.h"
 #include "planning/se3_space.h"
 #include "planning/termination.h"
 
@@ -10,6 +11,8 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace rrrt::planning {
 
@@ -25,11 +28,14 @@ struct LocalPlannerSettings {
   /// colliding] is at most this long (path-length bound, so DISP <= it).
   /// Scene units, > 0.
   double contact_tolerance = 0.01;
-  /// Certification gives up ("not certified") where the exact distance drops
-  /// below this (a graze it cannot step past in useful time). Scene units, > 0.
+  /// Certification gives up ("not certified") where its windows shrink so far
+  /// that no robot point moves this much in one (a graze it cannot step past
+  /// in useful time). Scene units, > 0.
   double certify_min_clearance = 1e-7;
-  /// Certification gives up after this many distance queries on one motion.
+  /// Certification gives up after this many clearance queries on one motion.
   std::uint64_t certify_max_steps = 100000;
+  /// Threads certifying the segments of a found path (1: on the planner's own).
+  unsigned certify_threads = 2;
 };
 
 /// Outcome of a contact search.
@@ -39,25 +45,6 @@ struct ContactSearch {
   geometry::Pose last_free;   ///< q_c = interpolate(a, b, s_free); b itself when !collided
   double s_collision = 1;     ///< parameter of the first colliding configuration found (bracket end)
   std::size_t checks = 0;     ///< configurations checked
-};
-
-enum class CertificationOutcome {
-  Certified,     ///< proven collision-free (every configuration of the motion)
-  Collision,     ///< a configuration of the motion is in collision (distance 0)
-  NotCertified,  ///< could not decide: grazing contact, step limit, no exact distance, interrupted
-};
-std::string to_string(CertificationOutcome outcome);
-
-struct Certification {
-  CertificationOutcome outcome = CertificationOutcome::NotCertified;
-  double s = 0;            ///< 1 when certified; else the parameter where it stopped
-  std::uint64_t steps = 0; ///< distance queries made
-  double min_clearance = std::numeric_limits<double>::infinity();  ///< smallest distance seen (scene units)
-  std::string reason;      ///< why not certified / where the collision is
-  bool interrupted = false;  ///< NotCertified because the termination condition fired
-  /// NotCertified because the certifying backend cannot certify anything (no
-  /// distance query, or only an approximate one): no motion would pass.
-  bool unsupported = false;
 };
 
 /// The local planner of one run. Validity of a configuration = position in
@@ -100,32 +87,27 @@ class LocalPlanner {
   /// one linking call.
   ContactSearch find_contact(const geometry::Pose& a, const geometry::Pose& b);
 
-  /// Certified continuous check by conservative advancement. At parameter s
-  /// the exact minimum distance d (certifier's distance query) bounds the
-  /// motion: no robot point moves farther than (s' - s) L for s' > s
-  /// (motion_length_bound), so the robot is free on [s, s + d'/L] with
-  /// d' = d minus a rounding margin (relative 1e-9 plus 1e-12 of the
-  /// coordinates' magnitude). It advances until the remaining motion fits in
-  /// the ball (certified), the distance is 0 (collision), or it cannot
-  /// proceed: d' < certify_min_clearance (then exact collision probes a
-  /// little ahead, at min_clearance/L x 4^j, tell a hit, reported as
-  /// Collision, from a graze), certify_max_steps reached, the
-  /// distance is only approximate, the backend has no distance query, or
-  /// `stop` fires (checked every 64 steps) — all "not certified".
-  /// The claim is about the motion interpolate(a, b, .) evaluated exactly;
-  /// the configurations queried are its double-rounded samples.
+  /// Certified continuous check of a -> b (MotionCertifier::certify on the
+  /// certifying backend; its queries go into the run's statistics). `stop`
+  /// is asked with `progress` every 64 queries.
   Certification certify(const geometry::Pose& a, const geometry::Pose& b, const Termination* stop = nullptr,
                         const Progress* progress = nullptr);
+  /// Certifies the motions in path order on settings().certify_threads
+  /// threads; answers up to and including the first that is not certified
+  /// (MotionCertifier::certify_in_order).
+  std::vector<Certification> certify_in_order(const std::vector<std::pair<geometry::Pose, geometry::Pose>>& motions,
+                                              const Termination* stop = nullptr, const Progress* progress = nullptr);
+  const MotionCertifier& certifier() const { return certifier_; }
 
  private:
   bool valid_at(const geometry::Pose& a, const geometry::Pose& b, double s);
 
   const Se3Space* space_;
   MeteredBackend* checker_;
-  MeteredBackend* certifier_;
   LocalPlannerSettings settings_;
   PlannerStatistics* stats_;
-  double coordinate_scale_;  // for the certification's absolute rounding margin
+  MotionCertifier certifier_;
+  void record(const Certification& c);
   std::function<bool()> interrupt_;
   bool interrupted(std::uint64_t count) const { return interrupt_ && count % 256 == 255 && interrupt_(); }
 };

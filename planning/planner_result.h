@@ -57,16 +57,18 @@ struct PlannerStatistics {
   std::uint64_t collision_count = 0;
   double contact_time = 0;         ///< in contact queries (RRRT)
   std::uint64_t contact_count = 0;
-  double distance_time = 0;        ///< in distance queries (certification)
+  double distance_time = 0;        ///< in distance queries
   std::uint64_t distance_count = 0;
+  double clearance_time = 0;       ///< in clearance queries (certification), summed over its threads
+  std::uint64_t clearance_count = 0;
 
   double nearest_time = 0;         ///< in nearest-neighbour queries
   std::uint64_t nearest_count = 0;
 
-  double certification_time = 0;   ///< certifying returned paths (conservative advancement)
+  double certification_time = 0;   ///< certifying returned paths (wall time)
   std::uint64_t certified_segments = 0;
   std::uint64_t refuted_segments = 0;      ///< certification found a collision on the edge
-  std::uint64_t uncertified_segments = 0;  ///< certification could not decide (grazing, step limit, no distance query)
+  std::uint64_t uncertified_segments = 0;  ///< certification could not decide (grazing, step limit, no clearance query)
 
   double shortcut_time = 0;        ///< certified path shortcutting after the solution
   std::uint64_t shortcut_attempts = 0;

@@ -123,10 +123,11 @@ TreePlanner::TreePlanner(std::string name, std::shared_ptr<const PlanningContext
                       "contact search: width of the final bisection bracket for q_c", "1% of resolution", 0,
                       std::numeric_limits<double>::infinity());
   p.declare_auto_real("certify_min_clearance", "scene units",
-                      "certification gives up where the exact distance is below this", "1e-7 x robot radius", 0,
-                      std::numeric_limits<double>::infinity());
-  p.declare_integer("certify_max_steps", "distance queries", "certification gives up after this many per motion",
+                      "certification gives up where no robot point may move this far in a certified window",
+                      "1e-7 x robot radius", 0, std::numeric_limits<double>::infinity());
+  p.declare_integer("certify_max_steps", "clearance queries", "certification gives up after this many per motion",
                     100000, 1, 1000000000);
+  p.declare_integer("certify_threads", "threads", "threads certifying the segments of a found path", 2, 1, 64);
   p.declare_choice("nearest_neighbors", "nearest-neighbour structure (both exact under DISP)", "kdtree",
                    nearest_neighbor_names());
   p.declare_integer("shortcut_attempts", "shortcuts",
@@ -165,6 +166,7 @@ void TreePlanner::setup() {
     throw InputError("parameter certify_min_clearance: must be positive and finite, got " +
                      p.text("certify_min_clearance"));
   local.certify_max_steps = static_cast<std::uint64_t>(p.integer("certify_max_steps"));
+  local.certify_threads = static_cast<unsigned>(p.integer("certify_threads"));
   shortcut_attempts_ = static_cast<std::size_t>(p.integer("shortcut_attempts"));
   strategy_->setup(p, *context_);
 
@@ -341,12 +343,21 @@ TreePlanner::JoinOutcome TreePlanner::try_join(const Join& join) {
   }
   const auto t0 = Clock::now();
   const Progress progress_now = progress();
+  // The edges not certified yet, certified in path order on both cores.
+  std::vector<std::size_t> todo;
+  std::vector<std::pair<geometry::Pose, geometry::Pose>> motions;
   for (std::size_t k = 0; k < edges.size(); ++k) {
     const Edge& e = edges[k];
+    if (trees_[e.tree].vertices[e.child].certified) continue;
+    todo.push_back(k);
+    motions.emplace_back(trees_[e.tree].vertices[e.parent].pose, trees_[e.tree].vertices[e.child].pose);
+  }
+  const std::vector<Certification> answers = local_->certify_in_order(motions, termination_, &progress_now);
+  for (std::size_t i = 0; i < answers.size(); ++i) {
+    const std::size_t k = todo[i];
+    const Edge& e = edges[k];
     TreeVertex& child = trees_[e.tree].vertices[e.child];
-    if (child.certified) continue;
-    const Certification c =
-        local_->certify(trees_[e.tree].vertices[e.parent].pose, child.pose, termination_, &progress_now);
+    const Certification& c = answers[i];
     if (c.outcome == CertificationOutcome::Certified) {
       child.certified = true;
       ++stats_.certified_segments;

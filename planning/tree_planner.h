@@ -16,14 +16,14 @@ namespace rrrt::planning {
 /// Loop (each iteration): stop if the termination condition holds; draw q_r
 /// (the goal with probability goal_bias, else uniform in the space); let the
 /// strategy extend the tree toward it; when a vertex equal to the goal was
-/// added, extract the path and certify every edge by conservative
-/// advancement (LocalPlanner::certify). An edge that fails (a collision, or
+/// added, extract the path and certify every edge not certified before
+/// (MotionCertifier, on certify_threads threads, in path order). An edge that fails (a collision, or
 /// a graze certification cannot pass) prunes its child's subtree from the
 /// search and the loop goes on, so a path is reported as ExactSolution only
 /// when every segment is certified. When the budget ends with only failed
 /// paths, the status is SolvedNotCertified with the last such path; it ends
 /// at once with that status when the certifying backend cannot certify at
-/// all (no exact distance query), since planning on could not change that.
+/// all (no exact clearance query), since planning on could not change that.
 ///
 /// Parameters (declared in the constructor; the strategy adds its own):
 ///   goal_bias           probability, default 0.05 (OMPL's)
@@ -34,7 +34,8 @@ namespace rrrt::planning {
 ///                       largest extent (OMPL's default motion-check resolution)
 ///   contact_tolerance   DISP, default auto = 1% of resolution
 ///   certify_min_clearance  scene units, default auto = 1e-7 x robot radius
-///   certify_max_steps   distance queries per certified motion, default 100000
+///   certify_max_steps   clearance queries per certified motion, default 100000
+///   certify_threads     threads certifying a found path's segments, default 2
 ///   nearest_neighbors   kdtree (default) | brute
 ///   shortcut_attempts   certified random shortcuts applied to the solution,
 ///                       default 0 (the paper reports unshortened paths)

@@ -20,6 +20,7 @@ Capabilities CgalBackend::capabilities() const {
   caps.containment = true;
   caps.distance = true;
   caps.contacts = true;
+  caps.clearance = true;
   return caps;
 }
 
@@ -51,6 +52,16 @@ void CgalBackend::contacts(const Pose& robot_pose, const ContactRequest& request
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start);
   counters_.contact_queries.fetch_add(1, std::memory_order_relaxed);
   counters_.contact_ns.fetch_add(static_cast<std::uint64_t>(ns.count()), std::memory_order_relaxed);
+}
+
+void CgalBackend::clearance(const Pose& robot_pose, const ClearanceRequest& request, ClearanceResult& result) const {
+  const auto start = std::chrono::steady_clock::now();
+  const cgal::RigidMap map = cgal::RigidMap::from_pose(robot_pose);
+  cgal::PosedRobot robot(scene_->robot, map);
+  cgal::exact_clearance(*scene_, *proximity_, robot, scene_->margin(map.t), request, result);
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start);
+  counters_.clearance_queries.fetch_add(1, std::memory_order_relaxed);
+  counters_.clearance_ns.fetch_add(static_cast<std::uint64_t>(ns.count()), std::memory_order_relaxed);
 }
 
 std::unique_ptr<CollisionBackend> make_cgal_backend(const Scene& scene) {

@@ -64,6 +64,12 @@ class CgalBackend final : public CollisionBackend {
   /// The paper's contact query: feature pairs within eps, sides by exact
   /// orientation predicates on the same posed coordinates as collide().
   void contacts(const Pose& robot_pose, const ContactRequest& request, ContactResult& result) const override;
+  /// The certification query (geometry/cgal/exact_proximity.h): box lower
+  /// bounds, the exact intersection predicate and the double closest points
+  /// of disjoint triangles less a relative 1e-9; stops at the first pair
+  /// closer than required. Much cheaper than distance() where the answer is
+  /// clear by a margin, since boxes prune as soon as they are far enough.
+  void clearance(const Pose& robot_pose, const ClearanceRequest& request, ClearanceResult& result) const override;
 
   /// The prepared scene, for other exact queries in geometry/cgal/.
   const cgal::ExactScene& exact_scene() const { return *scene_; }

@@ -57,10 +57,7 @@ struct DistanceTraits {
   double priority(std::int32_t r, std::int32_t o) {
     return obb_distance_lower_bound(prox.obstacle_tree.node(o).box, boxes.box(r), margin);
   }
-  bool overlap(std::int32_t r, std::int32_t o) {
-    const double b = priority(r, o);
-    return b * b < best_sq;
-  }
+  bool visit(std::int32_t, std::int32_t, double bound) { return bound * bound < best_sq; }
   bool leaf(std::int32_t rp, std::int32_t op) {
     const std::int32_t rt = prox.robot_triangle[static_cast<std::size_t>(rp)];
     const std::int32_t ot = prox.obstacle_triangle[static_cast<std::size_t>(op)];
@@ -103,6 +100,70 @@ struct ContactTraits {
                                            ids);
     collect_contacts(rf, of, pair_of(scene, rt, static_cast<std::int32_t>(ot)), eps, out);
     return false;
+  }
+};
+
+/// The certification query: prunes box pairs whose distance lower bound
+/// exceeds the robot node's required clearance, stops at the first
+/// triangle pair closer than required (or intersecting).
+struct ClearanceTraits {
+  static constexpr bool kOrdered = true;
+  const ExactScene& scene;
+  const ProximityScene& prox;
+  PosedRobot& robot;
+  PosedProximityBoxes& boxes;
+  double margin;
+  const ClearanceRequest& request;
+  double reach = std::numeric_limits<double>::infinity();
+  bool failed = false;
+  bool collided = false;
+  double failed_distance = 0;
+  std::int32_t failed_r = -1, failed_o = -1;
+
+  // Clearance a robot point at distance `arm` from the axis needs.
+  double required(double arm) const { return request.translation + request.angular * arm; }
+  // For every point of robot node r (body frame ball: centre and radius).
+  double required_node(std::int32_t r) const {
+    const Obb& b = prox.robot_tree.node(r).box;
+    return required(request.axis.cross(b.center).norm() + b.radius);
+  }
+  // Priority: slack of the pair (negative first: most likely to fail).
+  double priority(std::int32_t r, std::int32_t o) {
+    return obb_distance_lower_bound(prox.obstacle_tree.node(o).box, boxes.box(r), margin) - required_node(r);
+  }
+  bool visit(std::int32_t r, std::int32_t, double slack) {
+    if (!(slack > 0)) return true;
+    const double need = required_node(r);
+    if (need > 0) reach = std::min(reach, (slack + need) / need);
+    return false;
+  }
+  bool leaf(std::int32_t rp, std::int32_t op) {
+    const std::int32_t rt = prox.robot_triangle[static_cast<std::size_t>(rp)];
+    const std::int32_t ot = prox.obstacle_triangle[static_cast<std::size_t>(op)];
+    const auto& t = robot.robot().triangles[static_cast<std::size_t>(rt)];
+    double arm = 0;
+    for (int k = 0; k < 3; ++k)
+      arm = std::max(arm, request.axis.cross(robot.robot().vertices[static_cast<std::size_t>(t[k])]).norm());
+    const double need = required(arm);
+    const Shape& rs = robot.shape(rt);
+    const Shape& os = scene.obstacles.shapes[static_cast<std::size_t>(ot)];
+    // The closest-point formula holds for disjoint triangles only: the exact
+    // predicate decides that first.
+    const bool touching = shapes_intersect(rs, os);
+    const double d = touching ? 0.0 : std::sqrt(closest_points_disjoint_triangles(corners_of(rs), corners_of(os)).squared_distance);
+    // Rounding allowance: the double distance is correct to a relative 1e-9
+    // at these magnitudes (the absolute part is the caller's, in `need`).
+    const double proven = d * (1 - 1e-9);
+    if (!touching && proven > need) {
+      if (need > 0) reach = std::min(reach, proven / need);
+      return false;
+    }
+    failed = true;
+    collided = touching;
+    failed_distance = d;
+    failed_r = rt;
+    failed_o = ot;
+    return true;
   }
 };
 
@@ -166,6 +227,22 @@ void exact_contacts(const ExactScene& scene, const ProximityScene& prox, PosedRo
   ContactTraits traits{scene, prox, robot, boxes, margin, eps, result.pairs};
   two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits);
   result.truncated = finish_contacts(result.pairs, request.max_pairs);
+}
+
+void exact_clearance(const ExactScene& scene, const ProximityScene& prox, PosedRobot& robot, double margin,
+                     const ClearanceRequest& request, ClearanceResult& result) {
+  result = ClearanceResult{};
+  PosedProximityBoxes boxes(prox.robot_tree, robot.map());
+  ClearanceTraits traits{scene, prox, robot, boxes, margin, request};
+  two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits);
+  if (traits.failed) {
+    result.in_collision = traits.collided;
+    result.pair = pair_of(scene, traits.failed_r, traits.failed_o);
+    result.pair_distance = traits.failed_distance;
+    return;
+  }
+  result.clear = true;
+  result.reach = std::max(1.0, traits.reach);
 }
 
 }  // namespace rrrt::geometry::cgal

@@ -14,9 +14,12 @@
 //     bool leaf(std::int32_t robot_triangle, std::int32_t obstacle_triangle);
 //     // Optional, for best-first style queries (distance balls): when
 //     // kOrdered is true, of the two child pairs made by a split, the one with
-//     // the smaller priority is visited first.
+//     // the smaller priority is visited first, and the priority computed then
+//     // is kept with the pair: when it is popped, visit(r, o, priority)
+//     // decides in place of overlap() (no second box computation).
 //     static constexpr bool kOrdered = false;
 //     double priority(std::int32_t robot_node, std::int32_t obstacle_node);
+//     bool visit(std::int32_t robot_node, std::int32_t obstacle_node, double priority);
 //   };
 //
 // Collision uses first-hit traits; a distance query would use traits whose
@@ -81,14 +84,24 @@ struct IsOrdered<T, std::void_t<decltype(T::kOrdered)>> : std::integral_constant
 template <class Traits>
 void two_tree_walk(const ObbTree& robot, const ObbTree& obstacles, Traits& traits) {
   if (robot.empty() || obstacles.empty()) return;
-  using Pair = std::pair<std::int32_t, std::int32_t>;
+  constexpr bool kOrdered = detail::IsOrdered<Traits>::value;
+  struct Pair {
+    std::int32_t r, o;
+    double priority;
+  };
   detail::SmallStack<Pair> stack;
-  stack.push({0, 0});
+  Pair root{0, 0, 0.0};
+  if constexpr (kOrdered) root.priority = traits.priority(0, 0);
+  stack.push(root);
   while (!stack.empty()) {
-    const auto [r, o] = stack.pop();
-    if (!traits.overlap(r, o)) continue;
-    const ObbNode& rn = robot.node(r);
-    const ObbNode& on = obstacles.node(o);
+    const Pair p = stack.pop();
+    if constexpr (kOrdered) {
+      if (!traits.visit(p.r, p.o, p.priority)) continue;
+    } else {
+      if (!traits.overlap(p.r, p.o)) continue;
+    }
+    const ObbNode& rn = robot.node(p.r);
+    const ObbNode& on = obstacles.node(p.o);
     if (rn.leaf() && on.leaf()) {
       for (std::int32_t i = rn.first; i < rn.first + rn.count; ++i)
         for (std::int32_t j = on.first; j < on.first + on.count; ++j)
@@ -96,11 +109,12 @@ void two_tree_walk(const ObbTree& robot, const ObbTree& obstacles, Traits& trait
       continue;
     }
     const bool split_robot = on.leaf() || (!rn.leaf() && rn.box.radius >= on.box.radius);
-    Pair first = split_robot ? Pair{rn.child, o} : Pair{r, on.child};
-    Pair second = split_robot ? Pair{rn.child + 1, o} : Pair{r, on.child + 1};
-    if constexpr (detail::IsOrdered<Traits>::value) {
-      if (traits.priority(second.first, second.second) < traits.priority(first.first, first.second))
-        std::swap(first, second);
+    Pair first = split_robot ? Pair{rn.child, p.o, 0.0} : Pair{p.r, on.child, 0.0};
+    Pair second = split_robot ? Pair{rn.child + 1, p.o, 0.0} : Pair{p.r, on.child + 1, 0.0};
+    if constexpr (kOrdered) {
+      first.priority = traits.priority(first.r, first.o);
+      second.priority = traits.priority(second.r, second.o);
+      if (second.priority < first.priority) std::swap(first, second);
     }
     stack.push(second);
     stack.push(first);  // popped next

@@ -146,6 +146,8 @@ planning::PlannerStatus OmplPlanner::solve(const planning::Termination& terminat
   }
   stats.certification_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
   stats.distance_count += cert_stats.distance_count;
+  stats.clearance_count += cert_stats.clearance_count;
+  stats.clearance_time += cert_stats.clearance_time;
   result_.path_certified = all;
   result_.status = all ? PlannerStatus::ExactSolution : PlannerStatus::SolvedNotCertified;
   result_.stop_reason = planning::StopReason::Solution;

@@ -290,6 +290,7 @@ void RetractionRrt::getPlannerData(ob::PlannerData& data) const {
   integer("collision queries", s.collision_count);
   integer("contact queries", s.contact_count);
   integer("distance queries", s.distance_count);
+  integer("clearance queries", s.clearance_count);
   real("total time", s.total_time);
   real("retraction time", s.retraction_time);
   real("linking time", s.linking_time);

@@ -142,13 +142,14 @@ TEST(LocalPlanner, OutOfBoundsIsInvalid) {
   EXPECT_EQ(lp.certify(at(0, -5), at(11, -5)).outcome, CertificationOutcome::Collision);
 }
 
-TEST(LocalPlanner, NoDistanceQueryMeansNotCertified) {
+TEST(LocalPlanner, NoClearanceQueryMeansNotCertified) {
   Fixture f;
   f.backend.set_distance_supported(false);
   LocalPlanner lp(f.space, f.meter, f.meter, f.settings(), f.stats);
   const Certification c = lp.certify(at(-5, -3), at(5, -3));
   EXPECT_EQ(c.outcome, CertificationOutcome::NotCertified);
-  EXPECT_NE(c.reason.find("distance"), std::string::npos) << c.reason;
+  EXPECT_TRUE(c.unsupported);
+  EXPECT_NE(c.reason.find("clearance"), std::string::npos) << c.reason;
 }
 
 TEST(LocalPlanner, InterruptedCertificationSaysSo) {

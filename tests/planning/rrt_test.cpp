@@ -109,7 +109,7 @@ TEST(BasicRrt, SolvesATinySceneWithCertifiedPathAndSameSeedSameTree) {
   EXPECT_EQ(ra.stats.tree_size, ra.tree.size());
   EXPECT_GT(ra.stats.collision_count, 0u);
   EXPECT_GT(ra.stats.linking_count, 0u);
-  EXPECT_GT(ra.stats.distance_count, 0u);
+  EXPECT_GT(ra.stats.clearance_count, 0u);  // certification queries
   EXPECT_GT(ra.stats.path_length, 6.0);
   bool has_resolution = false;
   for (const auto& s : ra.settings)

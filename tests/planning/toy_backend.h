@@ -28,6 +28,7 @@ class ToyBackend : public geometry::CollisionBackend {
     geometry::Capabilities c;
     c.exact = true;
     c.distance = with_distance_;
+    c.clearance = with_distance_;
     return c;
   }
   void collide(const geometry::Pose& pose, const geometry::CollisionRequest&,
@@ -53,6 +54,21 @@ class ToyBackend : public geometry::CollisionBackend {
     double d = std::numeric_limits<double>::infinity();
     for (const auto& b : boxes_) d = std::min(d, box_distance(pose.translation, b) - r_);
     result.distance = std::max(0.0, d);
+  }
+  // Every point of the ball is within r of the axis: it needs at most
+  // translation + angular * r.
+  void clearance(const geometry::Pose& pose, const geometry::ClearanceRequest& request,
+                 geometry::ClearanceResult& result) const override {
+    if (!with_distance_) CollisionBackend::clearance(pose, request, result);
+    ++counters_.clearance_queries;
+    result = geometry::ClearanceResult{};
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& b : boxes_) d = std::min(d, box_distance(pose.translation, b) - r_);
+    const double need = request.translation + request.angular * r_;
+    result.in_collision = !(d > 0);
+    result.clear = !result.in_collision && d * (1 - 1e-9) > need;
+    result.reach = result.clear ? (need > 0 ? d * (1 - 1e-9) / need : std::numeric_limits<double>::infinity()) : 0;
+    result.pair_distance = std::max(0.0, d);
   }
   void set_distance_supported(bool on) { with_distance_ = on; }
 

@@ -110,6 +110,8 @@ nlohmann::ordered_json stats_json(const PlannerResult& r, const std::string& pro
   j["contact_time"] = s.contact_time;
   j["distance_queries"] = s.distance_count;
   j["distance_time"] = s.distance_time;
+  j["clearance_queries"] = s.clearance_count;
+  j["clearance_time"] = s.clearance_time;
   j["linking_count"] = s.linking_count;
   j["linking_time"] = s.linking_time;
   j["retraction_count"] = s.retraction_count;

@@ -1,0 +1,164 @@
+// Certification on the exact backend, with motions built to fool a fast
+// certifier: a sliver crossed between two free configurations, a contact of
+// exactly zero distance at one interior parameter, and rotations whose
+// farthest robot point moves most.
+#include "planning/interpolation.h"
+#include "planning/motion_certifier.h"
+
+#include "geometry/collision_backend.h"
+#include "support/test_meshes.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+namespace {
+
+using namespace rrrt::planning;
+using rrrt::geometry::Bounds3;
+using rrrt::geometry::Pose;
+using rrrt::geometry::Scene;
+using rrrt::test::box_mesh;
+using rrrt::test::triangle_mesh;
+using V = Eigen::Vector3d;
+
+struct CertifierRig {
+  Scene scene;
+  std::unique_ptr<rrrt::geometry::CollisionBackend> backend;
+  std::unique_ptr<Se3Space> space;
+  std::unique_ptr<MotionCertifier> certifier;
+
+  explicit CertifierRig(Scene s) : scene(std::move(s)) {
+    backend = rrrt::geometry::make_collision_backend("cgal", scene);
+    Bounds3 bounds;
+    bounds.min = V(-20, -20, -20);
+    bounds.max = V(20, 20, 20);
+    space = std::make_unique<Se3Space>(bounds,
+        std::make_shared<const rrrt::geometry::DispMetric>(rrrt::geometry::DispMetric(scene.robot)));
+    certifier = std::make_unique<MotionCertifier>(*space, *backend, CertifierSettings{});
+  }
+  bool free_at(const Pose& a, const Pose& b, double s) const { return !backend->in_collision(interpolate(a, b, s)); }
+};
+
+// A rod along x from -5 to 5, 0.2 thick, as ten unit boxes (triangles of
+// a realistic size: not one triangle spanning the whole rod).
+rrrt::geometry::TriangleMesh rod() {
+  rrrt::geometry::TriangleMesh m;
+  for (int k = -5; k < 5; ++k) {
+    const auto piece = box_mesh(V(k, -0.1, -0.1), V(k + 1, 0.1, 0.1));
+    const int base = static_cast<int>(m.vertices.size());
+    m.vertices.insert(m.vertices.end(), piece.vertices.begin(), piece.vertices.end());
+    for (auto t : piece.triangles) m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  }
+  return m;
+}
+
+Pose at(double x, double y = 0, double z = 0) { return Pose(V(x, y, z), Eigen::Quaterniond::Identity()); }
+Pose turned(double angle) { return Pose(V::Zero(), Eigen::Quaterniond(Eigen::AngleAxisd(angle, V::UnitZ()))); }
+
+TEST(MotionCertifier, SliverCrossedBetweenFreeConfigurationsIsACollision) {
+  // A needle triangle 1e-6 high standing in the plane x = 0; the cube passes
+  // through it. Samples one unit apart at x = -0.5 and 0.5 are both free.
+  Scene scene;
+  scene.robot = box_mesh(V(-0.1, -0.1, -0.1), V(0.1, 0.1, 0.1));
+  scene.obstacles.push_back(triangle_mesh(V(0, -2, 0), V(0, 2, 0), V(0, 0, 1e-6)));
+  const CertifierRig t(scene);
+  const Pose a = at(-5.5), b = at(4.5);
+  for (int k = 0; k <= 10; ++k) EXPECT_TRUE(t.free_at(a, b, k / 10.0)) << k;
+  const Certification c = t.certifier->certify(a, b);
+  EXPECT_EQ(c.outcome, CertificationOutcome::Collision) << c.reason;
+  EXPECT_FALSE(t.free_at(a, b, c.s));
+}
+
+TEST(MotionCertifier, ZeroDistanceAtOneInteriorParameterIsNeverCertified) {
+  // The robot's lower edge and the obstacle's upper edge are parallel (along
+  // y) at height 0: they meet exactly when the robot's x is 0, and are apart
+  // by |x| otherwise.
+  Scene scene;
+  scene.robot = triangle_mesh(V(0, -1, 0), V(0, 1, 0), V(0, 0, 1));
+  scene.obstacles.push_back(triangle_mesh(V(0, -1, 0), V(0, 1, 0), V(0, 0, -1)));
+  const CertifierRig t(scene);
+  // x = 0 at s = 1/3, which no double parameter hits exactly...
+  const Certification c = t.certifier->certify(at(-1), at(2));
+  EXPECT_NE(c.outcome, CertificationOutcome::Certified) << "the motion touches at s = 1/3";
+  EXPECT_NEAR(c.s, 1.0 / 3, 1e-6) << c.reason;
+  // ...and at s = 1/2, which the first window's midpoint is.
+  const Certification half = t.certifier->certify(at(-1), at(1));
+  EXPECT_EQ(half.outcome, CertificationOutcome::Collision) << half.reason;
+  EXPECT_EQ(half.s, 0.5);
+  // Shifted up by 1e-3, it is free all along and certifies.
+  const Certification above = t.certifier->certify(at(-1, 0, 1e-3), at(2, 0, 1e-3));
+  EXPECT_EQ(above.outcome, CertificationOutcome::Certified) << above.reason;
+}
+
+TEST(MotionCertifier, RotationSweepingTheFarEndIntoAnObstacleIsACollision) {
+  // A rod 10 long turns a quarter turn about z; a small block at radius 4.8,
+  // 40 degrees round, is in the sweep of its far end only.
+  Scene scene;
+  scene.robot = rod();
+  const double angle = 40 * M_PI / 180;
+  const V centre(4.8 * std::cos(angle), 4.8 * std::sin(angle), 0);
+  scene.obstacles.push_back(box_mesh(centre - V(0.02, 0.02, 0.02), centre + V(0.02, 0.02, 0.02)));
+  const CertifierRig t(scene);
+  const Pose a = turned(0), b = turned(M_PI / 2);
+  for (int k = 0; k <= 8; ++k) EXPECT_TRUE(t.free_at(a, b, k / 8.0)) << k;  // a discrete check at 11.25 degrees
+  const Certification c = t.certifier->certify(a, b);
+  EXPECT_EQ(c.outcome, CertificationOutcome::Collision) << c.reason;
+  EXPECT_FALSE(t.free_at(a, b, c.s));
+  EXPECT_NEAR(c.s, 40.0 / 90, 0.02);
+}
+
+TEST(MotionCertifier, RotationPassingCloseToTheAxisCertifiesInFewQueries) {
+  // The same quarter turn with a block 0.05 above the rod near the axis and
+  // one just beyond the far end's reach (radius 5.2 > 5.002).
+  Scene scene;
+  scene.robot = rod();
+  scene.obstacles.push_back(box_mesh(V(-0.3, -0.3, 0.15), V(0.3, 0.3, 0.5)));
+  const double angle = 40 * M_PI / 180;
+  const V far(5.2 * std::cos(angle), 5.2 * std::sin(angle), 0);
+  scene.obstacles.push_back(box_mesh(far, far + V(0.3, 0.3, 0.1)));
+  const CertifierRig t(scene);
+  const Certification c = t.certifier->certify(turned(0), turned(M_PI / 2));
+  EXPECT_EQ(c.outcome, CertificationOutcome::Certified) << c.reason;
+  // A bound by the farthest point alone (7.9 of motion against a 0.05 gap)
+  // would need more than 150 windows; per-point bounds need far fewer.
+  EXPECT_LT(c.steps, 150u);
+}
+
+TEST(MotionCertifier, InOrderOnTwoThreadsMatchesOneThread) {
+  Scene scene;
+  scene.robot = box_mesh(V(-0.5, -0.5, -0.5), V(0.5, 0.5, 0.5));
+  scene.obstacles.push_back(box_mesh(V(-1, 2, -1), V(10, 3, 1)));
+  const CertifierRig t(scene);
+  std::vector<std::pair<Pose, Pose>> motions;
+  for (int k = 0; k < 6; ++k) motions.emplace_back(at(k, 0), at(k + 1, 1.4));  // clearance 0.1 at the end
+  motions.emplace_back(at(6, 1.4), at(6, 2.4));  // into the block
+  motions.emplace_back(at(7, 0), at(8, 0));
+  const auto one = t.certifier->certify_in_order(motions, 1);
+  const auto two = t.certifier->certify_in_order(motions, 2);
+  ASSERT_EQ(one.size(), 7u) << "answers end at the first failure";
+  ASSERT_EQ(two.size(), one.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i].outcome, two[i].outcome) << i;
+    EXPECT_EQ(one[i].s, two[i].s) << i;
+    EXPECT_EQ(one[i].steps, two[i].steps) << i;
+  }
+  for (std::size_t i = 0; i + 1 < one.size(); ++i) EXPECT_EQ(one[i].outcome, CertificationOutcome::Certified) << i;
+  EXPECT_EQ(one.back().outcome, CertificationOutcome::Collision);
+}
+
+TEST(MotionCertifier, FclCannotCertify) {
+  Scene scene;
+  scene.robot = box_mesh(V(-0.5, -0.5, -0.5), V(0.5, 0.5, 0.5));
+  scene.obstacles.push_back(box_mesh(V(5, 5, 5), V(6, 6, 6)));
+  const auto fcl = rrrt::geometry::make_collision_backend("fcl", scene);
+  const CertifierRig t(scene);
+  const MotionCertifier certifier(*t.space, *fcl, CertifierSettings{});
+  const Certification c = certifier.certify(at(0), at(1));
+  EXPECT_EQ(c.outcome, CertificationOutcome::NotCertified);
+  EXPECT_TRUE(c.unsupported);
+}
+
+}  // namespace
