@@ -88,30 +88,37 @@ struct DistanceResult {
 };
 
 /// The certification query ("is the distance at least r?"), with a
-/// clearance r(p) that may grow with a robot point's distance from an axis:
-/// the bound on how far the point p (body frame) moves during a motion
-/// (translation + angular * |axis x p|; see planning/interpolation.h).
-/// Surfaces only: containment is not tested (the certifier decides it once
-/// per motion, since it cannot change while the surfaces stay apart).
+/// clearance that depends on the robot point and on the direction: the
+/// bound on how far a point p (body frame) moves during a window of a motion
+/// (see planning/interpolation.h). Along a unit direction n (world frame) p
+/// moves at most
+///   translation + |n . sweep| + angular * |axis x p|,
+/// and at most translation + |sweep| + angular * |axis x p| in all. So a
+/// robot point farther than the latter from every obstacle, or a plane
+/// separating a robot triangle from an obstacle triangle by more than the
+/// former at each of its corners, stays clear over the window. Surfaces
+/// only: containment is not tested (the certifier decides it once per
+/// motion, since it cannot change while the surfaces stay apart).
 struct ClearanceRequest {
-  double translation = 0;  ///< scene units, >= 0
+  double translation = 0;  ///< scene units, >= 0, in every direction (rounding allowances)
+  Eigen::Vector3d sweep = Eigen::Vector3d::Zero();  ///< world frame: the translation runs within +-sweep
   double angular = 0;      ///< scene units per unit of distance from the axis, >= 0
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< body-frame unit axis through the body origin
 };
 
 struct ClearanceResult {
-  /// Every robot surface point p is farther than translation + angular *
-  /// |axis x p| from every obstacle surface point. The exact backend proves
-  /// it by bounding-volume lower bounds and, where those do not suffice, by
-  /// the exact triangle-intersection predicate plus the closest points of
-  /// the (then proven disjoint) triangles in double, compared with a
-  /// relative rounding allowance of 1e-9 (see CgalBackend::clearance).
+  /// Proven: the robot's surface stays clear of the obstacles' under every
+  /// motion within the request's bounds (see ClearanceRequest). The exact
+  /// backend proves it by separating axes of bounding-box pairs and, where
+  /// those do not suffice, by the exact triangle-intersection predicate plus
+  /// the closest points of the (then proven disjoint) triangles in double,
+  /// with a relative rounding allowance of 1e-9 (see CgalBackend::clearance).
   bool clear = false;
   /// A triangle pair was found intersecting (touching included), decided by
   /// the exact predicate: the pose is in collision. Not clear then.
   bool in_collision = false;
-  /// When clear: a factor >= 1 by which translation and angular may both
-  /// grow and the answer stays clear (infinity when nothing is near).
+  /// When clear: a factor >= 1 by which translation, sweep and angular may
+  /// all grow and the answer stays clear (infinity when nothing is near).
   double reach = 0;
   /// When not clear: the pair found closer than required, and its distance
   /// (0 when in_collision).

@@ -105,7 +105,8 @@ Certification MotionCertifier::certify(const geometry::Pose& a, const geometry::
     const double m = 0.5 * (s + end);
     const double h = std::max(m - s, end - m);
     geometry::ClearanceRequest request;
-    request.translation = h * rates.translation * (1 + kRequirementRel) + abs_margin_;
+    request.translation = abs_margin_;
+    request.sweep = h * (b.translation - a.translation) * (1 + kRequirementRel);
     request.angular = h * rates.angular * (1 + kRequirementRel);
     request.axis = rates.axis;
     geometry::ClearanceResult result;

@@ -53,9 +53,10 @@ struct DistanceTraits {
   bool found = false;
   ClosestPoints best;
   std::int32_t best_r = -1, best_o = -1;
+  double best_distance = std::sqrt(best_sq);  // kept with best_sq
 
   double priority(std::int32_t r, std::int32_t o) {
-    return obb_distance_lower_bound(prox.obstacle_tree.node(o).box, boxes.box(r), margin);
+    return obb_distance_lower_bound(prox.obstacle_tree.node(o).box, boxes.box(r), margin, best_distance);
   }
   bool visit(std::int32_t, std::int32_t, double bound) { return bound * bound < best_sq; }
   bool leaf(std::int32_t rp, std::int32_t op) {
@@ -65,6 +66,7 @@ struct DistanceTraits {
         corners_of(robot.shape(rt)), corners_of(scene.obstacles.shapes[static_cast<std::size_t>(ot)]));
     if (c.squared_distance < best_sq) {
       best_sq = c.squared_distance;
+      best_distance = std::sqrt(best_sq);
       best = c;
       best_r = rt;
       best_o = ot;
@@ -85,7 +87,7 @@ struct ContactTraits {
   std::vector<ContactPair>& out;
 
   bool overlap(std::int32_t r, std::int32_t o) {
-    return obb_distance_lower_bound(prox.obstacle_tree.node(o).box, boxes.box(r), margin) <= eps;
+    return obb_distance_lower_bound(prox.obstacle_tree.node(o).box, boxes.box(r), margin, eps) <= eps;
   }
   bool leaf(std::int32_t rp, std::int32_t op) {
     const std::int32_t rt = prox.robot_triangle[static_cast<std::size_t>(rp)];
@@ -103,9 +105,9 @@ struct ContactTraits {
   }
 };
 
-/// The certification query: prunes box pairs whose distance lower bound
-/// exceeds the robot node's required clearance, stops at the first
-/// triangle pair closer than required (or intersecting).
+/// The certification query: prunes box pairs that separating axes keep
+/// apart under the request's motion, stops at the first triangle pair that
+/// cannot be shown to stay apart (or intersects).
 struct ClearanceTraits {
   static constexpr bool kOrdered = true;
   const ExactScene& scene;
@@ -114,50 +116,73 @@ struct ClearanceTraits {
   PosedProximityBoxes& boxes;
   double margin;
   const ClearanceRequest& request;
+  double sweep_norm = request.sweep.norm();
   double reach = std::numeric_limits<double>::infinity();
   bool failed = false;
   bool collided = false;
   double failed_distance = 0;
   std::int32_t failed_r = -1, failed_o = -1;
 
-  // Clearance a robot point at distance `arm` from the axis needs.
-  double required(double arm) const { return request.translation + request.angular * arm; }
-  // For every point of robot node r (body frame ball: centre and radius).
-  double required_node(std::int32_t r) const {
+  // Motion of a point at distance `arm` from the axis, less the sweep.
+  double need(double arm) const { return request.translation + request.angular * arm; }
+  // For every point of robot node r (body-frame ball: centre and radius).
+  double need_node(std::int32_t r) const {
     const Obb& b = prox.robot_tree.node(r).box;
-    return required(request.axis.cross(b.center).norm() + b.radius);
+    return need(request.axis.cross(b.center).norm() + b.radius);
   }
-  // Priority: slack of the pair (negative first: most likely to fail).
+  // Priority: how many times the motion the pair can take (riskiest first).
   double priority(std::int32_t r, std::int32_t o) {
-    return obb_distance_lower_bound(prox.obstacle_tree.node(o).box, boxes.box(r), margin) - required_node(r);
+    // Beyond twice the motion the exact value matters little (the reach).
+    return obb_motion_reach(prox.obstacle_tree.node(o).box, boxes.box(r), margin, need_node(r), request.sweep, 2);
   }
-  bool visit(std::int32_t r, std::int32_t, double slack) {
-    if (!(slack > 0)) return true;
-    const double need = required_node(r);
-    if (need > 0) reach = std::min(reach, (slack + need) / need);
+  bool visit(std::int32_t, std::int32_t, double ratio) {
+    if (!(ratio > 1)) return true;
+    reach = std::min(reach, ratio);
     return false;
   }
   bool leaf(std::int32_t rp, std::int32_t op) {
     const std::int32_t rt = prox.robot_triangle[static_cast<std::size_t>(rp)];
     const std::int32_t ot = prox.obstacle_triangle[static_cast<std::size_t>(op)];
-    const auto& t = robot.robot().triangles[static_cast<std::size_t>(rt)];
-    double arm = 0;
-    for (int k = 0; k < 3; ++k)
-      arm = std::max(arm, request.axis.cross(robot.robot().vertices[static_cast<std::size_t>(t[k])]).norm());
-    const double need = required(arm);
     const Shape& rs = robot.shape(rt);
     const Shape& os = scene.obstacles.shapes[static_cast<std::size_t>(ot)];
     // The closest-point formula holds for disjoint triangles only: the exact
     // predicate decides that first.
-    const bool touching = shapes_intersect(rs, os);
-    const double d = touching ? 0.0 : std::sqrt(closest_points_disjoint_triangles(corners_of(rs), corners_of(os)).squared_distance);
-    // Rounding allowance: the double distance is correct to a relative 1e-9
-    // at these magnitudes (the absolute part is the caller's, in `need`).
+    if (shapes_intersect(rs, os)) return fail(rt, ot, 0, true);
+    const TriangleCorners oc = corners_of(os);
+    const ClosestPoints c = closest_points_disjoint_triangles(corners_of(rs), oc);
+    const double d = std::sqrt(c.squared_distance);
+    // Rounding: the double distance and projections are taken as correct to
+    // a relative 1e-9 at these magnitudes (the absolute part is the
+    // caller's, in request.translation).
     const double proven = d * (1 - 1e-9);
-    if (!touching && proven > need) {
-      if (need > 0) reach = std::min(reach, proven / need);
+    const auto& t = robot.robot().triangles[static_cast<std::size_t>(rt)];
+    std::array<double, 3> arm{};
+    for (int k = 0; k < 3; ++k)
+      arm[k] = request.axis.cross(robot.robot().vertices[static_cast<std::size_t>(t[k])]).norm();
+    const double all = need(std::max({arm[0], arm[1], arm[2]})) + sweep_norm;
+    if (proven > all) {
+      if (all > 0) reach = std::min(reach, proven / all);
       return false;
     }
+    if (!(d > 0)) return fail(rt, ot, d, false);
+    // The plane through the closest obstacle point, normal to the closest
+    // points' direction, separates the triangles; the robot triangle stays
+    // on its side while each corner moves less (along n) than its gap.
+    const Eigen::Vector3d n = (c.p - c.q) / d;
+    double obstacle_side = -std::numeric_limits<double>::infinity();
+    for (const auto& o : oc) obstacle_side = std::max(obstacle_side, n.dot(o));
+    const double along = std::abs(n.dot(request.sweep));
+    double ratio = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) {
+      const Point& v = robot.vertex(t[k]);
+      const double gap = (n.dot(Eigen::Vector3d(v.x(), v.y(), v.z())) - obstacle_side) * (1 - 1e-9);
+      ratio = std::min(ratio, gap / ((need(arm[k]) + along) * (1 + 1e-12)));
+    }
+    if (!(ratio > 1)) return fail(rt, ot, d, false);
+    reach = std::min(reach, ratio);
+    return false;
+  }
+  bool fail(std::int32_t rt, std::int32_t ot, double d, bool touching) {
     failed = true;
     collided = touching;
     failed_distance = d;

@@ -37,14 +37,16 @@ void exact_contacts(const ExactScene& scene, const ProximityScene& prox, PosedRo
                     const ContactRequest& request, ContactResult& result);
 
 /// The certification query (ClearanceRequest): a walk of the proximity
-/// trees, riskiest pair first (box lower bound minus the robot node's
-/// required clearance), pruning every box pair whose lower bound exceeds the
-/// clearance its robot node needs (for the node's ball: translation +
-/// angular * (|axis x centre| + radius)). A remaining triangle pair is first
-/// tested with the exact intersection predicate (intersecting: in_collision,
-/// stop), then its closest points in double, less a relative 1e-9, are
-/// compared with the clearance of its farthest corner from the axis; the
-/// first pair that falls short stops the walk. Containment is not tested.
+/// trees, riskiest pair first, pruning every box pair that one of its
+/// separating axes keeps apart under the request's motion
+/// (obb_motion_reach, with the robot node's ball for the rotation part). A
+/// remaining triangle pair is first tested with the exact intersection
+/// predicate (intersecting: in_collision, stop), then by its closest points
+/// in double: clear when their distance, less a relative 1e-9, exceeds the
+/// motion of the triangle's farthest corner from the axis in all directions,
+/// or when the plane they define separates the triangles by more than each
+/// robot corner's motion along its normal. The first pair that passes
+/// neither stops the walk. Containment is not tested.
 void exact_clearance(const ExactScene& scene, const ProximityScene& prox, PosedRobot& robot, double margin,
                      const ClearanceRequest& request, ClearanceResult& result);
 

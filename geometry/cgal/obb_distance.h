@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rrrt::geometry::cgal {
 
@@ -21,15 +22,21 @@ namespace rrrt::geometry::cgal {
 /// when the boxes may touch. The nine edge-cross axes of the overlap test
 /// count too, divided by their length (skipped when nearly parallel axes
 /// make that length below 1e-3), with the rounding margin scaled alike.
-inline double obb_distance_lower_bound(const Obb& a, const Obb& b, double margin) {
+/// As soon as the bound found so far exceeds `enough`, it is returned (still
+/// a valid lower bound): callers that only compare it with a threshold skip
+/// the remaining axes.
+inline double obb_distance_lower_bound(const Obb& a, const Obb& b, double margin,
+                                       double enough = std::numeric_limits<double>::infinity()) {
   const Eigen::Vector3d d = b.center - a.center;
   double best = d.norm() - a.radius - b.radius;
+  if (best - margin > enough) return best - margin;
   Eigen::Matrix3d r;
   r.noalias() = a.axes.transpose() * b.axes;
   const Eigen::Vector3d tt = a.axes.transpose() * d;
   const Eigen::Matrix3d ar = r.cwiseAbs();
   for (int i = 0; i < 3; ++i) best = std::max(best, std::abs(tt[i]) - a.half[i] - ar.row(i).dot(b.half));
   for (int j = 0; j < 3; ++j) best = std::max(best, std::abs(tt.dot(r.col(j))) - ar.col(j).dot(a.half) - b.half[j]);
+  if (best - margin > enough) return best - margin;
   // a_i x b_j, unnormalized as in the overlap test: divide by its length.
   for (int i = 0; i < 3; ++i) {
     const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
@@ -45,6 +52,55 @@ inline double obb_distance_lower_bound(const Obb& a, const Obb& b, double margin
     }
   }
   return std::max(0.0, best - margin);
+}
+
+}  // namespace rrrt::geometry::cgal
+
+namespace rrrt::geometry::cgal {
+
+/// How far box `b` (the posed robot node) may move before it can meet box
+/// `a` (an obstacle node), as a multiple of a motion that moves each of b's
+/// points, along a unit direction n, by at most need + |n . sweep|: the
+/// largest over the fifteen separating axes (and the centres' direction) of
+/// gap(n) / (need + |n . sweep|), the gap less the rounding `margin` (scaled
+/// like obb_distance_lower_bound's). Above 1: the boxes stay apart under
+/// every such motion. Returns as soon as it exceeds `enough`. 0 when they
+/// may touch already.
+inline double obb_motion_reach(const Obb& a, const Obb& b, double margin, double need, const Eigen::Vector3d& sweep,
+                               double enough) {
+  const Eigen::Vector3d d = b.center - a.center;
+  auto ratio = [&](double gap, double along) { return gap > 0 ? gap / (need + std::abs(along)) : 0.0; };
+  const double dn = d.norm();
+  double best = dn > 0 ? ratio(dn - a.radius - b.radius - margin, d.dot(sweep) / dn) : 0.0;
+  if (best > enough) return best;
+  Eigen::Matrix3d r;
+  r.noalias() = a.axes.transpose() * b.axes;
+  const Eigen::Vector3d tt = a.axes.transpose() * d;
+  const Eigen::Vector3d sa = a.axes.transpose() * sweep;  // sweep in a's frame
+  const Eigen::Matrix3d ar = r.cwiseAbs();
+  for (int i = 0; i < 3; ++i)
+    best = std::max(best, ratio(std::abs(tt[i]) - a.half[i] - ar.row(i).dot(b.half) - margin, sa[i]));
+  for (int j = 0; j < 3; ++j)
+    best = std::max(best, ratio(std::abs(tt.dot(r.col(j))) - ar.col(j).dot(a.half) - b.half[j] - margin,
+                                sa.dot(r.col(j))));
+  if (best > enough) return best;
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const double len2 = 1.0 - r(i, j) * r(i, j);
+      if (!(len2 > 1e-6)) continue;  // nearly parallel axes: no useful bound
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double dist = std::abs(tt[i2] * r(i1, j) - tt[i1] * r(i2, j));
+      const double ra = a.half[i1] * ar(i2, j) + a.half[i2] * ar(i1, j);
+      const double rb = b.half[j1] * ar(i, j2) + b.half[j2] * ar(i, j1);
+      const double len = std::sqrt(len2);
+      // The axis e_i x r_j (a's frame), unnormalized: its sweep component is
+      // e_i . (r_j x sa).
+      const double along = r.col(j).cross(sa)[i];
+      best = std::max(best, ratio((dist - ra - rb - margin) / len, along / len));
+    }
+  }
+  return best;
 }
 
 }  // namespace rrrt::geometry::cgal

@@ -122,6 +122,31 @@ TEST(Clearance, RequirementGrowsWithTheDistanceFromTheAxis) {
   EXPECT_TRUE(clearance(*backend, Pose(), 0, 3.0, V::UnitX()).clear);
 }
 
+TEST(Clearance, SlidingAlongAFaceIsClearByTheSeparatingPlane) {
+  // A unit cube 1e-3 above a large floor: a translation of 5 along the floor
+  // keeps it clear (no motion along the floor's normal), 2e-3 toward it does not.
+  Scene scene;
+  scene.robot = rrrt::test::box_mesh(V(-0.5, -0.5, -0.5), V(0.5, 0.5, 0.5));
+  scene.obstacles.push_back(rrrt::test::box_mesh(V(-50, -50, -1), V(50, 50, -0.501)));
+  const auto backend = make_collision_backend("cgal", scene);
+  auto sweeping = [&](const V& sweep) {
+    ClearanceRequest request;
+    request.translation = 1e-12;
+    request.sweep = sweep;
+    ClearanceResult r;
+    backend->clearance(Pose(), request, r);
+    return r;
+  };
+  const ClearanceResult along = sweeping(V(5, 3, 0));
+  EXPECT_TRUE(along.clear);
+  EXPECT_GE(along.reach, 1.0);
+  EXPECT_TRUE(sweeping(V(0, 0, 0.9e-3)).clear);
+  const ClearanceResult toward = sweeping(V(0, 0, 1.1e-3));
+  EXPECT_FALSE(toward.clear);
+  EXPECT_FALSE(toward.in_collision);
+  EXPECT_NEAR(toward.pair_distance, 1e-3, 1e-12);
+}
+
 TEST(Clearance, FclHasNoClearanceQuery) {
   Scene scene;
   scene.robot = rrrt::test::unit_box();

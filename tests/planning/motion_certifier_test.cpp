@@ -127,6 +127,22 @@ TEST(MotionCertifier, RotationPassingCloseToTheAxisCertifiesInFewQueries) {
   EXPECT_LT(c.steps, 150u);
 }
 
+TEST(MotionCertifier, SlidingCloseAlongAFloorCertifiesInFewQueries) {
+  // 1e-4 above the floor for 10 units: a bound by the distance alone needs
+  // 10 / 2e-4 = 50,000 windows; the floor's plane takes it in a few.
+  Scene scene;
+  scene.robot = box_mesh(V(-0.5, -0.5, -0.5), V(0.5, 0.5, 0.5));
+  scene.obstacles.push_back(box_mesh(V(-10, -10, -1), V(10, 10, -0.5001)));
+  const CertifierRig t(scene);
+  const Certification c = t.certifier->certify(at(-5), at(5));
+  EXPECT_EQ(c.outcome, CertificationOutcome::Certified) << c.reason;
+  EXPECT_LT(c.steps, 40u);
+  // Tilting on the way (a rotation of 1e-3 rad moves the corners 7e-4 > 1e-4) collides.
+  const Pose tilted(V(5, 0, 0), Eigen::Quaterniond(Eigen::AngleAxisd(1e-3, V::UnitY())));
+  const Certification t2 = t.certifier->certify(at(-5), tilted);
+  EXPECT_EQ(t2.outcome, CertificationOutcome::Collision) << t2.reason;
+}
+
 TEST(MotionCertifier, InOrderOnTwoThreadsMatchesOneThread) {
   Scene scene;
   scene.robot = box_mesh(V(-0.5, -0.5, -0.5), V(0.5, 0.5, 0.5));

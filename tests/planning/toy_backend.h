@@ -55,8 +55,8 @@ class ToyBackend : public geometry::CollisionBackend {
     for (const auto& b : boxes_) d = std::min(d, box_distance(pose.translation, b) - r_);
     result.distance = std::max(0.0, d);
   }
-  // Every point of the ball is within r of the axis: it needs at most
-  // translation + angular * r.
+  // Every point of the ball is within r of the axis: it moves at most
+  // translation + |sweep| + angular * r.
   void clearance(const geometry::Pose& pose, const geometry::ClearanceRequest& request,
                  geometry::ClearanceResult& result) const override {
     if (!with_distance_) CollisionBackend::clearance(pose, request, result);
@@ -64,7 +64,7 @@ class ToyBackend : public geometry::CollisionBackend {
     result = geometry::ClearanceResult{};
     double d = std::numeric_limits<double>::infinity();
     for (const auto& b : boxes_) d = std::min(d, box_distance(pose.translation, b) - r_);
-    const double need = request.translation + request.angular * r_;
+    const double need = request.translation + request.sweep.norm() + request.angular * r_;
     result.in_collision = !(d > 0);
     result.clear = !result.in_collision && d * (1 - 1e-9) > need;
     result.reach = result.clear ? (need > 0 ? d * (1 - 1e-9) / need : std::numeric_limits<double>::infinity()) : 0;
