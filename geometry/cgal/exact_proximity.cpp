@@ -125,10 +125,18 @@ struct ClearanceTraits {
 
   // Motion of a point at distance `arm` from the axis, less the sweep.
   double need(double arm) const { return request.translation + request.angular * arm; }
-  // For every point of robot node r (body-frame ball: centre and radius).
+  // For every point of robot node r: on its body-frame box, |axis x p| is at
+  // most |axis x centre| + sum_i half_i |axis x axis_i| (tight for boxes
+  // along the axis, as tubes and rods turning about their length are).
   double need_node(std::int32_t r) const {
     const Obb& b = prox.robot_tree.node(r).box;
-    return need(request.axis.cross(b.center).norm() + b.radius);
+    double arm = request.axis.cross(b.center).norm();
+    for (int i = 0; i < 3; ++i) {
+      const double c = request.axis.dot(b.axes.col(i));
+      arm += b.half[i] * std::sqrt(std::max(0.0, 1 - c * c));
+    }
+    // Rounding of that sum: the box holds its points with a margin already.
+    return need(std::min(arm * (1 + 1e-12), request.axis.cross(b.center).norm() + b.radius));
   }
   // Priority: how many times the motion the pair can take (riskiest first).
   double priority(std::int32_t r, std::int32_t o) {
