@@ -174,8 +174,10 @@ void exact_collide(const ExactScene& scene, PosedRobot& robot, double margin, co
     result.in_collision = true;
     return;
   }
-  if (!request.containment) return;
+  if (request.containment) exact_containment(scene, robot, margin, result);
+}
 
+void exact_containment(const ExactScene& scene, PosedRobot& robot, double margin, CollisionResult& result) {
   bool undecided = false;
   // The robot (each of its components) inside a closed obstacle.
   const RobotModel& model = robot.robot();

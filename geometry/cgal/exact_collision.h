@@ -26,6 +26,11 @@ enum class Inside { No, Yes, Undecided };
 void exact_collide(const ExactScene& scene, PosedRobot& robot, double margin, const CollisionRequest& request,
                    CollisionResult& result);
 
+/// The containment part of exact_collide alone, for a pose whose surfaces
+/// are known not to meet: sets in_collision, by_containment and the
+/// obstacle, or status Undecided (result not cleared).
+void exact_containment(const ExactScene& scene, PosedRobot& robot, double margin, CollisionResult& result);
+
 /// Whether world point `p` is inside (or on) the closed components of
 /// obstacle `k`: winding number of those components about p, counted along
 /// a ray with exact predicates; a ray through an edge or vertex is replaced

@@ -16,13 +16,6 @@ namespace {
 Eigen::Vector3d vec(const Point& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); }
 Point to_point(const Eigen::Vector3d& p) { return Point(p[0], p[1], p[2]); }
 
-/// Index in the combined obstacle soup of triangle `local` of obstacle `k`
-/// (the soup keeps obstacles in order).
-std::size_t combined_index(const ObstacleModel& obs, int k, int local) {
-  const auto first = std::lower_bound(obs.obstacle.begin(), obs.obstacle.end(), k) - obs.obstacle.begin();
-  return static_cast<std::size_t>(first) + static_cast<std::size_t>(local);
-}
-
 /// A shape's corners as a (possibly degenerate) triangle.
 TriangleCorners corners_of(const Shape& s) {
   switch (s.kind) {
@@ -54,6 +47,7 @@ struct DistanceTraits {
   ClosestPoints best;
   std::int32_t best_r = -1, best_o = -1;
   double best_distance = std::sqrt(best_sq);  // kept with best_sq
+  bool touching = false;                      // an intersecting pair was found (best_r, best_o)
 
   double priority(std::int32_t r, std::int32_t o) {
     return obb_distance_lower_bound(prox.obstacle_tree.node(o).box, boxes.box(r), margin, best_distance);
@@ -62,8 +56,17 @@ struct DistanceTraits {
   bool leaf(std::int32_t rp, std::int32_t op) {
     const std::int32_t rt = prox.robot_triangle[static_cast<std::size_t>(rp)];
     const std::int32_t ot = prox.obstacle_triangle[static_cast<std::size_t>(op)];
-    const ClosestPoints c = closest_points_disjoint_triangles(
-        corners_of(robot.shape(rt)), corners_of(scene.obstacles.shapes[static_cast<std::size_t>(ot)]));
+    const Shape& rs = robot.shape(rt);
+    const Shape& os = scene.obstacles.shapes[static_cast<std::size_t>(ot)];
+    // Every intersecting pair reaches a leaf (its boxes' bound is 0, below
+    // any positive best): the exact predicate decides collision here.
+    if (shapes_intersect(rs, os)) {
+      touching = true;
+      best_r = rt;
+      best_o = ot;
+      return true;
+    }
+    const ClosestPoints c = closest_points_disjoint_triangles(corners_of(rs), corners_of(os));
     if (c.squared_distance < best_sq) {
       best_sq = c.squared_distance;
       best_distance = std::sqrt(best_sq);
@@ -205,9 +208,25 @@ struct ClearanceTraits {
 void exact_distance(const ExactScene& scene, const ProximityScene& prox, PosedRobot& robot, double margin,
                     const DistanceRequest& request, DistanceResult& result) {
   result = DistanceResult{};
-  CollisionRequest creq;  // first hit, with containment
+  const double cap = request.upper_bound;
+  PosedProximityBoxes boxes(prox.robot_tree, robot.map());
+  DistanceTraits traits{scene, prox, robot, boxes, margin,
+                        cap < std::numeric_limits<double>::infinity() ? cap * cap : std::numeric_limits<double>::infinity(),
+                        false, ClosestPoints{}, -1, -1};
+  two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits);
+  if (traits.touching) {
+    result.distance = 0;
+    result.pair = pair_of(scene, traits.best_r, traits.best_o);
+    const ClosestPoints c = closest_points_disjoint_triangles(
+        corners_of(robot.shape(traits.best_r)),
+        corners_of(scene.obstacles.shapes[static_cast<std::size_t>(traits.best_o)]));
+    result.robot_point = c.p;
+    result.obstacle_point = c.q;
+    return;
+  }
+  // The surfaces do not meet; containment decides the rest.
   CollisionResult cres;
-  exact_collide(scene, robot, margin, creq, cres);
+  exact_containment(scene, robot, margin, cres);
   if (cres.status == QueryStatus::Undecided) {
     result.status = QueryStatus::Undecided;
     result.distance = 0;  // an undecided containment test is never "free"
@@ -215,25 +234,9 @@ void exact_distance(const ExactScene& scene, const ProximityScene& prox, PosedRo
   }
   if (cres.in_collision) {
     result.distance = 0;
-    if (!cres.pairs.empty()) {
-      const TrianglePair& p = cres.pairs.front();
-      result.pair = p;
-      const ClosestPoints c = closest_points_disjoint_triangles(
-          corners_of(robot.shape(p.robot_triangle)),
-          corners_of(scene.obstacles.shapes[combined_index(scene.obstacles, p.obstacle, p.obstacle_triangle)]));
-      result.robot_point = c.p;
-      result.obstacle_point = c.q;
-    } else {
-      result.pair.obstacle = cres.containing_obstacle;
-    }
+    result.pair.obstacle = cres.containing_obstacle;
     return;
   }
-  const double cap = request.upper_bound;
-  PosedProximityBoxes boxes(prox.robot_tree, robot.map());
-  DistanceTraits traits{scene, prox, robot, boxes, margin,
-                        cap < std::numeric_limits<double>::infinity() ? cap * cap : std::numeric_limits<double>::infinity(),
-                        false, ClosestPoints{}, -1, -1};
-  two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits);
   if (!traits.found) {
     // Nothing closer than the cap (or no obstacle triangle at all).
     result.distance = cap;

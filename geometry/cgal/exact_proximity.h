@@ -3,9 +3,9 @@
 //
 // Internal to geometry/cgal/ (includes CGAL). Both walk the proximity trees
 // (proximity_scene.h: the soups without repeated triangles) with their own
-// traversal traits beside the collision query's (tree_walk.h), and both run
-// the exact collision query first on the same posed robot, so "touching"
-// means the same thing for all three queries.
+// traversal traits beside the collision query's (tree_walk.h), and decide
+// touching with the collision query's exact predicate on the same posed
+// robot, so "touching" means the same thing for every query.
 #include "geometry/cgal/exact_scene.h"
 #include "geometry/cgal/proximity_scene.h"
 #include "geometry/collision_backend.h"
@@ -14,17 +14,20 @@ namespace rrrt::geometry::cgal {
 
 /// Minimum distance between the posed robot and every obstacle.
 ///
-/// First the exact collision query (with containment): on collision the
-/// distance is exactly 0 (witnesses: the closest points of the first
-/// intersecting pair, approximately on the intersection; zero vectors for
-/// containment). Otherwise a depth-first walk of the two proximity trees,
-/// nearer child pair first, pruning box pairs whose distance lower bound
-/// (obb_distance_lower_bound) is not below the best distance so far (or
-/// request.upper_bound), and computing the closest points of each remaining
-/// triangle pair in double (closest_points_disjoint_triangles, valid since
-/// the exact query proved every pair disjoint). The value is then correct to
-/// rounding (a few ulps of the coordinates' magnitude) and never 0: a gap
-/// that rounds to 0 is reported as the smallest positive double.
+/// A depth-first walk of the two proximity trees, nearer child pair first,
+/// pruning box pairs whose distance lower bound (obb_distance_lower_bound)
+/// is not below the best distance so far (or request.upper_bound). Every
+/// intersecting triangle pair reaches a leaf (its bound is 0), where the
+/// exact intersection predicate is asked first: touching stops the walk with
+/// distance exactly 0 (witnesses: the pair's closest points in double,
+/// approximately on the intersection). Otherwise the closest points of the
+/// (then proven disjoint) pair are computed in double
+/// (closest_points_disjoint_triangles). When no surfaces meet, the exact
+/// containment test decides (distance 0, zero witnesses, when contained).
+/// The value is then correct to rounding (a few ulps of the coordinates'
+/// magnitude) and never 0: a gap that rounds to 0 is reported as the
+/// smallest positive double. "Touching" means what it means for the
+/// collision query: the same predicate on the same posed robot.
 void exact_distance(const ExactScene& scene, const ProximityScene& prox, PosedRobot& robot, double margin,
                     const DistanceRequest& request, DistanceResult& result);
 

@@ -15,7 +15,9 @@ namespace rrrt::geometry::cgal {
 
 /// A lower bound (scene units, >= 0) on the Euclidean distance between the
 /// point sets of boxes `a` and `b` (same frame): the largest of the gap of
-/// the two circumscribed balls and the gaps along the six face axes (any
+/// the two circumscribed balls, the gap along the centres' direction (the
+/// boxes' extents projected on it; its rounding is allowed for twice) and
+/// the gaps along the six face axes (any
 /// unit axis separating two sets by g proves their distance >= g) and of the
 /// nine edge-cross axes (below), less
 /// `margin`, the rounding bound of the projections (rounding_margin()). 0
@@ -34,6 +36,13 @@ inline double obb_distance_lower_bound(const Obb& a, const Obb& b, double margin
   r.noalias() = a.axes.transpose() * b.axes;
   const Eigen::Vector3d tt = a.axes.transpose() * d;
   const Eigen::Matrix3d ar = r.cwiseAbs();
+  // The centres' direction, often the best axis for boxes apart diagonally.
+  const double dn = d.norm();
+  if (dn > 0) {
+    const double reach = (a.half.dot(tt.cwiseAbs()) + b.half.dot((r.transpose() * tt).cwiseAbs())) / dn;
+    best = std::max(best, dn - reach - margin * (1 + 1e-9) - 1e-12 * dn);
+    if (best - margin > enough) return best - margin;
+  }
   for (int i = 0; i < 3; ++i) best = std::max(best, std::abs(tt[i]) - a.half[i] - ar.row(i).dot(b.half));
   for (int j = 0; j < 3; ++j) best = std::max(best, std::abs(tt.dot(r.col(j))) - ar.col(j).dot(a.half) - b.half[j]);
   if (best - margin > enough) return best - margin;
@@ -78,6 +87,11 @@ inline double obb_motion_reach(const Obb& a, const Obb& b, double margin, double
   const Eigen::Vector3d tt = a.axes.transpose() * d;
   const Eigen::Vector3d sa = a.axes.transpose() * sweep;  // sweep in a's frame
   const Eigen::Matrix3d ar = r.cwiseAbs();
+  if (dn > 0) {  // the centres' direction, with the boxes' projected extents
+    const double extent = (a.half.dot(tt.cwiseAbs()) + b.half.dot((r.transpose() * tt).cwiseAbs())) / dn;
+    best = std::max(best, ratio(dn - extent - margin * (1 + 1e-9) - 1e-12 * dn, d.dot(sweep) / dn));
+    if (best > enough) return best;
+  }
   for (int i = 0; i < 3; ++i)
     best = std::max(best, ratio(std::abs(tt[i]) - a.half[i] - ar.row(i).dot(b.half) - margin, sa[i]));
   for (int j = 0; j < 3; ++j)

@@ -20,6 +20,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -209,20 +210,35 @@ int run_problem(const Args& args) {
     progress.finish();
   }
 
-  // Distance timing on the uniform poses (both backends, same poses).
-  double exact_dist_time = 0, fcl_dist_time = 0;
-  std::size_t dist_queries = 0;
+  // Timing on each pose set (both backends, the same poses, up to 1000 of
+  // each): distance, and the certification query (exact clearance at one
+  // motion resolution, 1% of the bounds' largest extent) against FCL's
+  // collision query, the cheapest thing FCL could answer instead.
+  struct QueryTimes {
+    std::size_t n = 0;
+    double exact_distance = 0, fcl_distance = 0, exact_clearance = 0, fcl_collision = 0;
+  };
+  std::map<std::string, QueryTimes> times;
+  const double tolerance = 0.01 * problem.bounds.extent().maxCoeff();
   if (exact->capabilities().distance && fcl->capabilities().distance) {
-    ProgressLine progress("validate: distance queries", quiet);
-    const std::size_t n = std::min<std::size_t>(samples, 1000);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (i % 32 == 0) progress.update(i, n);
+    ProgressLine progress("validate: distance and clearance queries", quiet);
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      if (i % 32 == 0) progress.update(i, poses.size());
+      QueryTimes& t = times[poses[i].first];
+      if (t.n >= 1000) continue;
       double ta = 0, tb = 0;
       distance_or_nan(*exact, poses[i].second, &ta);
       distance_or_nan(*fcl, poses[i].second, &tb);
-      exact_dist_time += ta;
-      fcl_dist_time += tb;
-      ++dist_queries;
+      t.exact_distance += ta;
+      t.fcl_distance += tb;
+      geometry::ClearanceRequest request;
+      request.translation = tolerance;
+      geometry::ClearanceResult clear;
+      const auto t0 = Clock::now();
+      exact->clearance(poses[i].second, request, clear);
+      t.exact_clearance += std::chrono::duration<double>(Clock::now() - t0).count();
+      t.fcl_collision += timed_collide(*fcl, poses[i].second).seconds;
+      ++t.n;
     }
     progress.finish();
   }
@@ -256,11 +272,14 @@ int run_problem(const Args& args) {
   auto us = [](double total, std::size_t n) { return n ? fmt("%.1f us", 1e6 * total / static_cast<double>(n)) : "-"; };
   out << pad("collision", 14) << pad(us(exact_time, all.poses), 12, true) << pad(us(fcl_time, all.poses), 12, true)
       << pad(fcl_time > 0 ? fmt("%.2f", exact_time / fcl_time) : "-", 9, true) << "\n";
-  if (dist_queries)
-    out << pad("distance", 14) << pad(us(exact_dist_time, dist_queries), 12, true)
-        << pad(us(fcl_dist_time, dist_queries), 12, true)
-        << pad(fcl_dist_time > 0 ? fmt("%.2f", exact_dist_time / fcl_dist_time) : "-", 9, true) << "  (" << dist_queries
-        << " uniform poses)\n";
+  auto ratio = [](double a, double b) { return b > 0 ? fmt("%.2f", a / b) : std::string("-"); };
+  for (const auto& [set, t] : times) {
+    out << pad("distance", 14) << pad(us(t.exact_distance, t.n), 12, true) << pad(us(t.fcl_distance, t.n), 12, true)
+        << pad(ratio(t.exact_distance, t.fcl_distance), 9, true) << "  (" << t.n << " " << set << " poses)\n";
+    out << pad("clearance", 14) << pad(us(t.exact_clearance, t.n), 12, true) << pad(us(t.fcl_collision, t.n), 12, true)
+        << pad(ratio(t.exact_clearance, t.fcl_collision), 9, true) << "  (" << set
+        << "; cgal's certification query at " << fmt("%.3g", tolerance) << " against fcl's collision query)\n";
+  }
   out << "(ratio = " << exact->name() << " time / " << fcl->name() << " time; collision over all poses)\n";
 
   if (!disagreements.empty()) {
