@@ -25,6 +25,7 @@ struct Certification {
   CertificationOutcome outcome = CertificationOutcome::NotCertified;
   double s = 0;            ///< 1 when certified; else the parameter where it stopped
   std::uint64_t steps = 0; ///< clearance queries made
+  std::uint64_t short_windows = 0;  ///< of them, windows that fell short (and shrank)
   /// Smallest distance of a triangle pair that fell short of its required
   /// clearance (scene units; infinity when none did).
   double min_clearance = std::numeric_limits<double>::infinity();
@@ -58,9 +59,10 @@ struct CertifierSettings {
 /// rates, motion_rates()), so if every p is that far from the obstacles at
 /// m, no surface point meets an obstacle on the window (and containment
 /// cannot change while the surfaces stay apart). A clear answer reports how
-/// much farther it would still hold (its reach), which extends the window; a
-/// short one shrinks the next window toward the distance of the pair that
-/// fell short. Windows grow by 2x after a success. This is interval
+/// much farther it would still hold (its reach), which extends the window,
+/// and the next window is as wide as the span certified; a short one shrinks
+/// the next window toward the distance of the pair that fell short (at least
+/// 2x). This is interval
 /// bisection of the motion with per-point motion bounds (in the spirit of
 /// Schwarzer, Saha and Latombe's adaptive segment checking and of C2A's
 /// per-node bounds), with a tolerance query instead of an exact distance.
