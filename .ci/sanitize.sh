@@ -3,8 +3,9 @@
 #   build-asan  clang, AddressSanitizer + UBSan (UB fatal), -O1 with
 #               assertions on, plus the libFuzzer targets (.ci/fuzz-smoke.sh
 #               runs them): the geometry, datasets and planning unit tests.
-#   build-tsan  gcc, ThreadSanitizer on the collision backends and the rrrt
-#               program: one backend (exact and FCL) queried from four
+#   build-tsan  gcc, ThreadSanitizer on the collision backends, the planning
+#               library and the rrrt program: one backend (exact and FCL)
+#               queried from four threads, path certification on two
 #               threads, and `rrrt bench --jobs 2` on a tiny matrix.
 # Usage: bash .ci/sanitize.sh [asan|tsan]... (default both). Expects ./build
 # (the Release build of .ci/build.sh) for the benchmark scene of the TSan run.
@@ -57,11 +58,13 @@ run_tsan() {
   # and the rrrt program (bench's worker threads) instrumented: every other
   # object compiles exactly as in ./build, so ccache has it already.
   cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DRRRT_BUILD_BENCHMARKS=OFF -DRRRT_BUILD_EXAMPLES=OFF -DRRRT_SANITIZE=thread \
-    -DRRRT_SANITIZE_TARGETS="rrrt_geometry;rrrt" -DRRRT_LIBRARY_TESTS_ONLY=ON >/dev/null
-  cmake --build build-tsan -j "$jobs" --target rrrt rrrt_geometry_tests
+    -DRRRT_SANITIZE_TARGETS="rrrt_geometry;rrrt_planning;rrrt" -DRRRT_LIBRARY_TESTS_ONLY=ON >/dev/null
+  cmake --build build-tsan -j "$jobs" --target rrrt rrrt_geometry_tests rrrt_planning_tests
   local t1; t1="$(seconds)"
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
   build-tsan/tests/rrrt_geometry_tests --gtest_filter='ConcurrentQueries.*'
+  # Path certification on two threads (MotionCertifier::certify_in_order).
+  build-tsan/tests/rrrt_planning_tests --gtest_filter='MotionCertifier.*'
   local out; out="$(mktemp -d)"
   # A tiny matrix: 2 problems x 2 planners x 2 seeds, each run an iteration
   # budget; the bench process's worker threads and every child run under TSan.

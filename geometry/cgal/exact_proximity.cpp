@@ -119,7 +119,6 @@ struct ClearanceTraits {
   PosedProximityBoxes& boxes;
   double margin;
   const ClearanceRequest& request;
-  double sweep_norm = request.sweep.norm();
   double reach = std::numeric_limits<double>::infinity();
   bool failed = false;
   bool collided = false;
@@ -154,44 +153,39 @@ struct ClearanceTraits {
   bool leaf(std::int32_t rp, std::int32_t op) {
     const std::int32_t rt = prox.robot_triangle[static_cast<std::size_t>(rp)];
     const std::int32_t ot = prox.obstacle_triangle[static_cast<std::size_t>(op)];
-    const Shape& rs = robot.shape(rt);
-    const Shape& os = scene.obstacles.shapes[static_cast<std::size_t>(ot)];
-    // The closest-point formula holds for disjoint triangles only: the exact
-    // predicate decides that first.
-    if (shapes_intersect(rs, os)) return fail(rt, ot, 0, true);
-    const TriangleCorners oc = corners_of(os);
-    const ClosestPoints c = closest_points_disjoint_triangles(corners_of(rs), oc);
-    const double d = std::sqrt(c.squared_distance);
-    // Rounding: the double distance and projections are taken as correct to
-    // a relative 1e-9 at these magnitudes (the absolute part is the
-    // caller's, in request.translation).
-    const double proven = d * (1 - 1e-9);
     const auto& t = robot.robot().triangles[static_cast<std::size_t>(rt)];
-    std::array<double, 3> arm{};
-    for (int k = 0; k < 3; ++k)
-      arm[k] = request.axis.cross(robot.robot().vertices[static_cast<std::size_t>(t[k])]).norm();
-    const double all = need(std::max({arm[0], arm[1], arm[2]})) + sweep_norm;
-    if (proven > all) {
-      if (all > 0) reach = std::min(reach, proven / all);
-      return false;
+    TriangleCorners rc;
+    for (int k = 0; k < 3; ++k) rc[static_cast<std::size_t>(k)] = vec(robot.vertex(t[k]));
+    const TriangleCorners oc = corners_of(scene.obstacles.shapes[static_cast<std::size_t>(ot)]);
+    // A candidate separating plane: normal to the closest points' direction
+    // (as if the triangles were disjoint; nothing below relies on that). The
+    // robot triangle stays on its side while each corner moves less, along
+    // the normal, than its gap: then no point of it meets the obstacle
+    // triangle (and they are disjoint now). The gaps are doubles: a relative
+    // 1e-9 and the culling margin (a bound on the projections' rounding) are
+    // taken off.
+    const ClosestPoints c = closest_points_disjoint_triangles(rc, oc);
+    const double d = std::sqrt(c.squared_distance);
+    if (d > 0) {
+      const Eigen::Vector3d n = (c.p - c.q) / d;
+      double obstacle_side = -std::numeric_limits<double>::infinity();
+      for (const auto& o : oc) obstacle_side = std::max(obstacle_side, n.dot(o));
+      const double along = std::abs(n.dot(request.sweep));
+      double ratio = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 3; ++k) {
+        const double gap = (n.dot(rc[static_cast<std::size_t>(k)]) - obstacle_side) * (1 - 1e-9) - margin;
+        const double arm = request.axis.cross(robot.robot().vertices[static_cast<std::size_t>(t[k])]).norm();
+        const double motion = (need(arm) + along) * (1 + 1e-12);
+        ratio = std::min(ratio, motion > 0 ? gap / motion : (gap > 0 ? std::numeric_limits<double>::infinity() : 0.0));
+      }
+      if (ratio > 1) {
+        reach = std::min(reach, ratio);
+        return false;
+      }
     }
-    if (!(d > 0)) return fail(rt, ot, d, false);
-    // The plane through the closest obstacle point, normal to the closest
-    // points' direction, separates the triangles; the robot triangle stays
-    // on its side while each corner moves less (along n) than its gap.
-    const Eigen::Vector3d n = (c.p - c.q) / d;
-    double obstacle_side = -std::numeric_limits<double>::infinity();
-    for (const auto& o : oc) obstacle_side = std::max(obstacle_side, n.dot(o));
-    const double along = std::abs(n.dot(request.sweep));
-    double ratio = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < 3; ++k) {
-      const Point& v = robot.vertex(t[k]);
-      const double gap = (n.dot(Eigen::Vector3d(v.x(), v.y(), v.z())) - obstacle_side) * (1 - 1e-9);
-      ratio = std::min(ratio, gap / ((need(arm[k]) + along) * (1 + 1e-12)));
-    }
-    if (!(ratio > 1)) return fail(rt, ot, d, false);
-    reach = std::min(reach, ratio);
-    return false;
+    // Short (or touching): the exact predicate tells which.
+    const bool touching = shapes_intersect(robot.shape(rt), scene.obstacles.shapes[static_cast<std::size_t>(ot)]);
+    return fail(rt, ot, touching ? 0.0 : d, touching);
   }
   bool fail(std::int32_t rt, std::int32_t ot, double d, bool touching) {
     failed = true;

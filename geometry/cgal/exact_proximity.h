@@ -42,14 +42,15 @@ void exact_contacts(const ExactScene& scene, const ProximityScene& prox, PosedRo
 /// The certification query (ClearanceRequest): a walk of the proximity
 /// trees, riskiest pair first, pruning every box pair that one of its
 /// separating axes keeps apart under the request's motion
-/// (obb_motion_reach, with the robot node's ball for the rotation part). A
-/// remaining triangle pair is first tested with the exact intersection
-/// predicate (intersecting: in_collision, stop), then by its closest points
-/// in double: clear when their distance, less a relative 1e-9, exceeds the
-/// motion of the triangle's farthest corner from the axis in all directions,
-/// or when the plane they define separates the triangles by more than each
-/// robot corner's motion along its normal. The first pair that passes
-/// neither stops the walk. Containment is not tested.
+/// (obb_motion_reach, with the robot node's box for the rotation part). A
+/// remaining triangle pair is clear when the plane normal to its closest
+/// points' direction (computed in double) separates the triangles by more
+/// than each robot corner's motion along that normal, the gaps less a
+/// relative 1e-9 and the culling margin; since the closest points lie at
+/// distance d, this holds whenever d exceeds the motion in all directions.
+/// The first pair that falls short stops the walk, and the exact
+/// intersection predicate then tells touching (in_collision) from short.
+/// Containment is not tested.
 void exact_clearance(const ExactScene& scene, const ProximityScene& prox, PosedRobot& robot, double margin,
                      const ClearanceRequest& request, ClearanceResult& result);
 

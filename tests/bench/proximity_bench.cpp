@@ -14,7 +14,9 @@
 // alternating which goes first) and report cgal_us and fcl_us per query and
 // their ratio (cgal / fcl); the distance benchmark also reports the largest
 // difference between the two distances (max_abs_diff, scene units).
-// BM_ProximityContacts/<set> times the exact contact query (eps = 1e-3 of the
+// BM_ProximityClearanceRatio/<set> times the exact certification query
+// (clearance at 1% of the bounds' largest extent) against FCL's collision
+// query on the same poses. BM_ProximityContacts/<set> times the exact contact query (eps = 1e-3 of the
 // volume's diagonal), which FCL does not have, and reports the mean number
 // of certified pairs.
 #include "datasets/path_file.h"
@@ -108,8 +110,10 @@ double thread_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-template <class Query>
-void ratio_benchmark(benchmark::State& state, const std::string& set, Query&& query, bool distance) {
+// Times `exact_query` on the exact backend against `fcl_query` on FCL.
+template <class ExactQuery, class FclQuery>
+void ratio_benchmark(benchmark::State& state, const std::string& set, ExactQuery&& exact_query, FclQuery&& fcl_query,
+                     bool distance) {
   ProximityProblem& p = alpha();
   if (!p.error.empty()) {
     state.SkipWithError(p.error.c_str());
@@ -117,7 +121,7 @@ void ratio_benchmark(benchmark::State& state, const std::string& set, Query&& qu
   }
   const auto& poses = p.poses[set];
   std::vector<double> e(poses.size()), f(poses.size());
-  auto batch = [&](const CollisionBackend& b, std::vector<double>& out) {
+  auto batch = [&](const CollisionBackend& b, auto&& query, std::vector<double>& out) {
     const double t0 = thread_seconds();
     for (std::size_t i = 0; i < poses.size(); ++i) out[i] = query(b, poses[i]);
     return thread_seconds() - t0;
@@ -126,11 +130,11 @@ void ratio_benchmark(benchmark::State& state, const std::string& set, Query&& qu
   bool exact_first = true;
   for (auto _ : state) {
     if (exact_first) {
-      exact_s += batch(*p.exact, e);
-      fcl_s += batch(*p.fcl, f);
+      exact_s += batch(*p.exact, exact_query, e);
+      fcl_s += batch(*p.fcl, fcl_query, f);
     } else {
-      fcl_s += batch(*p.fcl, f);
-      exact_s += batch(*p.exact, e);
+      fcl_s += batch(*p.fcl, fcl_query, f);
+      exact_s += batch(*p.exact, exact_query, e);
     }
     exact_first = !exact_first;
   }
@@ -145,20 +149,36 @@ void ratio_benchmark(benchmark::State& state, const std::string& set, Query&& qu
   }
 }
 
+double distance_query(const CollisionBackend& b, const Pose& pose) {
+  DistanceResult r;
+  b.distance(pose, DistanceRequest{}, r);
+  return r.distance;
+}
+
+double collision_query(const CollisionBackend& b, const Pose& pose) { return b.in_collision(pose) ? 1.0 : 0.0; }
+
 void BM_ProximityDistanceRatio(benchmark::State& state, const std::string& set) {
-  ratio_benchmark(
-      state, set,
-      [](const CollisionBackend& b, const Pose& pose) {
-        DistanceResult r;
-        b.distance(pose, DistanceRequest{}, r);
-        return r.distance;
-      },
-      true);
+  ratio_benchmark(state, set, distance_query, distance_query, true);
 }
 
 void BM_ProximityCollisionRatio(benchmark::State& state, const std::string& set) {
+  ratio_benchmark(state, set, collision_query, collision_query, false);
+}
+
+// The certification query (clearance at 1% of the bounds' largest extent,
+// the default motion resolution) against FCL's collision query.
+void BM_ProximityClearanceRatio(benchmark::State& state, const std::string& set) {
+  const double tolerance = 0.01 * alpha().bounds.extent().maxCoeff();
   ratio_benchmark(
-      state, set, [](const CollisionBackend& b, const Pose& pose) { return b.in_collision(pose) ? 1.0 : 0.0; }, false);
+      state, set,
+      [tolerance](const CollisionBackend& b, const Pose& pose) {
+        ClearanceRequest request;
+        request.translation = tolerance;
+        ClearanceResult r;
+        b.clearance(pose, request, r);
+        return r.clear ? 1.0 : 0.0;
+      },
+      collision_query, false);
 }
 
 void BM_ProximityContacts(benchmark::State& state, const std::string& set) {
@@ -186,6 +206,8 @@ const bool registered = [] {
     benchmark::RegisterBenchmark(("BM_ProximityCollisionRatio/" + set).c_str(), BM_ProximityCollisionRatio, set)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_ProximityDistanceRatio/" + set).c_str(), BM_ProximityDistanceRatio, set)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_ProximityClearanceRatio/" + set).c_str(), BM_ProximityClearanceRatio, set)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_ProximityContacts/" + set).c_str(), BM_ProximityContacts, set)
         ->Unit(benchmark::kMicrosecond);
