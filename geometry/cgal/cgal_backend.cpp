@@ -2,12 +2,30 @@
 
 #include "geometry/cgal/exact_collision.h"
 #include "geometry/cgal/exact_proximity.h"
-#include "geometry/cgal/proximity_scene.h"
 #include "geometry/cgal/exact_scene.h"
+#include "geometry/cgal/proximity_scene.h"
 
+#include <atomic>
 #include <chrono>
 
 namespace rrrt::geometry {
+
+namespace {
+
+/// Poses the robot, runs `query(robot, margin)`, and counts it with its time.
+template <class Query>
+void posed_query(const cgal::ExactScene& scene, const Pose& pose, std::atomic<std::uint64_t>& count,
+                 std::atomic<std::uint64_t>& ns, Query&& query) {
+  const auto start = std::chrono::steady_clock::now();
+  const cgal::RigidMap map = cgal::RigidMap::from_pose(pose);
+  cgal::PosedRobot robot(scene.robot, map);
+  query(robot, scene.margin(map.t));
+  const auto d = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start);
+  count.fetch_add(1, std::memory_order_relaxed);
+  ns.fetch_add(static_cast<std::uint64_t>(d.count()), std::memory_order_relaxed);
+}
+
+}  // namespace
 
 CgalBackend::CgalBackend(const Scene& scene)
     : scene_(cgal::ExactScene::build(scene)), proximity_(cgal::ProximityScene::build(*scene_)) {}
@@ -25,47 +43,32 @@ Capabilities CgalBackend::capabilities() const {
 }
 
 void CgalBackend::collide(const Pose& robot_pose, const CollisionRequest& request, CollisionResult& result) const {
-  const auto start = std::chrono::steady_clock::now();
-  const cgal::RigidMap map = cgal::RigidMap::from_pose(robot_pose);
-  cgal::PosedRobot robot(scene_->robot, map);
-  cgal::exact_collide(*scene_, robot, scene_->margin(map.t), request, result);
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start);
-  counters_.collision_queries.fetch_add(1, std::memory_order_relaxed);
-  counters_.collision_ns.fetch_add(static_cast<std::uint64_t>(ns.count()), std::memory_order_relaxed);
+  posed_query(
+      *scene_, robot_pose, counters_.collision_queries, counters_.collision_ns,
+      [&](cgal::PosedRobot& robot, double margin) { cgal::exact_collide(*scene_, robot, margin, request, result); });
 }
 
 void CgalBackend::distance(const Pose& robot_pose, const DistanceRequest& request, DistanceResult& result) const {
-  const auto start = std::chrono::steady_clock::now();
-  const cgal::RigidMap map = cgal::RigidMap::from_pose(robot_pose);
-  cgal::PosedRobot robot(scene_->robot, map);
-  cgal::exact_distance(*scene_, *proximity_, robot, scene_->margin(map.t), request, result);
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start);
-  counters_.distance_queries.fetch_add(1, std::memory_order_relaxed);
-  counters_.distance_ns.fetch_add(static_cast<std::uint64_t>(ns.count()), std::memory_order_relaxed);
+  posed_query(*scene_, robot_pose, counters_.distance_queries, counters_.distance_ns,
+              [&](cgal::PosedRobot& robot, double margin) {
+                cgal::exact_distance(*scene_, *proximity_, robot, margin, request, result);
+              });
 }
 
 void CgalBackend::contacts(const Pose& robot_pose, const ContactRequest& request, ContactResult& result) const {
-  const auto start = std::chrono::steady_clock::now();
-  const cgal::RigidMap map = cgal::RigidMap::from_pose(robot_pose);
-  cgal::PosedRobot robot(scene_->robot, map);
-  cgal::exact_contacts(*scene_, *proximity_, robot, scene_->margin(map.t), request, result);
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start);
-  counters_.contact_queries.fetch_add(1, std::memory_order_relaxed);
-  counters_.contact_ns.fetch_add(static_cast<std::uint64_t>(ns.count()), std::memory_order_relaxed);
+  posed_query(*scene_, robot_pose, counters_.contact_queries, counters_.contact_ns,
+              [&](cgal::PosedRobot& robot, double margin) {
+                cgal::exact_contacts(*scene_, *proximity_, robot, margin, request, result);
+              });
 }
 
 void CgalBackend::clearance(const Pose& robot_pose, const ClearanceRequest& request, ClearanceResult& result) const {
-  const auto start = std::chrono::steady_clock::now();
-  const cgal::RigidMap map = cgal::RigidMap::from_pose(robot_pose);
-  cgal::PosedRobot robot(scene_->robot, map);
-  cgal::exact_clearance(*scene_, *proximity_, robot, scene_->margin(map.t), request, result);
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start);
-  counters_.clearance_queries.fetch_add(1, std::memory_order_relaxed);
-  counters_.clearance_ns.fetch_add(static_cast<std::uint64_t>(ns.count()), std::memory_order_relaxed);
+  posed_query(*scene_, robot_pose, counters_.clearance_queries, counters_.clearance_ns,
+              [&](cgal::PosedRobot& robot, double margin) {
+                cgal::exact_clearance(*scene_, *proximity_, robot, margin, request, result);
+              });
 }
 
-std::unique_ptr<CollisionBackend> make_cgal_backend(const Scene& scene) {
-  return std::make_unique<CgalBackend>(scene);
-}
+std::unique_ptr<CollisionBackend> make_cgal_backend(const Scene& scene) { return std::make_unique<CgalBackend>(scene); }
 
 }  // namespace rrrt::geometry
