@@ -11,6 +11,7 @@ packages=(
   nlohmann-json3-dev python3-matplotlib
   libboost-filesystem-dev
   clang libclang-rt-14-dev
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -72,6 +72,16 @@ if(RRRT_BUILD_BENCHMARKS)
   endif()
 endif()
 
+# rrrt bench --engine slurm on a real single-node Slurm cluster the script
+# starts and stops itself (root, Debian slurm-wlm and munge; skipped, exit
+# 77, without them unless CI=true).
+if(NOT RRRT_LIBRARY_TESTS_ONLY)
+  add_test(NAME apps.slurm_cluster
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/slurm_cluster_test.sh $<TARGET_FILE:rrrt> ${CMAKE_SOURCE_DIR}
+            ${CMAKE_BINARY_DIR}/scenes)
+  set_tests_properties(apps.slurm_cluster PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
+
 # The paper's reproduction command at its smallest settings (about a minute).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)

@@ -1,5 +1,7 @@
 #include "rrrt/bench_report.h"
 
+#include "rrrt/bench_json.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -29,41 +31,22 @@ std::string csv_field(const std::string& s) {
 void write_csv(const BenchSetup& setup, const std::vector<BenchRun>& runs, std::ostream& out) {
   out << std::setprecision(9);
   out << "# rrrt bench " << setup.name << ": time limit " << setup.time_limit << " s, backend " << setup.backend
-      << ", jobs " << setup.jobs << ", host " << setup.host << ", cpu " << setup.cpu << ", revision "
+      << ", engine " << setup.engine << ", jobs " << setup.jobs << ", host " << setup.host << ", cpu " << setup.cpu << ", revision "
       << setup.revision << ", date " << setup.date << "\n";
   out << "problem,planner,seed,status,solved,time,wall_time,nodes,collision_queries,contact_queries,"
-         "retraction_share,path_length,max_rss_kb,exit_code,note\n";
+         "retraction_share,path_length,max_rss_kb,exit_code,note,host\n";
   for (const auto& r : runs)
     out << csv_field(r.problem) << ',' << csv_field(r.planner) << ',' << r.seed << ',' << csv_field(r.status) << ','
         << (r.solved ? 1 : 0) << ',' << r.time << ',' << r.wall_time << ',' << r.nodes << ',' << r.collision_queries
         << ',' << r.contact_queries << ',' << r.retraction_share << ',' << r.path_length << ',' << r.max_rss_kb << ','
-        << r.exit_code << ',' << csv_field(r.note) << "\n";
+        << r.exit_code << ',' << csv_field(r.note) << ',' << csv_field(r.host) << "\n";
 }
 
 void write_json(const BenchSetup& setup, const std::vector<BenchRun>& runs, std::ostream& out) {
   nlohmann::json j;
-  j["setup"] = {{"name", setup.name},          {"time_limit", setup.time_limit}, {"runs", setup.runs},
-                {"first_seed", setup.first_seed}, {"jobs", setup.jobs},          {"backend", setup.backend},
-                {"problems", setup.problems},  {"planners", setup.planners},     {"host", setup.host},
-                {"cpu", setup.cpu},            {"revision", setup.revision},     {"date", setup.date},
-                {"total_seconds", setup.total_seconds}};
+  j["setup"] = to_json(setup);
   j["runs"] = nlohmann::json::array();
-  for (const auto& r : runs)
-    j["runs"].push_back({{"problem", r.problem},
-                         {"planner", r.planner},
-                         {"seed", r.seed},
-                         {"status", r.status},
-                         {"solved", r.solved},
-                         {"time", r.time},
-                         {"wall_time", r.wall_time},
-                         {"nodes", r.nodes},
-                         {"collision_queries", r.collision_queries},
-                         {"contact_queries", r.contact_queries},
-                         {"retraction_share", r.retraction_share},
-                         {"path_length", r.path_length},
-                         {"max_rss_kb", r.max_rss_kb},
-                         {"exit_code", r.exit_code},
-                         {"note", r.note}});
+  for (const auto& r : runs) j["runs"].push_back(to_json(r));
   out << j.dump(2) << "\n";
 }
 
@@ -81,7 +64,7 @@ void write_ompl_log(const BenchSetup& setup, const std::string& problem, const s
   out << "0 experiment properties\n";
   out << "Running on " << token(setup.host) << "\n";
   out << "Starting at " << setup.date << "\n";
-  out << "<<<|\nrrrt bench: backend " << setup.backend << ", jobs " << setup.jobs << ", revision " << setup.revision
+  out << "<<<|\nrrrt bench: backend " << setup.backend << ", engine " << setup.engine << ", jobs " << setup.jobs << ", revision " << setup.revision
       << "\n|>>>\n";
   out << "<<<|\n" << setup.cpu << "\n|>>>\n";
   out << setup.first_seed << " is the random seed\n";

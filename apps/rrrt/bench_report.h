@@ -26,6 +26,7 @@ struct BenchRun {
   long long max_rss_kb = 0;     ///< peak memory of the run (child process)
   int exit_code = 0;
   std::string note;             ///< error text or crash description
+  std::string host;             ///< the machine the run ran on (a cluster node under Slurm)
 };
 
 /// What a whole benchmark was run with (written as the header of every output).
@@ -35,6 +36,7 @@ struct BenchSetup {
   int runs = 0;
   std::uint64_t first_seed = 0;
   int jobs = 1;
+  std::string engine = "local";  ///< "local", or "slurm" with its job ids
   std::string backend;
   std::vector<std::string> problems;
   std::vector<std::string> planners;

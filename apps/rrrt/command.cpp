@@ -45,15 +45,14 @@ Args::Args(const std::string& command, const std::vector<OptionSpec>& specs,
       for (const auto& s : specs) known += (known.empty() ? "" : ", ") + s.name;
       throw InputError("unknown option '" + token + "' (expected one of: " + known + ")");
     }
-    if (values_.count(token)) throw InputError("option " + token + " given twice");
-    std::vector<std::string> values;
+    if (values_.count(token) && !spec->repeatable) throw InputError("option " + token + " given twice");
+    std::vector<std::string>& values = values_[token];
     for (int k = 0; k < spec->arity; ++k) {
       if (i + 1 >= tokens.size())
         throw InputError("option " + token + " expects " + std::to_string(spec->arity) +
                          " value(s): " + spec->value_hint);
       values.push_back(tokens[++i]);
     }
-    values_[token] = std::move(values);
   }
 }
 

@@ -18,6 +18,7 @@ struct OptionSpec {
   int arity = 1;
   std::string value_hint;  ///< e.g. "N", "FILE", "x y z qx qy qz qw"
   std::string help;        ///< includes the default and unit
+  bool repeatable = false; ///< may be given several times; raw() holds every value in order
 };
 
 /// Parsed command line of one sub-command. Unknown options, missing values
@@ -40,7 +41,7 @@ class Args {
   long long integer(const std::string& option, long long fallback, long long lo, long long hi) const;
   /// All values of an option with arity > 1, as finite doubles.
   std::vector<double> numbers(const std::string& option) const;
-  /// All raw values of an option (for arity > 1).
+  /// All raw values of an option (for arity > 1, or every use of a repeatable one).
   const std::vector<std::string>& raw(const std::string& option) const;
 
  private:

@@ -7,6 +7,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -53,6 +56,36 @@ ProcessOutcome run_process(const std::vector<std::string>& argv, const std::stri
   if (WIFEXITED(status)) out.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) out.signal = WTERMSIG(status);
   return out;
+}
+
+CapturedOutcome run_captured(const std::vector<std::string>& argv, double wall_limit_seconds) {
+  char name[] = "/tmp/rrrt-command-XXXXXX";
+  const int fd = mkstemp(name);
+  if (fd < 0) throw std::runtime_error("cannot create a temporary file in /tmp");
+  close(fd);
+  CapturedOutcome out;
+  try {
+    out.outcome = run_process(argv, name, wall_limit_seconds);
+  } catch (...) {
+    unlink(name);
+    throw;
+  }
+  std::ifstream in(name);
+  std::stringstream text;
+  text << in.rdbuf();
+  out.output = text.str();
+  unlink(name);
+  return out;
+}
+
+std::string find_on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const std::string candidate = (dir.empty() ? "." : dir) + "/" + name;
+    if (access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return "";
 }
 
 std::string self_executable() {

@@ -20,6 +20,18 @@ struct ProcessOutcome {
 ProcessOutcome run_process(const std::vector<std::string>& argv, const std::string& log_file,
                            double wall_limit_seconds);
 
+/// run_process with the child's stdout and stderr returned as text (for
+/// short commands such as sbatch and squeue).
+struct CapturedOutcome {
+  ProcessOutcome outcome;
+  std::string output;
+  bool ok() const { return !outcome.timed_out && outcome.signal == 0 && outcome.exit_code == 0; }
+};
+CapturedOutcome run_captured(const std::vector<std::string>& argv, double wall_limit_seconds);
+
+/// The program `name` as found on the PATH (absolute), or "" when absent.
+std::string find_on_path(const std::string& name);
+
 /// Absolute path of the running executable (/proc/self/exe).
 std::string self_executable();
 

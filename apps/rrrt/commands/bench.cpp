@@ -1,27 +1,23 @@
 // rrrt bench: a matrix of problems x planners x seeds, each run an isolated
-// `rrrt plan` child process, written as CSV, JSON, OMPL logs and plots.
-#include "rrrt/bench_report.h"
+// `rrrt plan` child process, written as CSV, JSON, OMPL logs and plots. The
+// runs go on this machine's cores or to a Slurm cluster (bench_engine.h).
+#include "rrrt/bench_collect.h"
+#include "rrrt/bench_engine.h"
+#include "rrrt/bench_plan.h"
 #include "rrrt/command.h"
-#include "rrrt/progress.h"
 #include "rrrt/subprocess.h"
 
 #include "datasets/problem_file.h"
-#include "geometry/atomic_file.h"
 #include "geometry/input_error.h"
 #include "planning/ompl/ompl_bridge.h"
 #include "planning/ompl/ompl_planner.h"
 #include "planning/planner_factory.h"
 
-#include <nlohmann/json.hpp>
-#include <unistd.h>
-
-#include <atomic>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -64,41 +60,113 @@ std::string now_text() {
   return buffer;
 }
 
-/// Reads the child's --stats-json file into `run`.
-void read_stats(const std::string& path, BenchRun& run) {
-  std::ifstream in(path);
-  if (!in) return;
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const std::exception& e) {
-    run.note = std::string("unreadable stats: ") + e.what();
-    return;
-  }
-  auto num = [&j](const char* key, double fallback) {
-    const auto it = j.find(key);
-    return it != j.end() && it->is_number() ? it->get<double>() : fallback;
-  };
-  if (j.contains("status") && j["status"].is_string()) run.status = j["status"].get<std::string>();
-  if (j.contains("solved") && j["solved"].is_boolean()) run.solved = j["solved"].get<bool>();
-  run.time = num("time", run.time);
-  run.nodes = static_cast<long long>(num("tree_size", 0));
-  run.collision_queries = static_cast<long long>(num("collision_queries", 0));
-  run.contact_queries = static_cast<long long>(num("contact_queries", 0));
-  const double total = num("time", 0);
-  run.retraction_share = total > 0 ? num("retraction_time", 0) / total : 0;
-  run.path_length = num("path_length", 0);
-}
+// Options that say what the grid is: they come from DIR/bench.json under
+// --resume and mean nothing to collect.
+const char* const kGridOptions[] = {"--out", "--planners", "--runs", "--seed", "--time-limit", "--backend", "--plan-args"};
 
-struct RunSpec {
-  std::string cfg;
-  std::string problem;
-  std::string planner;
-  std::uint64_t seed;
-  double time_limit;
+struct EngineChoice {
+  std::string name;  ///< "local" or "slurm"
+  SlurmOptions slurm;
+  int jobs = 1;
+  bool wait = false;
 };
 
+EngineChoice engine_of(const Args& args) {
+  EngineChoice e;
+  e.name = args.text("--engine", "local");
+  if (e.name != "local" && e.name != "slurm")
+    throw InputError("--engine: '" + e.name + "' is not an engine (expected local or slurm)");
+  for (const char* option : {"--partition", "--sbatch-arg", "--wait"})
+    if (e.name == "local" && args.has(option))
+      throw InputError(std::string(option) + ": only with --engine slurm");
+  if (e.name == "slurm" && args.has("--jobs"))
+    throw InputError("--jobs: only with --engine local (Slurm decides how many runs go at once)");
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  e.jobs = static_cast<int>(args.integer("--jobs", cores, 1, 256));
+  e.slurm.partition = args.text("--partition", "");
+  e.slurm.sbatch_args = args.raw("--sbatch-arg");
+  e.wait = args.has("--wait");
+  return e;
+}
+
+/// Runs (local) or submits (Slurm) `cells` of the plan in `dir`, and
+/// collects when the runs are over. Exit status: 0, or 1 when some cells
+/// still have no result after collecting.
+int execute(const fs::path& dir, const BenchPlan& plan, const std::vector<std::size_t>& cells,
+            const EngineChoice& engine, const Args& args) {
+  const bool quiet = args.has("--quiet");
+  CollectOptions collecting;
+  collecting.plots = !args.has("--no-plots");
+  const std::string exe = self_executable();
+  if (engine.name == "local") {
+    const auto start = std::chrono::steady_clock::now();
+    run_local(exe, dir, plan, cells, engine.jobs, quiet);
+    collecting.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return collect(dir, collecting) ? 1 : 0;
+  }
+  const std::string job = submit_slurm(exe, dir, plan, cells, engine.slurm);
+  std::cout << "submitted " << cells.size() << " runs as Slurm job array " << job << " (task output in "
+            << (dir / "slurm").string() << ")\n";
+  if (!engine.wait) {
+    std::cout << "when it has ended: rrrt bench collect " << dir.string() << " (or collect --wait follows it)\n";
+    return 0;
+  }
+  wait_slurm(dir, plan, quiet);
+  return collect(dir, collecting) ? 1 : 0;
+}
+
+/// `rrrt bench collect DIR [--wait]`.
+int run_collect(const Args& args) {
+  if (args.positional().size() != 2)
+    throw InputError("collect: expected one results folder (rrrt bench collect DIR)");
+  for (const char* option : kGridOptions)
+    if (args.has(option)) throw InputError(std::string(option) + ": not with collect (the grid is in DIR/bench.json)");
+  const fs::path dir(args.positional()[1]);
+  const BenchPlan plan = read_plan(dir);
+  if (args.has("--wait")) wait_slurm(dir, plan, args.has("--quiet"));
+  CollectOptions collecting;
+  collecting.plots = !args.has("--no-plots");
+  return collect(dir, collecting) ? 1 : 0;
+}
+
+/// `rrrt bench task DIR INDEX`: one cell, as a Slurm array task runs it.
+int run_task(const Args& args) {
+  if (args.positional().size() != 3) throw InputError("task: expected a results folder and a cell index");
+  const fs::path dir(args.positional()[1]);
+  const BenchPlan plan = read_plan(dir);
+  const std::string& index = args.positional()[2];
+  char* end = nullptr;
+  const unsigned long long i = std::strtoull(index.c_str(), &end, 10);
+  if (index.empty() || *end != '\0' || i >= plan.cells.size())
+    throw InputError("task: cell index '" + index + "' is not in 0.." + std::to_string(plan.cells.size() - 1),
+                     plan_file(dir).string());
+  run_cell(self_executable(), dir, plan, static_cast<std::size_t>(i));
+  return 0;
+}
+
+/// `rrrt bench --resume DIR`: the cells of DIR without a result.
+int run_resume(const Args& args, const EngineChoice& engine) {
+  if (!args.positional().empty())
+    throw InputError("--resume: unexpected argument '" + args.positional()[0] +
+                     "' (the grid comes from DIR/bench.json: give no problem files)");
+  for (const char* option : kGridOptions)
+    if (args.has(option)) throw InputError(std::string(option) + ": not with --resume (the grid is in DIR/bench.json)");
+  const fs::path dir(args.text("--resume", ""));
+  const BenchPlan plan = read_plan(dir);
+  const auto cells = cells_without_result(dir, plan);
+  if (engine.name == "slurm" && !cells.empty()) check_slurm(plan, cells, engine.slurm);
+  std::cout << "resume " << dir.string() << ": " << cells.size() << " of " << plan.cells.size()
+            << " runs have no result\n";
+  if (cells.empty()) return collect(dir, {!args.has("--no-plots"), -1}) ? 1 : 0;
+  return execute(dir, plan, cells, engine, args);
+}
+
 int run_bench(const Args& args) {
+  const auto& positional = args.positional();
+  if (!positional.empty() && positional[0] == "collect") return run_collect(args);
+  if (!positional.empty() && positional[0] == "task") return run_task(args);
+  const EngineChoice engine = engine_of(args);
+  if (args.has("--resume")) return run_resume(args, engine);
   if (args.positional().empty()) throw InputError("missing PROBLEM.cfg (one or more)");
   const std::string out_dir = args.text("--out", "");
   if (out_dir.empty()) throw InputError("--out DIR is required");
@@ -116,15 +184,12 @@ int run_bench(const Args& args) {
   }
   const int runs = static_cast<int>(args.integer("--runs", 10, 1, 100000));
   const auto first_seed = static_cast<std::uint64_t>(args.integer("--seed", 1, 0, (1LL << 62)));
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const int jobs = static_cast<int>(args.integer("--jobs", cores, 1, 256));
   const std::string backend = args.text("--backend", "cgal");
-  const auto plan_args = split(args.text("--plan-args", ""), ' ');
-  const bool quiet = args.has("--quiet");
 
   // Validate every problem before running anything.
-  std::vector<RunSpec> specs;
-  BenchSetup setup;
+  BenchPlan plan;
+  plan.plan_args = split(args.text("--plan-args", ""), ' ');
+  BenchSetup& setup = plan.setup;
   for (const auto& cfg : args.positional()) {
     const datasets::Problem problem = datasets::read_problem(cfg);
     const double limit = args.has("--time-limit") ? args.number_in("--time-limit", 0, 1e-3, 1e6)
@@ -132,121 +197,67 @@ int run_bench(const Args& args) {
     setup.problems.push_back(problem.name);
     for (const auto& planner : planners)
       for (int k = 0; k < runs; ++k)
-        specs.push_back({cfg, problem.name, planner, first_seed + static_cast<std::uint64_t>(k), limit});
+        plan.cells.push_back({fs::absolute(cfg).string(), problem.name, planner,
+                              first_seed + static_cast<std::uint64_t>(k), limit});
   }
-  const fs::path dir(out_dir);
-  if (fs::exists(dir / "results.csv"))
-    throw InputError("--out: '" + (dir / "results.csv").string() +
-                     "' already holds results (results are never overwritten: choose another folder)");
-  std::error_code ec;
-  fs::create_directories(dir / "runs", ec);
-  if (ec) throw InputError("--out: cannot create folder '" + out_dir + "': " + ec.message());
+  const fs::path dir = fs::absolute(out_dir);
+  for (const char* existing : {"results.csv", "bench.json"})
+    if (fs::exists(dir / existing))
+      throw InputError("--out: '" + (dir / existing).string() +
+                       "' already holds results (results are never overwritten: choose another folder, or "
+                       "rrrt bench --resume to run what is missing)");
+  std::vector<std::size_t> cells(plan.cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) cells[i] = i;
+  if (engine.name == "slurm") check_slurm(plan, cells, engine.slurm);
 
-  char host[256] = "unknown";
-  gethostname(host, sizeof(host) - 1);
   setup.name = dir.filename().string();
-  setup.time_limit = specs.front().time_limit;
+  setup.time_limit = plan.cells.front().time_limit;
   setup.runs = runs;
   setup.first_seed = first_seed;
-  setup.jobs = jobs;
+  setup.jobs = engine.name == "local" ? engine.jobs : static_cast<int>(cells.size());
   setup.backend = backend;
   setup.planners = planners;
-  setup.host = host;
+  setup.host = host_name();
   setup.cpu = cpu_model();
   setup.revision = first_line_of("git -C '" RRRT_SOURCE_DIR "' rev-parse --short HEAD 2>/dev/null");
   setup.date = now_text();
 
-  const std::string exe = self_executable();
-  std::vector<BenchRun> results(specs.size());
-  std::atomic<std::size_t> next{0}, done{0}, solved{0};
-  std::mutex progress_mutex;
-  ProgressLine progress("bench", quiet);
-  const auto start = std::chrono::steady_clock::now();
-  auto worker = [&] {
-    for (std::size_t i = next++; i < specs.size(); i = next++) {
-      const RunSpec& s = specs[i];
-      const std::string stem = (dir / "runs" / (s.problem + "-" + s.planner + "-" + std::to_string(s.seed))).string();
-      std::vector<std::string> argv = {exe, "plan", s.cfg, "--planner", s.planner, "--seed", std::to_string(s.seed),
-                                       "--time-limit", std::to_string(s.time_limit), "--backend", backend,
-                                       "--stats-json", stem + ".json", "--quiet"};
-      argv.insert(argv.end(), plan_args.begin(), plan_args.end());
-      BenchRun& r = results[i];
-      r.problem = s.problem;
-      r.planner = s.planner;
-      r.seed = s.seed;
-      const ProcessOutcome o = run_process(argv, stem + ".log", 1.5 * s.time_limit + 60);
-      r.wall_time = o.wall_seconds;
-      r.max_rss_kb = o.max_rss_kb;
-      r.exit_code = o.exit_code;
-      r.time = s.time_limit;
-      read_stats(stem + ".json", r);
-      if (o.timed_out) {
-        r.status = "killed";
-        r.solved = false;
-        r.note = "killed at the wall-clock backstop";
-      } else if (o.signal) {
-        r.status = "crashed";
-        r.solved = false;
-        r.note = "signal " + std::to_string(o.signal);
-      } else if (o.exit_code >= 2) {
-        r.status = "error";
-        r.solved = false;
-        r.note = "exit " + std::to_string(o.exit_code) + ", see " + stem + ".log";
-      }
-      solved += r.solved ? 1 : 0;
-      const std::size_t finished = ++done;
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      progress.update(finished, specs.size(), std::to_string(solved.load()) + " solved");
+  const bool fresh = !fs::exists(dir);
+  std::error_code ec;
+  fs::create_directories(dir / "runs", ec);
+  if (ec) throw InputError("--out: cannot create folder '" + out_dir + "': " + ec.message());
+  try {
+    write_plan(dir, plan);
+    return execute(dir, plan, cells, engine, args);
+  } catch (const InputError&) {
+    // A refused submission leaves nothing behind that --resume would mistake for a grid.
+    if (engine.name == "slurm" && !fs::exists(dir / "slurm" / "jobs.json")) {
+      fs::remove(plan_file(dir), ec);
+      fs::remove_all(dir / "slurm", ec);
+      fs::remove_all(dir / "runs", ec);
+      if (fresh) fs::remove(dir, ec);
     }
-  };
-  std::vector<std::thread> pool;
-  for (int k = 0; k < jobs; ++k) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  progress.finish();
-  setup.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  auto write = [&](const fs::path& path, auto&& body) {
-    std::ostringstream text;
-    body(text);
-    write_file_atomically(path.string(), text.str(), "benchmark output");
-  };
-  write(dir / "results.json", [&](std::ostream& o) { write_json(setup, results, o); });
-  fs::create_directories(dir / "ompl");
-  for (const auto& problem : setup.problems) {
-    std::vector<BenchRun> mine;
-    for (const auto& r : results)
-      if (r.problem == problem) mine.push_back(r);
-    write(dir / "ompl" / (problem + ".log"), [&](std::ostream& o) { write_ompl_log(setup, problem, mine, o); });
+    throw;
   }
-  const auto rows = summarize(results, setup.time_limit);
-  write(dir / "summary.txt", [&](std::ostream& o) { print_summary(rows, o); });
-  write(dir / "results.csv", [&](std::ostream& o) { write_csv(setup, results, o); });
-  print_summary(rows, std::cout);
-
-  const std::string script = RRRT_SOURCE_DIR "/papers/plot_bench.py";
-  if (fs::exists(script) && !args.has("--no-plots")) {
-    const std::string command = "/usr/bin/python3 '" + script + "' '" + (dir / "results.csv").string() + "' '" +
-                                dir.string() + "' > '" + (dir / "plots.log").string() + "' 2>&1";
-    if (std::system(command.c_str()) != 0)
-      std::cerr << "rrrt bench: warning: plotting failed, see " << (dir / "plots.log").string() << "\n";
-  }
-  std::cout << "wrote " << (dir / "results.csv").string() << ", results.json, summary.txt, ompl/*.log"
-            << (fs::exists(dir / "times.png") ? ", times.png, success.png" : "") << "\n";
-  return 0;
 }
 
 const CommandRegistrar registrar({
     "bench",
     "run problems x planners x seeds as isolated runs; CSV, JSON, OMPL logs, plots",
-    "PROBLEM.cfg [PROBLEM.cfg ...] --out DIR [options]",
+    "PROBLEM.cfg [PROBLEM.cfg ...] --out DIR [options]  |  --resume DIR [options]  |  collect DIR [--wait]",
     {{"--out", 1, "DIR", "output folder (must not hold results already)"},
      {"--planners", 1, "LIST", "comma-separated planners (default rrrt,rrt; ompl:NAME for OMPL's)"},
      {"--runs", 1, "N", "runs (seeds) per problem and planner (default 10)"},
      {"--seed", 1, "S", "first seed; run k uses S+k (default 1)"},
      {"--time-limit", 1, "SECONDS", "per run (default: the cfg's [benchmark] time_limit, else 60)"},
-     {"--jobs", 1, "N", "parallel runs (default: the number of cores)"},
+     {"--jobs", 1, "N", "parallel runs, --engine local (default: the number of cores)"},
      {"--backend", 1, "NAME", "collision backend for every run (default cgal)"},
      {"--plan-args", 1, "\"ARGS\"", "extra options passed to every `rrrt plan` run"},
+     {"--engine", 1, "NAME", "local (default: runs on this machine) or slurm (one job array, a task per run)"},
+     {"--partition", 1, "P", "Slurm partition (default: the cluster's default)"},
+     {"--sbatch-arg", 1, "ARG", "extra sbatch option, e.g. --sbatch-arg --account=A (repeatable)", true},
+     {"--wait", 0, "", "slurm: follow the job array and collect when it ends (also: collect DIR --wait)"},
+     {"--resume", 1, "DIR", "run only the cells of DIR's grid that have no result yet (either engine)"},
      {"--no-plots", 0, "", "do not draw times.png and success.png"},
      quiet_option()},
     run_bench,
