@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 std::string cell_stem(const BenchCell& c) { return c.problem + "-" + c.planner + "-" + std::to_string(c.seed); }
 
-fs::path row_file(const fs::path& dir, const BenchCell& cell) { return dir / "runs" / (cell_stem(cell) + ".row.json"); }
+fs::path row_file(const fs::path& dir, const BenchCell& cell) { return dir / "runs" / (cell_stem(cell) + ".row"); }
 
 fs::path plan_file(const fs::path& dir) { return dir / "bench.json"; }
 

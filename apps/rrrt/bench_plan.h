@@ -3,7 +3,8 @@
 // results folder as bench.json, and one grid cell's run and row file.
 //
 // The folder alone is enough to run any cell, to collect the results and to
-// resume: each cell's run writes runs/STEM.row.json (its results.csv row)
+// resume: each cell's run writes runs/STEM.row (its results.csv row, as
+// JSON; not .json, which runs/ keeps for `rrrt plan`'s statistics)
 // atomically when it ends, so "a cell has a result" means "its row file
 // exists", whichever engine (local threads or a Slurm array task) ran it.
 #include "rrrt/bench_report.h"

@@ -194,12 +194,12 @@ grep -q "1 of 3 runs have no result (1 cancelled)" "$tmp/collect.out" || { cat "
 grep -q "^notch,rrt,2,cancelled,0," "$tmp/cancel/results.csv" || { cat "$tmp/cancel/results.csv"; fail "no cancelled row"; }
 [ "$(grep -c ',cancelled,' "$tmp/cancel/results.csv")" = 1 ] || fail "more than one cancelled row"
 echo "ok: the cancelled task is recorded: $(grep ',cancelled,' "$tmp/cancel/results.csv" | cut -d, -f1-5,15)"
-before="$(md5sum "$tmp"/cancel/runs/notch-rrt-{1,3}.row.json)"
+before="$(md5sum "$tmp"/cancel/runs/notch-rrt-{1,3}.row)"
 "$rrrt" bench --resume "$tmp/cancel" --engine slurm --partition rrrt --wait --no-plots --quiet \
   > "$tmp/resume.out" 2>&1 || { cat "$tmp/resume.out"; fail "resume failed"; }
 grep -q "1 of 3 runs have no result" "$tmp/resume.out" || { cat "$tmp/resume.out"; fail "resume: not 1 run"; }
 grep -q "submitted 1 runs as Slurm job array" "$tmp/resume.out" || { cat "$tmp/resume.out"; fail "resume: not 1 task"; }
-[ "$before" = "$(md5sum "$tmp"/cancel/runs/notch-rrt-{1,3}.row.json)" ] || fail "resume ran finished cells again"
+[ "$before" = "$(md5sum "$tmp"/cancel/runs/notch-rrt-{1,3}.row)" ] || fail "resume ran finished cells again"
 ! grep -q ',cancelled,' "$tmp/cancel/results.csv" || fail "still a cancelled row after --resume"
 [ "$(csv_rows "$tmp/cancel/results.csv" | wc -l)" = 4 ] || fail "expected a header and 3 rows"
 grep -q "^notch,rrt,2," "$tmp/cancel/results.csv" || fail "the resumed cell has no row"
