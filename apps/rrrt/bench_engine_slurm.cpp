@@ -124,15 +124,29 @@ std::string joined(const std::vector<std::string>& items) {
 }
 
 /// "JOB_INDEX|STATE" lines into a map; STATE keeps its first word only
-/// (sacct writes "CANCELLED by 0").
+/// (sacct writes "CANCELLED by 0"), and sacct's "JOB_[2-4,7%2]" for the
+/// tasks still pending together stands for each of them.
 void parse_states(const std::string& text, std::map<std::string, std::string>& out) {
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
     const auto bar = line.find('|');
     if (bar == std::string::npos) continue;
     std::string state = line.substr(bar + 1);
-    state = state.substr(0, state.find(' '));
-    out[line.substr(0, bar)] = trimmed(state);
+    state = trimmed(state.substr(0, state.find(' ')));
+    const std::string id = line.substr(0, bar);
+    const auto open = id.find("_[");
+    if (open == std::string::npos) {
+      out[id] = state;
+      continue;
+    }
+    const std::string job = id.substr(0, open);
+    std::istringstream ranges(id.substr(open + 2, id.find_first_of("]%", open) - open - 2));
+    for (std::string range; std::getline(ranges, range, ',');) {
+      const unsigned long lo = std::strtoul(range.c_str(), nullptr, 10);
+      const auto dash = range.find('-');
+      const unsigned long hi = dash == std::string::npos ? lo : std::strtoul(range.c_str() + dash + 1, nullptr, 10);
+      for (unsigned long k = lo; k <= hi && k - lo < 4000001; ++k) out[job + "_" + std::to_string(k)] = state;
+    }
   }
 }
 

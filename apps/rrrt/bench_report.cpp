@@ -31,8 +31,8 @@ std::string csv_field(const std::string& s) {
 void write_csv(const BenchSetup& setup, const std::vector<BenchRun>& runs, std::ostream& out) {
   out << std::setprecision(9);
   out << "# rrrt bench " << setup.name << ": time limit " << setup.time_limit << " s, backend " << setup.backend
-      << ", engine " << setup.engine << ", jobs " << setup.jobs << ", host " << setup.host << ", cpu " << setup.cpu << ", revision "
-      << setup.revision << ", date " << setup.date << "\n";
+      << ", engine " << setup.engine << ", jobs " << setup.jobs << ", host " << setup.host << ", cpu " << setup.cpu
+      << ", revision " << setup.revision << ", date " << setup.date << "\n";
   out << "problem,planner,seed,status,solved,time,wall_time,nodes,collision_queries,contact_queries,"
          "retraction_share,path_length,max_rss_kb,exit_code,note,host\n";
   for (const auto& r : runs)
@@ -64,8 +64,8 @@ void write_ompl_log(const BenchSetup& setup, const std::string& problem, const s
   out << "0 experiment properties\n";
   out << "Running on " << token(setup.host) << "\n";
   out << "Starting at " << setup.date << "\n";
-  out << "<<<|\nrrrt bench: backend " << setup.backend << ", engine " << setup.engine << ", jobs " << setup.jobs << ", revision " << setup.revision
-      << "\n|>>>\n";
+  out << "<<<|\nrrrt bench: backend " << setup.backend << ", engine " << setup.engine << ", jobs " << setup.jobs
+      << ", revision " << setup.revision << "\n|>>>\n";
   out << "<<<|\n" << setup.cpu << "\n|>>>\n";
   out << setup.first_seed << " is the random seed\n";
   out << setup.time_limit << " seconds per run\n";

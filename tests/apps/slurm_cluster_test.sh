@@ -185,6 +185,8 @@ for _ in $(seq 100); do
   sleep 0.1
 done
 [ "$(squeue -h -j "${job}_1" -o %T)" = RUNNING ] || fail "task ${job}_1 did not start"
+expect_refusal resume-while-running "in Slurm: wait for the array" \
+  "$rrrt" bench --resume "$tmp/cancel" --engine slurm --quiet
 sleep 0.5
 scancel "${job}_1"
 status=0

@@ -13,6 +13,7 @@
 #include "planning/ompl/ompl_planner.h"
 #include "planning/planner_factory.h"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -62,7 +63,8 @@ std::string now_text() {
 
 // Options that say what the grid is: they come from DIR/bench.json under
 // --resume and mean nothing to collect.
-const char* const kGridOptions[] = {"--out", "--planners", "--runs", "--seed", "--time-limit", "--backend", "--plan-args"};
+const char* const kGridOptions[] = {"--out",        "--planners", "--runs",     "--seed",
+                                    "--time-limit", "--backend",  "--plan-args"};
 
 struct EngineChoice {
   std::string name;  ///< "local" or "slurm"
@@ -154,6 +156,15 @@ int run_resume(const Args& args, const EngineChoice& engine) {
   const fs::path dir(args.text("--resume", ""));
   const BenchPlan plan = read_plan(dir);
   const auto cells = cells_without_result(dir, plan);
+  // A cell still queued or running would run twice.
+  if (!cells.empty() && !slurm_jobs(dir).empty())
+    for (const auto& [cell, task] : slurm_task_states(dir))
+      if (std::find(cells.begin(), cells.end(), cell) != cells.end() && (task.state == "PENDING" || task.state == "RUNNING" || task.state == "COMPLETING" ||
+          task.state == "CONFIGURING" || task.state == "SUSPENDED" || task.state == "REQUEUED"))
+        throw InputError("--resume: task " + task.task + " (" + plan.cells[cell].problem + " " +
+                         plan.cells[cell].planner + " seed " + std::to_string(plan.cells[cell].seed) + ") is " +
+                         task.state + " in Slurm: wait for the array (rrrt bench collect " + dir.string() +
+                         " --wait) or scancel it first");
   if (engine.name == "slurm" && !cells.empty()) check_slurm(plan, cells, engine.slurm);
   std::cout << "resume " << dir.string() << ": " << cells.size() << " of " << plan.cells.size()
             << " runs have no result\n";
