@@ -20,17 +20,10 @@ fs::path row_file(const fs::path& dir, const BenchCell& cell) { return dir / "ru
 
 fs::path plan_file(const fs::path& dir) { return dir / "bench.json"; }
 
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(BenchCell, cfg, problem, planner, seed, time_limit)
+
 void write_plan(const fs::path& dir, const BenchPlan& plan) {
-  nlohmann::json j;
-  j["setup"] = to_json(plan.setup);
-  j["plan_args"] = plan.plan_args;
-  j["cells"] = nlohmann::json::array();
-  for (const auto& c : plan.cells)
-    j["cells"].push_back({{"cfg", c.cfg},
-                          {"problem", c.problem},
-                          {"planner", c.planner},
-                          {"seed", c.seed},
-                          {"time_limit", c.time_limit}});
+  const nlohmann::json j = {{"setup", to_json(plan.setup)}, {"plan_args", plan.plan_args}, {"cells", plan.cells}};
   write_file_atomically(plan_file(dir).string(), j.dump(1) + "\n", "benchmark plan");
 }
 
@@ -59,10 +52,7 @@ BenchPlan read_plan(const fs::path& dir) {
   try {
     plan.setup = bench_setup_from_json(j.at("setup"), file);
     plan.plan_args = j.at("plan_args").get<std::vector<std::string>>();
-    for (const auto& c : j.at("cells"))
-      plan.cells.push_back({c.at("cfg").get<std::string>(), c.at("problem").get<std::string>(),
-                            c.at("planner").get<std::string>(), c.at("seed").get<std::uint64_t>(),
-                            c.at("time_limit").get<double>()});
+    plan.cells = j.at("cells").get<std::vector<BenchCell>>();
   } catch (const nlohmann::json::exception& e) {
     throw InputError(std::string("not a benchmark plan: ") + e.what(), file);
   }
