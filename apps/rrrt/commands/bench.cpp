@@ -123,6 +123,8 @@ int run_collect(const Args& args) {
     throw InputError("collect: expected one results folder (rrrt bench collect DIR)");
   for (const char* option : kGridOptions)
     if (args.has(option)) throw InputError(std::string(option) + ": not with collect (the grid is in DIR/bench.json)");
+  for (const char* option : {"--engine", "--partition", "--sbatch-arg", "--jobs", "--resume"})
+    if (args.has(option)) throw InputError(std::string(option) + ": not with collect (it runs nothing)");
   const fs::path dir(args.positional()[1]);
   const BenchPlan plan = read_plan(dir);
   if (args.has("--wait")) wait_slurm(dir, plan, args.has("--quiet"));
