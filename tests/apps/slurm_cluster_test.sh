@@ -35,6 +35,7 @@ cleanup() {
   # Our controller runs only our jobs: cancel them so no task outlives the daemons.
   if [ ${#pids[@]} -ge 3 ]; then
     squeue -h -o %A 2>/dev/null | sort -u | xargs -r scancel 2>/dev/null || true
+    for _ in $(seq 50); do [ -z "$(squeue -h 2>/dev/null)" ] && break; sleep 0.2; done
   fi
   for ((k = ${#pids[@]} - 1; k >= 0; k--)); do kill "${pids[k]}" 2>/dev/null || true; done
   for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; done
@@ -95,6 +96,8 @@ MailProg=/bin/true
 NodeName=$host NodeAddr=127.0.0.1 CPUs=$(nproc) RealMemory=$memory_mb State=UNKNOWN
 PartitionName=rrrt Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
+# Only our cluster: no settings inherited from a real one (as inside a Slurm job).
+while read -r v; do unset "$v"; done < <(compgen -e | grep -E '^(SLURM|SBATCH|SQUEUE|SACCT|SCONTROL|SINFO)_' || true)
 export SLURM_CONF="$tmp/slurm.conf"
 
 good="$src/tests/bad_inputs/good/good.cfg"
