@@ -8,6 +8,7 @@
 #   - a 2 problems x 2 planners x 3 seeds grid under --max-iterations through
 #     one job array (--wait): the same rows as a local run of the grid,
 #     apart from timings, memory and hosts;
+#   - each task asks Slurm for the run's wall time and memory limit;
 #   - a task cancelled mid-run (scancel of one array element) is collected
 #     as "cancelled", and --resume runs that cell alone, leaving the others.
 # usage: slurm_cluster_test.sh RRRT SOURCE_DIR SCENES_DIR
@@ -177,9 +178,11 @@ print(f"ok: {len(local)} rows identical apart from {', '.join(sorted(measured))}
 EOF
 
 # --- a task cancelled mid-run, then --resume ----------------------------------
-# Basic RRT does not solve notch 0.95 (README), so each run lasts its 4 s.
-"$rrrt" bench "$notch" --planners rrt --runs 3 --time-limit 4 --engine slurm --partition rrrt --no-plots --quiet \
-  --out "$tmp/cancel" > "$tmp/cancel.out" 2>&1 || { cat "$tmp/cancel.out"; fail "the cancel grid failed"; }
+# Basic RRT does not solve notch 0.95 (README), so each run lasts its 4 s;
+# its tree stays far below the memory limit, which only sets Slurm's request.
+"$rrrt" bench "$notch" --planners rrt --runs 3 --time-limit 4 --plan-args "--memory-limit 1000" --engine slurm \
+  --partition rrrt --no-plots --quiet --out "$tmp/cancel" > "$tmp/cancel.out" 2>&1 ||
+  { cat "$tmp/cancel.out"; fail "the cancel grid failed"; }
 job="$(sed -n 's/^submitted 3 runs as Slurm job array \([0-9]*\).*/\1/p' "$tmp/cancel.out")"
 [ -n "$job" ] || { cat "$tmp/cancel.out"; fail "no job id in the output"; }
 # Cancel task 1 once its `rrrt plan` child has started (its log exists).
@@ -188,6 +191,13 @@ for _ in $(seq 100); do
   sleep 0.1
 done
 [ "$(squeue -h -j "${job}_1" -o %T)" = RUNNING ] || fail "task ${job}_1 did not start"
+# The run's limits as Slurm's: wall time = backstop (1.5 x 4 + 60 s) + 60 s, in
+# whole minutes; memory = the planner's 1000 MB + 512.
+request="$(scontrol -o show job "${job}_1")"
+for want in TimeLimit=00:03:00 MinMemoryNode=1512M NumCPUs=1; do
+  [[ "$request" == *"$want"* ]] || { echo "$request"; fail "task ${job}_1 lacks $want"; }
+done
+echo "ok: task ${job}_1 asks for TimeLimit=00:03:00 MinMemoryNode=1512M NumCPUs=1"
 expect_refusal resume-while-running "in Slurm: wait for the array" \
   "$rrrt" bench --resume "$tmp/cancel" --engine slurm --quiet
 sleep 0.5
