@@ -14,7 +14,8 @@ struct BenchRun {
   std::string problem;   ///< problem name (the .cfg's stem)
   std::string planner;   ///< e.g. "rrrt", "rrt", "ompl:RRTConnect"
   std::uint64_t seed = 0;
-  std::string status;    ///< the planner's status string, or "crashed" / "killed"
+  std::string status;    ///< the planner's status string, or "crashed" / "killed"; without a
+                         ///< result, Slurm's state ("cancelled", ...) or "missing" (bench_collect.h)
   bool solved = false;   ///< exact solution, every segment certified
   double time = 0;       ///< planning time (s) as reported by the planner
   double wall_time = 0;  ///< child process wall time (s), loading included
