@@ -244,6 +244,16 @@ void wait_slurm(const fs::path& dir, const BenchPlan& plan, bool quiet) {
     std::this_thread::sleep_for(std::chrono::duration<double>(std::min(1.0 + elapsed / 30, 15.0)));
   }
   progress.finish();
+  // A shared file system (NFS) may show a row written on a node only after
+  // its attribute cache expires (up to a minute): give the rows of tasks
+  // Slurm calls completed that long to appear.
+  for (int k = 0; k < 30; ++k) {
+    bool late = false;
+    for (const auto& [cell, task] : slurm_task_states(dir))
+      late = late || (task.state == "COMPLETED" && !read_row(dir, plan.cells[cell]));
+    if (!late) break;
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+  }
 }
 
 std::map<std::size_t, SlurmTaskState> slurm_task_states(const fs::path& dir) {
