@@ -165,9 +165,13 @@ void check_slurm(const BenchPlan& plan, const std::vector<std::size_t>& cells, c
   argv.insert(argv.end(), opts.begin(), opts.end());
   argv.push_back("--wrap=true");
   const CapturedOutcome test = run_captured(argv, kClientSeconds);
+  // Slurm's default MaxArraySize (1001) allows indices up to 1000.
+  const std::size_t highest = *std::max_element(cells.begin(), cells.end());
+  const std::string hint = highest < 1000 ? "" : "; the highest array index here is " + std::to_string(highest) +
+                                                     ": the cluster's MaxArraySize (scontrol show config) must exceed it";
   if (!test.ok())
     throw InputError("--engine slurm: sbatch refuses the job array (sbatch --test-only: " + one_line(test.output) +
-                     "); nothing submitted");
+                     hint + "); nothing submitted");
 }
 
 std::vector<SlurmJob> slurm_jobs(const fs::path& dir) {
