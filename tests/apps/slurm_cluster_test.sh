@@ -143,6 +143,9 @@ echo "ok: cluster up in $(( $(date +%s) - t0 )) s (node $host, $(nproc) CPUs, po
 
 expect_refusal bad-partition "sbatch refuses" \
   "$rrrt" bench "$good" --runs 1 --engine slurm --partition nosuch --quiet --out "$tmp/bad-partition"
+# 1,002 cells: index 1001 is beyond Slurm's default MaxArraySize (1001).
+expect_refusal too-many-cells "MaxArraySize" \
+  "$rrrt" bench "$good" --planners rrt --runs 1002 --engine slurm --quiet --out "$tmp/too-many-cells"
 
 # --- the grid on Slurm and locally: the same rows -----------------------------
 grid=("$good" "$notch" --planners rrt,rrrt --runs 3 --time-limit 60 --plan-args "--max-iterations 300"
