@@ -110,8 +110,11 @@ std::size_t collect(const fs::path& dir, const CollectOptions& options) {
   if (!missing.empty()) {
     std::string counts;
     for (const auto& a : absent) counts += (counts.empty() ? "" : ", ") + std::to_string(a.second) + " " + a.first;
-    std::cout << missing.size() << " of " << plan.cells.size() << " runs have no result (" << counts
-              << "): rrrt bench --resume " << dir.string() << " runs them\n";
+    const bool queued = absent.count("pending") || absent.count("running");
+    std::cout << missing.size() << " of " << plan.cells.size() << " runs have no result (" << counts << "): "
+              << (queued ? "rrrt bench collect " + dir.string() + " --wait follows those still in Slurm"
+                         : "rrrt bench --resume " + dir.string() + " runs them")
+              << "\n";
   }
   std::cout << "wrote " << (dir / "results.csv").string() << ", results.json, summary.txt, ompl/*.log"
             << (fs::exists(dir / "times.png") ? ", times.png, success.png" : "") << "\n";
