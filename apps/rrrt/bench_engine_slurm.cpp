@@ -203,10 +203,15 @@ std::string submit_slurm(const std::string& exe, const fs::path& dir, const Benc
   argv.insert(argv.end(), opts.begin(), opts.end());
   argv.push_back(script.string());
   const CapturedOutcome r = run_captured(argv, kClientSeconds);
-  // --parsable prints "ID" or "ID;CLUSTER".
-  const std::string id = trimmed(r.output.substr(0, r.output.find(';')));
-  if (!r.ok() || id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
-    throw InputError("--engine slurm: sbatch failed: " + one_line(r.output));
+  // --parsable prints "ID" or "ID;CLUSTER" on a line of its own; warnings
+  // (stderr, in the same capture) may come before it.
+  std::string id;
+  std::istringstream lines(r.output);
+  for (std::string line; std::getline(lines, line);) {
+    line = trimmed(line.substr(0, line.find(';')));
+    if (!line.empty() && line.find_first_not_of("0123456789") == std::string::npos) id = line;
+  }
+  if (!r.ok() || id.empty()) throw InputError("--engine slurm: sbatch failed: " + one_line(r.output));
   auto jobs = slurm_jobs(dir);
   jobs.push_back({id, cells});
   nlohmann::json j = nlohmann::json::array();
