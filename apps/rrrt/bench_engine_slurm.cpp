@@ -156,10 +156,14 @@ void check_slurm(const BenchPlan& plan, const std::vector<std::size_t>& cells, c
   const std::string sbatch = client("sbatch");
   client("squeue");
   const std::string scontrol = client("scontrol");
-  const CapturedOutcome ping = run_captured({scontrol, "ping"}, kClientSeconds);
+  // A live controller answers in milliseconds; without a readable
+  // slurm.conf scontrol retries for a minute before it gives up.
+  constexpr double kPingSeconds = 20;
+  const CapturedOutcome ping = run_captured({scontrol, "ping"}, kPingSeconds);
   if (!ping.ok())
-    throw InputError("--engine slurm: the Slurm controller does not answer (scontrol ping: " + one_line(ping.output) +
-                     "); nothing submitted");
+    throw InputError("--engine slurm: the Slurm controller does not answer (scontrol ping" +
+                     (ping.outcome.timed_out ? ", stopped after " + std::to_string(static_cast<int>(kPingSeconds)) + " s" : "") + ": " +
+                     one_line(ping.output) + "); nothing submitted");
   std::vector<std::string> argv = {sbatch, "--test-only"};
   const auto opts = sbatch_options(fs::temp_directory_path(), plan, cells, options);
   argv.insert(argv.end(), opts.begin(), opts.end());
