@@ -14,7 +14,8 @@ struct BenchRun {
   std::string problem;   ///< problem name (the .cfg's stem)
   std::string planner;   ///< e.g. "rrrt", "rrt", "ompl:RRTConnect"
   std::uint64_t seed = 0;
-  std::string status;    ///< the planner's status string, or "crashed" / "killed"
+  std::string status;    ///< the planner's status string, or "crashed" / "killed"; without a
+                         ///< result, Slurm's state ("cancelled", ...) or "missing" (bench_collect.h)
   bool solved = false;   ///< exact solution, every segment certified
   double time = 0;       ///< planning time (s) as reported by the planner
   double wall_time = 0;  ///< child process wall time (s), loading included
@@ -26,6 +27,7 @@ struct BenchRun {
   long long max_rss_kb = 0;     ///< peak memory of the run (child process)
   int exit_code = 0;
   std::string note;             ///< error text or crash description
+  std::string host;             ///< the machine the run ran on (a cluster node under Slurm)
 };
 
 /// What a whole benchmark was run with (written as the header of every output).
@@ -35,6 +37,7 @@ struct BenchSetup {
   int runs = 0;
   std::uint64_t first_seed = 0;
   int jobs = 1;
+  std::string engine = "local";  ///< "local", or "slurm" with its job ids
   std::string backend;
   std::vector<std::string> problems;
   std::vector<std::string> planners;
