@@ -14,6 +14,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rrrt::geometry {
@@ -99,7 +100,20 @@ struct DistanceResult {
 /// former at each of its corners, stays clear over the window. Surfaces
 /// only: containment is not tested (the certifier decides it once per
 /// motion, since it cannot change while the surfaces stay apart).
+/// Where a backend may keep its traversal between the clearance queries of
+/// one motion (nearby poses, similar motions): it starts the next query
+/// there instead of at the tree roots, skipping their upper levels. Owned by
+/// the caller, one per thread and motion; the contents are the backend's.
+struct ClearanceFront {
+  std::vector<std::pair<std::int32_t, std::int32_t>> pairs;  ///< a cut of the backend's two trees
+  const void* owner = nullptr;                               ///< the trees it belongs to
+};
+
 struct ClearanceRequest {
+  /// Optional (null: start at the roots). Read and, after a clear answer,
+  /// rewritten by the query. Every answer is sound either way; where the
+  /// walk starts can change which pair is met first and the reach.
+  ClearanceFront* front = nullptr;
   double translation = 0;  ///< scene units, >= 0, in every direction (rounding allowances)
   Eigen::Vector3d sweep = Eigen::Vector3d::Zero();  ///< world frame: the translation runs within +-sweep
   double angular = 0;      ///< scene units per unit of distance from the axis, >= 0

@@ -93,6 +93,7 @@ Certification MotionCertifier::certify(const geometry::Pose& a, const geometry::
   if (!(length > 0)) return finish(CertificationOutcome::Certified, 1, "");
   double s = 0;     // [0, s] is certified
   double width = 1; // parameter width of the next window
+  geometry::ClearanceFront front;  // consecutive windows start where the last clear one stopped
   for (;;) {
     if (out.steps >= settings_.max_steps)
       return finish(CertificationOutcome::NotCertified, s,
@@ -105,6 +106,7 @@ Certification MotionCertifier::certify(const geometry::Pose& a, const geometry::
     const double m = 0.5 * (s + end);
     const double h = std::max(m - s, end - m);
     geometry::ClearanceRequest request;
+    request.front = &front;
     request.translation = abs_margin_;
     request.sweep = h * (b.translation - a.translation) * (1 + kRequirementRel);
     request.angular = h * rates.angular * (1 + kRequirementRel);

@@ -145,9 +145,14 @@ struct ClearanceTraits {
     // Beyond twice the motion the exact value matters little (the reach).
     return obb_motion_reach(prox.obstacle_tree.node(o).box, boxes.box(r), margin, need_node(r), request.sweep, 2);
   }
-  bool visit(std::int32_t, std::int32_t, double ratio) {
-    if (!(ratio > 1)) return true;
+  std::vector<std::pair<std::int32_t, std::int32_t>>* cut = nullptr;  // where the walk stops, when kept
+  bool visit(std::int32_t r, std::int32_t o, double ratio) {
+    if (!(ratio > 1)) {
+      if (cut != nullptr && prox.robot_tree.node(r).leaf() && prox.obstacle_tree.node(o).leaf()) cut->emplace_back(r, o);
+      return true;
+    }
     reach = std::min(reach, ratio);
+    if (cut != nullptr) cut->emplace_back(r, o);
     return false;
   }
   bool leaf(std::int32_t rp, std::int32_t op) {
@@ -264,7 +269,18 @@ void exact_clearance(const ExactScene& scene, const ProximityScene& prox, PosedR
   result = ClearanceResult{};
   PosedProximityBoxes boxes(prox.robot_tree, robot.map());
   ClearanceTraits traits{scene, prox, robot, boxes, margin, request};
-  two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits);
+  // The walk starts from the cut where the last clear query of this motion
+  // stopped, and records its own; a walk that fails part way leaves the old
+  // cut (its record is not a complete cut).
+  ClearanceFront* front = request.front;
+  const bool reuse = front != nullptr && front->owner == &prox;
+  std::vector<std::pair<std::int32_t, std::int32_t>> cut;
+  if (front != nullptr) traits.cut = &cut;
+  two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits, reuse ? &front->pairs : nullptr);
+  if (front != nullptr && !traits.failed) {
+    front->pairs.swap(cut);
+    front->owner = &prox;
+  }
   if (traits.failed) {
     result.in_collision = traits.collided;
     result.pair = pair_of(scene, traits.failed_r, traits.failed_o);

@@ -81,8 +81,12 @@ struct IsOrdered<T, std::void_t<decltype(T::kOrdered)>> : std::integral_constant
 /// Depth-first simultaneous descent of `robot` and `obstacles`. At each
 /// overlapping pair the larger node (by circumscribed radius) is split, as
 /// FCL and RAPID do; leaf pairs go to traits.leaf for every primitive pair.
+/// `start` (optional): a cut of the two trees to begin from instead of the
+/// roots (every primitive pair under exactly one of its pairs), such as the
+/// pairs where an earlier walk stopped.
 template <class Traits>
-void two_tree_walk(const ObbTree& robot, const ObbTree& obstacles, Traits& traits) {
+void two_tree_walk(const ObbTree& robot, const ObbTree& obstacles, Traits& traits,
+                   const std::vector<std::pair<std::int32_t, std::int32_t>>* start = nullptr) {
   if (robot.empty() || obstacles.empty()) return;
   constexpr bool kOrdered = detail::IsOrdered<Traits>::value;
   struct Pair {
@@ -90,9 +94,16 @@ void two_tree_walk(const ObbTree& robot, const ObbTree& obstacles, Traits& trait
     double priority;
   };
   detail::SmallStack<Pair> stack;
-  Pair root{0, 0, 0.0};
-  if constexpr (kOrdered) root.priority = traits.priority(0, 0);
-  stack.push(root);
+  auto seed = [&](std::int32_t r, std::int32_t o) {
+    Pair p{r, o, 0.0};
+    if constexpr (kOrdered) p.priority = traits.priority(r, o);
+    stack.push(p);
+  };
+  if (start != nullptr && !start->empty()) {
+    for (auto it = start->rbegin(); it != start->rend(); ++it) seed(it->first, it->second);
+  } else {
+    seed(0, 0);
+  }
   while (!stack.empty()) {
     const Pair p = stack.pop();
     if constexpr (kOrdered) {
