@@ -10,6 +10,8 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace rrrt::datasets {
 namespace fs = std::filesystem;
@@ -28,8 +30,16 @@ struct RawValue {
   int line = 0;
 };
 using RawSections = std::map<std::string, std::map<std::string, RawValue>>;
+using RawEntries = std::vector<std::pair<std::string, RawValue>>;
 
-RawSections parse_ini(const std::string& path) {
+// OMPL.app's [planner] section is a list, not a map: "rrtconnect=" adds a
+// planner instance each time it appears, and "rrtconnect.range=100" sets an
+// option of the latest one (OMPL.app's BenchmarkOptions). Its keys may
+// repeat; every other section's may not (OMPL.app's declared [problem] and
+// [benchmark] keys are single-valued there too).
+constexpr const char* kListSection = "planner";
+
+RawSections parse_ini(const std::string& path, RawEntries* list_entries) {
   std::ifstream in(path);
   if (!in) throw InputError("cannot open problem file", path);
   RawSections sections;
@@ -52,6 +62,11 @@ RawSections parse_ini(const std::string& path) {
     const std::string key = trim(t.substr(0, eq));
     if (key.empty()) throw InputError("empty key in '" + t + "'", path, number);
     auto& slot = sections[section][key];
+    if (section == kListSection) {
+      slot = RawValue{trim(t.substr(eq + 1)), number};  // the map keeps the last value
+      list_entries->emplace_back(key, slot);
+      continue;
+    }
     if (slot.line != 0)
       throw InputError("key '" + key + "' given twice in [" + section + "] (first on line " + std::to_string(slot.line) + ")", path, number);
     slot = RawValue{trim(t.substr(eq + 1)), number};
@@ -134,7 +149,8 @@ class Reader {
 
 Problem read_problem(const std::string& path) {
   if (!fs::is_regular_file(path)) throw InputError("problem file does not exist", path);
-  const RawSections raw = parse_ini(path);
+  RawEntries planner_entries;
+  const RawSections raw = parse_ini(path, &planner_entries);
   if (!raw.count("problem")) throw InputError("missing section [problem]", path);
   const Reader r(path, raw);
 
@@ -167,6 +183,7 @@ Problem read_problem(const std::string& path) {
   }
   for (const auto& [section, keys] : raw)
     for (const auto& [key, value] : keys) p.sections[section][key] = value.text;
+  for (const auto& [key, value] : planner_entries) p.planner_entries.emplace_back(key, value.text);
   return p;
 }
 
@@ -192,6 +209,10 @@ void write_problem(const Problem& problem, const std::string& path) {
   for (const auto& [section, keys] : problem.sections) {
     if (section == "problem") continue;
     out << "\n[" << section << "]\n";
+    if (section == kListSection && !problem.planner_entries.empty()) {
+      for (const auto& [key, value] : problem.planner_entries) out << key << " = " << value << "\n";
+      continue;
+    }
     for (const auto& [key, value] : keys) out << key << " = " << value << "\n";
   }
   write_file_atomically(path, out.str(), "problem file");

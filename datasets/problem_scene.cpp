@@ -10,9 +10,7 @@ geometry::Scene load_scene(const Problem& problem, SceneLoadInfo* info_out) {
   scene.robot = geometry::read_mesh(problem.robot_mesh, &info.robot);
   scene.obstacles.push_back(geometry::read_mesh(problem.world_mesh, &info.world));
   if (problem.robot_origin == "mean") {
-    if (!info.robot.vertex_mean.allFinite() || info.robot.vertex_mean_count == 0)
-      throw InputError("robot mesh has no finite vertex mean (robot_origin = mean)", problem.robot_mesh);
-    info.robot_origin = info.robot.vertex_mean;
+    info.robot_origin = geometry::ompl_app_robot_origin(problem.robot_mesh, info.robot);
   } else if (problem.robot_origin != "mesh") {
     throw InputError("robot_origin '" + problem.robot_origin + "' (expected mean or mesh)", problem.file);
   }

@@ -21,13 +21,16 @@ struct SceneLoadInfo {
 /// conventions, so that the problem's start/goal poses and OMPL.app's .path
 /// files place the robot as OMPL.app does:
 /// - robot_origin = mean (the default): the robot mesh is shifted by minus
-///   MeshReadInfo::vertex_mean, which for COLLADA is OMPL.app's robot center
-///   to the bit (the mean of every vertex of every mesh after assimp's
-///   JoinIdenticalVertices, including line and point meshes; summed in float
-///   as OMPL.app does), and for other formats the double mean of the vertex
-///   list. The subtraction itself is done in double (OMPL.app does it in
-///   float), so our body-frame robot is the exact shift of the coordinates as
-///   read. robot_origin = mesh: the robot keeps its coordinates.
+///   OMPL.app's robot center, one rule for every format
+///   (geometry::ompl_app_robot_origin): the mean of every vertex of every
+///   mesh assimp gives with OMPL.app's flags (after GenNormals and
+///   JoinIdenticalVertices, so a vertex shared by faces of different normals
+///   counts once per normal; line and point meshes included), summed in
+///   float as OMPL.app does, to the bit. For OBJ/OFF/STL/PLY this is not the
+///   mean of the file's vertex list (the generated flange's differ by 0.31).
+///   The subtraction itself is done in double (OMPL.app does it in float),
+///   so our body-frame robot is the exact shift of the coordinates as read.
+///   robot_origin = mesh: the robot keeps its coordinates.
 /// - the world mesh stays as read (world frame): Scene::obstacles holds one
 ///   obstacle, the whole world mesh, as OMPL.app merges its environment into
 ///   one model.

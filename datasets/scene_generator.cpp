@@ -74,9 +74,35 @@ SceneParams SceneGenerator::resolve(const SceneParams& given) const {
   return out;
 }
 
+namespace {
+
+// OMPL.app re-centres every robot on its own vertex mean as assimp imports it
+// (geometry::ompl_app_robot_origin), and so does rrrt (robot_origin = mean).
+// A generated robot is therefore moved to be centred there already, every
+// pose moved with it (t += R c keeps each world placement), so that the
+// re-centring of the written file is a float-rounding shift and the two
+// programs put the robot in the same place. The position bounds grow by |c|
+// a side: every old origin position is still inside.
+void centre_on_ompl_app_origin(GeneratedScene& s) {
+  const Eigen::Vector3d c = geometry::ompl_app_robot_origin(s.robot, geometry::MeshFormat::Obj);
+  for (auto& v : s.robot.vertices) v -= c;
+  const auto move = [&c](geometry::Pose& p) { p.translation += p.rotation * c; };
+  move(s.start);
+  move(s.goal);
+  for (auto& p : s.witness) move(p);
+  for (auto& passage : s.passages) move(passage.pose);
+  for (auto& blocked : s.blocked_poses) move(blocked.second);
+  s.bounds.min.array() -= c.norm();
+  s.bounds.max.array() += c.norm();
+}
+
+}  // namespace
+
 GeneratedScene SceneGenerator::generate(const SceneParams& given) const {
   GeneratedScene scene = build(resolve(given));
   scene.name = name;
+  if (scene.robot.name.empty()) scene.robot.name = name + "_robot";
+  centre_on_ompl_app_origin(scene);
   return scene;
 }
 
@@ -102,9 +128,9 @@ Problem scene_problem(const GeneratedScene& scene) {
   p.start = scene.start;
   p.goal = scene.goal;
   p.bounds = scene.bounds;
-  p.robot_origin = "mesh";
+  p.robot_origin = "mean";
   auto& rrrt = p.sections["rrrt"];
-  rrrt["robot_origin"] = "mesh";
+  rrrt["robot_origin"] = "mean";
   rrrt["generator"] = scene.name;
   for (const auto& [key, value] : scene.parameters) rrrt[key] = number_text(value);
   rrrt["witness"] = scene.name + "-witness.path";

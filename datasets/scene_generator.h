@@ -61,7 +61,11 @@ struct NarrowPassage {
 struct GeneratedScene {
   std::string name;
   SceneParams parameters;                         ///< the values used (defaults filled in)
-  geometry::TriangleMesh robot;                   ///< body frame = mesh frame (robot_origin = mesh)
+  /// Body frame = mesh frame, centred on OMPL.app's robot origin (the
+  /// assimp vertex mean of the mesh as written, see generate()), so loading
+  /// the written files with robot_origin = mean (rrrt, OMPL.app) shifts it
+  /// by float rounding only.
+  geometry::TriangleMesh robot;
   std::vector<geometry::TriangleMesh> obstacles;  ///< world frame, one per obstacle object of the paper
   geometry::Pose start;
   geometry::Pose goal;
@@ -92,7 +96,10 @@ struct SceneGenerator {
   /// outside [min, max] (or not finite) throws InputError naming the scene,
   /// the parameter, the value and the valid range.
   SceneParams resolve(const SceneParams& given) const;
-  /// resolve() then build().
+  /// resolve(), build(), then the robot is centred on its OMPL.app origin
+  /// (the mean of the vertices assimp imports from it written as OBJ) with
+  /// every pose moved to keep the world placement, and the bounds widened by
+  /// that shift's length.
   GeneratedScene generate(const SceneParams& given = {}) const;
 };
 
@@ -112,8 +119,8 @@ struct SceneFiles {
 
 /// The Problem written into NAME.cfg (mesh paths relative to the .cfg).
 ///
-/// [rrrt] gets robot_origin = mesh (the robot's body frame is its mesh
-/// frame), generator = NAME, one key per parameter, witness = the path file,
+/// [rrrt] gets robot_origin = mean (OMPL.app's rule, which OMPL.app applies
+/// whatever the file says; the robot is written centred on it), generator = NAME, one key per parameter, witness = the path file,
 /// and narrow_clearance = the smallest passage clearance.
 Problem scene_problem(const GeneratedScene& scene);
 

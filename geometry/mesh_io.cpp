@@ -152,8 +152,17 @@ TriangleMesh read_mesh(const std::string& path, MeshReadInfo* info_out) {
   return mesh;
 }
 
-void write_mesh(const TriangleMesh& mesh, const std::string& path) {
-  const MeshFormat format = mesh_format_of(path);
+Eigen::Vector3d ompl_app_robot_origin(const std::string& path, const MeshReadInfo& info) {
+  if (info.format == MeshFormat::Collada) return info.vertex_mean;  // read_collada computed it
+  return assimp::ompl_app_center(path).center;
+}
+
+Eigen::Vector3d ompl_app_robot_origin(const TriangleMesh& mesh, MeshFormat format) {
+  const std::string extension = format == MeshFormat::Off ? "off" : "obj";
+  return assimp::ompl_app_center_of_text(mesh_text(mesh, format, mesh.name), extension, mesh.name).center;
+}
+
+std::string mesh_text(const TriangleMesh& mesh, MeshFormat format, const std::string& path) {
   if (format != MeshFormat::Obj && format != MeshFormat::Off)
     throw InputError("write_mesh writes .obj and .off only (got " + to_string(format) + ")", path);
   const std::size_t nv = mesh.vertices.size();
@@ -178,8 +187,11 @@ void write_mesh(const TriangleMesh& mesh, const std::string& path) {
     for (const auto& p : mesh.vertices) out << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
     for (const auto& t : mesh.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
   }
+  return out.str();
+}
 
-  write_file_atomically(path, out.str(), "mesh file");
+void write_mesh(const TriangleMesh& mesh, const std::string& path) {
+  write_file_atomically(path, mesh_text(mesh, mesh_format_of(path), path), "mesh file");
 }
 
 }  // namespace rrrt::geometry

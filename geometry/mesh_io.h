@@ -90,6 +90,23 @@ struct MeshReadInfo {
 /// header that the file cannot hold. Never crashes on bad input.
 TriangleMesh read_mesh(const std::string& path, MeshReadInfo* info = nullptr);
 
+/// OMPL.app's robot origin for the mesh file `path` (read by read_mesh,
+/// which filled `info`): the mean of the vertices assimp gives with OMPL.app's
+/// import flags, summed in float as OMPL.app does, for every format (see
+/// assimp::ompl_app_center). For COLLADA that is MeshReadInfo::vertex_mean;
+/// for OBJ/OFF/STL/PLY the file is imported once more, through assimp, for
+/// this value only (the soup itself stays CGAL's double reading). It is not
+/// the mean of the file's vertex list: assimp keeps one vertex per distinct
+/// position and face normal. Throws InputError naming the file.
+Eigen::Vector3d ompl_app_robot_origin(const std::string& path, const MeshReadInfo& info);
+/// The same for `mesh` as write_mesh would write it in `format` (OBJ or OFF).
+Eigen::Vector3d ompl_app_robot_origin(const TriangleMesh& mesh, MeshFormat format);
+
+/// The text write_mesh writes for `mesh` in `format` (OBJ or OFF; InputError
+/// naming `path` for another format, an index out of range or a non-finite
+/// vertex).
+std::string mesh_text(const TriangleMesh& mesh, MeshFormat format, const std::string& path);
+
 /// Writes `mesh` to `path` as OBJ or OFF (by extension), with 17 significant
 /// digits so that reading it back gives the same doubles. Atomic: the data go
 /// to a temporary file beside `path` that is renamed into place, so readers

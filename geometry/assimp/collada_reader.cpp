@@ -198,7 +198,41 @@ void check_collada_text(const std::string& path) {
   }
 }
 
+OmplAppCenter center_of(const aiScene& scene) {
+  aiVector3D sum(0.0f, 0.0f, 0.0f);
+  OmplAppCenter out;
+  if (scene.mRootNode) ompl_center_sum(scene, *scene.mRootNode, aiMatrix4x4(), sum, out.vertices, 0);
+  if (out.vertices > 0) {
+    sum /= static_cast<float>(out.vertices);
+    out.center = Eigen::Vector3d(sum.x, sum.y, sum.z);
+  }
+  return out;
+}
+
+OmplAppCenter checked_center(const aiScene* scene, const Assimp::Importer& importer, const std::string& what) {
+  if (!scene) {
+    std::string why = importer.GetErrorString();
+    throw InputError("assimp cannot import it as OMPL.app does: " + (why.empty() ? std::string("unknown error") : why), what);
+  }
+  if (!scene->HasMeshes()) throw InputError("assimp finds no mesh in it (OMPL.app would refuse it)", what);
+  const OmplAppCenter c = center_of(*scene);
+  if (c.vertices == 0 || !c.center.allFinite())
+    throw InputError("OMPL.app's robot center (assimp's vertex mean) is not finite", what);
+  return c;
+}
+
 }  // namespace
+
+OmplAppCenter ompl_app_center(const std::string& path) {
+  Assimp::Importer importer;
+  return checked_center(importer.ReadFile(path, kImportFlags), importer, path);
+}
+
+OmplAppCenter ompl_app_center_of_text(const std::string& text, const std::string& extension, const std::string& what) {
+  Assimp::Importer importer;
+  return checked_center(importer.ReadFileFromMemory(text.data(), text.size(), kImportFlags, extension.c_str()),
+                        importer, what);
+}
 
 ColladaSoup read_collada(const std::string& path) {
   check_collada_text(path);
@@ -221,13 +255,10 @@ ColladaSoup read_collada(const std::string& path) {
                          " line/point primitives only)",
                      path);
 
-  aiVector3D sum(0.0f, 0.0f, 0.0f);
-  std::size_t count = 0;
-  ompl_center_sum(*scene, *scene->mRootNode, aiMatrix4x4(), sum, count, 0);
-  if (count > 0) {
-    sum /= static_cast<float>(count);
-    out.ompl_vertex_mean = Eigen::Vector3d(sum.x, sum.y, sum.z);
-    out.ompl_vertex_count = count;
+  const OmplAppCenter center = center_of(*scene);
+  if (center.vertices > 0) {
+    out.ompl_vertex_mean = center.center;
+    out.ompl_vertex_count = center.vertices;
     // Line and point meshes are not checked by the flattening; their
     // vertices still enter this mean.
     if (!out.ompl_vertex_mean.allFinite())

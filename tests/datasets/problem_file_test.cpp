@@ -148,3 +148,27 @@ TEST_F(ProblemFileTest, MeshPathsAreNormalizedAndFoldersNamed) {
   EXPECT_EQ(p.robot_mesh, (dir_ / "robot.obj").string());
   expect_error(replace(valid_body(), "robot = robot.obj", "robot = sub"), "'.*sub' is not a regular file");
 }
+
+// OMPL.app's [planner] section is a list of planner instances (its
+// benchmark/example_complex.cfg repeats "rrtconnect=" and
+// "rrtconnect.range="): repeats load there, in order, and are written back.
+TEST_F(ProblemFileTest, AcceptsRepeatedPlannerKeysInOrder) {
+  const std::string body = valid_body() +
+                           "[planner]\nrrtconnect.range=50\nrrtconnect=\nrrtconnect.range=100\n"
+                           "rrtconnect=\nrrtconnect.name=wide\nrrtconnect.range=200\nkpiece=\n";
+  const auto p = read_problem(write(body));
+  const std::vector<std::pair<std::string, std::string>> expected = {
+      {"rrtconnect.range", "50"}, {"rrtconnect", ""},           {"rrtconnect.range", "100"}, {"rrtconnect", ""},
+      {"rrtconnect.name", "wide"}, {"rrtconnect.range", "200"}, {"kpiece", ""}};
+  EXPECT_EQ(p.planner_entries, expected);
+  EXPECT_EQ(p.sections.at("planner").at("rrtconnect.range"), "200");  // the map keeps the last value
+
+  const auto copy = (dir_ / "copy.cfg").string();
+  rrrt::datasets::write_problem(p, copy);
+  EXPECT_EQ(read_problem(copy).planner_entries, expected);
+}
+
+TEST_F(ProblemFileTest, StillRefusesRepeatedKeysOutsidePlanner) {
+  expect_error(valid_body() + "[planner]\nrrt=\nrrt=\n[problem]\nstart.x = 2\n", "p.cfg:31: key 'start.x' given twice in \\[problem\\] \\(first on line 5\\)");
+  expect_error(valid_body() + "time_limit = 3\n", "key 'time_limit' given twice in \\[benchmark\\]");
+}
