@@ -83,7 +83,14 @@ struct PlannerResult {
   PlannerStatus status = PlannerStatus::Timeout;
   StopReason stop_reason = StopReason::None;  ///< what ended the last solve()
   std::vector<geometry::Pose> path;          ///< start ... goal (empty when none)
-  bool path_certified = false;               ///< every segment certified (true only with ExactSolution)
+  /// Every segment certified. Implies ExactSolution, except for the
+  /// baseline planners (omplapp:NAME), whose ExactSolution is OMPL's own
+  /// answer and whose path may not certify (see path_check).
+  bool path_certified = false;
+  /// Baseline planners (and ompl:NAME): the certification's verdict on the
+  /// returned path, "certified", "collides at segment k, s = ..." or "not
+  /// certified: ..."; empty without a path.
+  std::string path_check;
   std::vector<TreeVertex> tree;
   PlannerStatistics stats;
   std::uint64_t seed = 0;

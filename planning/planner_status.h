@@ -10,7 +10,7 @@ enum class PlannerStatus {
   Timeout,             ///< termination condition reached, no solution
   ApproximateSolution, ///< a path to the node nearest the goal (not reaching it)
   SolvedNotCertified,  ///< reaches the goal, passes the discrete check, certification failed
-  ExactSolution,       ///< reaches the goal, every segment certified free
+  ExactSolution,       ///< reaches the goal, every segment certified free (baseline omplapp:NAME: OMPL's exact solution, see PlannerResult::path_check)
   MemoryLimit,         ///< stopped by the tree-size or memory limit
 };
 

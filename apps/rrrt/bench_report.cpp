@@ -32,12 +32,13 @@ void write_csv(const BenchSetup& setup, const std::vector<BenchRun>& runs, std::
       << ", jobs " << setup.jobs << ", host " << setup.host << ", cpu " << setup.cpu << ", revision "
       << setup.revision << ", date " << setup.date << "\n";
   out << "problem,planner,seed,status,solved,time,wall_time,nodes,collision_queries,contact_queries,"
-         "retraction_share,path_length,max_rss_kb,exit_code,note\n";
+         "retraction_share,path_length,max_rss_kb,exit_code,note,certified,path_check\n";
   for (const auto& r : runs)
     out << csv_field(r.problem) << ',' << csv_field(r.planner) << ',' << r.seed << ',' << csv_field(r.status) << ','
         << (r.solved ? 1 : 0) << ',' << r.time << ',' << r.wall_time << ',' << r.nodes << ',' << r.collision_queries
         << ',' << r.contact_queries << ',' << r.retraction_share << ',' << r.path_length << ',' << r.max_rss_kb << ','
-        << r.exit_code << ',' << csv_field(r.note) << "\n";
+        << r.exit_code << ',' << csv_field(r.note) << ',' << (r.certified ? 1 : 0) << ',' << csv_field(r.path_check)
+        << "\n";
 }
 
 void write_json(const BenchSetup& setup, const std::vector<BenchRun>& runs, std::ostream& out) {
@@ -63,7 +64,10 @@ void write_json(const BenchSetup& setup, const std::vector<BenchRun>& runs, std:
                          {"path_length", r.path_length},
                          {"max_rss_kb", r.max_rss_kb},
                          {"exit_code", r.exit_code},
-                         {"note", r.note}});
+                         {"note", r.note},
+                         {"baseline", r.baseline},
+                         {"certified", r.certified},
+                         {"path_check", r.path_check}});
   out << j.dump(2) << "\n";
 }
 
@@ -105,7 +109,7 @@ void write_ompl_log(const BenchSetup& setup, const std::string& problem, const s
       if (r.planner == planner) mine.push_back(&r);
     out << mine.size() << " runs\n";
     for (const BenchRun* r : mine)
-      out << r->time << "; " << (r->solved ? 1 : 0) << "; " << (r->solved ? 1 : 0) << "; " << r->nodes << "; "
+      out << r->time << "; " << (r->solved ? 1 : 0) << "; " << (r->solved && r->certified ? 1 : 0) << "; " << r->nodes << "; "
           << r->collision_queries << "; " << r->contact_queries << "; " << r->retraction_share << "; "
           << (r->solved ? r->path_length : 0.0) << "; " << r->seed << "; \n";
     out << ".\n";
@@ -129,6 +133,8 @@ std::vector<BenchSummaryRow> summarize(const std::vector<BenchRun>& runs, double
     for (const BenchRun* r : groups[key]) {
       ++row.runs;
       row.solved += r->solved ? 1 : 0;
+      row.baseline = row.baseline || r->baseline;
+      row.collided += r->baseline && r->solved && r->path_check.rfind("collides", 0) == 0 ? 1 : 0;
       times.push_back(r->solved ? r->time : std::max(r->time, time_limit));
       nodes.push_back(static_cast<double>(r->nodes));
     }
@@ -144,16 +150,18 @@ std::vector<BenchSummaryRow> summarize(const std::vector<BenchRun>& runs, double
 void print_summary(const std::vector<BenchSummaryRow>& rows, std::ostream& out) {
   out << std::left << std::setw(16) << "problem" << std::setw(20) << "planner" << std::right << std::setw(9)
       << "solved" << std::setw(12) << "median s" << std::setw(10) << "min s" << std::setw(10) << "max s"
-      << std::setw(13) << "median nodes" << "\n";
+      << std::setw(13) << "median nodes" << std::setw(9) << "collide" << "\n";
   for (const auto& r : rows) {
     std::ostringstream solved;
     solved << r.solved << "/" << r.runs;
     out << std::left << std::setw(16) << r.problem << std::setw(20) << r.planner << std::right << std::setw(9)
         << solved.str() << std::fixed << std::setprecision(2) << std::setw(12) << r.median_time << std::setw(10)
         << r.min_time << std::setw(10) << r.max_time << std::setprecision(0) << std::setw(13) << r.median_nodes
-        << std::defaultfloat << std::setprecision(6) << "\n";
+        << std::defaultfloat << std::setprecision(6) << std::setw(9)
+        << (r.baseline ? std::to_string(r.collided) + "/" + std::to_string(r.solved) : std::string("-")) << "\n";
   }
-  out << "(time of unsolved runs counted at the time limit)\n";
+  out << "(time of unsolved runs counted at the time limit; collide: omplapp:NAME baseline runs solved as OMPL\n"
+         " says whose path collides when certified after the clock, of those solved)\n";
 }
 
 }  // namespace rrrt::app

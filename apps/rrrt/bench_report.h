@@ -15,7 +15,10 @@ struct BenchRun {
   std::string planner;   ///< e.g. "rrrt", "rrt", "ompl:RRTConnect"
   std::uint64_t seed = 0;
   std::string status;    ///< the planner's status string, or "crashed" / "killed"
-  bool solved = false;   ///< exact solution, every segment certified
+  bool solved = false;   ///< exact solution, every segment certified (baseline: OMPL's exact solution)
+  bool baseline = false;  ///< an omplapp:NAME run: solved as OMPL says, certified after the clock
+  bool certified = false; ///< the returned path certified
+  std::string path_check; ///< the certification's verdict ("certified", "collides at segment k, s = ...", ...)
   double time = 0;       ///< planning time (s) as reported by the planner
   double wall_time = 0;  ///< child process wall time (s), loading included
   long long nodes = 0;
@@ -63,6 +66,8 @@ struct BenchSummaryRow {
   double min_time = 0;
   double max_time = 0;
   double median_nodes = 0;
+  bool baseline = false;
+  int collided = 0;  ///< baseline: solved runs whose path collides when certified
 };
 std::vector<BenchSummaryRow> summarize(const std::vector<BenchRun>& runs, double time_limit);
 void print_summary(const std::vector<BenchSummaryRow>& rows, std::ostream& out);

@@ -4,6 +4,7 @@
 
 #include <ompl/base/samplers/BridgeTestValidStateSampler.h>
 #include <ompl/base/samplers/GaussianValidStateSampler.h>
+#include <ompl/base/samplers/MaximizeClearanceValidStateSampler.h>
 #include <ompl/base/samplers/ObstacleBasedValidStateSampler.h>
 #include <ompl/base/samplers/UniformValidStateSampler.h>
 #include <ompl/geometric/planners/est/EST.h>
@@ -116,7 +117,9 @@ ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationP
   return it->second(si);
 }
 
-std::vector<std::string> sampler_names() { return {"uniform", "obstacle_based", "gaussian", "bridge_test"}; }
+std::vector<std::string> sampler_names() {
+  return {"uniform", "obstacle_based", "gaussian", "bridge_test", "max_clearance"};
+}
 
 void set_valid_state_sampler(const ob::SpaceInformationPtr& si, const std::string& name) {
   if (name == "uniform") {
@@ -131,6 +134,9 @@ void set_valid_state_sampler(const ob::SpaceInformationPtr& si, const std::strin
   } else if (name == "bridge_test") {
     si->setValidStateSamplerAllocator(
         [](const ob::SpaceInformation* s) { return std::make_shared<ob::BridgeTestValidStateSampler>(s); });
+  } else if (name == "max_clearance") {
+    si->setValidStateSamplerAllocator(
+        [](const ob::SpaceInformation* s) { return std::make_shared<ob::MaximizeClearanceValidStateSampler>(s); });
   } else {
     throw InputError("unknown valid state sampler '" + name + "' (expected one of: " + joined(sampler_names()) + ")");
   }

@@ -49,7 +49,8 @@ std::vector<std::string> planner_names();
 ompl::base::PlannerPtr make_planner(const std::string& name, const ompl::base::SpaceInformationPtr& si);
 
 /// OMPL's valid state samplers by name: "uniform" (OMPL's default),
-/// "obstacle_based", "gaussian", "bridge_test"; throws InputError otherwise.
+/// "obstacle_based", "gaussian", "bridge_test", "max_clearance" (the last
+/// as in OMPL.app's sampler= option); throws InputError otherwise.
 void set_valid_state_sampler(const ompl::base::SpaceInformationPtr& si, const std::string& name);
 std::vector<std::string> sampler_names();
 

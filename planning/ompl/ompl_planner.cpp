@@ -1,8 +1,8 @@
 #include "planning/ompl/ompl_planner.h"
 
-#include "planning/local_planner.h"
-#include "planning/metered_backend.h"
+#include "geometry/input_error.h"
 #include "planning/ompl/ompl_bridge.h"
+#include "planning/path_certification.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -25,6 +25,17 @@ struct OmplPlanner::Impl {
 };
 
 bool is_ompl_planner_name(const std::string& name) { return name.rfind("ompl:", 0) == 0; }
+bool is_omplapp_planner_name(const std::string& name) { return name.rfind("omplapp:", 0) == 0; }
+
+std::unique_ptr<OmplPlanner> OmplPlanner::baseline(const OmplAppPlannerSetup& setup,
+                                                   std::shared_ptr<const planning::PlanningContext> context,
+                                                   planning::PlanningQuery query, std::uint64_t seed) {
+  auto planner = std::make_unique<OmplPlanner>(setup.ompl_name, std::move(context), query, seed);
+  planner->baseline_ = true;
+  planner->setup_ = setup;
+  planner->result_.planner = planner->name();
+  return planner;
+}
 
 OmplPlanner::OmplPlanner(std::string ompl_name, std::shared_ptr<const planning::PlanningContext> context,
                          planning::PlanningQuery query, std::uint64_t seed)
@@ -52,13 +63,48 @@ void OmplPlanner::setup() {
   impl_ = std::make_unique<Impl>();
   impl_->si = make_space_information(context_->space->bounds(), *context_->backend,
                                      parameters_.real("motion_resolution"));
-  set_valid_state_sampler(impl_->si, parameters_.choice("valid_state_sampler"));
+  if (baseline_) {
+    // OMPL.app's CFGBenchmark::preSwitchEvent: "sampler" picks the valid
+    // state sampler, every other context key goes to the SpaceInformation's
+    // parameters (unknown ones ignored).
+    std::map<std::string, std::string> si_params = setup_.context;
+    const auto sampler = si_params.find("sampler");
+    if (sampler != si_params.end()) {
+      try {
+        set_valid_state_sampler(impl_->si, sampler->second);
+      } catch (const InputError& e) {
+        throw InputError(std::string(e.what()) + ", from sampler= in " + setup_.origin);
+      }
+      si_params.erase(sampler);
+    }
+    if (!si_params.empty()) {
+      impl_->si->params().setParams(si_params, true);
+      impl_->si->setup();  // the motion validator's resolution may have changed
+    }
+  } else {
+    set_valid_state_sampler(impl_->si, parameters_.choice("valid_state_sampler"));
+  }
   impl_->pdef = std::make_shared<ob::ProblemDefinition>(impl_->si);
   ob::ScopedState<> start(impl_->si->getStateSpace()), goal(impl_->si->getStateSpace());
   to_state(query_.start, start.get());
   to_state(query_.goal, goal.get());
   impl_->pdef->setStartAndGoalStates(start, goal);
   impl_->planner = make_planner(ompl_name_, impl_->si);
+  if (baseline_) {
+    // OMPL.app's CFGBenchmark::allocPlanner: the instance's name, then its
+    // options through the planner's declared parameters.
+    if (!setup_.name.empty()) impl_->planner->setName(setup_.name);
+    for (const auto& [key, value] : setup_.planner_params)
+      if (!impl_->planner->params().hasParam(key) || !impl_->planner->params().setParam(key, value)) {
+        std::vector<std::string> known;
+        impl_->planner->params().getParamNames(known);
+        std::string list;
+        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+        throw InputError("option '" + omplapp_key(ompl_name_) + "." + key + "=" + value + "' (" + setup_.origin +
+                         ") is not a valid value of a parameter of OMPL's " + ompl_name_ + " (its parameters: " +
+                         list + ")");
+      }
+  }
   impl_->planner->setProblemDefinition(impl_->pdef);
   impl_->planner->setup();
   result_ = planning::PlannerResult{};
@@ -121,36 +167,41 @@ planning::PlannerStatus OmplPlanner::solve(const planning::Termination& terminat
   const auto* path = impl_->pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
   for (std::size_t i = 0; i < path->getStateCount(); ++i) result_.path.push_back(to_pose(path->getState(static_cast<unsigned>(i))));
 
-  // Certify every segment with the exact backend (conservative advancement).
-  planning::PlannerStatistics cert_stats;
-  planning::MeteredBackend checker(backend, cert_stats), certifier(context_->certifying_backend(), cert_stats);
-  planning::LocalPlannerSettings local;
-  local.resolution = parameters_.real("motion_resolution") * space.max_extent();
-  local.contact_tolerance = 0.01 * local.resolution;
-  const double r = space.metric().radius() > 0 ? space.metric().radius() : space.max_extent();
-  local.certify_min_clearance = 1e-7 * r;
-  planning::LocalPlanner lp(space, checker, certifier, local, cert_stats);
-  const auto c0 = std::chrono::steady_clock::now();
-  bool all = true;
-  stats.path_length = 0;
-  for (std::size_t i = 1; i < result_.path.size(); ++i) {
-    stats.path_length += space.distance(result_.path[i - 1], result_.path[i]);
-    const auto c = lp.certify(result_.path[i - 1], result_.path[i], &termination);
-    if (c.outcome == planning::CertificationOutcome::Certified) {
-      ++stats.certified_segments;
-    } else {
-      all = false;
-      ++(c.outcome == planning::CertificationOutcome::Collision ? stats.refuted_segments : stats.uncertified_segments);
-      result_.message = "segment " + std::to_string(i) + " not certified: " + c.reason;
-    }
+  if (baseline_) {
+    // OMPL's answer stands; the certification runs after the clock stopped.
+    result_.status = PlannerStatus::ExactSolution;
+    result_.stop_reason = planning::StopReason::Solution;
+    certify_result(nullptr);
+    result_.message = "OMPL: exact solution; path " + result_.path_check;
+    return result_.status;
   }
+  certify_result(&termination);
+  result_.status = result_.path_certified ? PlannerStatus::ExactSolution : PlannerStatus::SolvedNotCertified;
+  result_.stop_reason = planning::StopReason::Solution;
+  if (result_.path_certified) result_.message = "path found by OMPL and certified";
+  return result_.status;
+}
+
+// Every segment certified by conservative advancement with the exact
+// backend (planning::certify_path); its queries are counted apart, so the
+// search's collision count stays the search's.
+void OmplPlanner::certify_result(const planning::Termination* stop) {
+  const auto& space = *context_->space;
+  planning::PlannerStatistics cert_stats;
+  const auto c0 = std::chrono::steady_clock::now();
+  const planning::PathCertification c =
+      planning::certify_path(space, context_->certifying_backend(), result_.path, stop, cert_stats);
+  planning::PlannerStatistics& stats = result_.stats;
   stats.certification_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
   stats.distance_count += cert_stats.distance_count;
-  result_.path_certified = all;
-  result_.status = all ? PlannerStatus::ExactSolution : PlannerStatus::SolvedNotCertified;
-  result_.stop_reason = planning::StopReason::Solution;
-  if (all) result_.message = "path found by OMPL and certified";
-  return result_.status;
+  stats.certified_segments += cert_stats.certified_segments;
+  stats.refuted_segments += cert_stats.refuted_segments;
+  stats.uncertified_segments += cert_stats.uncertified_segments;
+  stats.path_length = 0;
+  for (std::size_t i = 1; i < result_.path.size(); ++i) stats.path_length += space.distance(result_.path[i - 1], result_.path[i]);
+  result_.path_certified = c.certified;
+  result_.path_check = c.verdict();
+  if (!c.certified) result_.message = c.verdict();
 }
 
 }  // namespace rrrt::ompl_bridge

@@ -1,5 +1,6 @@
 #pragma once
 // OMPL's geometric planners as rrrt Planners (`--planner ompl:RRTConnect`).
+#include "planning/ompl/omplapp_setup.h"
 #include "planning/planner.h"
 #include "planning/planning_context.h"
 
@@ -22,13 +23,30 @@ namespace rrrt::ompl_bridge {
 /// `rrrt bench` run them). The tree is OMPL's PlannerData (first incoming
 /// edge as parent). Statistics: time, collision queries (the backend's
 /// counters), tree size, path length in DISP.
+///
+/// Baseline mode (`--planner omplapp:NAME`, OmplPlanner::baseline): what an
+/// OMPL.app user gets. The context's backend is the search's state validity
+/// checker (give it FCL, OMPL.app's checker); OMPL's discrete motion
+/// validator at OMPL's default resolution (0.01 of the SE(3) space's maximum
+/// extent) unless the setup's context says otherwise
+/// (longest_valid_segment_fraction), the setup's planner options, instance
+/// name and sampler applied as OMPL.app's benchmark applies them. The status
+/// is OMPL's own answer (ExactSolution when OMPL says exact, whatever the
+/// certification finds); only after the clock has stopped (not in
+/// total_time) is the path certified with the context's certifying backend,
+/// and PlannerResult::path_check says "certified", "collides at segment k,
+/// s = ..." or "not certified: ...", path_certified whether it certified.
 class OmplPlanner : public planning::Planner {
  public:
   OmplPlanner(std::string ompl_name, std::shared_ptr<const planning::PlanningContext> context,
               planning::PlanningQuery query, std::uint64_t seed);
+  /// The baseline planner for `setup` (see omplapp_planner_setup).
+  static std::unique_ptr<OmplPlanner> baseline(const OmplAppPlannerSetup& setup,
+                                               std::shared_ptr<const planning::PlanningContext> context,
+                                               planning::PlanningQuery query, std::uint64_t seed);
   ~OmplPlanner() override;
 
-  std::string name() const override { return "ompl:" + ompl_name_; }
+  std::string name() const override { return (baseline_ ? "omplapp:" : "ompl:") + ompl_name_; }
   void setup() override;
   planning::PlannerStatus solve(const planning::Termination& termination) override;
   void clear() override;
@@ -36,6 +54,9 @@ class OmplPlanner : public planning::Planner {
 
  private:
   struct Impl;
+  void certify_result(const planning::Termination* stop);
+  bool baseline_ = false;
+  OmplAppPlannerSetup setup_;  // baseline only
   std::string ompl_name_;
   std::shared_ptr<const planning::PlanningContext> context_;
   planning::PlanningQuery query_;
@@ -46,5 +67,7 @@ class OmplPlanner : public planning::Planner {
 
 /// True for "ompl:NAME" planner names.
 bool is_ompl_planner_name(const std::string& name);
+/// True for "omplapp:NAME" (baseline) planner names.
+bool is_omplapp_planner_name(const std::string& name);
 
 }  // namespace rrrt::ompl_bridge

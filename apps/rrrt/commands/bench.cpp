@@ -10,6 +10,7 @@
 #include "geometry/input_error.h"
 #include "planning/ompl/ompl_bridge.h"
 #include "planning/ompl/ompl_planner.h"
+#include "planning/ompl/omplapp_setup.h"
 #include "planning/planner_factory.h"
 
 #include <nlohmann/json.hpp>
@@ -88,6 +89,9 @@ void read_stats(const std::string& path, BenchRun& run) {
   const double total = num("time", 0);
   run.retraction_share = total > 0 ? num("retraction_time", 0) / total : 0;
   run.path_length = num("path_length", 0);
+  if (j.contains("baseline") && j["baseline"].is_boolean()) run.baseline = j["baseline"].get<bool>();
+  if (j.contains("certified") && j["certified"].is_boolean()) run.certified = j["certified"].get<bool>();
+  if (j.contains("path_check") && j["path_check"].is_string()) run.path_check = j["path_check"].get<std::string>();
 }
 
 struct RunSpec {
@@ -109,6 +113,8 @@ int run_bench(const Args& args) {
     bool known = false;
     if (ompl_bridge::is_ompl_planner_name(planner)) {
       for (const auto& n : ompl_bridge::planner_names()) known = known || "ompl:" + n == planner;
+    } else if (ompl_bridge::is_omplapp_planner_name(planner)) {
+      known = true;  // an OMPL name or a cfg instance's .name: checked per problem below
     } else {
       for (const auto& p : planning::planner_list()) known = known || p.name == planner;
     }
@@ -130,6 +136,9 @@ int run_bench(const Args& args) {
     const double limit = args.has("--time-limit") ? args.number_in("--time-limit", 0, 1e-3, 1e6)
                                                   : problem.time_limit.value_or(60.0);
     setup.problems.push_back(problem.name);
+    for (const auto& planner : planners)
+      if (ompl_bridge::is_omplapp_planner_name(planner))
+        ompl_bridge::omplapp_planner_setup(problem, planner.substr(8));  // throws for an unknown name
     for (const auto& planner : planners)
       for (int k = 0; k < runs; ++k)
         specs.push_back({cfg, problem.name, planner, first_seed + static_cast<std::uint64_t>(k), limit});
@@ -240,7 +249,7 @@ const CommandRegistrar registrar({
     "run problems x planners x seeds as isolated runs; CSV, JSON, OMPL logs, plots",
     "PROBLEM.cfg [PROBLEM.cfg ...] --out DIR [options]",
     {{"--out", 1, "DIR", "output folder (must not hold results already)"},
-     {"--planners", 1, "LIST", "comma-separated planners (default rrrt,rrt; ompl:NAME for OMPL's)"},
+     {"--planners", 1, "LIST", "comma-separated planners (default rrrt,rrt; ompl:NAME for OMPL's on rrrt's checker, omplapp:NAME for the OMPL.app baseline)"},
      {"--runs", 1, "N", "runs (seeds) per problem and planner (default 10)"},
      {"--seed", 1, "S", "first seed; run k uses S+k (default 1)"},
      {"--time-limit", 1, "SECONDS", "per run (default: the cfg's [benchmark] time_limit, else 60)"},

@@ -1,6 +1,7 @@
 // rrrt check PROBLEM.cfg [--start] [--goal] [--pose x y z qx qy qz qw]
-//                        [--path FILE [--resolution D]] [--backend cgal|fcl]
-// Collision checks of robot poses (and of a path's motions) in a problem.
+//                        [--path FILE [--resolution D | --certify]] [--backend cgal|fcl]
+// Collision checks of robot poses (and of a path's motions) in a problem;
+// --certify proves a path's motions free as the planners do.
 #include "rrrt/command.h"
 #include "rrrt/progress.h"
 
@@ -8,13 +9,17 @@
 #include "datasets/problem_file.h"
 #include "datasets/problem_scene.h"
 #include "geometry/collision_backend.h"
+#include "geometry/disp.h"
 #include "geometry/input_error.h"
+#include "planning/path_certification.h"
+#include "planning/se3_space.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <string>
 
 namespace rrrt::app {
@@ -135,6 +140,48 @@ int check_path(const Checker& checker, const std::string& file, double resolutio
   return 1;
 }
 
+// The planners' certification (planning::certify_path, exact backend) of
+// every segment, stopping at the first that is not certified.
+int certify_path_file(const datasets::Problem& problem, const geometry::Scene& scene, const std::string& file) {
+  const std::vector<Pose> poses = datasets::read_path(file);
+  std::shared_ptr<const planning::Se3Space> space;
+  try {
+    space = std::make_shared<const planning::Se3Space>(problem.bounds,
+                                                       std::make_shared<const geometry::DispMetric>(scene.robot));
+  } catch (const InputError& e) {
+    throw InputError(e.what(), problem.file);
+  }
+  const auto certifier = geometry::make_collision_backend("cgal", scene);
+  std::cout << "path " << file << ": " << poses.size() << " poses, " << (poses.size() - 1)
+            << " segments, certified by conservative advancement (exact distance, backend cgal)\n";
+  planning::PlannerStatistics stats;
+  const planning::PathCertification c = planning::certify_path(*space, *certifier, poses, nullptr, stats, true);
+  if (c.certified) {
+    std::cout << "path: certified (every segment proven collision-free; " << stats.distance_count
+              << " distance queries)\n";
+    return 0;
+  }
+  if (c.segments == 0) {
+    std::cout << "path: not certified: a path needs at least 2 poses (it has " << poses.size() << ")\n";
+    return 1;
+  }
+  const Pose& q = c.failure_pose;
+  const auto& r = q.rotation;
+  const std::string pose = num(q.translation.x(), 17) + " " + num(q.translation.y(), 17) + " " +
+                           num(q.translation.z(), 17) + " " + num(r.x(), 17) + " " + num(r.y(), 17) + " " +
+                           num(r.z(), 17) + " " + num(r.w(), 17);
+  const std::string segment = std::to_string(c.first_failure) + "-" + std::to_string(c.first_failure + 1);
+  if (c.failure.outcome == planning::CertificationOutcome::Collision) {
+    std::cout << "path: collides at segment " << segment << ", s = " << num(c.failure.s, 17) << "\n"
+              << "colliding pose: " << pose << "\n"
+              << "  (rrrt check " << problem.file << " --pose " << pose << ")\n";
+  } else {
+    std::cout << "path: not certified: segment " << segment << ": " << c.failure.reason << "\n"
+              << "stopped at s = " << num(c.failure.s, 17) << ", pose: " << pose << "\n";
+  }
+  return 1;
+}
+
 int run(const Args& args) {
   const std::string cfg = args.single_positional("PROBLEM.cfg");
   const bool start = args.has("--start"), goal = args.has("--goal"), pose = args.has("--pose"),
@@ -142,6 +189,10 @@ int run(const Args& args) {
   if (!start && !goal && !pose && !path)
     throw InputError("nothing to check (give --start, --goal, --pose x y z qx qy qz qw or --path FILE)");
   if (args.has("--resolution") && !path) throw InputError("--resolution applies to --path only");
+  const bool certify = args.has("--certify");
+  if (certify && !path) throw InputError("--certify applies to --path only");
+  if (certify && args.has("--resolution"))
+    throw InputError("--resolution sets the discrete check's step; --certify proves every motion and takes none");
   Pose given;
   if (pose) {
     const std::vector<double> v = args.numbers("--pose");
@@ -175,6 +226,7 @@ int run(const Args& args) {
   if (goal) report("goal", problem.goal);
   if (pose) report("pose", given);
   if (!path) return 0;
+  if (certify) return certify_path_file(problem, scene, args.text("--path", ""));
   const double diagonal = problem.bounds.extent().norm();
   const double fallback = diagonal > 0 ? 0.01 * diagonal : 1.0;
   const double resolution = args.number_in("--resolution", fallback, 1e-9, 1e300);
@@ -184,12 +236,16 @@ int run(const Args& args) {
 const CommandRegistrar registrar({
     "check",
     "collision-check robot poses (start, goal, a pose, a path file) in a problem",
-    "PROBLEM.cfg [--start] [--goal] [--pose x y z qx qy qz qw] [--path FILE [--resolution D]] [--backend NAME]",
+    "PROBLEM.cfg [--start] [--goal] [--pose x y z qx qy qz qw] [--path FILE [--resolution D | --certify]] [--backend NAME]",
     {
         {"--start", 0, "", "check the problem's start pose"},
         {"--goal", 0, "", "check the problem's goal pose"},
         {"--pose", 7, "x y z qx qy qz qw", "check this pose (position, unit quaternion with w last)"},
         {"--path", 1, "FILE", "check every pose of an OMPL.app .path file and the motions between them; exit 1 if any collides"},
+        {"--certify", 0, "",
+         "--path: prove every motion collision-free as the planners do (conservative advancement with the exact "
+         "distance); exit 0 certified, 1 with the first colliding segment, its parameter s and pose, or not certified "
+         "with the reason"},
         {"--resolution", 1, "D",
          "--path: largest robot-point displacement between checked poses, scene units (default: 1% of the volume's diagonal)"},
         {"--backend", 1, "NAME", "collision backend: cgal (exact, default) or fcl (approximate)"},

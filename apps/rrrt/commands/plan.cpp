@@ -12,6 +12,7 @@
 #include "geometry/input_error.h"
 #include "planning/ompl/ompl_bridge.h"
 #include "planning/ompl/ompl_planner.h"
+#include "planning/ompl/omplapp_setup.h"
 #include "planning/planner_factory.h"
 #include "planning/planning_context.h"
 #include "render/tree_file.h"
@@ -25,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace rrrt::app {
@@ -94,6 +96,8 @@ nlohmann::ordered_json stats_json(const PlannerResult& r, const std::string& pro
   j["status"] = planning::to_string(r.status);
   j["solved"] = planning::solved(r.status);
   j["certified"] = r.path_certified;
+  j["path_check"] = r.path_check;
+  j["baseline"] = false;
   j["stop_reason"] = planning::to_string(r.stop_reason);
   j["message"] = r.message;
   j["backend"] = backend;
@@ -145,6 +149,9 @@ std::string summary_line(const PlannerResult& r, const std::string& problem) {
   if (!r.path.empty())
     o << ", path length " << num(s.path_length, 6) << " (DISP, " << r.path.size() << " waypoints, "
       << (r.path_certified ? "certified" : "NOT certified") << ")";
+  // The baseline's time is OMPL's search; the verdict came after the clock.
+  if (ompl_bridge::is_omplapp_planner_name(r.planner) && !r.path_check.empty())
+    o << "; certified after the clock: " << r.path_check;
   return o.str();
 }
 
@@ -191,7 +198,10 @@ int run_plan(const Args& args) {
   const bool quiet = args.has("--quiet");
   const std::string planner_name = args.text("--planner", "rrt");
   const auto seed = static_cast<std::uint64_t>(args.integer("--seed", 1, 0, (1LL << 62)));
-  const std::string backend_name = args.text("--backend", "cgal");
+  const bool baseline = ompl_bridge::is_omplapp_planner_name(planner_name);
+  // The baseline checks states as OMPL.app does, with FCL, whatever --backend
+  // says (bench passes one to every run); it certifies exactly afterwards.
+  const std::string backend_name = baseline ? "fcl" : args.text("--backend", "cgal");
 
   // Output locations fail before any planning.
   for (const char* option : {"--path-out", "--tree-out", "--stats-json"})
@@ -239,10 +249,16 @@ int run_plan(const Args& args) {
   }
 
   const planning::PlanningQuery query{problem.start, problem.goal};
-  std::unique_ptr<planning::Planner> planner =
-      ompl_bridge::is_ompl_planner_name(planner_name)
-          ? std::make_unique<ompl_bridge::OmplPlanner>(planner_name.substr(5), context, query, seed)
-          : planning::make_planner(planner_name, context, query, seed);
+  std::optional<ompl_bridge::OmplAppPlannerSetup> omplapp_setup;
+  std::unique_ptr<planning::Planner> planner;
+  if (baseline) {
+    omplapp_setup = ompl_bridge::omplapp_planner_setup(problem, planner_name.substr(8));
+    planner = ompl_bridge::OmplPlanner::baseline(*omplapp_setup, context, query, seed);
+  } else if (ompl_bridge::is_ompl_planner_name(planner_name)) {
+    planner = std::make_unique<ompl_bridge::OmplPlanner>(planner_name.substr(5), context, query, seed);
+  } else {
+    planner = planning::make_planner(planner_name, context, query, seed);
+  }
   if (args.has("--list-params")) {
     list_parameters(*planner, std::cout);
     return 0;
@@ -286,10 +302,17 @@ int run_plan(const Args& args) {
       throw std::logic_error(std::string("tree export: ") + e.what());
     }
   }
-  if (args.has("--stats-json"))
-    write_file_atomically(args.text("--stats-json", ""),
-                          stats_json(result, problem.name, backend_name, certifier_name, time_limit).dump(2) + "\n",
-                          "statistics");
+  if (args.has("--stats-json")) {
+    nlohmann::ordered_json j = stats_json(result, problem.name, backend_name, certifier_name, time_limit);
+    if (omplapp_setup) {
+      j["baseline"] = true;
+      j["omplapp"] = {{"setup", omplapp_setup->origin},
+                      {"instance_name", omplapp_setup->name},
+                      {"planner_params", omplapp_setup->planner_params},
+                      {"context", omplapp_setup->context}};
+    }
+    write_file_atomically(args.text("--stats-json", ""), j.dump(2) + "\n", "statistics");
+  }
   if (args.has("--render")) {
     render::PlanningFigureData figure;
     figure.start = problem.start;
@@ -308,7 +331,10 @@ std::string planner_help() {
   for (const auto& p : planning::planner_list()) names += (names.empty() ? "" : ", ") + p.name;
   std::string ompl;
   for (const auto& n : ompl_bridge::planner_names()) ompl += (ompl.empty() ? "" : ", ") + n;
-  return "planner: " + names + " (default rrt), or ompl:NAME with NAME one of " + ompl;
+  return "planner: " + names + " (default rrt), ompl:NAME with NAME one of " + ompl +
+         " (OMPL's planner on rrrt's checker, path certified), or omplapp:NAME (the OMPL.app baseline: FCL checker, "
+         "OMPL's discrete motion check, the cfg's [planner] options and sampler=; solved as OMPL says, the path "
+         "certified after the clock; NAME may also be a [planner] instance's .name)";
 }
 
 std::vector<OptionSpec> plan_options();
