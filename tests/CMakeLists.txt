@@ -54,6 +54,11 @@ rrrt_add_test_area(datasets rrrt_datasets rrrt_geometry)
 rrrt_add_test_area(planning rrrt_planning rrrt_datasets rrrt_geometry)
 rrrt_add_test_area(render rrrt_render)
 rrrt_add_test_area(ompl rrrt_ompl rrrt_planning rrrt_datasets rrrt_geometry)
+# The OMPL.app-convention loader (tests/ompl/omplapp_convention_test.cpp)
+# imports with assimp and checks with FCL itself, apart from rrrt's code.
+if(TARGET rrrt_ompl_tests)
+  target_link_libraries(rrrt_ompl_tests PRIVATE assimp::assimp fcl)
+endif()
 rrrt_add_test_area(apps rrrt_planning rrrt_datasets rrrt_render rrrt_geometry)
 # Tests that read the generated scenes run after the build made them.
 foreach(area datasets apps)

@@ -158,3 +158,69 @@ TEST(CheckCliShared, MeshInfoOnTheAlphaRobot) {
   EXPECT_TRUE(matches(r.output, "triangles: +2016\n")) << r.output;
   EXPECT_TRUE(matches(r.output, "duplicate triangles: +1008 \\(1008 flipped\\)")) << r.output;
 }
+
+// A thin collision the discrete check misses: a flat robot (the triangle in
+// its body plane x = 0) translates along x through a zero-thickness wall at
+// x = 0.3001, which no sampled pose meets exactly.
+TEST_F(CheckCliTest, CertifyRefusesAThinCollisionTheDiscreteCheckMisses) {
+  write("flat.obj", "v 0 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n");
+  write("thin.off", "OFF\n3 1 0\n0.3001 -10 -10\n0.3001 10 -10\n0.3001 0 10\n3 0 1 2\n");
+  std::ifstream in(cfg_);
+  std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  body.replace(body.find("robot.obj"), 9, "flat.obj");
+  body.replace(body.find("world.off"), 9, "thin.off");
+  const std::string cfg = write("thin.cfg", body);
+  const std::string path = write("thin.path", "-1 0 0 0 0 0 1\n1 0 0 0 0 0 1\n");
+
+  CliRun r = run("check " + cfg + " --path " + path + " --resolution 0.01");
+  EXPECT_EQ(r.status, 0) << r.output;  // the discrete check passes it
+  EXPECT_TRUE(matches(r.output, "path: free")) << r.output;
+
+  r = run("check " + cfg + " --path " + path + " --certify");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(matches(r.output, "path: collides at segment 0-1, s = 0\\.650")) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("--pose ([^)]+)\\)"))) << r.output;
+  // The pose it names collides (or touches: touching is collision).
+  const CliRun pose = run("check " + cfg + " --pose " + m[1].str());
+  EXPECT_EQ(pose.status, 0) << pose.output;
+  EXPECT_TRUE(matches(pose.output, "pose: in collision")) << pose.output;
+
+  // Moved off the wall, the same motion certifies.
+  const std::string clear = write("clear.path", "-1 0 0 0 0 0 1\n0.2 0 0 0 0 0 1\n");
+  r = run("check " + cfg + " --path " + clear + " --certify");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(matches(r.output, "path: certified \\(every segment proven collision-free")) << r.output;
+}
+
+TEST_F(CheckCliTest, CertifyBadPathFilesExitTwo) {
+  const std::string six = write("six.path", "0 0 0 0 0 1\n");
+  CliRun r = run("check " + cfg_ + " --path " + six + " --certify");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_TRUE(matches(r.output, "six\\.path:1:")) << r.output;
+  r = run("check " + cfg_ + " --path " + write("none.path", "# nothing\n") + " --certify");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_TRUE(matches(r.output, "none\\.path")) << r.output;
+  r = run("check " + cfg_ + " --certify --start");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_TRUE(matches(r.output, "--certify applies to --path only")) << r.output;
+  // One pose: nothing to certify, a defined negative outcome.
+  r = run("check " + cfg_ + " --path " + write("one.path", "0 0 0 0 0 0 1\n") + " --certify");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(matches(r.output, "not certified: a path needs at least 2 poses")) << r.output;
+}
+
+TEST(CheckCliShared, SharedSamplePathsCertify) {
+  const std::string dir = rrrt::test::omplapp_dir();
+  RRRT_REQUIRE_SHARED_FILE(dir + "/alpha-1.5.path");
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".path") continue;
+    const std::string cfg = (entry.path().parent_path() / (entry.path().stem().string() + ".cfg")).string();
+    const CliRun r = run("check " + cfg + " --path " + entry.path().string() + " --certify --quiet");
+    EXPECT_EQ(r.status, 0) << entry.path() << "\n" << r.output;
+    EXPECT_TRUE(matches(r.output, "path: certified")) << r.output;
+    ++count;
+  }
+  EXPECT_EQ(count, 4);  // alpha-1.5, cubicles, Twistycool, Easy
+}

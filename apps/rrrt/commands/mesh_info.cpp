@@ -1,6 +1,7 @@
 // rrrt mesh-info FILE [--json]: what a mesh file holds and how healthy it is.
 #include "rrrt/command.h"
 
+#include "geometry/input_error.h"
 #include "geometry/mesh_io.h"
 #include "geometry/mesh_stats.h"
 
@@ -94,8 +95,21 @@ void print_text(const std::string& file, const MeshReadInfo& info, const MeshSta
   row("closed:", closed);
   row("consistently oriented:", s.consistently_oriented ? "yes" : "no");
   row("connected components:", std::to_string(s.components));
-  row("vertex mean:", vec(info.vertex_mean, 10) + " over " + std::to_string(info.vertex_mean_count) +
-                          " vertices (robot origin, OMPL.app's rule)");
+  if (info.format == geometry::MeshFormat::Collada) {
+    row("vertex mean:", vec(info.vertex_mean, 10) + " over " + std::to_string(info.vertex_mean_count) +
+                            " vertices (robot origin, OMPL.app's rule)");
+    return;
+  }
+  row("vertex mean:", vec(info.vertex_mean, 10) + " over the file's " + std::to_string(info.vertex_mean_count) +
+                          " vertices");
+  // OMPL.app (and rrrt, robot_origin = mean) centre a robot on the mean of
+  // the vertices assimp imports, which is another mean for these formats.
+  try {
+    row("robot origin:", vec(geometry::ompl_app_robot_origin(file, info), 10) +
+                             " (OMPL.app's rule: the mean of assimp's imported vertices)");
+  } catch (const InputError& e) {
+    row("robot origin:", std::string("unknown (") + e.what() + ")");
+  }
 }
 
 void print_json(const std::string& file, const MeshReadInfo& info, const MeshStats& s, std::ostream& out) {
