@@ -84,8 +84,14 @@ namespace {
 // programs put the robot in the same place. The position bounds grow by |c|
 // a side: every old origin position is still inside.
 void centre_on_ompl_app_origin(GeneratedScene& s) {
-  const Eigen::Vector3d c = geometry::ompl_app_robot_origin(s.robot, geometry::MeshFormat::Obj);
-  for (auto& v : s.robot.vertices) v -= c;
+  // The float sum leaves a residue of float rounding (1e-6 of the flange's
+  // size after one pass); a second pass on the shifted mesh shrinks it.
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (int pass = 0; pass < 2; ++pass) {
+    const Eigen::Vector3d step = geometry::ompl_app_robot_origin(s.robot, geometry::MeshFormat::Obj);
+    for (auto& v : s.robot.vertices) v -= step;
+    c += step;
+  }
   const auto move = [&c](geometry::Pose& p) { p.translation += p.rotation * c; };
   move(s.start);
   move(s.goal);

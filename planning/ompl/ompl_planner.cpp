@@ -34,6 +34,16 @@ std::unique_ptr<OmplPlanner> OmplPlanner::baseline(const OmplAppPlannerSetup& se
   planner->baseline_ = true;
   planner->setup_ = setup;
   planner->result_.planner = planner->name();
+  // OMPL.app's sampler= becomes the recorded valid_state_sampler setting.
+  if (const auto sampler = setup.context.find("sampler"); sampler != setup.context.end()) {
+    try {
+      planner->parameters().set("valid_state_sampler", sampler->second);
+    } catch (const InputError& e) {
+      throw InputError(std::string(e.what()) + ", from sampler= in " + setup.origin);
+    }
+    planner->setup_.context.erase("sampler");
+  }
+  planner->result_.settings = planner->parameters_.snapshot();
   return planner;
 }
 
@@ -63,26 +73,13 @@ void OmplPlanner::setup() {
   impl_ = std::make_unique<Impl>();
   impl_->si = make_space_information(context_->space->bounds(), *context_->backend,
                                      parameters_.real("motion_resolution"));
-  if (baseline_) {
-    // OMPL.app's CFGBenchmark::preSwitchEvent: "sampler" picks the valid
-    // state sampler, every other context key goes to the SpaceInformation's
-    // parameters (unknown ones ignored).
-    std::map<std::string, std::string> si_params = setup_.context;
-    const auto sampler = si_params.find("sampler");
-    if (sampler != si_params.end()) {
-      try {
-        set_valid_state_sampler(impl_->si, sampler->second);
-      } catch (const InputError& e) {
-        throw InputError(std::string(e.what()) + ", from sampler= in " + setup_.origin);
-      }
-      si_params.erase(sampler);
-    }
-    if (!si_params.empty()) {
-      impl_->si->params().setParams(si_params, true);
-      impl_->si->setup();  // the motion validator's resolution may have changed
-    }
-  } else {
-    set_valid_state_sampler(impl_->si, parameters_.choice("valid_state_sampler"));
+  set_valid_state_sampler(impl_->si, parameters_.choice("valid_state_sampler"));
+  if (baseline_ && !setup_.context.empty()) {
+    // OMPL.app's CFGBenchmark::preSwitchEvent: the sampler (taken in
+    // baseline()) picks the valid state sampler, every other context key
+    // goes to the SpaceInformation's parameters (unknown ones ignored).
+    impl_->si->params().setParams(setup_.context, true);
+    impl_->si->setup();  // the motion validator's resolution may have changed
   }
   impl_->pdef = std::make_shared<ob::ProblemDefinition>(impl_->si);
   ob::ScopedState<> start(impl_->si->getStateSpace()), goal(impl_->si->getStateSpace());

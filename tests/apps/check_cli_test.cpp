@@ -160,11 +160,14 @@ TEST(CheckCliShared, MeshInfoOnTheAlphaRobot) {
 }
 
 // A thin collision the discrete check misses: a flat robot (the triangle in
-// its body plane x = 0) translates along x through a zero-thickness wall at
-// x = 0.3001, which no sampled pose meets exactly.
+// its body plane x = 0, y in [-1/3, 2/3]) translates along x through a
+// zero-thickness wall x = 0.3001 + 1e-5 y: they meet only while the robot's
+// x is within [0.3001 - 3.4e-6, 0.3001 + 6.7e-6], between two sampled poses
+// (an untilted wall would touch at one parameter only, which certification
+// reports as a graze, "not certified").
 TEST_F(CheckCliTest, CertifyRefusesAThinCollisionTheDiscreteCheckMisses) {
   write("flat.obj", "v 0 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n");
-  write("thin.off", "OFF\n3 1 0\n0.3001 -10 -10\n0.3001 10 -10\n0.3001 0 10\n3 0 1 2\n");
+  write("thin.off", "OFF\n3 1 0\n0.3 -10 -10\n0.3002 10 -10\n0.3001 0 10\n3 0 1 2\n");
   std::ifstream in(cfg_);
   std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   body.replace(body.find("robot.obj"), 9, "flat.obj");
@@ -178,7 +181,7 @@ TEST_F(CheckCliTest, CertifyRefusesAThinCollisionTheDiscreteCheckMisses) {
 
   r = run("check " + cfg + " --path " + path + " --certify");
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_TRUE(matches(r.output, "path: collides at segment 0-1, s = 0\\.650")) << r.output;
+  EXPECT_TRUE(matches(r.output, "path: collides at segment 0-1, s = 0\\.6500")) << r.output;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.output, m, std::regex("--pose ([^)]+)\\)"))) << r.output;
   // The pose it names collides (or touches: touching is collision).

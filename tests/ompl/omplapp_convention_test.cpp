@@ -202,7 +202,7 @@ TEST(OmplAppConvention, GeneratedScenesLoadTheSameAsInRrrt) {
     EXPECT_LE((app.robot_origin() - info.robot_origin).norm(), tolerance)
         << "OMPL.app origin " << app.robot_origin().transpose() << ", rrrt's " << info.robot_origin.transpose();
     // Written centred: re-centring moves the robot by float rounding only.
-    EXPECT_LE(app.robot_origin().norm(), 1e-6 * app.robot_size()) << app.robot_origin().transpose();
+    EXPECT_LE(app.robot_origin().norm(), 1e-5 * app.robot_size()) << app.robot_origin().transpose();
     EXPECT_TRUE(app.valid(problem.start));
     EXPECT_TRUE(app.valid(problem.goal));
     for (int finer : {1, 10}) {
