@@ -4,6 +4,8 @@
 #include "support/shared_data.h"
 
 #include <gtest/gtest.h>
+#include <vector>
+#include <tuple>
 
 #include <unistd.h>
 
@@ -23,7 +25,9 @@ class ProblemSceneTest : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("rrrt_scene_test_" + std::to_string(::getpid()) + "_" +
                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
-    std::ofstream(dir_ / "robot.obj") << "v 1 0 0\nv 4 0 0\nv 1 3 0\nv 2 3 3\nf 1 2 3\n";  // mean (2, 1.5, 0.75)
+    // The file's vertex mean is (2, 1.5, 0.75); OMPL.app's (assimp's vertices:
+    // the face corners, the unused 4th vertex not imported) is (2, 1, 0).
+    std::ofstream(dir_ / "robot.obj") << "v 1 0 0\nv 4 0 0\nv 1 3 0\nv 2 3 3\nf 1 2 3\n";
     std::ofstream(dir_ / "world.off") << "OFF\n3 1 0\n0 0 5\n1 0 5\n0 1 5\n3 0 1 2\n";
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -44,13 +48,37 @@ class ProblemSceneTest : public ::testing::Test {
 
 }  // namespace
 
-TEST_F(ProblemSceneTest, MeanOriginShiftsTheRobotByItsVertexMean) {
+TEST_F(ProblemSceneTest, MeanOriginShiftsTheRobotByOmplAppsVertexMean) {
   SceneLoadInfo info;
   const auto scene = load_scene(read_problem(cfg("")), &info);
-  EXPECT_EQ(info.robot_origin, Eigen::Vector3d(2, 1.5, 0.75));  // all 4 vertices, the unused one too
-  EXPECT_EQ(scene.robot.vertices[0], Eigen::Vector3d(-1, -1.5, -0.75));
+  EXPECT_EQ(info.robot.vertex_mean, Eigen::Vector3d(2, 1.5, 0.75));  // the file's 4 vertices
+  EXPECT_EQ(info.robot_origin, Eigen::Vector3d(2, 1, 0));             // OMPL.app's rule
+  EXPECT_EQ(scene.robot.vertices[0], Eigen::Vector3d(-1, -1, 0));
   ASSERT_EQ(scene.obstacles.size(), 1u);
   EXPECT_EQ(scene.obstacles[0].vertices[0], Eigen::Vector3d(0, 0, 5));  // the world stays as read
+}
+
+// OMPL.app imports every format through assimp, and what assimp keeps
+// depends on the format. Two triangles folded along the edge AB: from OBJ
+// (a vertex per face corner, then GenNormals and JoinIdenticalVertices join
+// only corners of equal normal) six vertices, A and B twice, mean
+// (2A + 2B + C + D) / 6; from OFF assimp 5.2 keeps the file's four shared
+// vertices, mean (A + B + C + D) / 4. Only assimp itself gives OMPL.app's
+// answer.
+TEST_F(ProblemSceneTest, MeanOriginIsWhatAssimpImportsPerFormat) {
+  const std::vector<std::tuple<std::string, std::string, Eigen::Vector3d>> cases = {
+      {"fold.obj", "v 0 0 0\nv 6 0 0\nv 0 6 0\nv 0 0 6\nf 1 2 3\nf 2 1 4\n", Eigen::Vector3d(2, 1, 1)},
+      {"fold.off", "OFF\n4 2 0\n0 0 0\n6 0 0\n0 6 0\n0 0 6\n3 0 1 2\n3 1 0 3\n", Eigen::Vector3d(1.5, 1.5, 1.5)}};
+  for (const auto& [name, text, origin] : cases) {
+    SCOPED_TRACE(name);
+    std::ofstream(dir_ / name) << text;
+    auto problem = read_problem(cfg(""));
+    problem.robot_mesh = (dir_ / name).string();
+    SceneLoadInfo info;
+    load_scene(problem, &info);
+    EXPECT_EQ(info.robot.vertex_mean, Eigen::Vector3d(1.5, 1.5, 1.5));  // the file's 4 vertices
+    EXPECT_EQ(info.robot_origin, origin);
+  }
 }
 
 TEST_F(ProblemSceneTest, MeshOriginKeepsTheRobotCoordinates) {

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "support/scratch_dir.h"
 
 #include <cmath>
@@ -309,7 +311,7 @@ TEST(Scenes, FilesReadBackAsTheGeneratedScene) {
     EXPECT_EQ(fs::path(files.problem).filename(), name + ".cfg");
     EXPECT_EQ(fs::path(files.witness).filename(), name + "-witness.path");
     const auto problem = rrrt::datasets::read_problem(files.problem);
-    EXPECT_EQ(problem.robot_origin, "mesh") << name;
+    EXPECT_EQ(problem.robot_origin, "mean") << name;  // OMPL.app's rule, the one OMPL.app applies
     EXPECT_EQ(problem.sections.at("rrrt").at("generator"), name);
     EXPECT_LT((problem.start.translation - s.start.translation).norm(), 1e-12) << name;
     EXPECT_LT(problem.start.rotation.angularDistance(s.start.rotation), 1e-12) << name;
@@ -317,8 +319,17 @@ TEST(Scenes, FilesReadBackAsTheGeneratedScene) {
     EXPECT_LT(problem.goal.rotation.angularDistance(s.goal.rotation), 1e-12) << name;
     EXPECT_EQ(problem.bounds.min, s.bounds.min) << name;
     EXPECT_EQ(problem.bounds.max, s.bounds.max) << name;
-    const auto loaded = rrrt::datasets::load_scene(problem);
-    EXPECT_EQ(loaded.robot.vertices, s.robot.vertices) << name;
+    // The robot is written centred on its OMPL.app origin: loading shifts
+    // it by the float rounding left in that mean only.
+    rrrt::datasets::SceneLoadInfo info;
+    const auto loaded = rrrt::datasets::load_scene(problem, &info);
+    double size = 0;
+    for (const auto& v : s.robot.vertices) size = std::max(size, v.norm());
+    EXPECT_LE(info.robot_origin.norm(), 1e-5 * size) << name << ": " << info.robot_origin.transpose();
+    ASSERT_EQ(loaded.robot.vertices.size(), s.robot.vertices.size()) << name;
+    for (std::size_t v = 0; v < s.robot.vertices.size(); ++v)
+      EXPECT_LE((loaded.robot.vertices[v] + info.robot_origin - s.robot.vertices[v]).norm(), 1e-15 * size)
+          << name << " vertex " << v;
     EXPECT_EQ(loaded.robot.triangles, s.robot.triangles) << name;
     ASSERT_EQ(loaded.obstacles.size(), 1u) << name;  // one world file: the soup union
     EXPECT_EQ(loaded.obstacles[0].num_triangles(), s.obstacle_triangles()) << name;
