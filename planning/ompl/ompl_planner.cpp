@@ -39,7 +39,7 @@ std::unique_ptr<OmplPlanner> OmplPlanner::baseline(const OmplAppPlannerSetup& se
     try {
       planner->parameters().set("valid_state_sampler", sampler->second);
     } catch (const InputError& e) {
-      throw InputError(std::string(e.what()) + ", from sampler= in " + setup.origin);
+      throw InputError("sampler = " + sampler->second + " (OMPL.app's valid state sampler): " + e.what(), setup.file);
     }
     planner->setup_.context.erase("sampler");
   }
@@ -78,7 +78,18 @@ void OmplPlanner::setup() {
     // OMPL.app's CFGBenchmark::preSwitchEvent: the sampler (taken in
     // baseline()) picks the valid state sampler, every other context key
     // goes to the SpaceInformation's parameters (unknown ones ignored).
-    impl_->si->params().setParams(setup_.context, true);
+    bool applied = false;
+    try {
+      applied = impl_->si->params().setParams(setup_.context, true);
+    } catch (const std::exception&) {  // OMPL throws for some unreadable numbers
+    }
+    if (!applied) {
+      std::string keys;
+      for (const auto& [key, value] : setup_.context) keys += (keys.empty() ? "" : ", ") + key + " = " + value;
+      throw InputError("OMPL's SpaceInformation refuses a value among the planner context " + keys + " (" +
+                           setup_.origin + ")",
+                       setup_.file);
+    }
     impl_->si->setup();  // the motion validator's resolution may have changed
   }
   impl_->pdef = std::make_shared<ob::ProblemDefinition>(impl_->si);
@@ -91,8 +102,14 @@ void OmplPlanner::setup() {
     // OMPL.app's CFGBenchmark::allocPlanner: the instance's name, then its
     // options through the planner's declared parameters.
     if (!setup_.name.empty()) impl_->planner->setName(setup_.name);
-    for (const auto& [key, value] : setup_.planner_params)
-      if (!impl_->planner->params().hasParam(key) || !impl_->planner->params().setParam(key, value)) {
+    for (const auto& [key, value] : setup_.planner_params) {
+      bool applied = impl_->planner->params().hasParam(key);
+      try {
+        applied = applied && impl_->planner->params().setParam(key, value);
+      } catch (const std::exception&) {  // OMPL throws for some unreadable numbers
+        applied = false;
+      }
+      if (!applied) {
         std::vector<std::string> known;
         impl_->planner->params().getParamNames(known);
         std::string list;
@@ -101,6 +118,7 @@ void OmplPlanner::setup() {
                          ") is not a valid value of a parameter of OMPL's " + ompl_name_ + " (its parameters: " +
                          list + ")");
       }
+    }
   }
   impl_->planner->setProblemDefinition(impl_->pdef);
   impl_->planner->setup();

@@ -68,6 +68,7 @@ std::vector<OmplAppPlannerSetup> omplapp_planner_instances(const datasets::Probl
     OmplAppPlannerSetup s;
     s.ompl_name = ompl_name;
     s.context = pending_context;
+    s.file = problem.file;
     s.origin = problem.file + " [planner] entry " + std::to_string(entry + 1);
     pending_context.clear();
     instances.push_back(s);
@@ -122,6 +123,7 @@ OmplAppPlannerSetup omplapp_planner_setup(const datasets::Problem& problem, cons
     if (instance.ompl_name == name) return instance;
   OmplAppPlannerSetup defaults;
   defaults.ompl_name = name;
+  defaults.file = problem.file;
   defaults.origin = "OMPL's defaults (" + problem.file + " has no [planner] entry for it)";
   if (const auto it = problem.sections.find("problem"); it != problem.sections.end())
     for (const auto& [key, value] : it->second)

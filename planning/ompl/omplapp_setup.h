@@ -23,7 +23,8 @@ struct OmplAppPlannerSetup {
   /// the others go to SpaceInformation::params() (unknown ones ignored, as
   /// OMPL.app ignores them).
   std::map<std::string, std::string> context;
-  std::string origin;      ///< where it came from, for messages ("cfg [planner] line N" or "OMPL's defaults")
+  std::string file;        ///< the problem file, for messages
+  std::string origin;      ///< where it came from, for messages ("FILE [planner] entry N" or "OMPL's defaults ...")
 };
 
 /// The cfg planner key OMPL.app uses for an OMPL planner ("rrt" for "RRT",

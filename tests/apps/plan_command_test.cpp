@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -207,3 +208,47 @@ TEST_F(PlanCommand, RendersTheRunToAPng) {
 }
 
 }  // namespace
+
+// The OMPL.app baseline: OMPL's planner with FCL and OMPL's discrete check,
+// the cfg's [planner] options applied as OMPL.app applies them, solved as
+// OMPL says, the path certified after the clock.
+TEST_F(PlanCommand, RunsTheOmplAppBaselineWithTheCfgsPlannerOptions) {
+  const fs::path path = dir_ / "baseline.path", stats = dir_ / "baseline.json";
+  const std::string problem = cfg("-3 -2 0", "3 -2 0", "-4 -4 -4", "\n[planner]\nrrtconnect=\nrrtconnect.range=0.5\n");
+  const CliRun r = run_rrrt("plan " + problem + " --planner omplapp:RRTConnect --seed 3 --path-out " + path.string() +
+                            " --stats-json " + stats.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("omplapp:RRTConnect on tiny (seed 3): solved in"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("certified after the clock: (certified|collides at segment)")))
+      << r.output;
+  const std::string json = read_file(stats);
+  EXPECT_NE(json.find("\"baseline\": true"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"backend\": \"fcl\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"range\": \"0.5\""), std::string::npos) << json;
+  // range 0.5 reached OMPL's RRTConnect: no step of the raw path is longer
+  // (SE(3) distance = translation + rotation angle, so translation <= 0.5).
+  std::istringstream in(read_file(path));
+  std::vector<Eigen::Vector3d> points;
+  for (double x, y, z, qx, qy, qz, qw; in >> x >> y >> z >> qx >> qy >> qz >> qw;) points.emplace_back(x, y, z);
+  ASSERT_GE(points.size(), 13u);  // at least 6 / 0.5 steps from x = -3 to 3
+  for (std::size_t i = 1; i < points.size(); ++i) EXPECT_LE((points[i] - points[i - 1]).norm(), 0.5 + 1e-9) << i;
+}
+
+TEST_F(PlanCommand, OmplAppBaselineRefusesWhatOmplAppCannotApply) {
+  CliRun r = run_rrrt("plan " + cfg("-3 -2 0", "3 -2 0", "-4 -4 -4", "\n[planner]\nrrt.range=wide\n") +
+                      " --planner omplapp:RRT");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("option 'rrt.range=wide'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[planner] entry 1"), std::string::npos) << r.output;
+  r = run_rrrt("plan " + cfg("-3 -2 0", "3 -2 0", "-4 -4 -4", "\n[planner]\nrrt.nope=1\n") + " --planner omplapp:RRT");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("its parameters: "), std::string::npos) << r.output;
+  r = run_rrrt("plan " + cfg("-3 -2 0", "3 -2 0", "-4 -4 -4", "\n[problem]\nsampler = nope\n") +
+               " --planner omplapp:RRT");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("tiny[0-9]+\\.cfg: sampler = nope .*unknown value 'nope'")))
+      << r.output;
+  r = run_rrrt("plan " + cfg() + " --planner omplapp:Nope");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown planner 'omplapp:Nope'"), std::string::npos) << r.output;
+}
