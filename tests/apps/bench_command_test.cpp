@@ -113,3 +113,44 @@ TEST_F(BenchCommand, RefusesAnOutputFolderWithResults) {
 }
 
 }  // namespace
+
+// The OMPL.app baseline in bench: solved as OMPL says, and the summary counts
+// the solved paths that collide when certified. Here every path collides: a
+// plate 0.01 thick spans the whole volume between start and goal, and the
+// cfg's longest_valid_segment_fraction = 0.5 (applied as OMPL.app applies it)
+// makes OMPL's discrete check look at a motion's ends only.
+TEST(BenchBaseline, CountsTheSolvedBaselinePathsThatCollide) {
+  rrrt::test::ScratchDir dir("rrrt_bench_baseline");
+  std::ofstream(dir.path() / "cube.off") << "OFF\n8 12 0\n-0.4 -0.4 -0.4\n0.4 -0.4 -0.4\n-0.4 0.4 -0.4\n0.4 0.4 -0.4\n"
+                                            "-0.4 -0.4 0.4\n0.4 -0.4 0.4\n-0.4 0.4 0.4\n0.4 0.4 0.4\n"
+                                            "3 0 2 3\n3 0 3 1\n3 4 5 7\n3 4 7 6\n3 0 1 5\n3 0 5 4\n"
+                                            "3 2 6 7\n3 2 7 3\n3 0 4 6\n3 0 6 2\n3 1 3 7\n3 1 7 5\n";
+  std::ofstream(dir.path() / "plate.off") << "OFF\n8 12 0\n-0.005 -10 -10\n0.005 -10 -10\n-0.005 10 -10\n0.005 10 -10\n"
+                                             "-0.005 -10 10\n0.005 -10 10\n-0.005 10 10\n0.005 10 10\n"
+                                             "3 0 2 3\n3 0 3 1\n3 4 5 7\n3 4 7 6\n3 0 1 5\n3 0 5 4\n"
+                                             "3 2 6 7\n3 2 7 3\n3 0 4 6\n3 0 6 2\n3 1 3 7\n3 1 7 5\n";
+  std::ofstream(dir.path() / "plate.cfg")
+      << "[problem]\nname = plate\nrobot = cube.off\nworld = plate.off\n"
+         "start.x = -3\nstart.y = 0\nstart.z = 0\nstart.theta = 0\nstart.axis.x = 1\nstart.axis.y = 0\nstart.axis.z = 0\n"
+         "goal.x = 3\ngoal.y = 0\ngoal.z = 0\ngoal.theta = 0\ngoal.axis.x = 1\ngoal.axis.y = 0\ngoal.axis.z = 0\n"
+         "volume.min.x = -4\nvolume.min.y = -4\nvolume.min.z = -4\nvolume.max.x = 4\nvolume.max.y = 4\nvolume.max.z = 4\n"
+         "longest_valid_segment_fraction = 0.5\n";
+  const auto out = dir.path() / "out";
+  const auto r = run_rrrt("bench '" + (dir.path() / "plate.cfg").string() +
+                          "' --planners omplapp:RRTConnect --runs 2 --time-limit 10 --jobs 1 --no-plots --quiet --out '" +
+                          out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto json = nlohmann::json::parse(read_file(out / "results.json"));
+  ASSERT_EQ(json.at("runs").size(), 2u);
+  for (const auto& run : json.at("runs")) {
+    EXPECT_TRUE(run.at("baseline").get<bool>()) << run.dump();
+    EXPECT_TRUE(run.at("solved").get<bool>()) << run.dump();  // OMPL's answer
+    EXPECT_FALSE(run.at("certified").get<bool>()) << run.dump();
+    EXPECT_EQ(run.at("path_check").get<std::string>().rfind("collides at segment ", 0), 0u) << run.dump();
+  }
+  const std::string summary = read_file(out / "summary.txt");
+  EXPECT_NE(summary.find("omplapp:RRTConnect"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("2/2"), std::string::npos) << summary;
+  EXPECT_NE(summary.rfind(" 2/2\n"), std::string::npos) << summary;  // the collide column, last
+  EXPECT_NE(read_file(out / "results.csv").find(",0,\"collides at segment "), std::string::npos);
+}
