@@ -109,13 +109,7 @@ int run(const Options& o) {
   const rrrt::geometry::Scene scene = rrrt::datasets::load_scene(problem);
 
   // The SE(3) space with the problem's position bounds.
-  auto space = std::make_shared<ob::SE3StateSpace>();
-  ob::RealVectorBounds bounds(3);
-  for (unsigned k = 0; k < 3; ++k) {
-    bounds.setLow(k, problem.bounds.min[static_cast<int>(k)]);
-    bounds.setHigh(k, problem.bounds.max[static_cast<int>(k)]);
-  }
-  space->setBounds(bounds);
+  const auto space = rrrt::ompl_bridge::make_se3_space(problem.bounds);
   og::SimpleSetup setup(space);
 
   // OMPL's planners check states with rrrt's backend (FCL or exact CGAL).

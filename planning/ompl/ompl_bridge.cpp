@@ -63,8 +63,7 @@ double BackendValidityChecker::clearance(const ob::State* state) const {
   return result.distance;
 }
 
-ob::SpaceInformationPtr make_space_information(const geometry::Bounds3& bounds,
-                                               const geometry::CollisionBackend& backend, double resolution) {
+std::shared_ptr<ob::SE3StateSpace> make_se3_space(const geometry::Bounds3& bounds) {
   auto space = std::make_shared<ob::SE3StateSpace>();
   ob::RealVectorBounds b(3);
   for (unsigned k = 0; k < 3; ++k) {
@@ -72,7 +71,12 @@ ob::SpaceInformationPtr make_space_information(const geometry::Bounds3& bounds,
     b.setHigh(k, bounds.max[static_cast<int>(k)]);
   }
   space->setBounds(b);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
+  return space;
+}
+
+ob::SpaceInformationPtr make_space_information(const geometry::Bounds3& bounds,
+                                               const geometry::CollisionBackend& backend, double resolution) {
+  auto si = std::make_shared<ob::SpaceInformation>(make_se3_space(bounds));
   si->setStateValidityChecker(std::make_shared<BackendValidityChecker>(si, backend));
   si->setStateValidityCheckingResolution(resolution);
   si->setup();

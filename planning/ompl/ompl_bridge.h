@@ -35,6 +35,9 @@ class BackendValidityChecker : public ompl::base::StateValidityChecker {
   const geometry::CollisionBackend& backend_;
 };
 
+/// OMPL's SE(3) state space with `bounds` on the position (world frame).
+std::shared_ptr<ompl::base::SE3StateSpace> make_se3_space(const geometry::Bounds3& bounds);
+
 /// SpaceInformation on SE(3) with position bounds, rrrt's checker and
 /// OMPL's discrete motion validator at `resolution` (a fraction of the
 /// space's maximum extent; OMPL's default is 0.01, as OMPL.app uses).

@@ -23,6 +23,14 @@ CliRun run(const std::string& args) { return rrrt::test::run_rrrt(args); }
 
 bool matches(const std::string& text, const std::string& pattern) { return std::regex_search(text, std::regex(pattern)); }
 
+// Runs `rrrt ARGS`; expects exit `status` and output matching `pattern`.
+CliRun expect_run(const std::string& args, int status, const std::string& pattern) {
+  const CliRun r = run(args);
+  EXPECT_EQ(r.status, status) << args << "\n" << r.output;
+  EXPECT_TRUE(matches(r.output, pattern)) << args << "\n" << r.output;
+  return r;
+}
+
 // A tiny problem: a unit right triangle as robot (origin: its vertex mean),
 // a wall triangle x = 5 as world.
 class CheckCliTest : public ::testing::Test {
@@ -175,55 +183,33 @@ TEST_F(CheckCliTest, CertifyRefusesAThinCollisionTheDiscreteCheckMisses) {
   const std::string cfg = write("thin.cfg", body);
   const std::string path = write("thin.path", "-1 0 0 0 0 0 1\n1 0 0 0 0 0 1\n");
 
-  CliRun r = run("check " + cfg + " --path " + path + " --resolution 0.01");
-  EXPECT_EQ(r.status, 0) << r.output;  // the discrete check passes it
-  EXPECT_TRUE(matches(r.output, "path: free")) << r.output;
-
-  r = run("check " + cfg + " --path " + path + " --certify");
-  EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_TRUE(matches(r.output, "path: collides at segment 0-1, s = 0\\.6500")) << r.output;
+  expect_run("check " + cfg + " --path " + path + " --resolution 0.01", 0, "path: free");  // the discrete check passes it
+  const CliRun r = expect_run("check " + cfg + " --path " + path + " --certify", 1,
+                              "path: collides at segment 0-1, s = 0\\.6500");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.output, m, std::regex("--pose ([^)]+)\\)"))) << r.output;
   // The pose it names collides (or touches: touching is collision).
-  const CliRun pose = run("check " + cfg + " --pose " + m[1].str());
-  EXPECT_EQ(pose.status, 0) << pose.output;
-  EXPECT_TRUE(matches(pose.output, "pose: in collision")) << pose.output;
-
+  expect_run("check " + cfg + " --pose " + m[1].str(), 0, "pose: in collision");
   // Moved off the wall, the same motion certifies.
   const std::string clear = write("clear.path", "-1 0 0 0 0 0 1\n0.2 0 0 0 0 0 1\n");
-  r = run("check " + cfg + " --path " + clear + " --certify");
-  EXPECT_EQ(r.status, 0) << r.output;
-  EXPECT_TRUE(matches(r.output, "path: certified \\(every segment proven collision-free")) << r.output;
+  expect_run("check " + cfg + " --path " + clear + " --certify", 0, "path: certified \\(every segment proven collision-free");
 }
 
 TEST_F(CheckCliTest, CertifyBadPathFilesExitTwo) {
-  const std::string six = write("six.path", "0 0 0 0 0 1\n");
-  CliRun r = run("check " + cfg_ + " --path " + six + " --certify");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_TRUE(matches(r.output, "six\\.path:1:")) << r.output;
-  r = run("check " + cfg_ + " --path " + write("none.path", "# nothing\n") + " --certify");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_TRUE(matches(r.output, "none\\.path")) << r.output;
-  r = run("check " + cfg_ + " --certify --start");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_TRUE(matches(r.output, "--certify applies to --path only")) << r.output;
+  const std::string check = "check " + cfg_ + " --path ";
+  expect_run(check + write("six.path", "0 0 0 0 0 1\n") + " --certify", 2, "six\\.path:1:");
+  expect_run(check + write("none.path", "# nothing\n") + " --certify", 2, "none\\.path");
+  expect_run("check " + cfg_ + " --certify --start", 2, "--certify applies to --path only");
   // One pose: nothing to certify, a defined negative outcome.
-  r = run("check " + cfg_ + " --path " + write("one.path", "0 0 0 0 0 0 1\n") + " --certify");
-  EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_TRUE(matches(r.output, "not certified: a path needs at least 2 poses")) << r.output;
+  expect_run(check + write("one.path", "0 0 0 0 0 0 1\n") + " --certify", 1, "not certified: a path needs at least 2 poses");
 }
 
 TEST(CheckCliShared, SharedSamplePathsCertify) {
-  const std::string dir = rrrt::test::omplapp_dir();
-  RRRT_REQUIRE_SHARED_FILE(dir + "/alpha-1.5.path");
-  int count = 0;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.path().extension() != ".path") continue;
-    const std::string cfg = (entry.path().parent_path() / (entry.path().stem().string() + ".cfg")).string();
-    const CliRun r = run("check " + cfg + " --path " + entry.path().string() + " --certify --quiet");
-    EXPECT_EQ(r.status, 0) << entry.path() << "\n" << r.output;
-    EXPECT_TRUE(matches(r.output, "path: certified")) << r.output;
-    ++count;
+  RRRT_REQUIRE_SHARED_FILE(rrrt::test::omplapp_dir() + "/alpha-1.5.path");
+  const auto paths = rrrt::test::omplapp_files(".path");
+  EXPECT_EQ(paths.size(), 4u);  // alpha-1.5, cubicles, Easy, Twistycool
+  for (const auto& path : paths) {
+    const fs::path cfg = path.parent_path() / (path.stem().string() + ".cfg");
+    expect_run("check " + cfg.string() + " --path " + path.string() + " --certify --quiet", 0, "path: certified");
   }
-  EXPECT_EQ(count, 4);  // alpha-1.5, cubicles, Twistycool, Easy
 }

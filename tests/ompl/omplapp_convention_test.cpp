@@ -101,14 +101,7 @@ class OmplAppWorld {
     const Imported world = import(problem.world_mesh);
     robot_model_ = fcl_model(robot_.corners, robot_.center);
     world_model_ = fcl_model(world.corners, aiVector3D(0, 0, 0));
-    auto space = std::make_shared<ob::SE3StateSpace>();
-    ob::RealVectorBounds b(3);
-    for (unsigned k = 0; k < 3; ++k) {
-      b.setLow(k, problem.bounds.min[static_cast<int>(k)]);
-      b.setHigh(k, problem.bounds.max[static_cast<int>(k)]);
-    }
-    space->setBounds(b);
-    si_ = std::make_shared<ob::SpaceInformation>(space);
+    si_ = std::make_shared<ob::SpaceInformation>(rrrt::ompl_bridge::make_se3_space(problem.bounds));
     si_->setStateValidityChecker([this](const ob::State* s) { return valid(s); });
     si_->setup();  // OMPL's defaults: DiscreteMotionValidator, resolution 0.01
   }

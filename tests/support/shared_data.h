@@ -6,13 +6,25 @@
 // CI always has ../shared, so its absence means the set-up is broken.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace rrrt::test {
 
 inline std::string omplapp_dir() { return RRRT_OMPLAPP_DIR; }
+
+/// The shared OMPL.app files with `extension` (".cfg", ".path"), sorted.
+inline std::vector<std::filesystem::path> omplapp_files(const std::string& extension) {
+  std::vector<std::filesystem::path> out;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(omplapp_dir(), ec))
+    if (entry.path().extension() == extension) out.push_back(entry.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 inline bool running_in_ci() {
   const char* ci = std::getenv("CI");
