@@ -1,6 +1,9 @@
 #!/usr/bin/python3
 """Plots of an `rrrt bench` results.csv: time distributions per planner and
-success over time, one panel per problem. Usage: plot_bench.py RESULTS.csv OUTDIR"""
+success over time, one panel per problem. Baseline planners (omplapp:NAME)
+are solved as OMPL says (dashed); a dotted line of the same colour counts
+only their paths that also certified, and their box labels give how many
+solved paths collide. Usage: plot_bench.py RESULTS.csv OUTDIR"""
 import csv
 import os
 import sys
@@ -21,6 +24,14 @@ def read_runs(path):
     return rows, limit
 
 
+def is_baseline(planner):
+    return planner.startswith("omplapp:")
+
+
+def collided(runs):
+    return sum(1 for r in runs if r["solved"] == "1" and r.get("path_check", "").startswith("collides"))
+
+
 def main():
     rows, limit = read_runs(sys.argv[1])
     out = sys.argv[2]
@@ -36,7 +47,8 @@ def main():
                      for r in rows if r["problem"] == problem and r["planner"] == planner]
             if times:
                 data.append(times)
-                labels.append(planner)
+                mine = [r for r in rows if r["problem"] == problem and r["planner"] == planner]
+                labels.append(planner + (" (%d collide)" % collided(mine) if is_baseline(planner) else ""))
         ax.boxplot(data, labels=labels, showfliers=True)
         if limit > 0:
             ax.axhline(limit, color="grey", linestyle=":", linewidth=1)
@@ -53,14 +65,23 @@ def main():
             runs = [r for r in rows if r["problem"] == problem and r["planner"] == planner]
             if not runs:
                 continue
+            def curve(solved):
+                xs, ys = [0.0], [0.0]
+                for i, t in enumerate(solved):
+                    xs += [t, t]
+                    ys += [i / len(runs), (i + 1) / len(runs)]
+                xs.append(limit if limit > 0 else (solved[-1] if solved else 1.0))
+                ys.append(len(solved) / len(runs))
+                return xs, ys
+
+            color = colors[k % len(colors)]
             solved = sorted(float(r["time"]) for r in runs if r["solved"] == "1")
-            xs, ys = [0.0], [0.0]
-            for i, t in enumerate(solved):
-                xs += [t, t]
-                ys += [i / len(runs), (i + 1) / len(runs)]
-            xs.append(limit if limit > 0 else (solved[-1] if solved else 1.0))
-            ys.append(len(solved) / len(runs))
-            ax.plot(xs, ys, label=planner, color=colors[k % len(colors)])
+            if not is_baseline(planner):
+                ax.plot(*curve(solved), label=planner, color=color)
+                continue
+            ax.plot(*curve(solved), label=planner + " (OMPL)", color=color, linestyle="--")
+            certified = sorted(float(r["time"]) for r in runs if r["solved"] == "1" and r.get("certified") == "1")
+            ax.plot(*curve(certified), label=planner + " certified", color=color, linestyle=":")
         ax.set_ylim(-0.02, 1.02)
         ax.set_xlabel("time (s)")
         ax.set_ylabel("fraction solved")
