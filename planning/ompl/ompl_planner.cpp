@@ -115,7 +115,7 @@ void OmplPlanner::setup() {
         std::string list;
         for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
         throw InputError("option '" + omplapp_key(ompl_name_) + "." + key + "=" + value + "' (" + setup_.origin +
-                         ") is not a valid value of a parameter of OMPL's " + ompl_name_ + " (its parameters: " +
+                         ") is unknown to OMPL's " + ompl_name_ + " or not a valid value (its parameters: " +
                          list + ")");
       }
     }
