@@ -21,6 +21,11 @@ const std::vector<std::pair<std::string, std::string>>& key_table() {
   return table;
 }
 
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
 // The [problem] keys OMPL.app's BenchmarkOptions declares; every other
 // [problem] key becomes planner context.
 bool declared_problem_key(const std::string& key) {
@@ -31,9 +36,14 @@ bool declared_problem_key(const std::string& key) {
   return false;
 }
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
+// OMPL.app's planner context from [problem]: the keys its BenchmarkOptions
+// does not declare, lower-cased as it reads them.
+std::map<std::string, std::string> problem_context(const datasets::Problem& problem) {
+  std::map<std::string, std::string> context;
+  if (const auto it = problem.sections.find("problem"); it != problem.sections.end())
+    for (const auto& [key, value] : it->second)
+      if (!declared_problem_key(lower(key))) context[lower(key)] = value;
+  return context;
 }
 
 std::string ompl_name_of(const std::string& key) {
@@ -51,11 +61,6 @@ std::string omplapp_key(const std::string& ompl_name) {
 }
 
 std::vector<OmplAppPlannerSetup> omplapp_planner_instances(const datasets::Problem& problem) {
-  std::map<std::string, std::string> problem_context;
-  if (const auto it = problem.sections.find("problem"); it != problem.sections.end())
-    for (const auto& [key, value] : it->second)
-      if (!declared_problem_key(key)) problem_context[key] = value;
-
   std::vector<OmplAppPlannerSetup> instances;
   std::map<std::string, std::string> pending_context;  // "problem." lines before any instance
   int last = -1;
@@ -99,7 +104,7 @@ std::vector<OmplAppPlannerSetup> omplapp_planner_instances(const datasets::Probl
   }
   // The problem-wide context under each instance's own.
   for (auto& instance : instances) {
-    auto merged = problem_context;
+    auto merged = problem_context(problem);
     for (const auto& [k, v] : instance.context) merged[k] = v;
     instance.context = merged;
   }
@@ -125,9 +130,7 @@ OmplAppPlannerSetup omplapp_planner_setup(const datasets::Problem& problem, cons
   defaults.ompl_name = name;
   defaults.file = problem.file;
   defaults.origin = "OMPL's defaults (" + problem.file + " has no [planner] entry for it)";
-  if (const auto it = problem.sections.find("problem"); it != problem.sections.end())
-    for (const auto& [key, value] : it->second)
-      if (!declared_problem_key(key)) defaults.context[key] = value;
+  defaults.context = problem_context(problem);
   return defaults;
 }
 

@@ -38,7 +38,7 @@ TEST(OmplAppSetup, ReadsThePlannerListAsOmplAppDoes) {
                                {"problem.projection.cellsize_factor", "4.0"},
                                {"trrt", ""},  // not built by rrrt's bridge: ignored, as OMPL.app ignores unknown ones
                                {"RRT.Name", "mine"}},
-                              {{"longest_valid_segment_fraction", "0.01"}, {"sampler", "obstacle_based"}});
+                              {{"longest_valid_segment_fraction", "0.01"}, {"Sampler", "obstacle_based"}});
   const auto all = omplapp_planner_instances(p);
   ASSERT_EQ(all.size(), 6u);
   EXPECT_EQ(all[0].ompl_name, "RRTConnect");
