@@ -135,10 +135,13 @@ TEST_F(CheckCliTest, MeshInfoPrintsStatisticsAndJson) {
   EXPECT_TRUE(matches(r.output, "closed: +yes")) << r.output;
   EXPECT_TRUE(matches(r.output, "connected components: +1")) << r.output;
   EXPECT_TRUE(matches(r.output, "bounding box: +min \\(0, 0, 0\\) +max \\(1, 1, 1\\)")) << r.output;
+  // The cube is symmetric: every rule puts its centre at (0.5, 0.5, 0.5).
+  EXPECT_TRUE(matches(r.output, "robot origin: +\\(0.5, 0.5, 0.5\\) \\(OMPL.app's rule")) << r.output;
   r = run("mesh-info " + box + " --json");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(matches(r.output, "\"triangles\": 12,")) << r.output;
   EXPECT_TRUE(matches(r.output, "\"closed\": true,")) << r.output;
+  EXPECT_TRUE(matches(r.output, "\"robot_origin\": \\[0.5, 0.5, 0.5\\]")) << r.output;
   r = run("mesh-info " + write("bad.obj", "v 0 0 0\nf 1 2 3\n"));
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_TRUE(matches(r.output, "bad.obj:2: face index 2 is out of range")) << r.output;

@@ -112,6 +112,16 @@ void print_text(const std::string& file, const MeshReadInfo& info, const MeshSta
   }
 }
 
+// OMPL.app's robot origin (rrrt's robot_origin = mean), null when assimp
+// cannot import the file.
+std::string robot_origin_json(const std::string& file, const MeshReadInfo& info) {
+  try {
+    return json_vec(geometry::ompl_app_robot_origin(file, info));
+  } catch (const InputError&) {
+    return "null";
+  }
+}
+
 void print_json(const std::string& file, const MeshReadInfo& info, const MeshStats& s, std::ostream& out) {
   out << "{\n"
       << "  \"file\": " << json_string(file) << ",\n"
@@ -138,7 +148,8 @@ void print_json(const std::string& file, const MeshReadInfo& info, const MeshSta
       << "  \"consistently_oriented\": " << (s.consistently_oriented ? "true" : "false") << ",\n"
       << "  \"components\": " << s.components << ",\n"
       << "  \"vertex_mean\": " << json_vec(info.vertex_mean) << ",\n"
-      << "  \"vertex_mean_count\": " << info.vertex_mean_count << "\n"
+      << "  \"vertex_mean_count\": " << info.vertex_mean_count << ",\n"
+      << "  \"robot_origin\": " << robot_origin_json(file, info) << "\n"
       << "}\n";
 }
 
