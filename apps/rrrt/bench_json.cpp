@@ -8,7 +8,7 @@ namespace rrrt::app {
 // member names.
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(BenchRun, problem, planner, seed, status, solved, time, wall_time, nodes,
                                    collision_queries, contact_queries, retraction_share, path_length, max_rss_kb,
-                                   exit_code, note, host)
+                                   exit_code, note, baseline, certified, path_check, host)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(BenchSetup, name, time_limit, runs, first_seed, jobs, engine, backend, problems,
                                    planners, host, cpu, revision, date, total_seconds)
 

@@ -88,6 +88,9 @@ void read_stats(const std::string& path, BenchRun& run) {
   const double total = num("time", 0);
   run.retraction_share = total > 0 ? num("retraction_time", 0) / total : 0;
   run.path_length = num("path_length", 0);
+  if (j.contains("baseline") && j["baseline"].is_boolean()) run.baseline = j["baseline"].get<bool>();
+  if (j.contains("certified") && j["certified"].is_boolean()) run.certified = j["certified"].get<bool>();
+  if (j.contains("path_check") && j["path_check"].is_string()) run.path_check = j["path_check"].get<std::string>();
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <ompl/base/samplers/BridgeTestValidStateSampler.h>
 #include <ompl/base/samplers/GaussianValidStateSampler.h>
+#include <ompl/base/samplers/MaximizeClearanceValidStateSampler.h>
 #include <ompl/base/samplers/ObstacleBasedValidStateSampler.h>
 #include <ompl/base/samplers/UniformValidStateSampler.h>
 #include <ompl/geometric/planners/est/EST.h>
@@ -62,8 +63,7 @@ double BackendValidityChecker::clearance(const ob::State* state) const {
   return result.distance;
 }
 
-ob::SpaceInformationPtr make_space_information(const geometry::Bounds3& bounds,
-                                               const geometry::CollisionBackend& backend, double resolution) {
+std::shared_ptr<ob::SE3StateSpace> make_se3_space(const geometry::Bounds3& bounds) {
   auto space = std::make_shared<ob::SE3StateSpace>();
   ob::RealVectorBounds b(3);
   for (unsigned k = 0; k < 3; ++k) {
@@ -71,7 +71,12 @@ ob::SpaceInformationPtr make_space_information(const geometry::Bounds3& bounds,
     b.setHigh(k, bounds.max[static_cast<int>(k)]);
   }
   space->setBounds(b);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
+  return space;
+}
+
+ob::SpaceInformationPtr make_space_information(const geometry::Bounds3& bounds,
+                                               const geometry::CollisionBackend& backend, double resolution) {
+  auto si = std::make_shared<ob::SpaceInformation>(make_se3_space(bounds));
   si->setStateValidityChecker(std::make_shared<BackendValidityChecker>(si, backend));
   si->setStateValidityCheckingResolution(resolution);
   si->setup();
@@ -116,7 +121,9 @@ ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationP
   return it->second(si);
 }
 
-std::vector<std::string> sampler_names() { return {"uniform", "obstacle_based", "gaussian", "bridge_test"}; }
+std::vector<std::string> sampler_names() {
+  return {"uniform", "obstacle_based", "gaussian", "bridge_test", "max_clearance"};
+}
 
 void set_valid_state_sampler(const ob::SpaceInformationPtr& si, const std::string& name) {
   if (name == "uniform") {
@@ -131,6 +138,9 @@ void set_valid_state_sampler(const ob::SpaceInformationPtr& si, const std::strin
   } else if (name == "bridge_test") {
     si->setValidStateSamplerAllocator(
         [](const ob::SpaceInformation* s) { return std::make_shared<ob::BridgeTestValidStateSampler>(s); });
+  } else if (name == "max_clearance") {
+    si->setValidStateSamplerAllocator(
+        [](const ob::SpaceInformation* s) { return std::make_shared<ob::MaximizeClearanceValidStateSampler>(s); });
   } else {
     throw InputError("unknown valid state sampler '" + name + "' (expected one of: " + joined(sampler_names()) + ")");
   }

@@ -35,6 +35,9 @@ class BackendValidityChecker : public ompl::base::StateValidityChecker {
   const geometry::CollisionBackend& backend_;
 };
 
+/// OMPL's SE(3) state space with `bounds` on the position (world frame).
+std::shared_ptr<ompl::base::SE3StateSpace> make_se3_space(const geometry::Bounds3& bounds);
+
 /// SpaceInformation on SE(3) with position bounds, rrrt's checker and
 /// OMPL's discrete motion validator at `resolution` (a fraction of the
 /// space's maximum extent; OMPL's default is 0.01, as OMPL.app uses).
@@ -49,7 +52,8 @@ std::vector<std::string> planner_names();
 ompl::base::PlannerPtr make_planner(const std::string& name, const ompl::base::SpaceInformationPtr& si);
 
 /// OMPL's valid state samplers by name: "uniform" (OMPL's default),
-/// "obstacle_based", "gaussian", "bridge_test"; throws InputError otherwise.
+/// "obstacle_based", "gaussian", "bridge_test", "max_clearance" (the last
+/// as in OMPL.app's sampler= option); throws InputError otherwise.
 void set_valid_state_sampler(const ompl::base::SpaceInformationPtr& si, const std::string& name);
 std::vector<std::string> sampler_names();
 

@@ -23,6 +23,14 @@ CliRun run(const std::string& args) { return rrrt::test::run_rrrt(args); }
 
 bool matches(const std::string& text, const std::string& pattern) { return std::regex_search(text, std::regex(pattern)); }
 
+// Runs `rrrt ARGS`; expects exit `status` and output matching `pattern`.
+CliRun expect_run(const std::string& args, int status, const std::string& pattern) {
+  const CliRun r = run(args);
+  EXPECT_EQ(r.status, status) << args << "\n" << r.output;
+  EXPECT_TRUE(matches(r.output, pattern)) << args << "\n" << r.output;
+  return r;
+}
+
 // A tiny problem: a unit right triangle as robot (origin: its vertex mean),
 // a wall triangle x = 5 as world.
 class CheckCliTest : public ::testing::Test {
@@ -127,10 +135,13 @@ TEST_F(CheckCliTest, MeshInfoPrintsStatisticsAndJson) {
   EXPECT_TRUE(matches(r.output, "closed: +yes")) << r.output;
   EXPECT_TRUE(matches(r.output, "connected components: +1")) << r.output;
   EXPECT_TRUE(matches(r.output, "bounding box: +min \\(0, 0, 0\\) +max \\(1, 1, 1\\)")) << r.output;
+  // The cube is symmetric: every rule puts its centre at (0.5, 0.5, 0.5).
+  EXPECT_TRUE(matches(r.output, "robot origin: +\\(0.5, 0.5, 0.5\\) \\(OMPL.app's rule")) << r.output;
   r = run("mesh-info " + box + " --json");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(matches(r.output, "\"triangles\": 12,")) << r.output;
   EXPECT_TRUE(matches(r.output, "\"closed\": true,")) << r.output;
+  EXPECT_TRUE(matches(r.output, "\"robot_origin\": \\[0.5, 0.5, 0.5\\]")) << r.output;
   r = run("mesh-info " + write("bad.obj", "v 0 0 0\nf 1 2 3\n"));
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_TRUE(matches(r.output, "bad.obj:2: face index 2 is out of range")) << r.output;
@@ -157,4 +168,51 @@ TEST(CheckCliShared, MeshInfoOnTheAlphaRobot) {
   EXPECT_TRUE(matches(r.output, "format: +COLLADA \\(assimp\\); 32-bit float coordinates")) << r.output;
   EXPECT_TRUE(matches(r.output, "triangles: +2016\n")) << r.output;
   EXPECT_TRUE(matches(r.output, "duplicate triangles: +1008 \\(1008 flipped\\)")) << r.output;
+}
+
+// A thin collision the discrete check misses: a flat robot (the triangle in
+// its body plane x = 0, y in [-1/3, 2/3]) translates along x through a
+// zero-thickness wall x = 0.3001 + 1e-5 y: they meet only while the robot's
+// x is within [0.3001 - 3.4e-6, 0.3001 + 6.7e-6], between two sampled poses
+// (an untilted wall would touch at one parameter only, which certification
+// reports as a graze, "not certified").
+TEST_F(CheckCliTest, CertifyRefusesAThinCollisionTheDiscreteCheckMisses) {
+  write("flat.obj", "v 0 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n");
+  write("thin.off", "OFF\n3 1 0\n0.3 -10 -10\n0.3002 10 -10\n0.3001 0 10\n3 0 1 2\n");
+  std::ifstream in(cfg_);
+  std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  body.replace(body.find("robot.obj"), 9, "flat.obj");
+  body.replace(body.find("world.off"), 9, "thin.off");
+  const std::string cfg = write("thin.cfg", body);
+  const std::string path = write("thin.path", "-1 0 0 0 0 0 1\n1 0 0 0 0 0 1\n");
+
+  expect_run("check " + cfg + " --path " + path + " --resolution 0.01", 0, "path: free");  // the discrete check passes it
+  const CliRun r = expect_run("check " + cfg + " --path " + path + " --certify", 1,
+                              "path: collides at segment 0-1, s = 0\\.6500");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("--pose ([^)]+)\\)"))) << r.output;
+  // The pose it names collides (or touches: touching is collision).
+  expect_run("check " + cfg + " --pose " + m[1].str(), 0, "pose: in collision");
+  // Moved off the wall, the same motion certifies.
+  const std::string clear = write("clear.path", "-1 0 0 0 0 0 1\n0.2 0 0 0 0 0 1\n");
+  expect_run("check " + cfg + " --path " + clear + " --certify", 0, "path: certified \\(every segment proven collision-free");
+}
+
+TEST_F(CheckCliTest, CertifyBadPathFilesExitTwo) {
+  const std::string check = "check " + cfg_ + " --path ";
+  expect_run(check + write("six.path", "0 0 0 0 0 1\n") + " --certify", 2, "six\\.path:1:");
+  expect_run(check + write("none.path", "# nothing\n") + " --certify", 2, "none\\.path");
+  expect_run("check " + cfg_ + " --certify --start", 2, "--certify applies to --path only");
+  // One pose: nothing to certify, a defined negative outcome.
+  expect_run(check + write("one.path", "0 0 0 0 0 0 1\n") + " --certify", 1, "not certified: a path needs at least 2 poses");
+}
+
+TEST(CheckCliShared, SharedSamplePathsCertify) {
+  RRRT_REQUIRE_SHARED_FILE(rrrt::test::omplapp_dir() + "/alpha-1.5.path");
+  const auto paths = rrrt::test::omplapp_files(".path");
+  EXPECT_EQ(paths.size(), 4u);  // alpha-1.5, cubicles, Easy, Twistycool
+  for (const auto& path : paths) {
+    const fs::path cfg = path.parent_path() / (path.stem().string() + ".cfg");
+    expect_run("check " + cfg.string() + " --path " + path.string() + " --certify --quiet", 0, "path: certified");
+  }
 }

@@ -1,6 +1,7 @@
 // rrrt mesh-info FILE [--json]: what a mesh file holds and how healthy it is.
 #include "rrrt/command.h"
 
+#include "geometry/input_error.h"
 #include "geometry/mesh_io.h"
 #include "geometry/mesh_stats.h"
 
@@ -94,8 +95,31 @@ void print_text(const std::string& file, const MeshReadInfo& info, const MeshSta
   row("closed:", closed);
   row("consistently oriented:", s.consistently_oriented ? "yes" : "no");
   row("connected components:", std::to_string(s.components));
-  row("vertex mean:", vec(info.vertex_mean, 10) + " over " + std::to_string(info.vertex_mean_count) +
-                          " vertices (robot origin, OMPL.app's rule)");
+  if (info.format == geometry::MeshFormat::Collada) {
+    row("vertex mean:", vec(info.vertex_mean, 10) + " over " + std::to_string(info.vertex_mean_count) +
+                            " vertices (robot origin, OMPL.app's rule)");
+    return;
+  }
+  row("vertex mean:", vec(info.vertex_mean, 10) + " over the file's " + std::to_string(info.vertex_mean_count) +
+                          " vertices");
+  // OMPL.app (and rrrt, robot_origin = mean) centre a robot on the mean of
+  // the vertices assimp imports, which is another mean for these formats.
+  try {
+    row("robot origin:", vec(geometry::ompl_app_robot_origin(file, info), 10) +
+                             " (OMPL.app's rule: the mean of assimp's imported vertices)");
+  } catch (const InputError& e) {
+    row("robot origin:", std::string("unknown (") + e.what() + ")");
+  }
+}
+
+// OMPL.app's robot origin (rrrt's robot_origin = mean), null when assimp
+// cannot import the file.
+std::string robot_origin_json(const std::string& file, const MeshReadInfo& info) {
+  try {
+    return json_vec(geometry::ompl_app_robot_origin(file, info));
+  } catch (const InputError&) {
+    return "null";
+  }
 }
 
 void print_json(const std::string& file, const MeshReadInfo& info, const MeshStats& s, std::ostream& out) {
@@ -124,7 +148,8 @@ void print_json(const std::string& file, const MeshReadInfo& info, const MeshSta
       << "  \"consistently_oriented\": " << (s.consistently_oriented ? "true" : "false") << ",\n"
       << "  \"components\": " << s.components << ",\n"
       << "  \"vertex_mean\": " << json_vec(info.vertex_mean) << ",\n"
-      << "  \"vertex_mean_count\": " << info.vertex_mean_count << "\n"
+      << "  \"vertex_mean_count\": " << info.vertex_mean_count << ",\n"
+      << "  \"robot_origin\": " << robot_origin_json(file, info) << "\n"
       << "}\n";
 }
 
