@@ -197,8 +197,7 @@ planning::PlannerStatus OmplPlanner::solve(const planning::Termination& terminat
   return result_.status;
 }
 
-// Every segment certified by conservative advancement with the exact
-// backend (planning::certify_path); its queries are counted apart, so the
+// Every segment certified by the exact backend's clearance windows (planning::certify_path); its queries are counted apart, so the
 // search's collision count stays the search's.
 void OmplPlanner::certify_result(const planning::Termination* stop) {
   const auto& space = *context_->space;

@@ -153,12 +153,12 @@ int certify_path_file(const datasets::Problem& problem, const geometry::Scene& s
   }
   const auto certifier = geometry::make_collision_backend("cgal", scene);
   std::cout << "path " << file << ": " << poses.size() << " poses, " << (poses.size() - 1)
-            << " segments, certified by conservative advancement (exact distance, backend cgal)\n";
+            << " segments, certified by clearance windows (exact backend cgal)\n";
   planning::PlannerStatistics stats;
   const planning::PathCertification c = planning::certify_path(*space, *certifier, poses, nullptr, stats, true);
   if (c.certified) {
-    std::cout << "path: certified (every segment proven collision-free; " << stats.distance_count
-              << " distance queries)\n";
+    std::cout << "path: certified (every segment proven collision-free; " << stats.clearance_count
+              << " clearance queries)\n";
     return 0;
   }
   if (c.segments == 0) {
@@ -243,8 +243,8 @@ const CommandRegistrar registrar({
         {"--pose", 7, "x y z qx qy qz qw", "check this pose (position, unit quaternion with w last)"},
         {"--path", 1, "FILE", "check every pose of an OMPL.app .path file and the motions between them; exit 1 if any collides"},
         {"--certify", 0, "",
-         "--path: prove every motion collision-free as the planners do (conservative advancement with the exact "
-         "distance); exit 0 certified, 1 with the first colliding segment, its parameter s and pose, or not certified "
+         "--path: prove every motion collision-free as the planners do (windows of exact clearance queries); "
+         "exit 0 certified, 1 with the first colliding segment, its parameter s and pose, or not certified "
          "with the reason"},
         {"--resolution", 1, "D",
          "--path: largest robot-point displacement between checked poses, scene units (default: 1% of the volume's diagonal)"},
