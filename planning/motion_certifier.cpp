@@ -126,13 +126,13 @@ Certification MotionCertifier::certify(const geometry::Pose& a, const geometry::
     if (result.clear) {
       // The reach k certifies the window of half-width k h about m.
       const double reach_end = m + h * result.reach * (1 - 1e-9);
-      const double used = end - s;
+      const double start = s;
       s = std::min(1.0, std::max(end, reach_end));
       if (s >= 1) return finish(CertificationOutcome::Certified, 1, "");
       // The next window as wide as the span this one certified: the reach
       // already grows it where the clearance does (doubling instead made
       // every other window fall short: 2x the queries on the paper's scenes).
-      width = s - (end - used);
+      width = s - start;
       continue;
     }
     if (result.in_collision) return finish(CertificationOutcome::Collision, m, "in collision at " + at(m));

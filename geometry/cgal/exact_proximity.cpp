@@ -34,14 +34,19 @@ TrianglePair pair_of(const ExactScene& scene, std::int32_t rt, std::int32_t ot) 
   return p;
 }
 
-/// Shrinking-ball distance traits: nearer pairs first, prune by box distance.
-struct DistanceTraits {
-  static constexpr bool kOrdered = true;
+/// What every proximity walk reads: the scene, its proximity trees, the
+/// posed robot and its boxes, and the culling margin at this pose.
+struct ProximityWalk {
   const ExactScene& scene;
   const ProximityScene& prox;
   PosedRobot& robot;
   PosedProximityBoxes& boxes;
   double margin;
+};
+
+/// Shrinking-ball distance traits: nearer pairs first, prune by box distance.
+struct DistanceTraits : ProximityWalk {
+  static constexpr bool kOrdered = true;
   double best_sq;  // squared distance of the best pair so far (or of the cap)
   bool found = false;
   ClosestPoints best;
@@ -80,12 +85,7 @@ struct DistanceTraits {
 };
 
 /// Collects every leaf pair's feature pairs within eps.
-struct ContactTraits {
-  const ExactScene& scene;
-  const ProximityScene& prox;
-  PosedRobot& robot;
-  PosedProximityBoxes& boxes;
-  double margin;
+struct ContactTraits : ProximityWalk {
   double eps;
   std::vector<ContactPair>& out;
 
@@ -111,13 +111,8 @@ struct ContactTraits {
 /// The certification query: prunes box pairs that separating axes keep
 /// apart under the request's motion, stops at the first triangle pair that
 /// cannot be shown to stay apart (or intersects).
-struct ClearanceTraits {
+struct ClearanceTraits : ProximityWalk {
   static constexpr bool kOrdered = true;
-  const ExactScene& scene;
-  const ProximityScene& prox;
-  PosedRobot& robot;
-  PosedProximityBoxes& boxes;
-  double margin;
   const ClearanceRequest& request;
   double reach = std::numeric_limits<double>::infinity();
   bool failed = false;
@@ -132,13 +127,14 @@ struct ClearanceTraits {
   // along the axis, as tubes and rods turning about their length are).
   double need_node(std::int32_t r) const {
     const Obb& b = prox.robot_tree.node(r).box;
-    double arm = request.axis.cross(b.center).norm();
+    const double centre_arm = request.axis.cross(b.center).norm();
+    double arm = centre_arm;
     for (int i = 0; i < 3; ++i) {
       const double c = request.axis.dot(b.axes.col(i));
       arm += b.half[i] * std::sqrt(std::max(0.0, 1 - c * c));
     }
     // Rounding of that sum: the box holds its points with a margin already.
-    return need(std::min(arm * (1 + 1e-12), request.axis.cross(b.center).norm() + b.radius));
+    return need(std::min(arm * (1 + 1e-12), centre_arm + b.radius));
   }
   // Priority: how many times the motion the pair can take (riskiest first).
   double priority(std::int32_t r, std::int32_t o) {
@@ -209,7 +205,7 @@ void exact_distance(const ExactScene& scene, const ProximityScene& prox, PosedRo
   result = DistanceResult{};
   const double cap = request.upper_bound;
   PosedProximityBoxes boxes(prox.robot_tree, robot.map());
-  DistanceTraits traits{scene, prox, robot, boxes, margin,
+  DistanceTraits traits{{scene, prox, robot, boxes, margin},
                         cap < std::numeric_limits<double>::infinity() ? cap * cap : std::numeric_limits<double>::infinity(),
                         false, ClosestPoints{}, -1, -1};
   two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits);
@@ -259,7 +255,7 @@ void exact_contacts(const ExactScene& scene, const ProximityScene& prox, PosedRo
   result.status = cres.status;
   const double eps = std::max(0.0, request.eps);
   PosedProximityBoxes boxes(prox.robot_tree, robot.map());
-  ContactTraits traits{scene, prox, robot, boxes, margin, eps, result.pairs};
+  ContactTraits traits{{scene, prox, robot, boxes, margin}, eps, result.pairs};
   two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits);
   result.truncated = finish_contacts(result.pairs, request.max_pairs);
 }
@@ -268,7 +264,7 @@ void exact_clearance(const ExactScene& scene, const ProximityScene& prox, PosedR
                      const ClearanceRequest& request, ClearanceResult& result) {
   result = ClearanceResult{};
   PosedProximityBoxes boxes(prox.robot_tree, robot.map());
-  ClearanceTraits traits{scene, prox, robot, boxes, margin, request};
+  ClearanceTraits traits{{scene, prox, robot, boxes, margin}, request};
   // The walk starts from the cut where the last clear query of this motion
   // stopped, and records its own; a walk that fails part way leaves the old
   // cut (its record is not a complete cut).
