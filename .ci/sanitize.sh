@@ -63,12 +63,13 @@ run_tsan() {
   local t1; t1="$(seconds)"
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
   build-tsan/tests/rrrt_geometry_tests --gtest_filter='ConcurrentQueries.*'
-  # Path certification on two threads (MotionCertifier::certify_in_order).
-  build-tsan/tests/rrrt_planning_tests --gtest_filter='MotionCertifier.*'
+  # Path certification on two threads (MotionCertifier::certify_in_order),
+  # and the portfolio's members racing on one backend.
+  build-tsan/tests/rrrt_planning_tests --gtest_filter='MotionCertifier.*:Portfolio.*'
   local out; out="$(mktemp -d)"
   # A tiny matrix: 2 problems x 2 planners x 2 seeds, each run an iteration
   # budget; the bench process's worker threads and every child run under TSan.
-  build-tsan/apps/rrrt bench tests/bad_inputs/good/good.cfg build/scenes/notch/notch.cfg --planners rrt,rrrt \
+  build-tsan/apps/rrrt bench tests/bad_inputs/good/good.cfg build/scenes/notch/notch.cfg --planners rrt,rrrt,portfolio \
     --runs 2 --jobs 2 --time-limit 120 --plan-args "--max-iterations 200" --no-plots --quiet --out "$out/bench"
   local bad
   bad="$(grep -c -E ',(crashed|killed|error),' "$out/bench/results.csv" || true)"

@@ -60,6 +60,9 @@ struct CollisionResult {
   Guarantee guarantee = Guarantee::Exact;
   QueryStatus status = QueryStatus::Decided;
   void clear() { *this = CollisionResult{}; }
+  /// Bounding-volume and primitive tests the query made: its effort, the
+  /// same on any machine (the exact backend counts them; others give 0).
+  std::uint64_t tests = 0;
 };
 
 struct DistanceRequest {
@@ -86,6 +89,9 @@ struct DistanceResult {
   /// than DistanceRequest::upper_bound, distance = upper_bound; Approximate: FCL.
   Guarantee guarantee = Guarantee::Exact;
   QueryStatus status = QueryStatus::Decided;
+  /// Bounding-volume and primitive tests the query made: its effort, the
+  /// same on any machine (the exact backend counts them; others give 0).
+  std::uint64_t tests = 0;
 };
 
 /// The certification query ("is the distance at least r?"), with a
@@ -140,6 +146,9 @@ struct ClearanceResult {
   double pair_distance = 0;
   Guarantee guarantee = Guarantee::Exact;
   QueryStatus status = QueryStatus::Decided;
+  /// Bounding-volume and primitive tests the query made: its effort, the
+  /// same on any machine (the exact backend counts them; others give 0).
+  std::uint64_t tests = 0;
 };
 
 /// Which features of a closest pair are involved (robot feature first).
@@ -204,6 +213,9 @@ struct ContactResult {
   std::vector<ContactPair> pairs;  ///< closest first
   bool truncated = false;          ///< more than max_pairs were found
   QueryStatus status = QueryStatus::Decided;
+  /// Bounding-volume and primitive tests the query made: its effort, the
+  /// same on any machine (the exact backend counts them; others give 0).
+  std::uint64_t tests = 0;
 };
 
 /// What a backend can answer.

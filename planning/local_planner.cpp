@@ -139,6 +139,8 @@ void LocalPlanner::record(const Certification& c) {
   stats_->clearance_time += c.clearance_time;
   stats_->collision_count += c.collision_queries;
   stats_->collision_time += c.collision_time;
+  stats_->collision_tests += c.collision_tests;
+  stats_->proximity_tests += c.clearance_tests;
 }
 
 Certification LocalPlanner::certify(const geometry::Pose& a, const geometry::Pose& b, const Termination* stop,

@@ -21,6 +21,7 @@ void MeteredBackend::collide(const geometry::Pose& pose, const geometry::Collisi
   backend_->collide(pose, request, result);
   stats_->collision_time += since(t0);
   ++stats_->collision_count;
+  stats_->collision_tests += result.tests;
 }
 
 void MeteredBackend::distance(const geometry::Pose& pose, const geometry::DistanceRequest& request,
@@ -29,6 +30,7 @@ void MeteredBackend::distance(const geometry::Pose& pose, const geometry::Distan
   backend_->distance(pose, request, result);
   stats_->distance_time += since(t0);
   ++stats_->distance_count;
+  stats_->proximity_tests += result.tests;
 }
 
 void MeteredBackend::contacts(const geometry::Pose& pose, const geometry::ContactRequest& request,
@@ -37,6 +39,7 @@ void MeteredBackend::contacts(const geometry::Pose& pose, const geometry::Contac
   backend_->contacts(pose, request, result);
   stats_->contact_time += since(t0);
   ++stats_->contact_count;
+  stats_->proximity_tests += result.tests;
 }
 
 }  // namespace rrrt::planning

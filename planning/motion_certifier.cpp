@@ -63,6 +63,7 @@ Certification MotionCertifier::certify(const geometry::Pose& a, const geometry::
     backend_->collide(q, geometry::CollisionRequest{}, r);
     out.collision_time += seconds_since(t0);
     ++out.collision_queries;
+    out.collision_tests += r.tests;
     if (undecided != nullptr) *undecided = r.status == geometry::QueryStatus::Undecided;
     return r.in_collision || r.status == geometry::QueryStatus::Undecided;
   };
@@ -121,6 +122,7 @@ Certification MotionCertifier::certify(const geometry::Pose& a, const geometry::
     }
     out.clearance_time += seconds_since(t0);
     ++out.steps;
+    out.clearance_tests += result.tests;
     if (result.status == geometry::QueryStatus::Undecided)
       return finish(CertificationOutcome::NotCertified, s, "clearance query undecided at " + at(m));
     if (result.clear) {

@@ -36,6 +36,8 @@ struct Certification {
   bool unsupported = false;
   // What it cost (the planner adds these to its statistics).
   std::uint64_t collision_queries = 0;
+  std::uint64_t collision_tests = 0;  ///< tree-walk tests of the collision queries (CollisionResult::tests)
+  std::uint64_t clearance_tests = 0;  ///< and of the clearance queries
   double collision_time = 0;   ///< seconds
   double clearance_time = 0;   ///< seconds, over `steps` queries
 };

@@ -2,6 +2,7 @@
 
 #include "geometry/input_error.h"
 #include "planning/basic_rrt.h"
+#include "planning/portfolio_planner.h"
 #include "planning/rrrt_planner.h"
 
 namespace rrrt::planning {
@@ -10,6 +11,7 @@ namespace rrrt::planning {
 // list: self-registration from a static library is dropped by the linker).
 std::vector<PlannerInfo> planner_list() {
   return {
+      {"portfolio", "the default: birrrt and birrt raced on two threads, the least work to a certified path wins"},
       {"rrt", "basic RRT: standard extension to the sample or to the contact configuration q_c"},
       {"rrrt", "retraction-based RRT (Zhang & Manocha 2008): Alg. 1, Optimize, vertex enhancement"},
       {"birrt", "bidirectional basic RRT: start and goal trees, standard extension, connect step"},
@@ -19,6 +21,7 @@ std::vector<PlannerInfo> planner_list() {
 
 std::unique_ptr<Planner> make_planner(const std::string& name, std::shared_ptr<const PlanningContext> context,
                                       const PlanningQuery& query, std::uint64_t seed) {
+  if (name == "portfolio") return std::make_unique<PortfolioPlanner>(std::move(context), query, seed);
   if (name == "rrt") return std::make_unique<BasicRrt>(std::move(context), query, seed);
   if (name == "rrrt") return std::make_unique<Rrrt>(std::move(context), query, seed);
   if (name == "birrt")

@@ -62,6 +62,12 @@ struct PlannerStatistics {
   double clearance_time = 0;       ///< in clearance queries (certification), summed over its threads
   std::uint64_t clearance_count = 0;
 
+  /// Tree-walk tests (bounding-volume and primitive pairs) of the run's
+  /// collision queries, and of its distance, contact and clearance queries
+  /// (certification's included): its geometric effort.
+  std::uint64_t collision_tests = 0;
+  std::uint64_t proximity_tests = 0;
+
   double nearest_time = 0;         ///< in nearest-neighbour queries
   std::uint64_t nearest_count = 0;
 
@@ -78,6 +84,17 @@ struct PlannerStatistics {
   double path_length = 0;          ///< sum of DISP over the path's segments (0 without a path)
   std::size_t memory_bytes = 0;    ///< estimate of the planner's data at the end
 };
+
+/// A run's effort in units of about one collision-walk test: its queries'
+/// tree-walk tests (a proximity test, which computes distances, counts 4),
+/// a fixed charge per query, and a nearest-neighbour query's charge growing
+/// with the log of the tree's size. About proportional to the run's time
+/// (within 1.5x across rrrt's planners on the shared problems), but it
+/// depends only on what the search did, never on the clock, so a race
+/// decided by work (PortfolioPlanner) has the same winner on any machine.
+/// Backends that count no tests (FCL) leave the per-query charges.
+/// `tree_size`: the vertices now (stats.tree_size once the run is published).
+std::uint64_t search_work(const PlannerStatistics& stats, std::size_t tree_size);
 
 /// The result of a run.
 struct PlannerResult {

@@ -15,6 +15,10 @@ struct Progress {
   std::size_t tree_size = 0;      ///< vertices in the search tree(s)
   bool solution_found = false;    ///< a certified solution exists
   std::size_t memory_bytes = 0;   ///< estimate of the planner's data (tree, nearest-neighbour index)
+  /// Effort so far in a unit that does not depend on the machine's speed:
+  /// backend queries weighted by their typical cost (search_work()). Same
+  /// seed, same work at the same point of the search.
+  std::uint64_t work = 0;
 };
 
 /// Which kind of condition made a Termination fire.

@@ -213,6 +213,7 @@ Progress TreePlanner::progress() const {
     p.memory_bytes += t.vertices.capacity() * sizeof(TreeVertex) + t.nn_to_vertex.capacity() * sizeof(std::size_t) +
                       (t.nn ? t.nn->memory_bytes() : 0);
   }
+  p.work = search_work(stats_, p.tree_size);
   return p;
 }
 

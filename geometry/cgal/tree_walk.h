@@ -41,6 +41,14 @@ namespace rrrt::geometry::cgal {
 
 namespace detail {
 
+inline thread_local std::uint64_t walk_tests = 0;
+
+/// Adds a walk's count of tests to this thread's total when the walk ends.
+struct TestTally {
+  std::uint64_t count = 0;
+  ~TestTally() { walk_tests += count; }
+};
+
 /// A stack with inline storage for the usual depths, spilling to the heap
 /// only for degenerate (very deep) trees: no allocation per query.
 template <class T, std::size_t N = 128>
@@ -78,6 +86,11 @@ struct IsOrdered<T, std::void_t<decltype(T::kOrdered)>> : std::integral_constant
 
 }  // namespace detail
 
+/// Node pairs and primitive pairs tested by this thread's walks so far. A
+/// query's difference of two readings is its effort, the same on any
+/// machine (CollisionResult::tests and the like).
+inline std::uint64_t walk_tests() { return detail::walk_tests; }
+
 /// Depth-first simultaneous descent of `robot` and `obstacles`. At each
 /// overlapping pair the larger node (by circumscribed radius) is split, as
 /// FCL and RAPID do; leaf pairs go to traits.leaf for every primitive pair.
@@ -104,8 +117,10 @@ void two_tree_walk(const ObbTree& robot, const ObbTree& obstacles, Traits& trait
   } else {
     seed(0, 0);
   }
+  detail::TestTally tally;
   while (!stack.empty()) {
     const Pair p = stack.pop();
+    ++tally.count;
     if constexpr (kOrdered) {
       if (!traits.visit(p.r, p.o, p.priority)) continue;
     } else {
@@ -114,6 +129,7 @@ void two_tree_walk(const ObbTree& robot, const ObbTree& obstacles, Traits& trait
     const ObbNode& rn = robot.node(p.r);
     const ObbNode& on = obstacles.node(p.o);
     if (rn.leaf() && on.leaf()) {
+      tally.count += static_cast<std::uint64_t>(rn.count) * static_cast<std::uint64_t>(on.count);
       for (std::int32_t i = rn.first; i < rn.first + rn.count; ++i)
         for (std::int32_t j = on.first; j < on.first + on.count; ++j)
           if (traits.leaf(robot.primitive(i), obstacles.primitive(j))) return;
@@ -142,11 +158,14 @@ void segment_walk(const ObbTree& tree, const Eigen::Vector3d& p, const Eigen::Ve
   if (tree.empty()) return;
   detail::SmallStack<std::int32_t> stack;
   stack.push(0);
+  detail::TestTally tally;
   while (!stack.empty()) {
     const std::int32_t n = stack.pop();
+    ++tally.count;
     if (segment_obb_disjoint(p, q, box_of(n), margin)) continue;
     const ObbNode& node = tree.node(n);
     if (node.leaf()) {
+      tally.count += static_cast<std::uint64_t>(node.count);
       for (std::int32_t i = node.first; i < node.first + node.count; ++i)
         if (leaf(tree.primitive(i))) return;
       continue;

@@ -7,6 +7,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/tools/multiplan/ParallelPlan.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -20,18 +21,39 @@ namespace rrrt::ompl_bridge {
 struct OmplPlanner::Impl {
   ob::SpaceInformationPtr si;
   ob::ProblemDefinitionPtr pdef;
-  ob::PlannerPtr planner;
+  std::vector<ob::PlannerPtr> planners;  // one per thread (ParallelPlan when more than one)
   double elapsed = 0;
 };
 
 bool is_ompl_planner_name(const std::string& name) { return name.rfind("ompl:", 0) == 0; }
 bool is_omplapp_planner_name(const std::string& name) { return name.rfind("omplapp:", 0) == 0; }
 
+BaselineName parse_baseline_name(const std::string& name) {
+  BaselineName out;
+  const std::size_t at = name.rfind('@');
+  out.planner = name.substr(0, at);
+  if (at == std::string::npos) return out;
+  const std::string t = name.substr(at + 1);
+  std::size_t used = 0;
+  long threads = 0;
+  try {
+    threads = std::stol(t, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != t.size() || threads < 1 || threads > 64)
+    throw InputError("planner 'omplapp:" + name + "': '@" + t + "' is not a thread count (expected @1 to @64)");
+  out.threads = static_cast<unsigned>(threads);
+  return out;
+}
+
 std::unique_ptr<OmplPlanner> OmplPlanner::baseline(const OmplAppPlannerSetup& setup,
                                                    std::shared_ptr<const planning::PlanningContext> context,
-                                                   planning::PlanningQuery query, std::uint64_t seed) {
+                                                   planning::PlanningQuery query, std::uint64_t seed,
+                                                   unsigned threads) {
   auto planner = std::make_unique<OmplPlanner>(setup.ompl_name, std::move(context), query, seed);
   planner->baseline_ = true;
+  planner->threads_ = threads;
   planner->setup_ = setup;
   planner->result_.planner = planner->name();
   // OMPL.app's sampler= becomes the recorded valid_state_sampler setting.
@@ -97,21 +119,31 @@ void OmplPlanner::setup() {
   to_state(query_.start, start.get());
   to_state(query_.goal, goal.get());
   impl_->pdef->setStartAndGoalStates(start, goal);
-  impl_->planner = make_planner(ompl_name_, impl_->si);
+  impl_->planners.clear();
+  for (unsigned i = 0; i < threads_; ++i) impl_->planners.push_back(make_instance());
+  result_ = planning::PlannerResult{};
+  result_.planner = name();
+  result_.seed = seed_;
+  result_.settings = parameters_.snapshot();
+}
+
+// One OMPL planner instance, with the baseline's name and options.
+ob::PlannerPtr OmplPlanner::make_instance() const {
+  ob::PlannerPtr planner = make_planner(ompl_name_, impl_->si);
   if (baseline_) {
     // OMPL.app's CFGBenchmark::allocPlanner: the instance's name, then its
     // options through the planner's declared parameters.
-    if (!setup_.name.empty()) impl_->planner->setName(setup_.name);
+    if (!setup_.name.empty()) planner->setName(setup_.name);
     for (const auto& [key, value] : setup_.planner_params) {
-      bool applied = impl_->planner->params().hasParam(key);
+      bool applied = planner->params().hasParam(key);
       try {
-        applied = applied && impl_->planner->params().setParam(key, value);
+        applied = applied && planner->params().setParam(key, value);
       } catch (const std::exception&) {  // OMPL throws for some unreadable numbers
         applied = false;
       }
       if (!applied) {
         std::vector<std::string> known;
-        impl_->planner->params().getParamNames(known);
+        planner->params().getParamNames(known);
         std::string list;
         for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
         throw InputError("option '" + omplapp_key(ompl_name_) + "." + key + "=" + value + "' (" + setup_.origin +
@@ -120,12 +152,9 @@ void OmplPlanner::setup() {
       }
     }
   }
-  impl_->planner->setProblemDefinition(impl_->pdef);
-  impl_->planner->setup();
-  result_ = planning::PlannerResult{};
-  result_.planner = name();
-  result_.seed = seed_;
-  result_.settings = parameters_.snapshot();
+  planner->setProblemDefinition(impl_->pdef);
+  planner->setup();
+  return planner;
 }
 
 void OmplPlanner::clear() {
@@ -150,14 +179,22 @@ planning::PlannerStatus OmplPlanner::solve(const planning::Termination& terminat
   const auto before = backend.counters().collision_queries.load();
   const auto t0 = std::chrono::steady_clock::now();
   const ob::PlannerTerminationCondition ptc([&termination] { return termination(planning::Progress{}); });
-  const ob::PlannerStatus status = impl_->planner->solve(ptc);
+  ob::PlannerStatus status;
+  if (impl_->planners.size() == 1) {
+    status = impl_->planners.front()->solve(ptc);
+  } else {
+    // OMPL's own multi-threaded planning: the first solution stops the others.
+    ompl::tools::ParallelPlan parallel(impl_->pdef);
+    for (const auto& planner : impl_->planners) parallel.addPlanner(planner);
+    status = parallel.solve(ptc, false);
+  }
   impl_->elapsed += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   planning::PlannerStatistics& stats = result_.stats;
   stats.total_time = impl_->elapsed;
   stats.collision_count += backend.counters().collision_queries.load() - before;
   ob::PlannerData data(impl_->si);
-  impl_->planner->getPlannerData(data);
+  impl_->planners.front()->getPlannerData(data);
   result_.tree.clear();
   for (unsigned i = 0; i < data.numVertices(); ++i) {
     planning::TreeVertex v;

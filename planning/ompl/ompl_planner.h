@@ -8,6 +8,10 @@
 #include <memory>
 #include <string>
 
+namespace ompl::base {
+class Planner;
+}
+
 namespace rrrt::ompl_bridge {
 
 /// An OMPL geometric planner (by name, see planner_names()) run on rrrt's
@@ -40,13 +44,19 @@ class OmplPlanner : public planning::Planner {
  public:
   OmplPlanner(std::string ompl_name, std::shared_ptr<const planning::PlanningContext> context,
               planning::PlanningQuery query, std::uint64_t seed);
-  /// The baseline planner for `setup` (see omplapp_planner_setup).
+  /// The baseline planner for `setup` (see omplapp_planner_setup), on
+  /// `threads` threads: more than one runs that many instances of the
+  /// planner under ompl::tools::ParallelPlan, the first solution stopping
+  /// the others (no hybridization), as an OMPL user would use two cores.
   static std::unique_ptr<OmplPlanner> baseline(const OmplAppPlannerSetup& setup,
                                                std::shared_ptr<const planning::PlanningContext> context,
-                                               planning::PlanningQuery query, std::uint64_t seed);
+                                               planning::PlanningQuery query, std::uint64_t seed,
+                                               unsigned threads = 1);
   ~OmplPlanner() override;
 
-  std::string name() const override { return (baseline_ ? "omplapp:" : "ompl:") + ompl_name_; }
+  std::string name() const override {
+    return (baseline_ ? "omplapp:" : "ompl:") + ompl_name_ + (threads_ > 1 ? "@" + std::to_string(threads_) : "");
+  }
   void setup() override;
   planning::PlannerStatus solve(const planning::Termination& termination) override;
   void clear() override;
@@ -54,8 +64,10 @@ class OmplPlanner : public planning::Planner {
 
  private:
   struct Impl;
+  std::shared_ptr<ompl::base::Planner> make_instance() const;
   void certify_result(const planning::Termination* stop);
   bool baseline_ = false;
+  unsigned threads_ = 1;
   OmplAppPlannerSetup setup_;  // baseline only
   std::string ompl_name_;
   std::shared_ptr<const planning::PlanningContext> context_;
@@ -64,6 +76,14 @@ class OmplPlanner : public planning::Planner {
   std::unique_ptr<Impl> impl_;
   planning::PlannerResult result_;
 };
+
+/// A baseline planner's name after "omplapp:": "RRT" or "RRT@2" (2 threads).
+struct BaselineName {
+  std::string planner;   ///< OMPL's name or a cfg [planner] instance's .name
+  unsigned threads = 1;
+};
+/// Splits "NAME@T"; throws InputError for a thread count that is not 1 to 64.
+BaselineName parse_baseline_name(const std::string& name);
 
 /// True for "ompl:NAME" planner names.
 bool is_ompl_planner_name(const std::string& name);

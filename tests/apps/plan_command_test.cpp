@@ -251,4 +251,37 @@ TEST_F(PlanCommand, OmplAppBaselineRefusesWhatOmplAppCannotApply) {
   r = run_rrrt("plan " + cfg() + " --planner omplapp:Nope");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("unknown planner 'omplapp:Nope'"), std::string::npos) << r.output;
+  for (const char* threads : {"@0", "@x", "@65", "@2x"}) {
+    r = run_rrrt("plan " + cfg() + " --planner omplapp:RRT" + threads);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(std::string("'") + threads + "' is not a thread count (expected @1 to @64)"),
+              std::string::npos)
+        << r.output;
+  }
+}
+
+// NAME@2: two instances of OMPL's planner under ParallelPlan, recorded under
+// that name, the path certified after the clock as for one thread.
+TEST_F(PlanCommand, OmplAppBaselineOnTwoThreadsRunsParallelPlan) {
+  const fs::path stats = dir_ / "parallel.json";
+  const CliRun r = run_rrrt("plan " + cfg() + " --planner omplapp:RRTConnect@2 --seed 2 --stats-json " + stats.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("omplapp:RRTConnect@2 on tiny (seed 2): solved in"), std::string::npos) << r.output;
+  const std::string json = read_file(stats);
+  EXPECT_NE(json.find("\"planner\": \"omplapp:RRTConnect@2\""), std::string::npos) << json;
+  EXPECT_TRUE(std::regex_search(json, std::regex("\"path_check\": \"(certified|collides at segment)"))) << json;
+}
+
+// With no --planner, rrrt plan races birrrt and birrt (the portfolio) and
+// names the winner.
+TEST_F(PlanCommand, DefaultPlannerIsThePortfolio) {
+  const fs::path stats = dir_ / "default.json";
+  const CliRun r = run_rrrt("plan " + cfg() + " --seed 4 --stats-json " + stats.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("portfolio on tiny (seed 4): solved in"), std::string::npos) << r.output;
+  const std::string json = read_file(stats);
+  EXPECT_TRUE(std::regex_search(json, std::regex("\"message\": \"(birrrt|birrt): path found and certified \\(race by "
+                                                 "work: birrrt [0-9]+( solved)?, birrt [0-9]+( solved)?\\)\"")))
+      << json;
+  EXPECT_NE(json.find("\"members\": \"birrrt+birrt\""), std::string::npos) << json;
 }

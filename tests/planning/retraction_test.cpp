@@ -1,12 +1,16 @@
 // The retraction step and RRRT on hand-built scenes, with the exact backend.
 #include "planning/retraction.h"
 #include "planning/planner_factory.h"
+#include "planning/portfolio_planner.h"
 #include "planning/rrrt_planner.h"
 
 #include "geometry/collision_backend.h"
+#include "geometry/input_error.h"
 #include "support/test_meshes.h"
 
 #include <gtest/gtest.h>
+
+#include <map>
 
 namespace {
 
@@ -202,6 +206,71 @@ TEST(Bidirectional, TwoTreesJoinThroughTheSlotWithACertifiedPath) {
     for (const auto& q : r.path) crosses = crosses || std::abs(q.translation.x()) < 0.25;
     EXPECT_TRUE(crosses);
   }
+}
+
+// The portfolio (the default planner) on the slot: the race is decided by
+// work, so the same seed gives the same winner, tree and path whatever the
+// threads' timing; the winner's search is exactly that member's run alone
+// with the seed, and no member solved with less work.
+TEST(Portfolio, RaceByWorkIsReproducibleAndTheWinnerRepeatsAlone) {
+  const auto ctx = slot_context();
+  const PlanningQuery query{at(-3, 2, 1), at(3, -2, -1)};
+  const Termination budget = Termination::iterations(6000) || Termination::time_limit(120);
+  PortfolioPlanner a(ctx, query, 3), b(ctx, query, 3);
+  ASSERT_EQ(a.solve(budget), PlannerStatus::ExactSolution) << a.result().message;
+  ASSERT_EQ(b.solve(budget), PlannerStatus::ExactSolution) << b.result().message;
+  EXPECT_EQ(a.winner(), b.winner());
+  EXPECT_EQ(a.result().planner, "portfolio");
+  EXPECT_TRUE(a.result().path_certified);
+  expect_same_tree(a.result(), b.result());
+  EXPECT_EQ(a.result().message.rfind(a.winner() + ": path found and certified (race by work: birrrt ", 0), 0u)
+      << a.result().message;
+
+  const auto alone = make_planner(a.winner(), ctx, query, 3);
+  ASSERT_EQ(alone->solve(budget), PlannerStatus::ExactSolution);
+  expect_same_tree(a.result(), alone->result());
+  ASSERT_EQ(alone->result().path.size(), a.result().path.size());
+  const std::uint64_t winner_work = search_work(alone->result().stats, alone->result().stats.tree_size);
+  const std::vector<std::uint64_t> work = a.member_work();
+  ASSERT_EQ(work.size(), 2u);
+  const std::size_t w = a.winner() == "birrrt" ? 0 : 1;
+  EXPECT_EQ(work[w], winner_work);
+  // The loser stopped once past the winner's work (or solved with more).
+  EXPECT_GE(work[1 - w], winner_work);
+  EXPECT_GT(winner_work, 0u);
+}
+
+// Members and their parameters: a member set is a choice, each member gets
+// the portfolio's values of the parameters it has, bad values fail setup().
+TEST(Portfolio, MembersAndParametersReachEachMember) {
+  const auto ctx = slot_context();
+  const PlanningQuery query{at(-3, 2, 1), at(3, -2, -1)};
+  PortfolioPlanner p(ctx, query, 5);
+  p.parameters().set("members", "birrrt+rrrt");
+  p.parameters().set("goal_bias", "0.2");
+  p.parameters().set("candidates", "8");
+  ASSERT_EQ(p.solve(Termination::iterations(3000) || Termination::time_limit(120)), PlannerStatus::ExactSolution)
+      << p.result().message;
+  EXPECT_TRUE(p.winner() == "birrrt" || p.winner() == "rrrt") << p.winner();
+  std::map<std::string, std::string> settings;
+  for (const auto& s : p.result().settings) settings[s.name] = s.value;
+  EXPECT_EQ(settings["goal_bias"], "0.2");
+  EXPECT_EQ(settings["candidates"], "8");
+  EXPECT_EQ(settings["members"], "birrrt+rrrt");
+  EXPECT_EQ(PortfolioPlanner::member_names("birrrt+rrrt+birrt"), (std::vector<std::string>{"birrrt", "rrrt", "birrt"}));
+
+  PortfolioPlanner bad(ctx, query, 5);
+  EXPECT_THROW(bad.parameters().set("members", "rrt+nope"), rrrt::InputError);
+  bad.parameters().set("range", "0");
+  EXPECT_THROW(bad.setup(), rrrt::InputError);
+}
+
+// A start in collision: the members' own answer, not a race.
+TEST(Portfolio, InvalidStartIsTheMembersAnswer) {
+  const auto ctx = slot_context();
+  PortfolioPlanner p(ctx, PlanningQuery{at(0, 3, 0), at(3, -2, -1)}, 1);
+  EXPECT_EQ(p.solve(Termination::iterations(10)), PlannerStatus::InvalidStart);
+  EXPECT_NE(p.result().message.find("start"), std::string::npos) << p.result().message;
 }
 
 }  // namespace

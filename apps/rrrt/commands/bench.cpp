@@ -65,7 +65,7 @@ int run_bench(const Args& args) {
   if (args.positional().empty()) throw InputError("missing PROBLEM.cfg (one or more)");
   const std::string out_dir = args.text("--out", "");
   if (out_dir.empty()) throw InputError("--out DIR is required");
-  const auto planners = split(args.text("--planners", "rrrt,rrt"), ',');
+  const auto planners = split(args.text("--planners", "portfolio,rrrt,rrt"), ',');
   if (planners.empty()) throw InputError("--planners: expected a comma-separated list");
   // Unknown names fail here, before any run (each run would only record an error).
   for (const auto& planner : planners) {
@@ -94,7 +94,7 @@ int run_bench(const Args& args) {
     setup.problems.push_back(problem.name);
     for (const auto& planner : planners)
       if (ompl_bridge::is_omplapp_planner_name(planner))
-        ompl_bridge::omplapp_planner_setup(problem, planner.substr(8));  // throws for an unknown name
+        ompl_bridge::omplapp_planner_setup(problem, ompl_bridge::parse_baseline_name(planner.substr(8)).planner);  // throws for an unknown name
     for (const auto& planner : planners)
       for (int k = 0; k < runs; ++k)
         plan.cells.push_back({fs::absolute(cfg).string(), problem.name, planner,
@@ -146,7 +146,7 @@ const CommandRegistrar registrar({
     "run problems x planners x seeds as isolated runs; CSV, JSON, OMPL logs, plots",
     "PROBLEM.cfg [PROBLEM.cfg ...] --out DIR [options]  |  --resume DIR [options]  |  collect DIR [--wait]",
     {{"--out", 1, "DIR", "output folder (must not hold results already)"},
-     {"--planners", 1, "LIST", "comma-separated planners (default rrrt,rrt; ompl:NAME for OMPL's on rrrt's checker, omplapp:NAME for the OMPL.app baseline)"},
+     {"--planners", 1, "LIST", "comma-separated planners (default portfolio,rrrt,rrt; ompl:NAME for OMPL's on rrrt's checker, omplapp:NAME for the OMPL.app baseline)"},
      {"--runs", 1, "N", "runs (seeds) per problem and planner (default 10)"},
      {"--seed", 1, "S", "first seed; run k uses S+k (default 1)"},
      {"--time-limit", 1, "SECONDS", "per run (default: the cfg's [benchmark] time_limit, else 60)"},

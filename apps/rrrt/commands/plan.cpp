@@ -121,6 +121,9 @@ nlohmann::ordered_json stats_json(const PlannerResult& r, const std::string& pro
   j["retraction_count"] = s.retraction_count;
   j["retraction_time"] = s.retraction_time;
   j["nearest_queries"] = s.nearest_count;
+  j["collision_tests"] = s.collision_tests;
+  j["proximity_tests"] = s.proximity_tests;
+  j["work"] = planning::search_work(s, s.tree_size);
   j["nearest_time"] = s.nearest_time;
   j["certification_time"] = s.certification_time;
   j["certified_segments"] = s.certified_segments;
@@ -198,7 +201,7 @@ void apply_params(planning::Planner& planner, const std::string& list) {
 int run_plan(const Args& args) {
   const std::string cfg = args.single_positional("PROBLEM.cfg");
   const bool quiet = args.has("--quiet");
-  const std::string planner_name = args.text("--planner", "rrt");
+  const std::string planner_name = args.text("--planner", "portfolio");
   const auto seed = static_cast<std::uint64_t>(args.integer("--seed", 1, 0, (1LL << 62)));
   const bool baseline = ompl_bridge::is_omplapp_planner_name(planner_name);
   // The baseline checks states as OMPL.app does, with FCL, whatever --backend
@@ -254,8 +257,9 @@ int run_plan(const Args& args) {
   std::optional<ompl_bridge::OmplAppPlannerSetup> omplapp_setup;
   std::unique_ptr<planning::Planner> planner;
   if (baseline) {
-    omplapp_setup = ompl_bridge::omplapp_planner_setup(problem, planner_name.substr(8));
-    planner = ompl_bridge::OmplPlanner::baseline(*omplapp_setup, context, query, seed);
+    const ompl_bridge::BaselineName name = ompl_bridge::parse_baseline_name(planner_name.substr(8));
+    omplapp_setup = ompl_bridge::omplapp_planner_setup(problem, name.planner);
+    planner = ompl_bridge::OmplPlanner::baseline(*omplapp_setup, context, query, seed, name.threads);
   } else if (ompl_bridge::is_ompl_planner_name(planner_name)) {
     planner = std::make_unique<ompl_bridge::OmplPlanner>(planner_name.substr(5), context, query, seed);
   } else {
@@ -333,10 +337,11 @@ std::string planner_help() {
   for (const auto& p : planning::planner_list()) names += (names.empty() ? "" : ", ") + p.name;
   std::string ompl;
   for (const auto& n : ompl_bridge::planner_names()) ompl += (ompl.empty() ? "" : ", ") + n;
-  return "planner: " + names + " (default rrt), ompl:NAME with NAME one of " + ompl +
+  return "planner: " + names + " (default portfolio), ompl:NAME with NAME one of " + ompl +
          " (OMPL's planner on rrrt's checker, path certified), or omplapp:NAME (the OMPL.app baseline: FCL checker, "
          "OMPL's discrete motion check, the cfg's [planner] options and sampler=; solved as OMPL says, the path "
-         "certified after the clock; NAME may also be a [planner] instance's .name)";
+         "certified after the clock; NAME may also be a [planner] instance's .name; NAME@T runs T instances under OMPL's "
+         "ParallelPlan, the first solution stopping the others)";
 }
 
 std::vector<OptionSpec> plan_options();

@@ -1,0 +1,160 @@
+#include "planning/portfolio_planner.h"
+
+#include "planning/planner_factory.h"
+
+#include <atomic>
+#include <chrono>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+namespace rrrt::planning {
+
+namespace {
+
+constexpr std::uint64_t kUnsolved = std::numeric_limits<std::uint64_t>::max();
+const char* const kDefaultMembers = "birrrt+birrt";
+
+// The member sets one may race; each member gets its own thread.
+const std::vector<std::string>& member_sets() {
+  static const std::vector<std::string> sets = {"birrrt+birrt", "birrrt+rrrt", "birrrt+rrrt+birrt",
+                                                "rrrt+birrt", "birrrt", "rrrt"};
+  return sets;
+}
+
+// Lowers `target` to `value` if that is smaller (a lock-free running minimum).
+void lower_to(std::atomic<std::uint64_t>& target, std::uint64_t value) {
+  std::uint64_t now = target.load();
+  while (value < now && !target.compare_exchange_weak(now, value)) {
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> PortfolioPlanner::member_names(const std::string& members) {
+  std::vector<std::string> names;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t plus = members.find('+', start);
+    names.push_back(members.substr(start, plus == std::string::npos ? std::string::npos : plus - start));
+    if (plus == std::string::npos) break;
+    start = plus + 1;
+  }
+  return names;
+}
+
+PortfolioPlanner::PortfolioPlanner(std::shared_ptr<const PlanningContext> context, PlanningQuery query,
+                                   std::uint64_t seed)
+    : context_(std::move(context)), query_(query), seed_(seed) {
+  // birrrt declares every parameter any member has.
+  parameters_ = make_planner("birrrt", context_, query_, seed_)->parameters();
+  parameters_.declare_choice("members", "planners raced, one thread each (the least work to a certified path wins)",
+                             kDefaultMembers, member_sets());
+  result_.planner = name();
+  result_.seed = seed_;
+  result_.settings = parameters_.snapshot();
+}
+
+PortfolioPlanner::~PortfolioPlanner() = default;
+
+void PortfolioPlanner::setup() {
+  members_.clear();
+  for (const std::string& member : member_names(parameters_.choice("members"))) {
+    auto planner = make_planner(member, context_, query_, seed_);
+    for (const ParameterSpec& spec : planner->parameters().specs())
+      planner->parameters().set(spec.name, parameters_.text(spec.name));
+    planner->setup();  // throws InputError for a bad value, naming the parameter
+    members_.push_back(std::move(planner));
+  }
+  solved_work_.assign(members_.size(), kUnsolved);
+  winner_ = 0;
+  elapsed_ = 0;
+  result_ = PlannerResult{};
+  result_.planner = name();
+  result_.seed = seed_;
+  result_.settings = parameters_.snapshot();
+}
+
+std::vector<std::uint64_t> PortfolioPlanner::member_work() const {
+  std::vector<std::uint64_t> work;
+  for (const auto& m : members_) work.push_back(search_work(m->result().stats, m->result().stats.tree_size));
+  return work;
+}
+
+void PortfolioPlanner::clear() {
+  if (!members_.empty()) setup();
+}
+
+PlannerStatus PortfolioPlanner::solve(const Termination& termination) {
+  if (members_.empty()) setup();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::atomic<std::uint64_t> least_work{kUnsolved};
+  for (std::uint64_t w : solved_work_) lower_to(least_work, w);
+  if (least_work.load() == kUnsolved) {
+    // The caller's condition may hold state that is not thread safe (a
+    // progress line): members evaluate it one at a time.
+    std::mutex outer;
+    auto run = [&](std::size_t i) {
+      const Termination stop = Termination::watch(
+          [&](const Progress& p) {
+            if (p.work > least_work.load()) return true;
+            const std::lock_guard<std::mutex> lock(outer);
+            return termination(p);
+          },
+          "(" + termination.description() + " || another member solved with less work)");
+      if (members_[i]->solve(stop) == PlannerStatus::ExactSolution) {
+        solved_work_[i] = search_work(members_[i]->result().stats, members_[i]->result().stats.tree_size);
+        lower_to(least_work, solved_work_[i]);
+      }
+    };
+    std::vector<std::thread> threads;
+    for (std::size_t i = 1; i < members_.size(); ++i) threads.emplace_back(run, i);
+    run(0);
+    for (auto& t : threads) t.join();
+  }
+  elapsed_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  publish(termination);
+  return result_.status;
+}
+
+void PortfolioPlanner::publish(const Termination& termination) {
+  // The winner: least work among those solved (the first on a tie); with no
+  // solution, the first member whose outcome says most (not certified before
+  // timeout), else the first.
+  winner_ = 0;
+  for (std::size_t i = 0; i < members_.size(); ++i) {
+    if (solved_work_[i] < solved_work_[winner_] ||
+        (solved_work_[winner_] == kUnsolved && solved_work_[i] == kUnsolved &&
+         members_[i]->result().status == PlannerStatus::SolvedNotCertified &&
+         members_[winner_]->result().status != PlannerStatus::SolvedNotCertified))
+      winner_ = i;
+  }
+  const PlannerResult& w = members_[winner_]->result();
+  result_ = w;
+  result_.planner = name();
+  result_.stats.total_time = elapsed_;
+  result_.settings = w.settings;
+  result_.settings.push_back({"members", parameters_.choice("members"), "", ""});
+  if (w.status == PlannerStatus::InvalidStart || w.status == PlannerStatus::InvalidGoal) return;
+  if (solved_work_[winner_] == kUnsolved) {
+    // Members stopped by the race's own condition: say what stopped the race.
+    Progress p;
+    p.iterations = w.stats.iterations;
+    p.tree_size = w.stats.tree_size;
+    p.memory_bytes = w.stats.memory_bytes;
+    p.work = search_work(w.stats, w.stats.tree_size);
+    result_.stop_reason = termination.reason(p);
+    if (w.status != PlannerStatus::SolvedNotCertified)
+      result_.message = "no path yet (" + to_string(result_.stop_reason) + ")";
+  }
+  std::ostringstream note;
+  note << members_[winner_]->name() << ": " << result_.message << " (race by work:";
+  const std::vector<std::uint64_t> work = member_work();
+  for (std::size_t i = 0; i < members_.size(); ++i)
+    note << (i ? ", " : " ") << members_[i]->name() << " " << work[i] << (solved_work_[i] != kUnsolved ? " solved" : "");
+  note << ")";
+  result_.message = note.str();
+}
+
+}  // namespace rrrt::planning

@@ -1,0 +1,71 @@
+#pragma once
+// The default planner: rrrt's planners raced on their own threads, the race
+// decided by work rather than by the clock.
+#include "planning/planner.h"
+#include "planning/planning_context.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rrrt::planning {
+
+/// Runs several of rrrt's tree planners on one query at once, one thread
+/// each, and returns the certified path of the one that needed the least
+/// work (search_work(): query counts weighted by cost, not seconds).
+///
+/// Why: no single planner is best everywhere. The bidirectional RRRT
+/// (birrrt) solves the narrow passages (bugtrap, Twistycool, Abstract,
+/// flange, notch) where OMPL's planners fail; the bidirectional basic RRT
+/// (birrt) is the faster on open scenes (our alpha, cubicles, torus), where
+/// retraction costs more than it helps. The default races those two; two
+/// cores run both for the wall time of the faster (README, "The default
+/// planner against OMPL.app's best").
+///
+/// The race is reproducible: each member runs its own planner with the
+/// portfolio's seed (so `--planner NAME --seed S` repeats a member's search
+/// exactly) and goes on until it has solved or its work exceeds the least
+/// work at which some member has solved. The winner is the member that
+/// solved with the least work (the first listed on a tie), whichever thread
+/// got there first on the clock. Only a time limit that fires mid-race makes
+/// the result depend on the machine, as for any planner.
+///
+/// Parameters: `members` (which planners race), and every parameter of the
+/// members (those of birrrt), handed to each member that has it.
+/// Result: the winner's path, tree, statistics and settings, under the
+/// planner name "portfolio"; total_time is the race's wall time; message
+/// names the winner and each member's work.
+class PortfolioPlanner : public Planner {
+ public:
+  PortfolioPlanner(std::shared_ptr<const PlanningContext> context, PlanningQuery query, std::uint64_t seed);
+  ~PortfolioPlanner() override;
+
+  std::string name() const override { return "portfolio"; }
+  void setup() override;
+  PlannerStatus solve(const Termination& termination) override;
+  void clear() override;
+  const PlannerResult& result() const override { return result_; }
+
+  /// The member whose result is published (the winner once one solved).
+  std::string winner() const { return members_.empty() ? std::string() : members_[winner_]->name(); }
+  /// Each member's work so far (search_work), in `members` order.
+  std::vector<std::uint64_t> member_work() const;
+
+  /// The member planners' names for a `members` value ("birrrt+rrrt").
+  static std::vector<std::string> member_names(const std::string& members);
+
+ private:
+  void publish(const Termination& termination);
+
+  std::shared_ptr<const PlanningContext> context_;
+  PlanningQuery query_;
+  std::uint64_t seed_;
+  std::vector<std::unique_ptr<Planner>> members_;
+  std::vector<std::uint64_t> solved_work_;  // per member; UINT64_MAX while unsolved
+  std::size_t winner_ = 0;
+  double elapsed_ = 0;
+  PlannerResult result_;
+};
+
+}  // namespace rrrt::planning
