@@ -192,7 +192,7 @@ SceneGenerator flange_scene_generator() {
   SceneGenerator g;
   g.name = "flange";
   g.summary = "pipe elbow slides out of a flange's bore (paper Fig. 8)";
-  g.parameters = {{"clearance", 0.01, 0.2, 0.05, "scene units (bore radius 1)",
+  g.parameters = {{"clearance", 0.01, 0.2, kPaperClearance, "scene units (bore radius 1)",
                    "radial gap between the elbow's leg and the bore"}};
   g.paper = {3525, 5306, 1};
   g.build = build;

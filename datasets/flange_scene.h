@@ -22,7 +22,10 @@ namespace rrrt::datasets {
 /// outer radius is 1 - clearance / cos(pi / 96)). Tilt is limited to about
 /// 2 clearance / 2.6 rad while the leg is deep in the bore.
 ///
-/// Parameter: clearance in [0.01, 0.2], default 0.05.
+/// Parameter: clearance in [0.01, 0.2], the narrowness; default
+/// kPaperClearance (0.025, the notch's per-side clearance: the paper states
+/// none for the flange). The passage is 2.6 deep (the leg's insertion), and
+/// the leg must stay coaxial within the tilt above all along it.
 /// Start: inserted. Goal: beside the flange, turned 90 degrees about y.
 /// The witness slides the elbow straight up out of the bore, lifts it clear
 /// and swings it over to the goal.

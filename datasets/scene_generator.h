@@ -22,6 +22,11 @@
 
 namespace rrrt::datasets {
 
+/// The one clearance the paper states: the notch's per side at its robot
+/// scale 0.95 ((1 - 0.95) / 2 of a corridor 1 wide). The paper gives none for
+/// the torus and the flange; their generators default to this one.
+constexpr double kPaperClearance = 0.025;
+
 /// Parameter values by name ("scale", "clearance").
 using SceneParams = std::map<std::string, double>;
 

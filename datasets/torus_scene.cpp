@@ -123,7 +123,7 @@ SceneGenerator torus_scene_generator() {
   SceneGenerator g;
   g.name = "torus";
   g.summary = "L-shaped plate up through two interlinked tori (paper Fig. 7)";
-  g.parameters = {{"clearance", 0.01, 0.2, 0.05, "scene units (torus minor radius 1)",
+  g.parameters = {{"clearance", 0.01, 0.2, kPaperClearance, "scene units (torus minor radius 1)",
                    "gap between the plate and each torus in the passage"}};
   g.paper = {20, 5760, 2};
   g.build = build;

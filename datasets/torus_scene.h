@@ -30,7 +30,11 @@ namespace rrrt::datasets {
 /// outer side and A's tube in the minor direction facet inward); at A's rim
 /// vertices the gap is up to 0.002 larger.
 ///
-/// Parameter: clearance in [0.01, 0.2], default 0.05.
+/// Parameter: clearance in [0.01, 0.2], the narrowness (how far the plate
+/// can shift and turn in the passage); default kPaperClearance (0.025, the notch's per-side clearance: the
+/// paper states none for the torus). The annulus is tight only where the
+/// round rims are nearest (near z = 0), so the passage is short along the
+/// motion whatever the clearance.
 /// Start: below both tori (z = -5); goal: above (z = +5), in other
 /// orientations. The witness turns the plate into the passage orientation
 /// below the tori, rises straight through the annulus, and turns it into

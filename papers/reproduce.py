@@ -3,17 +3,21 @@
 Retraction-based RRT Planner" (ICRA 2008) with rrrt, and writes a Markdown
 report that puts our numbers beside the paper's.
 
-  Table I    four benchmarks (notch 0.95, torus, flange, alpha), RRRT vs basic
-             RRT, plus bidirectional RRRT and OMPL's RRTConnect and KPIECE1 on
-             our exact checker, measured in the same run
+  Table I    the four benchmarks (notch 0.95, torus, flange, alpha), RRRT vs
+             basic RRT, plus bidirectional RRRT, OMPL's planners on our exact
+             checker and the OMPL.app baseline (omplapp:NAME), measured in the
+             same run. The alpha puzzle is OMPL.app's alpha 1.0 (the paper's
+             Yamrom puzzle) and alpha 1.5 (easier) where the OMPL.app data is
+             found (--omplapp DIR), and our generated alpha in every case.
   Table III  RRRT's time breakdown (retraction / linking, collision / contact)
   Table IV   notch with the robot scaled 0.80 ... 0.95, RRRT vs basic RRT
+  Sweeps     torus and flange over their passage clearance, the same way
   Figure 6   the RRRT and basic-RRT trees on notch 0.95
 
 Every run is an isolated `rrrt plan` child of `rrrt bench` with a seed; the
 same options give the same trees (OMPL's planners excepted: they stop on the
-clock). Unsolved runs count at the time limit. Defaults finish in well under
-30 minutes on 2 cores; --full uses the paper's scale (hours).
+clock). Unsolved runs count at the time limit. Defaults take about 40
+minutes on 2 cores (--jobs 2); --full uses the paper's scale (days).
 
 usage: python3 papers/reproduce.py [--rrrt build/apps/rrrt] [--out papers/reproduction] [options]
 """
@@ -32,7 +36,14 @@ from datetime import datetime, timezone
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 SCALES = ["0.80", "0.85", "0.90", "0.91", "0.92", "0.93", "0.94", "0.95"]
-BENCHMARKS = ["notch", "torus", "flange", "alpha"]
+# The clearance sweeps (scene units), widest first like Table IV's scales; the
+# generators' defaults (0.025, the notch's per-side clearance) are among them.
+CLEARANCES = ["0.2", "0.1", "0.05", "0.025", "0.01"]
+SWEEPS = ["torus", "flange"]
+GENERATED = ["notch", "torus", "flange", "alpha"]
+# OMPL.app's alpha puzzles: 1.0 is the paper's (Yamrom's) puzzle, 1.5 its easier version.
+OMPLAPP_ALPHAS = ["alpha-1.0", "alpha-1.5"]
+DEFAULT_OMPLAPP = os.path.join(os.path.dirname(ROOT), "shared", "datasets", "omplapp")
 
 # The paper's numbers (2.8 GHz PC, 2008), from its Tables I, III and IV.
 PAPER_TABLE_I = {  # problem: (RRRT s, RRRT nodes, RRT s, RRT nodes); ">" = not solved
@@ -51,17 +62,38 @@ PAPER_TABLE_IV_RRT = ["11.6", "31.2", "120.8", "143.4", "184.7", "292.7", "306.3
 PAPER_TABLE_IV_RRRT = ["6.6", "7.0", "9.4", "14.0", "8.1", "26.1", "23.6", "25.4"]
 
 
+def table_i_columns(omplapp_dir):
+    """Table I's columns: (problem name in the bench rows, heading, the paper's column or None, cfg or None).
+    The cfg of a generated scene is filled in by run_all."""
+    cols = [("notch", "notch 0.95", "notch", None), ("torus", "torus", "torus", None),
+            ("flange", "flange", "flange", None)]
+    if omplapp_dir:
+        cols.append(("alpha-1.0", "alpha 1.0 (OMPL.app)", "alpha", os.path.join(omplapp_dir, "alpha-1.0.cfg")))
+        cols.append(("alpha-1.5", "alpha 1.5 (OMPL.app, easier)", None, os.path.join(omplapp_dir, "alpha-1.5.cfg")))
+    cols.append(("alpha", "alpha (ours, generated)", "alpha", None))
+    return cols
+
+
 def parse_args():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--rrrt", default=os.path.join(ROOT, "build", "apps", "rrrt"), help="the rrrt program")
-    p.add_argument("--out", default=os.path.join(HERE, "reproduction"), help="report folder (replaced)")
+    p.add_argument("--rrrt", default=None, help="the rrrt program (default build/apps/rrrt)")
+    p.add_argument("--out", default=None, help="report folder, replaced (default papers/reproduction)")
     p.add_argument("--work", default=None, help="raw bench output and scenes (default build/reproduction-work)")
+    p.add_argument("--omplapp", default=None, metavar="DIR",
+                   help="OMPL.app's problems (alpha-1.0.cfg, alpha-1.5.cfg and meshes) for Table I's alpha rows "
+                        "(default ../shared/datasets/omplapp beside the project, used when it is there; "
+                        "'' for none: only our generated alpha)")
     p.add_argument("--runs", type=int, default=3, help="seeds per problem and planner, Table I (default 3)")
     p.add_argument("--time-limit", type=float, default=30, help="seconds per run, Table I (default 30)")
-    p.add_argument("--scale-runs", type=int, default=3, help="seeds per scale and planner, Table IV (default 3)")
-    p.add_argument("--scale-time-limit", type=float, default=20, help="seconds per run, Table IV (default 20)")
-    p.add_argument("--ompl", default="RRTConnect,KPIECE1", help="OMPL planners for Table I ('' for none)")
+    p.add_argument("--scale-runs", type=int, default=3,
+                   help="seeds per setting and planner, Table IV and the clearance sweeps (default 3)")
+    p.add_argument("--scale-time-limit", type=float, default=20,
+                   help="seconds per run, Table IV and the clearance sweeps (default 20)")
+    p.add_argument("--ompl", default="RRTConnect", help="OMPL planners on our exact checker for Table I "
+                   "(default RRTConnect; e.g. RRTConnect,KPIECE1; '' for none)")
+    p.add_argument("--baseline", default="RRT,RRTConnect",
+                   help="OMPL.app baseline planners (omplapp:NAME) for Table I (default RRT,RRTConnect; '' for none)")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel runs (default: cores)")
     p.add_argument("--engine", choices=("local", "slurm"), default="local",
                    help="where the benchmark runs go: this machine (default) or a Slurm cluster, one job array "
@@ -71,7 +103,7 @@ def parse_args():
                    help="extra sbatch option, e.g. --sbatch-arg=--account=A (repeatable; --engine slurm)")
     p.add_argument("--seed", type=int, default=1, help="first seed (default 1)")
     p.add_argument("--full", action="store_true",
-                   help="the paper's scale: 10 runs of up to 1500 s (Table I) and 10 of up to 1500 s (Table IV)")
+                   help="the paper's scale: 10 runs of up to 1500 s (Table I) and 10 of up to 1500 s (sweeps)")
     p.add_argument("--quiet", action="store_true", help="no stage lines")
     p.add_argument("--report-only", action="store_true",
                    help="no runs: write the report again from the raw output of an earlier run in --work")
@@ -84,10 +116,46 @@ def parse_args():
         p.error("time limits must be positive")
     if a.engine == "local" and (a.partition or a.sbatch_arg):
         p.error("--partition and --sbatch-arg need --engine slurm")
+    # Paths as the report shows them: as given on the command line, or
+    # relative to the project for the defaults (never this machine's folders).
+    a.shown = {}
+    for key, default in (("rrrt", os.path.join(ROOT, "build", "apps", "rrrt")),
+                         ("out", os.path.join(HERE, "reproduction")),
+                         ("work", os.path.join(ROOT, "build", "reproduction-work"))):
+        given = getattr(a, key)
+        setattr(a, key, os.path.abspath(given) if given else default)
+        a.shown[getattr(a, key)] = given if given else os.path.relpath(default, ROOT)
+    if a.omplapp is None:  # the default: used when present
+        a.omplapp = DEFAULT_OMPLAPP if os.path.isfile(os.path.join(DEFAULT_OMPLAPP, "alpha-1.0.cfg")) else ""
+        if a.omplapp:
+            a.shown[a.omplapp] = os.path.relpath(a.omplapp, ROOT)
+    elif a.omplapp:
+        given = a.omplapp
+        a.omplapp = os.path.abspath(given)
+        a.shown[a.omplapp] = given
+        missing = [n for n in OMPLAPP_ALPHAS if not os.path.isfile(os.path.join(a.omplapp, n + ".cfg"))]
+        if missing and not a.report_only:
+            p.error(f"--omplapp {given}: no {', '.join(n + '.cfg' for n in missing)} there")
     if not a.report_only and not os.access(a.rrrt, os.X_OK):
-        p.error(f"{a.rrrt}: not an executable rrrt program (build first: bash .ci/build.sh)")
-    a.work = a.work or os.path.join(ROOT, "build", "reproduction-work")
+        p.error(f"{a.shown[a.rrrt]}: not an executable rrrt program (build first: bash .ci/build.sh)")
     return a
+
+
+def shown(args, path):
+    """`path` as the report names it: under a folder the command line gave (or a default), by that name."""
+    path = os.path.abspath(path)
+    for full, name in sorted(args.shown.items(), key=lambda kv: -len(kv[0])):
+        if path == full or path.startswith(full + os.sep):
+            return os.path.join(name, os.path.relpath(path, full)) if path != full else name
+    return os.path.relpath(path, ROOT) if path.startswith(ROOT + os.sep) else os.path.basename(path)
+
+
+def command_text(args, cmd):
+    """A command line for the report: paths shown as given or project-relative."""
+    out = []
+    for word in cmd:
+        out.append(shown(args, word) if os.path.isabs(word) else word)
+    return " ".join(out)
 
 
 def say(args, text):
@@ -102,18 +170,26 @@ def run(cmd, ok=(0,)):
     return r.stdout
 
 
-def generate(args, name, folder, scale=None):
-    cmd = [args.rrrt, "datasets", "generate", name, "--out", folder, "--quiet"]
-    if scale is not None:
-        cmd += ["--scale", scale]
+def generate(args, name, folder, option=None, value=None):
+    """Writes scene `name` into `folder`; with option/value (e.g. --clearance 0.01) the cfg's problem is named
+    NAME-VALUE (bench names rows by it). Returns the cfg and the command as the report shows it."""
+    cmd = [args.rrrt, "datasets", "generate", name] + ([option, value] if option else []) + ["--out", folder, "--quiet"]
     run(cmd)
-    return os.path.join(folder, name + ".cfg")
+    cfg = os.path.join(folder, name + ".cfg")
+    if option:
+        named = os.path.join(folder, f"{name}-{value}.cfg")
+        with open(cfg) as f:
+            text = f.read().replace(f"name = {name}\n", f"name = {name}-{value}\n", 1)
+        with open(named, "w") as f:
+            f.write(text)
+        cfg = named
+    return cfg, command_text(args, cmd[:-1])
 
 
 def bench(args, cfgs, planners, runs, limit, out):
-    """Runs the grid here, or submits it to Slurm (finish_bench collects it)."""
+    """Runs the grid here, or submits it to Slurm (finish_bench collects it). Returns the command as shown."""
     cmd = [args.rrrt, "bench", *cfgs, "--planners", ",".join(planners), "--runs", str(runs), "--seed",
-           str(args.seed), "--time-limit", str(limit), "--out", out, "--quiet"]
+           str(args.seed), "--time-limit", f"{limit:g}", "--out", out, "--quiet"]
     if args.engine == "slurm":
         # Not --wait: both tables' arrays queue at once.
         cmd += ["--engine", "slurm"] + (["--partition", args.partition] if args.partition else [])
@@ -122,19 +198,20 @@ def bench(args, cfgs, planners, runs, limit, out):
     else:
         cmd += ["--jobs", str(args.jobs)]
     run(cmd)
+    return command_text(args, [w for w in cmd if w != "--quiet"])
 
 
 def finish_bench(args, out):
     """Follows a submitted grid to its end and collects it (Slurm only)."""
     if args.engine != "slurm":
         return
-    say(args, f"waiting for the Slurm job array of {out}")
+    say(args, f"waiting for the Slurm job array of {shown(args, out)}")
     r = subprocess.run([args.rrrt, "bench", "collect", out, "--wait", "--quiet"], stdout=subprocess.PIPE,
                        stderr=subprocess.PIPE, text=True)
     if r.returncode == 1:  # some cells without a result (cancelled, node failure): in the CSV as such
-        print(f"reproduce: warning: {out}: {r.stdout.strip().splitlines()[-2]}", file=sys.stderr)
+        print(f"reproduce: warning: {shown(args, out)}: {r.stdout.strip().splitlines()[-2]}", file=sys.stderr)
     elif r.returncode != 0:
-        sys.exit(f"reproduce: rrrt bench collect {out} failed ({r.returncode})\n{r.stderr}")
+        sys.exit(f"reproduce: rrrt bench collect {shown(args, out)} failed ({r.returncode})\n{r.stderr}")
 
 
 def group(rows, problem, planner):
@@ -176,35 +253,41 @@ def ratio(a, b):
     return f"{b / a:.1f}x" if b / a >= 0.95 else f"{b / a:.2g}x"
 
 
-def table_i(rows, planners, limit):
-    lines = ["| | " + " | ".join(BENCHMARKS) + " |", "|---" * (len(BENCHMARKS) + 1) + "|"]
+def paper_ratio(paper):
+    """The paper's basic RRT / RRRT from its Table I column."""
+    t_rrrt = float(PAPER_TABLE_I[paper][0].replace(",", ""))
+    t_rrt = float(PAPER_TABLE_I[paper][2].replace(",", "").replace("> ", ""))
+    return ("&ge; " if PAPER_TABLE_I[paper][2].startswith(">") else "") + ratio(t_rrrt, t_rrt)
+
+
+def table_i(rows, planners, limit, cols):
+    lines = ["| | " + " | ".join(c[1] for c in cols) + " |", "|---" * (len(cols) + 1) + "|"]
     for pl in planners:
-        cells = [cell(group(rows, b, pl), limit) for b in BENCHMARKS]
+        cells = [cell(group(rows, c[0], pl), limit) for c in cols]
         lines.append(f"| {pl}: solved, median time | " + " | ".join(c[0] for c in cells) + " |")
         lines.append(f"| {pl}: median nodes | " + " | ".join(c[1] for c in cells) + " |")
-    lines.append("| paper RRRT: time, nodes | " + " | ".join(f"{PAPER_TABLE_I[b][0]} s, {PAPER_TABLE_I[b][1]}"
-                                                        for b in BENCHMARKS) + " |")
-    lines.append("| paper basic RRT: time, nodes | " + " | ".join(f"{PAPER_TABLE_I[b][2]} s, {PAPER_TABLE_I[b][3]}"
-                                                             for b in BENCHMARKS) + " |")
-    speed = [speedup(group(rows, b, "rrrt"), group(rows, b, "rrt"), limit) for b in BENCHMARKS]
-    lines.append("| basic RRT / RRRT median time (ours) | " + " | ".join(speed) + " |")
-    paper = []
-    for b in BENCHMARKS:
-        t_rrrt = float(PAPER_TABLE_I[b][0].replace(",", ""))
-        t_rrt = float(PAPER_TABLE_I[b][2].replace(",", "").replace("> ", ""))
-        paper.append(("&ge; " if PAPER_TABLE_I[b][2].startswith(">") else "") + ratio(t_rrrt, t_rrt))
-    lines.append("| basic RRT / RRRT (paper) | " + " | ".join(paper) + " |")
+    lines.append("| paper RRRT: time, nodes | " + " | ".join(
+        f"{PAPER_TABLE_I[c[2]][0]} s, {PAPER_TABLE_I[c[2]][1]}" if c[2] else "-" for c in cols) + " |")
+    lines.append("| paper basic RRT: time, nodes | " + " | ".join(
+        f"{PAPER_TABLE_I[c[2]][2]} s, {PAPER_TABLE_I[c[2]][3]}" if c[2] else "-" for c in cols) + " |")
+    speed = [speedup(group(rows, c[0], "rrrt"), group(rows, c[0], "rrt"), limit) for c in cols]
+    lines.append("| **basic RRT / RRRT median time (ours)** | " + " | ".join(f"**{x}**" for x in speed) + " |")
+    lines.append("| basic RRT / RRRT (paper) | " + " | ".join(paper_ratio(c[2]) if c[2] else "-" for c in cols) + " |")
+    for pl in planners:
+        if pl.startswith("omplapp:"):
+            speed = [speedup(group(rows, c[0], "rrrt"), group(rows, c[0], pl), limit) for c in cols]
+            lines.append(f"| {pl} (OMPL.app baseline) / RRRT median time | " + " | ".join(speed) + " |")
     return "\n".join(lines)
 
 
-def table_iii(rows):
+def table_iii(rows, cols):
     """RRRT's breakdown, means over its solved runs; the paper's beside."""
     def mean(runs, key):
         return statistics.mean(float(r["stats"].get(key, 0)) for r in runs) if runs else 0.0
 
-    header = "| | " + " | ".join(f"{b} (ours) | {b} (paper)" for b in BENCHMARKS) + " |"
-    lines = [header, "|---" * (2 * len(BENCHMARKS) + 1) + "|"]
-    solved = {b: [r for r in group(rows, b, "rrrt") if r["solved"] == "1" and r["stats"]] for b in BENCHMARKS}
+    header = "| | " + " | ".join(f"{c[1]} (ours) | paper" for c in cols) + " |"
+    lines = [header, "|---" * (2 * len(cols) + 1) + "|"]
+    solved = {c[0]: [r for r in group(rows, c[0], "rrrt") if r["solved"] == "1" and r["stats"]] for c in cols}
     spec = [("t_all (s)", lambda s: mean(s, "time"), lambda p: p[0], "{:.2f}")]
     # label, our time and count keys, the paper's time and count positions, per-call format
     for name, t_key, n_key, t_at, n_at, fmt in (
@@ -227,24 +310,27 @@ def table_iii(rows):
     ]
     for label, ours, paper, fmt in spec:
         cells = []
-        for b in BENCHMARKS:
-            cells.append(fmt.format(ours(solved[b])) if solved[b] else "-")
-            cells.append(fmt.format(paper(PAPER_TABLE_III[b])) if paper else "-")
+        for c in cols:
+            cells.append(fmt.format(ours(solved[c[0]])) if solved[c[0]] else "-")
+            cells.append(fmt.format(paper(PAPER_TABLE_III[c[2]])) if paper and c[2] else "-")
         lines.append(f"| {label} | " + " | ".join(cells) + " |")
-    lines.append("| RRRT runs averaged (solved) | " + " | ".join(f"{len(solved[b])} | not stated" for b in BENCHMARKS) + " |")
+    lines.append("| RRRT runs averaged (solved) | " +
+                 " | ".join(f"{len(solved[c[0]])} | {'not stated' if c[2] else '-'}" for c in cols) + " |")
     return "\n".join(lines)
 
 
-def table_iv(rows, limit):
-    lines = ["| robot scale | " + " | ".join(SCALES) + " |", "|---" * (len(SCALES) + 1) + "|"]
-    for pl, label in (("rrt", "basic RRT"), ("rrrt", "RRRT")):
-        cells = [cell(group(rows, f"notch-{s}", pl), limit) for s in SCALES]
-        lines.append(f"| {label}: solved, median time | " + " | ".join(c[0] for c in cells) + " |")
-        lines.append(f"| {label}: median nodes | " + " | ".join(c[1] for c in cells) + " |")
-    lines.append("| paper basic RRT (s) | " + " | ".join(PAPER_TABLE_IV_RRT) + " |")
-    lines.append("| paper RRRT (s) | " + " | ".join(PAPER_TABLE_IV_RRRT) + " |")
-    speed = [speedup(group(rows, f"notch-{s}", "rrrt"), group(rows, f"notch-{s}", "rrt"), limit) for s in SCALES]
-    lines.append("| basic RRT / RRRT (ours) | " + " | ".join(speed) + " |")
+def sweep_table(rows, limit, name, label, values, paper_rrt=None, paper_rrrt=None):
+    """Table IV's layout for one scene over one parameter: problems NAME-VALUE, basic RRT and RRRT."""
+    lines = [f"| {label} | " + " | ".join(values) + " |", "|---" * (len(values) + 1) + "|"]
+    for pl, who in (("rrt", "basic RRT"), ("rrrt", "RRRT")):
+        cells = [cell(group(rows, f"{name}-{v}", pl), limit) for v in values]
+        lines.append(f"| {who}: solved, median time | " + " | ".join(c[0] for c in cells) + " |")
+        lines.append(f"| {who}: median nodes | " + " | ".join(c[1] for c in cells) + " |")
+    if paper_rrt:
+        lines.append("| paper basic RRT (s) | " + " | ".join(paper_rrt) + " |")
+        lines.append("| paper RRRT (s) | " + " | ".join(paper_rrrt) + " |")
+    speed = [speedup(group(rows, f"{name}-{v}", "rrrt"), group(rows, f"{name}-{v}", "rrt"), limit) for v in values]
+    lines.append("| **basic RRT / RRRT (ours)** | " + " | ".join(f"**{x}**" for x in speed) + " |")
     return "\n".join(lines)
 
 
@@ -288,23 +374,62 @@ def figure_6(args, notch_cfg, out):
     return text
 
 
-def write_report(args, out, t1, t4, meta):
+SWEEP_TEXT = {
+    "torus": ("torus clearance (scene units; tube radius 1)",
+              "The L-shaped plate's gap to tube B and to A's inner rim in the annulus it must cross, turned so "
+              "its narrowest width runs along the annulus (`rrrt datasets list`)."),
+    "flange": ("flange clearance (scene units; bore radius 1)",
+               "The radial gap between the elbow's long leg and the bore it slides out of (2.6 deep at the "
+               "start; the tilt it allows is about 2 x clearance / 2.6 rad)."),
+}
+
+
+def write_report(args, out, t1, t4, sweeps, meta):
     """report.md from the runs' rows and the run's metadata (command, date, revision, machine, figure lines)."""
-    fig, planners, cmd = meta["figure_6"], meta["planners"], meta["command"]
+    fig, planners, cmd, cols = meta["figure_6"], meta["planners"], meta["command"], meta["columns"]
+    commands = meta.get("commands", {})
     runs_where = (f"{args.jobs} runs in parallel" if getattr(args, "engine", "local") == "local" else
                   "benchmark runs on a Slurm cluster (each run's node in the CSVs' host column)")
-    omplers = [pl for pl in planners if pl.startswith("ompl:")]
+    others = [pl for pl in planners if pl.startswith("ompl:") or pl.startswith("omplapp:")]
     headline = []
-    for b in BENCHMARKS:
-        ours = group(t1, b, "rrrt")
-        line = f"- **{b}**: basic RRT / RRRT median time {speedup(ours, group(t1, b, 'rrt'), args.time_limit)}"
-        if omplers:
-            best = min(omplers, key=lambda pl: median_time(group(t1, b, pl), args.time_limit))
-            line += f"; best OMPL planner ({best}) / RRRT {speedup(ours, group(t1, b, best), args.time_limit)}"
+    for c in cols:
+        ours = group(t1, c[0], "rrrt")
+        paper = f" (paper {paper_ratio(c[2])})" if c[2] else ""
+        line = (f"- **{c[1]}**: basic RRT / RRRT median time "
+                f"**{speedup(ours, group(t1, c[0], 'rrt'), args.time_limit)}**{paper}")
+        if others:
+            best = min(others, key=lambda pl: median_time(group(t1, c[0], pl), args.time_limit))
+            line += f"; best OMPL planner ({best}) / RRRT {speedup(ours, group(t1, c[0], best), args.time_limit)}"
         if "birrrt" in planners:
-            line += (f"; bidirectional RRRT: {cell(group(t1, b, 'birrrt'), args.time_limit)[0]}, "
+            line += (f"; bidirectional RRRT: {cell(group(t1, c[0], 'birrrt'), args.time_limit)[0]}, "
                      f"RRRT: {cell(ours, args.time_limit)[0]}")
         headline.append(line)
+
+    def block(lines):
+        return "\n".join("    " + l for l in lines)
+
+    alpha_note = ("The paper's alpha puzzle is Yamrom's alpha 1.0, which OMPL.app ships (`alpha-1.0.cfg`, 1,008 "
+                  "distinct triangles per part against the paper's 1,044); its columns here run on "
+                  f"`{meta['omplapp']}`, alpha 1.5 being its easier version. Our generated alpha stays "
+                  "as a self-contained column." if meta.get("omplapp") else
+                  "No OMPL.app data was given (`--omplapp DIR`), so the alpha column is our generated alpha only; "
+                  "the paper's puzzle is OMPL.app's `alpha-1.0.cfg`.")
+    sweep_parts = []
+    for name in SWEEPS:
+        label, text = SWEEP_TEXT[name]
+        sweep_parts.append(f"""## Sweep: {name} over its clearance (like Table IV)
+
+{text} The paper reports one {name} scene; its clearance is not stated. The default, 0.025, is the notch's
+per-side clearance at the paper's scale 0.95, the one clearance the paper does state.
+
+{sweep_table(sweeps[name], args.scale_time_limit, name, label, CLEARANCES)}
+
+![{name} clearances, success over time](sweep-{name}-success.png)
+
+Commands (one scene per clearance, then one bench over all):
+
+{block(commands.get("sweep-" + name, []))}
+""")
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write(f"""# Reproduction of Zhang & Manocha, ICRA 2008, with rrrt
 
@@ -312,13 +437,17 @@ Generated by `{cmd}` on {meta["started"]} (revision {meta["revision"]}), in {met
 Machine: {meta["machine"]}; {runs_where}.
 
 Runs: Table I {args.runs} seeds per problem and planner (seeds {args.seed}..{args.seed + args.runs - 1}), at most
-{args.time_limit:g} s each; Table IV {args.scale_runs} seeds, at most {args.scale_time_limit:g} s each. A median
-with "> " is an unsolved run's time limit (unsolved runs count at the limit). Every solved path is certified
-exactly (conservative advancement on the exact CGAL backend) before it counts; the paper's planner used a discrete
-check. Scenes are ours (`rrrt datasets`), built to the paper's descriptions: the same clearances and shapes, not its
-meshes. The paper ran on a 2.8 GHz PC of 2008 and reports one number per cell; read its columns for the ratio, not
-the seconds. OMPL planners run on our exact checker with OMPL's discrete motion check; their time limit is OMPL's
-own clock.
+{args.time_limit:g} s each; Table IV and the clearance sweeps {args.scale_runs} seeds, at most
+{args.scale_time_limit:g} s each. A median with "> " is an unsolved run's time limit (unsolved runs count at the
+limit), and a ratio with "&ge;" is then a lower bound: basic RRT did not solve its median run in the limit. Every
+solved path of rrrt's planners is certified exactly (clearance windows on the exact CGAL backend) before it counts;
+the paper's planner used a discrete check. Scenes are ours (`rrrt datasets`), built to the paper's descriptions:
+the same shapes and, where the paper states it, the same clearance, not its meshes. The paper ran on a 2.8 GHz PC
+of 2008 and reports one number per cell; read its columns for the ratio, not the seconds. `ompl:NAME` planners run
+on our exact checker with OMPL's discrete motion check; `omplapp:NAME` is the OMPL.app baseline (FCL, OMPL's
+discrete motion check, the cfg's planner options, no certification in its time); both stop on OMPL's own clock.
+
+{alpha_note}
 
 ## Headline
 
@@ -326,33 +455,43 @@ own clock.
 
 ## Table I: RRRT against basic RRT (and others measured in the same run)
 
-{table_i(t1, planners, args.time_limit)}
+{table_i(t1, planners, args.time_limit, cols)}
 
 Success over time and the time distributions (from `rrrt bench`):
 
 ![success over time](table1-success.png)
 ![times](table1-times.png)
 
+Commands:
+
+{block(commands.get("table1", []))}
+
 ## Table III: RRRT's time breakdown (means over solved RRRT runs)
 
 Retraction and linking split the planning time; collision (`cd`) and contact queries are counted inside both.
-Certification (exact distance queries on the returned path) is ours only: the paper did not certify.
+Certification (clearance queries on the returned path) is ours only: the paper did not certify.
 
-{table_iii(t1)}
+{table_iii(t1, cols)}
 
 ## Table IV: notch, robot scale 0.80 to 0.95
 
-{table_iv(t4, args.scale_time_limit)}
+{sweep_table(t4, args.scale_time_limit, "notch", "robot scale", SCALES, PAPER_TABLE_IV_RRT, PAPER_TABLE_IV_RRRT)}
 
 ![notch scales, success over time](table4-success.png)
 
+Commands:
+
+{block(commands.get("table4", []))}
+
+{chr(10).join(sweep_parts)}
 ## Figure 6: the trees on notch 0.95 (seed {args.seed})
 
 RRRT (left): {fig.get('rrrt', '')}. Basic RRT (right), same budget: {fig.get('rrt', '')}.
 
 <img src="fig6-notch-rrrt.png" width="49%"> <img src="fig6-notch-rrt.png" width="49%">
 
-Raw per-run CSVs: `table1.csv`, `table4.csv` (one row per run: status, time, nodes, queries, memory).
+Raw per-run CSVs: `table1.csv`, `table4.csv`, {", ".join(f"`sweep-{n}.csv`" for n in SWEEPS)} (one row per run:
+status, time, nodes, queries, memory).
 """)
 
 
@@ -375,34 +514,44 @@ def read_bench(out):
 
 
 def run_all(args):
-    """Generates the scenes, runs Tables I and IV and Figure 6 into args.work."""
+    """Generates the scenes, runs Table I, Table IV, the clearance sweeps and Figure 6 into args.work.
+    Returns the planners, the Figure 6 lines, Table I's columns and the commands run (as shown)."""
     shutil.rmtree(args.work, ignore_errors=True)
     os.makedirs(args.work)
     scenes = os.path.join(args.work, "scenes")
-    cfgs = [generate(args, b, os.path.join(scenes, b)) for b in BENCHMARKS]
-    planners = ["rrrt", "rrt", "birrrt"] + [f"ompl:{p}" for p in args.ompl.split(",") if p]
-    say(args, f"Table I: {len(BENCHMARKS)} problems x {len(planners)} planners x {args.runs} runs, "
+    commands = {}
+    generated = {}
+    for b in GENERATED:
+        generated[b], shown_cmd = generate(args, b, os.path.join(scenes, b))
+        commands.setdefault("table1", []).append(shown_cmd)
+    cols = [(key, label, paper, cfg or generated[key]) for key, label, paper, cfg in table_i_columns(args.omplapp)]
+    planners = (["rrrt", "rrt", "birrrt"] + [f"ompl:{p}" for p in args.ompl.split(",") if p] +
+                [f"omplapp:{p}" for p in args.baseline.split(",") if p])
+    say(args, f"Table I: {len(cols)} problems x {len(planners)} planners x {args.runs} runs, "
               f"<= {args.time_limit:g} s each")
-    bench(args, cfgs, planners, args.runs, args.time_limit, os.path.join(args.work, "table1"))
+    commands["table1"].append(bench(args, [c[3] for c in cols], planners, args.runs, args.time_limit,
+                                    os.path.join(args.work, "table1")))
     say(args, f"Table IV: {len(SCALES)} scales x 2 planners x {args.scale_runs} runs, <= {args.scale_time_limit:g} s each")
-    scale_cfgs = []
-    for s in SCALES:
-        folder = os.path.join(scenes, f"notch-{s}")
-        cfg = generate(args, "notch", folder, s)
-        # One problem name per scale: bench names rows by the cfg's [problem] name.
-        named = os.path.join(folder, f"notch-{s}.cfg")
-        with open(cfg) as f:
-            text = f.read().replace("name = notch\n", f"name = notch-{s}\n", 1)
-        with open(named, "w") as f:
-            f.write(text)
-        scale_cfgs.append(named)
-    bench(args, scale_cfgs, ["rrt", "rrrt"], args.scale_runs, args.scale_time_limit, os.path.join(args.work, "table4"))
-    for table in ("table1", "table4"):
+    grids = {"table4": ("notch", "--scale", SCALES)}
+    grids.update({f"sweep-{n}": (n, "--clearance", CLEARANCES) for n in SWEEPS})
+    for table, (name, option, values) in grids.items():
+        if table != "table4":
+            say(args, f"sweep: {name}, {len(values)} clearances x 2 planners x {args.scale_runs} runs, "
+                      f"<= {args.scale_time_limit:g} s each")
+        cfgs = []
+        for v in values:
+            cfg, shown_cmd = generate(args, name, os.path.join(scenes, f"{name}-{v}"), option, v)
+            cfgs.append(cfg)
+            commands.setdefault(table, []).append(shown_cmd)
+        commands[table].append(f"# the cfg's problem renamed {name}-VALUE (one row name per setting), then")
+        commands[table].append(bench(args, cfgs, ["rrt", "rrrt"], args.scale_runs, args.scale_time_limit,
+                                     os.path.join(args.work, table)))
+    for table in grids.keys() | {"table1"}:
         finish_bench(args, os.path.join(args.work, table))
     say(args, "Figure 6: RRRT and basic RRT trees on notch 0.95")
     os.makedirs(os.path.join(args.work, "fig6"))
-    fig = figure_6(args, cfgs[0], os.path.join(args.work, "fig6"))
-    return planners, fig
+    fig = figure_6(args, generated["notch"], os.path.join(args.work, "fig6"))
+    return planners, fig, [c[:3] for c in cols], commands
 
 
 def main():
@@ -416,29 +565,32 @@ def main():
     else:
         t0 = time.time()
         started = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-        planners, fig = run_all(args)
+        planners, fig, cols, commands = run_all(args)
         meta = {"command": "python3 papers/reproduce.py " + " ".join(sys.argv[1:]), "started": started,
                 "revision": revision(), "machine": machine(),
-                "elapsed": time.time() - t0, "planners": planners, "figure_6": fig,
+                "elapsed": time.time() - t0, "planners": planners, "figure_6": fig, "columns": cols,
+                "commands": commands,
                 "settings": {k: getattr(args, k) for k in ("runs", "time_limit", "scale_runs", "scale_time_limit",
-                                                           "jobs", "seed", "engine")}}
+                                                           "jobs", "seed", "engine")},
+                "omplapp": shown(args, args.omplapp) if args.omplapp else ""}
         with open(meta_path, "w") as f:
             json.dump(meta, f, indent=2)
     t1 = read_bench(os.path.join(args.work, "table1"))
     t4 = read_bench(os.path.join(args.work, "table4"))
+    sweeps = {n: read_bench(os.path.join(args.work, f"sweep-{n}")) for n in SWEEPS}
     tmp_out = args.out.rstrip("/") + ".tmp"
     shutil.rmtree(tmp_out, ignore_errors=True)
     os.makedirs(tmp_out)
     for pl in ("rrrt", "rrt"):
         shutil.copy(os.path.join(args.work, "fig6", f"fig6-notch-{pl}.png"), tmp_out)
-    copy_outputs(os.path.join(args.work, "table1"), tmp_out, "table1")
-    copy_outputs(os.path.join(args.work, "table4"), tmp_out, "table4")
+    for table in ["table1", "table4"] + [f"sweep-{n}" for n in SWEEPS]:
+        copy_outputs(os.path.join(args.work, table), tmp_out, table)
     shutil.copy(meta_path, tmp_out)
-    write_report(args, tmp_out, t1, t4, meta)
+    write_report(args, tmp_out, t1, t4, sweeps, meta)
     # Replace the report folder only once everything is written.
     shutil.rmtree(args.out, ignore_errors=True)
     os.replace(tmp_out, args.out)
-    say(args, f"wrote {os.path.join(args.out, 'report.md')}")
+    say(args, f"wrote {shown(args, os.path.join(args.out, 'report.md'))}")
 
 
 if __name__ == "__main__":
