@@ -18,12 +18,14 @@ class ReproduceSmoke(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         shutil.rmtree(WORK, ignore_errors=True)
+        os.makedirs(WORK)
         cls.out = os.path.join(WORK, "report")
+        # --out and --work relative to the working folder: the report must name them so.
         cls.proc = subprocess.run(
-            [sys.executable, os.path.join(ROOT, "papers", "reproduce.py"), "--rrrt", RRRT, "--out", cls.out,
-             "--work", os.path.join(WORK, "raw"), "--runs", "1", "--time-limit", "1", "--scale-runs", "1",
+            [sys.executable, os.path.join(ROOT, "papers", "reproduce.py"), "--rrrt", RRRT, "--out", "report",
+             "--work", "raw", "--runs", "1", "--time-limit", "1", "--scale-runs", "1",
              "--scale-time-limit", "1", "--ompl", "RRTConnect", "--baseline", "RRTConnect", "--quiet"],
-            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=600)
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=600, cwd=WORK)
 
     def test_exit_and_files(self):
         self.assertEqual(self.proc.returncode, 0, self.proc.stderr)
@@ -32,13 +34,20 @@ class ReproduceSmoke(unittest.TestCase):
             self.assertTrue(os.path.getsize(os.path.join(self.out, name)) > 0, name)
         self.assertFalse(os.path.exists(self.out + ".tmp"))
 
+    def read(self, name):
+        with open(os.path.join(self.out, name)) as f:
+            return f.read()
+
+    def report(self):
+        return self.read("report.md")
+
     def section(self, heading):
-        report = open(os.path.join(self.out, "report.md")).read()
+        report = self.report()
         self.assertIn(heading, report)
         return report.split(heading, 1)[1].split("\n## ", 1)[0].splitlines()
 
     def test_tables(self):
-        report = open(os.path.join(self.out, "report.md")).read()
+        report = self.report()
         for heading in ("## Table I", "## Table III", "## Table IV", "## Sweep: torus", "## Sweep: flange",
                         "## Figure 6", "## Headline"):
             self.assertIn(heading, report)
@@ -61,14 +70,16 @@ class ReproduceSmoke(unittest.TestCase):
                 self.assertEqual(len(re.findall(r"\b[01]/1, ", row[0])), settings, row[0])
             if heading.startswith("## Sweep"):
                 self.assertIn("datasets generate", "\n".join(lines))  # the commands
-        rows = open(os.path.join(self.out, "table4.csv")).read().splitlines()
+        rows = self.read("table4.csv").splitlines()
         self.assertEqual(len(rows), 2 + 16)  # the comment line, the header, 8 scales x 2 planners
 
     def test_no_machine_folders(self):
-        # Files are named relative to the project or as given on the command line.
-        report = open(os.path.join(self.out, "report.md")).read()
-        self.assertNotIn(os.path.dirname(ROOT) + os.sep, report)
-        self.assertNotIn(WORK, report.split("\n", 3)[3])  # only the command line (as given) names it
+        # Files are named relative to the project or as given on the command line (here only --rrrt is
+        # absolute): no other folder of this machine appears.
+        report = self.report().replace(RRRT, "RRRT")
+        self.assertNotIn(os.path.abspath(WORK), report)
+        self.assertNotIn(ROOT + os.sep, report)
+        self.assertIn("--out raw/sweep-torus", report)
 
 
 if __name__ == "__main__":
