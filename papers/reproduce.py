@@ -239,11 +239,13 @@ def median_unsolved(runs):
 
 
 def speedup(ours, baseline, limit):
-    """baseline's median time over ours: '>= ' when the baseline's median is
-    an unsolved run (then the ratio is a lower bound), '-' when ours is too."""
-    if not ours or not baseline or median_unsolved(ours):
+    """baseline's median time over ours, unsolved runs at the limit: '>= ' when only the baseline's median is
+    an unsolved run (a lower bound), '<= ' when only ours is (an upper bound), no number when both are."""
+    if not ours or not baseline:
         return "-"
     a, b = median_time(ours, limit), median_time(baseline, limit)
+    if median_unsolved(ours):
+        return "none (neither solved)" if median_unsolved(baseline) else "&le; " + ratio(a, b)
     return ("&ge; " if median_unsolved(baseline) else "") + ratio(a, b)
 
 
@@ -377,7 +379,10 @@ def figure_6(args, notch_cfg, out):
 SWEEP_TEXT = {
     "torus": ("torus clearance (scene units; tube radius 1)",
               "The L-shaped plate's gap to tube B and to A's inner rim in the annulus it must cross, turned so "
-              "its narrowest width runs along the annulus (`rrrt datasets list`)."),
+              "its narrowest width runs along the annulus (`rrrt datasets list`). The clearance narrows the "
+              "passage across, not along: the annulus is a whole ring round B's tube (the plate may cross at any "
+              "angle round it), and it is tight only near z = 0, where the round rims are nearest, so the "
+              "passage is short in the direction of motion at every clearance."),
     "flange": ("flange clearance (scene units; bore radius 1)",
                "The radial gap between the elbow's long leg and the bore it slides out of (2.6 deep at the "
                "start; the tilt it allows is about 2 x clearance / 2.6 rad)."),
@@ -439,7 +444,8 @@ Machine: {meta["machine"]}; {runs_where}.
 Runs: Table I {args.runs} seeds per problem and planner (seeds {args.seed}..{args.seed + args.runs - 1}), at most
 {args.time_limit:g} s each; Table IV and the clearance sweeps {args.scale_runs} seeds, at most
 {args.scale_time_limit:g} s each. A median with "> " is an unsolved run's time limit (unsolved runs count at the
-limit), and a ratio with "&ge;" is then a lower bound: basic RRT did not solve its median run in the limit. Every
+limit), so a ratio with "&ge;" is a lower bound (the other planner did not solve its median run in the limit),
+"&le;" an upper bound (RRRT did not), and "none" means neither did. Every
 solved path of rrrt's planners is certified exactly (clearance windows on the exact CGAL backend) before it counts;
 the paper's planner used a discrete check. Scenes are ours (`rrrt datasets`), built to the paper's descriptions:
 the same shapes and, where the paper states it, the same clearance, not its meshes. The paper ran on a 2.8 GHz PC
