@@ -287,7 +287,7 @@ def table_iii(rows, cols):
     def mean(runs, key):
         return statistics.mean(float(r["stats"].get(key, 0)) for r in runs) if runs else 0.0
 
-    header = "| | " + " | ".join(f"{c[1]} (ours) | paper" for c in cols) + " |"
+    header = "| | " + " | ".join(f"{c[1]}: ours | paper" for c in cols) + " |"
     lines = [header, "|---" * (2 * len(cols) + 1) + "|"]
     solved = {c[0]: [r for r in group(rows, c[0], "rrrt") if r["solved"] == "1" and r["stats"]] for c in cols}
     spec = [("t_all (s)", lambda s: mean(s, "time"), lambda p: p[0], "{:.2f}")]
