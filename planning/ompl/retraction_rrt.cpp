@@ -21,10 +21,11 @@ namespace ob = ompl::base;
 namespace rrrt::ompl_bridge {
 namespace {
 
-// OMPL's names: "RRRT", "BiRRRT"; the baselines get a prefix so that "rrt"
-// does not pass for OMPL's own RRT in a benchmark log.
+// OMPL's names: "RRRT", "BiRRRT", "RRRTPortfolio"; the baselines get a
+// prefix so that "rrt" does not pass for OMPL's own RRT in a benchmark log.
 std::string ompl_name(const std::string& planner) {
   if (planner == "rrrt") return "RRRT";
+  if (planner == "portfolio") return "RRRTPortfolio";
   if (planner == "birrrt") return "BiRRRT";
   return "rrrt_" + planner;
 }

@@ -84,17 +84,19 @@ std::shared_ptr<const planning::PlanningContext> make_planning_context(const geo
 /// - Progress properties "rrrt iterations INTEGER" and "rrrt tree size
 ///   INTEGER", read by OMPL's Benchmark while solve() runs (from another
 ///   thread: atomics the search updates every iteration).
-/// Limitations: one start and one goal per search; not multithreaded.
+/// Limitations: one start and one goal per search; the portfolio (the
+/// default) runs its members on threads of its own, the others on the caller's.
 class RetractionRrt : public ompl::base::Planner {
  public:
-  /// `planner` names the rrrt planner (planning::planner_list(): "rrrt",
-  /// "birrrt", "rrt", "birrt"); OMPL's name is "RRRT", "BiRRRT", else
-  /// "rrrt_NAME" (so rrrt's basic RRT is not taken for OMPL's RRT).
+  /// `planner` names the rrrt planner (planning::planner_list(): the default
+  /// "portfolio", "rrrt", "birrrt", "rrt", "birrt"); OMPL's name is
+  /// "RRRTPortfolio", "RRRT", "BiRRRT", else "rrrt_NAME" (so rrrt's basic RRT
+  /// is not taken for OMPL's RRT).
   RetractionRrt(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const planning::PlanningContext> context,
-                const std::string& planner = "rrrt");
+                const std::string& planner = "portfolio");
   /// From meshes: make_planning_context(se3_bounds(*si), scene, backend).
   RetractionRrt(const ompl::base::SpaceInformationPtr& si, const geometry::Scene& scene,
-                const std::string& backend = "cgal", const std::string& planner = "rrrt");
+                const std::string& backend = "cgal", const std::string& planner = "portfolio");
   ~RetractionRrt() override;
 
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;

@@ -53,7 +53,7 @@ struct WallProblem {
     rrrt::ompl_bridge::to_state(start, s.get());
     rrrt::ompl_bridge::to_state(goal, g.get());
     ss->setStartAndGoalStates(s, g);
-    planner = std::make_shared<rrrt::ompl_bridge::RetractionRrt>(ss->getSpaceInformation(), wall_scene());
+    planner = std::make_shared<rrrt::ompl_bridge::RetractionRrt>(ss->getSpaceInformation(), wall_scene(), "cgal", "rrrt");
     ss->setPlanner(planner);
     ss->setup();
   }
@@ -159,10 +159,26 @@ TEST(RetractionRrt, BidirectionalRrrtGivesTwoTreesInPlannerData) {
   EXPECT_EQ(data.numEdges(), data.numVertices() - 2);  // two trees
 }
 
+// The default planner solves under OMPL with a certified path and says which
+// member won.
+TEST(RetractionRrt, DefaultPortfolioSolvesWithACertifiedPath) {
+  WallProblem s;
+  auto portfolio = std::make_shared<rrrt::ompl_bridge::RetractionRrt>(s.ss->getSpaceInformation(), wall_scene());
+  portfolio->setProblemDefinition(s.ss->getProblemDefinition());
+  portfolio->params().setParam("seed", "4");
+  ASSERT_EQ(portfolio->solve(ob::timedPlannerTerminationCondition(60.0)), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_TRUE(portfolio->rrrtResult().path_certified);
+  EXPECT_EQ(portfolio->rrrtResult().planner, "portfolio");
+  EXPECT_NE(portfolio->rrrtResult().message.find("(race by work: birrrt "), std::string::npos)
+      << portfolio->rrrtResult().message;
+}
+
 TEST(RetractionRrt, RunsOtherRrrtPlannersByNameAndRejectsUnknownOnes) {
   WallProblem s;
   auto rrt = std::make_shared<rrrt::ompl_bridge::RetractionRrt>(s.ss->getSpaceInformation(), wall_scene(), "cgal", "rrt");
   EXPECT_EQ(rrt->getName(), "rrrt_rrt");
+  // The default is the portfolio, under a name of its own.
+  EXPECT_EQ(rrrt::ompl_bridge::RetractionRrt(s.ss->getSpaceInformation(), wall_scene()).getName(), "RRRTPortfolio");
   EXPECT_FALSE(rrt->params().hasParam("retraction_iterations"));  // basic RRT has no retraction
   EXPECT_TRUE(rrt->params().hasParam("goal_bias"));
   EXPECT_THROW(rrrt::ompl_bridge::RetractionRrt(s.ss->getSpaceInformation(), wall_scene(), "cgal", "nope"),
