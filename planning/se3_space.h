@@ -5,9 +5,24 @@
 #include "geometry/pose.h"
 #include "planning/random.h"
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace rrrt::planning {
+
+/// A pose with its position uniform in `bounds` (each coordinate uniform in
+/// [min, max), clamped into the closed box against rounding) and its rotation
+/// uniform on SO(3) (Shoemake). Draws six uniforms: x, y, z, then three for
+/// the rotation, in that order (part of the seed contract). No check of the
+/// bounds: Se3Space's constructor does that.
+geometry::Pose sample_uniform_pose(Rng& rng, const geometry::Bounds3& bounds);
+
+/// `count` poses of sample_uniform_pose from one Rng(seed), in order: the
+/// pose sets of `rrrt validate`, the Python module's random_poses() and the
+/// batch micro-benchmark (same seed, same poses).
+std::vector<geometry::Pose> sample_uniform_poses(const geometry::Bounds3& bounds, std::size_t count,
+                                                 std::uint64_t seed);
 
 /// SE(3) = R^3 x SO(3) for one rigid robot: the position of the robot's
 /// body-frame origin lies in an axis-aligned box (the problem's volume.min/max,

@@ -10,6 +10,7 @@
 #include "geometry/collision_backend.h"
 #include "geometry/atomic_file.h"
 #include "geometry/input_error.h"
+#include "planning/backend_validation.h"
 
 #include <algorithm>
 #include <chrono>
@@ -31,65 +32,19 @@ using geometry::CollisionBackend;
 using geometry::Pose;
 using Clock = std::chrono::steady_clock;
 
-/// Portable uniform doubles in [0, 1) from a 64-bit engine (the standard
-/// distributions differ between library implementations).
-struct Uniform {
-  std::mt19937_64 engine;
-  explicit Uniform(std::uint64_t seed) : engine(seed) {}
-  double operator()() { return static_cast<double>(engine() >> 11) * 0x1.0p-53; }
-};
+using planning::BackendValidation;
+using planning::ValidationCounts;
 
-/// Position uniform in the bounds, rotation uniform on SO(3) (Shoemake).
-Pose random_pose(Uniform& u, const geometry::Bounds3& bounds) {
-  Eigen::Vector3d t;
-  for (int k = 0; k < 3; ++k) t[k] = bounds.min[k] + u() * (bounds.max[k] - bounds.min[k]);
-  const double u1 = u(), u2 = 2 * M_PI * u(), u3 = 2 * M_PI * u();
-  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
-  const Eigen::Quaterniond q(b * std::cos(u3), a * std::sin(u2), a * std::cos(u2), b * std::sin(u3));
-  return Pose(t, q.normalized());
-}
-
-Pose interpolate(const Pose& a, const Pose& b, double s) {
-  return Pose(a.translation + s * (b.translation - a.translation), a.rotation.slerp(s, b.rotation).normalized());
-}
-
-struct Timed {
-  bool collide = false;
-  double seconds = 0;
-};
-
-Timed timed_collide(const CollisionBackend& backend, const Pose& pose) {
-  geometry::CollisionResult result;
-  const auto t0 = Clock::now();
-  backend.collide(pose, geometry::CollisionRequest{}, result);
-  const auto t1 = Clock::now();
-  return {result.in_collision || result.status == geometry::QueryStatus::Undecided,
-          std::chrono::duration<double>(t1 - t0).count()};
-}
-
-double distance_or_nan(const CollisionBackend& backend, const Pose& pose, double* seconds = nullptr) {
-  if (!backend.capabilities().distance) return std::nan("");
-  geometry::DistanceResult result;
-  const auto t0 = Clock::now();
-  backend.distance(pose, geometry::DistanceRequest{}, result);
-  if (seconds) *seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  return result.distance;
-}
-
-/// A pose in the contact space: bisection on the motion from a free pose to
-/// a colliding one (exact answers) until the two ends no longer differ in
-/// double, returning the free end or the colliding end.
-Pose bisect_to_contact(const CollisionBackend& exact, const Pose& free_pose, const Pose& colliding, bool want_free) {
-  double lo = 0, hi = 1;  // lo free, hi colliding
-  for (int i = 0; i < 80; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if (mid <= lo || mid >= hi) break;
-    if (exact.in_collision(interpolate(free_pose, colliding, mid)))
-      hi = mid;
-    else
-      lo = mid;
-  }
-  return interpolate(free_pose, colliding, want_free ? lo : hi);
+/// One progress line per stage of validate_backends / validate_suite.
+planning::ValidationProgress progress_lines(std::unique_ptr<ProgressLine>& line, bool quiet) {
+  return [&line, quiet, stage = std::string()](const std::string& what, std::size_t done, std::size_t total) mutable {
+    if (what != stage || !line) {
+      line = std::make_unique<ProgressLine>(what, quiet);
+      stage = what;
+    }
+    line->update(done, total);
+    if (done >= total) line->finish();
+  };
 }
 
 std::string fmt(const char* format, double v) {
@@ -119,20 +74,6 @@ std::string pose_text(const Pose& p) {
 }
 
 
-struct Disagreement {
-  std::string set;
-  std::size_t index = 0;
-  Pose pose;
-  bool exact = false;
-  bool fcl = false;
-  double exact_distance = 0;
-  double fcl_distance = 0;
-};
-
-struct SetStats {
-  std::size_t poses = 0, agree = 0, false_positive = 0, false_negative = 0, exact_collisions = 0;
-};
-
 int run_problem(const Args& args) {
   const std::string cfg = args.single_positional("PROBLEM.cfg");
   const auto samples = static_cast<std::size_t>(args.integer("--samples", 1000, 1, 100000000));
@@ -148,100 +89,10 @@ int run_problem(const Args& args) {
   std::size_t obstacle_triangles = 0;
   for (const auto& o : scene.obstacles) obstacle_triangles += o.num_triangles();
 
-  Uniform u(seed);
-  std::vector<std::pair<std::string, Pose>> poses;
-  poses.reserve(2 * samples);
-  for (std::size_t i = 0; i < samples; ++i) poses.emplace_back("uniform", random_pose(u, problem.bounds));
-
-  // Near-contact poses: bisect between a random free and a random colliding
-  // pose (the start when no free pose turns up), alternating which side of
-  // the contact the pose is taken from.
-  {
-    ProgressLine progress("validate: near-contact poses", quiet);
-    const bool start_free = !exact->in_collision(problem.start);
-    for (std::size_t i = 0; i < samples; ++i) {
-      progress.update(i, samples);
-      std::optional<Pose> free_pose, colliding;
-      for (int tries = 0; tries < 1000 && (!free_pose || !colliding); ++tries) {
-        const Pose p = random_pose(u, problem.bounds);
-        if (exact->in_collision(p)) {
-          if (!colliding) colliding = p;
-        } else if (!free_pose) {
-          free_pose = p;
-        }
-      }
-      if (!free_pose && start_free) free_pose = problem.start;
-      if (!free_pose || !colliding) break;  // no contact space to sample: uniform poses only
-      poses.emplace_back("near-contact", bisect_to_contact(*exact, *free_pose, *colliding, i % 2 == 0));
-    }
-    progress.finish();
-  }
-
-  SetStats uniform_stats, near_stats;
-  double exact_time = 0, fcl_time = 0;
-  std::vector<Disagreement> disagreements;
-  {
-    ProgressLine progress("validate: collision queries", quiet);
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-      if (i % 64 == 0) progress.update(i, poses.size());
-      const auto& [set, pose] = poses[i];
-      const Timed a = timed_collide(*exact, pose);
-      const Timed b = timed_collide(*fcl, pose);
-      exact_time += a.seconds;
-      fcl_time += b.seconds;
-      SetStats& s = set == "uniform" ? uniform_stats : near_stats;
-      ++s.poses;
-      s.exact_collisions += a.collide;
-      if (a.collide == b.collide) {
-        ++s.agree;
-        continue;
-      }
-      (b.collide ? s.false_positive : s.false_negative)++;
-      Disagreement d;
-      d.set = set;
-      d.index = i;
-      d.pose = pose;
-      d.exact = a.collide;
-      d.fcl = b.collide;
-      d.exact_distance = distance_or_nan(*exact, pose);
-      d.fcl_distance = distance_or_nan(*fcl, pose);
-      disagreements.push_back(d);
-    }
-    progress.finish();
-  }
-
-  // Timing on each pose set (both backends, the same poses, up to 1000 of
-  // each): distance, and the certification query (exact clearance at one
-  // motion resolution, 1% of the bounds' largest extent) against FCL's
-  // collision query, the cheapest thing FCL could answer instead.
-  struct QueryTimes {
-    std::size_t n = 0;
-    double exact_distance = 0, fcl_distance = 0, exact_clearance = 0, fcl_collision = 0;
-  };
-  std::map<std::string, QueryTimes> times;
-  const double tolerance = 0.01 * problem.bounds.extent().maxCoeff();
-  if (exact->capabilities().distance && fcl->capabilities().distance) {
-    ProgressLine progress("validate: distance and clearance queries", quiet);
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-      if (i % 32 == 0) progress.update(i, poses.size());
-      QueryTimes& t = times[poses[i].first];
-      if (t.n >= 1000) continue;
-      double ta = 0, tb = 0;
-      distance_or_nan(*exact, poses[i].second, &ta);
-      distance_or_nan(*fcl, poses[i].second, &tb);
-      t.exact_distance += ta;
-      t.fcl_distance += tb;
-      geometry::ClearanceRequest request;
-      request.translation = tolerance;
-      geometry::ClearanceResult clear;
-      const auto t0 = Clock::now();
-      exact->clearance(poses[i].second, request, clear);
-      t.exact_clearance += std::chrono::duration<double>(Clock::now() - t0).count();
-      t.fcl_collision += timed_collide(*fcl, poses[i].second).seconds;
-      ++t.n;
-    }
-    progress.finish();
-  }
+  std::unique_ptr<ProgressLine> line;
+  const BackendValidation v =
+      planning::validate_backends(*exact, *fcl, problem.bounds, problem.start, samples, seed, progress_lines(line, quiet));
+  const auto& disagreements = v.disagreements;
 
   std::ostream& out = std::cout;
   out << "validate " << problem.name << ": robot " << scene.robot.num_triangles() << " triangles, obstacles "
@@ -249,36 +100,31 @@ int run_problem(const Args& args) {
   out << "exact = " << exact->name() << " (reference), approximate = " << fcl->name() << "\n\n";
   out << pad("poses", 14) << pad("count", 8, true) << pad("exact hits", 12, true) << pad("agree", 8, true)
       << pad("rate", 9, true) << pad("FCL false +", 13, true) << pad("FCL false -", 13, true) << "\n";
-  auto row = [&](const std::string& name, const SetStats& s) {
+  auto row = [&](const std::string& name, const ValidationCounts& s) {
     out << pad(name, 14) << pad(std::to_string(s.poses), 8, true) << pad(std::to_string(s.exact_collisions), 12, true)
         << pad(std::to_string(s.agree), 8, true)
         << pad(s.poses ? fmt("%.2f%%", 100.0 * static_cast<double>(s.agree) / static_cast<double>(s.poses)) : "-", 9, true)
         << pad(std::to_string(s.false_positive), 13, true) << pad(std::to_string(s.false_negative), 13, true) << "\n";
   };
-  SetStats all;
-  for (const SetStats* s : {&uniform_stats, &near_stats}) {
-    all.poses += s->poses;
-    all.agree += s->agree;
-    all.false_positive += s->false_positive;
-    all.false_negative += s->false_negative;
-    all.exact_collisions += s->exact_collisions;
-  }
-  row("uniform", uniform_stats);
-  row("near-contact", near_stats);
-  row("all", all);
+  row("uniform", v.uniform);
+  row("near-contact", v.near_contact);
+  row("all", v.all);
 
   out << "\n" << pad("per query", 14) << pad(exact->name(), 12, true) << pad(fcl->name(), 12, true)
       << pad("ratio", 9, true) << "\n";
   auto us = [](double total, std::size_t n) { return n ? fmt("%.1f us", 1e6 * total / static_cast<double>(n)) : "-"; };
-  out << pad("collision", 14) << pad(us(exact_time, all.poses), 12, true) << pad(us(fcl_time, all.poses), 12, true)
+  const double exact_time = v.exact_collision_time, fcl_time = v.approximate_collision_time;
+  out << pad("collision", 14) << pad(us(exact_time, v.all.poses), 12, true) << pad(us(fcl_time, v.all.poses), 12, true)
       << pad(fcl_time > 0 ? fmt("%.2f", exact_time / fcl_time) : "-", 9, true) << "\n";
   auto ratio = [](double a, double b) { return b > 0 ? fmt("%.2f", a / b) : std::string("-"); };
-  for (const auto& [set, t] : times) {
-    out << pad("distance", 14) << pad(us(t.exact_distance, t.n), 12, true) << pad(us(t.fcl_distance, t.n), 12, true)
-        << pad(ratio(t.exact_distance, t.fcl_distance), 9, true) << "  (" << t.n << " " << set << " poses)\n";
-    out << pad("clearance", 14) << pad(us(t.exact_clearance, t.n), 12, true) << pad(us(t.fcl_collision, t.n), 12, true)
-        << pad(ratio(t.exact_clearance, t.fcl_collision), 9, true) << "  (" << set
-        << "; cgal's certification query at " << fmt("%.3g", tolerance) << " against fcl's collision query)\n";
+  for (const auto& [set, t] : v.times) {
+    out << pad("distance", 14) << pad(us(t.exact_distance, t.n), 12, true)
+        << pad(us(t.approximate_distance, t.n), 12, true) << pad(ratio(t.exact_distance, t.approximate_distance), 9, true)
+        << "  (" << t.n << " " << set << " poses)\n";
+    out << pad("clearance", 14) << pad(us(t.exact_clearance, t.n), 12, true)
+        << pad(us(t.approximate_collision, t.n), 12, true) << pad(ratio(t.exact_clearance, t.approximate_collision), 9, true)
+        << "  (" << set << "; cgal's certification query at " << fmt("%.3g", v.tolerance)
+        << " against fcl's collision query)\n";
   }
   out << "(ratio = " << exact->name() << " time / " << fcl->name() << " time; collision over all poses)\n";
 
@@ -288,8 +134,8 @@ int run_problem(const Args& args) {
     // contact or overlap (false -).
     double fp_max = 0, fn_max = 0;
     for (const auto& d : disagreements) {
-      if (d.fcl && std::isfinite(d.exact_distance)) fp_max = std::max(fp_max, d.exact_distance);
-      if (!d.fcl && std::isfinite(d.fcl_distance)) fn_max = std::max(fn_max, d.fcl_distance);
+      if (d.approximate && std::isfinite(d.exact_distance)) fp_max = std::max(fp_max, d.exact_distance);
+      if (!d.approximate && std::isfinite(d.approximate_distance)) fn_max = std::max(fn_max, d.approximate_distance);
     }
     out << "\nlargest exact gap behind an FCL false +: " << fmt("%.3e", fp_max)
         << "; largest FCL distance behind an FCL false -: " << fmt("%.3e", fn_max) << "\n";
@@ -300,8 +146,8 @@ int run_problem(const Args& args) {
     for (std::size_t k = 0; k < shown; ++k) {
       const auto& d = disagreements[k];
       out << pad(std::to_string(d.index), 7, true) << "  " << pad(d.set, 13) << pad(d.exact ? "collide" : "free", 9)
-          << pad(d.fcl ? "collide" : "free", 9) << pad(distance_text(d.exact_distance), 16, true)
-          << pad(fmt("%.3e", d.fcl_distance), 16, true) << "\n";
+          << pad(d.approximate ? "collide" : "free", 9) << pad(distance_text(d.exact_distance), 16, true)
+          << pad(fmt("%.3e", d.approximate_distance), 16, true) << "\n";
     }
     if (shown < disagreements.size()) out << "  ... " << disagreements.size() - shown << " more\n";
   }
@@ -314,7 +160,7 @@ int run_problem(const Args& args) {
       std::string pose = pose_text(d.pose);
       std::replace(pose.begin(), pose.end(), ' ', ',');
       text << pose << ',' << d.set << ',' << d.index << ',' << (d.exact ? "collide" : "free") << ','
-           << (d.fcl ? "collide" : "free") << ',' << d.exact_distance << ',' << d.fcl_distance << "\n";
+           << (d.approximate ? "collide" : "free") << ',' << d.exact_distance << ',' << d.approximate_distance << "\n";
     }
     write_file_atomically(csv, text.str(), "CSV file");
     out << "\nwrote " << disagreements.size() << " disagreeing poses to " << csv << "\n";
@@ -344,22 +190,8 @@ int run_suite(const Args& args) {
   const bool quiet = args.has("--quiet");
 
   const auto cases = datasets::degenerate_suite();
-  struct Row {
-    const datasets::DegenerateCase* c;
-    bool exact, fcl;
-    double exact_distance, fcl_distance;
-  };
-  std::vector<Row> rows;
-  ProgressLine progress("validate: degenerate suite", quiet);
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    progress.update(i, cases.size());
-    const auto& c = cases[i];
-    const auto exact = geometry::make_collision_backend("cgal", c.scene);
-    const auto fcl = geometry::make_collision_backend("fcl", c.scene);
-    rows.push_back({&c, exact->in_collision(c.pose), fcl->in_collision(c.pose), distance_or_nan(*exact, c.pose),
-                    distance_or_nan(*fcl, c.pose)});
-  }
-  progress.finish();
+  std::unique_ptr<ProgressLine> line;
+  const std::vector<planning::SuiteRow> rows = planning::validate_suite(cases, progress_lines(line, quiet));
 
   std::ostream& out = std::cout;
   std::size_t w = 4;

@@ -1,11 +1,12 @@
 #pragma once
 // The figure options `rrrt render` declares, shared with commands that draw
-// figures too (`rrrt plan --render`).
-#include "rrrt/command.h"
+// figures too (`rrrt plan --render`) and with the Python module's render().
+#include "common/args.h"
 
 #include "datasets/problem_file.h"
 #include "geometry/scene.h"
 #include "render/camera.h"
+#include "render/image.h"
 #include "render/planning_figure.h"
 
 #include <string>
@@ -45,5 +46,10 @@ void check_png_output(const std::string& out, const std::string& option);
 /// "bounds" fits the problem's volume. Returns the camera used.
 render::Camera write_figure(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene,
                             const render::PlanningFigureData& data, const std::string& out);
+
+/// The same figure as an image, not written (the Python module's render());
+/// `camera_out` (may be null) receives the camera used.
+render::Image draw_figure(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene,
+                          const render::PlanningFigureData& data, render::Camera* camera_out = nullptr);
 
 }  // namespace rrrt::app

@@ -1,4 +1,4 @@
-#include "rrrt/figure_options.h"
+#include "common/figure_options.h"
 
 #include "geometry/input_error.h"
 #include "render/image.h"
@@ -125,8 +125,8 @@ void check_png_output(const std::string& out, const std::string& option) {
   check_output_file(out, option);
 }
 
-render::Camera write_figure(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene,
-                            const render::PlanningFigureData& data, const std::string& out) {
+render::Image draw_figure(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene,
+                          const render::PlanningFigureData& data, render::Camera* camera_out) {
   render::Camera camera = camera_from_args(args);
   const render::FigureStyle style = style_from_args(args);
   const std::string fit = fit_option(args);
@@ -148,7 +148,14 @@ render::Camera write_figure(const Args& args, const datasets::Problem& problem, 
   }
   render::validate_camera(camera);
   const render::RenderScene figure = render::planning_figure(scene.robot, scene.obstacles, data, style);
-  render::write_png(render::render(figure, camera), out);
+  if (camera_out) *camera_out = camera;
+  return render::render(figure, camera);
+}
+
+render::Camera write_figure(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene,
+                            const render::PlanningFigureData& data, const std::string& out) {
+  render::Camera camera;
+  render::write_png(draw_figure(args, problem, scene, data, &camera), out);
   return camera;
 }
 
