@@ -33,6 +33,18 @@ find_package(fcl REQUIRED)
 find_package(ompl REQUIRED)
 find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
+# The Python module (apps/python) is built for Debian's interpreter, whose
+# numpy it uses, not for a python3 found earlier on the PATH (pyenv's).
+option(RRRT_BUILD_PYTHON "Build the rrrt Python module (pybind11)" ON)
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built and tested for")
+endif()
+if(RRRT_BUILD_PYTHON)
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 REQUIRED CONFIG)
+else()
+  find_package(Python3 COMPONENTS Interpreter)
+endif()
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 # Public headers are included as "geometry/...", "planning/..." from the top.

@@ -33,3 +33,8 @@ foreach(scene notch torus flange alpha)
   list(APPEND rrrt_scene_files ${cfg})
 endforeach()
 add_custom_target(rrrt_scenes ALL DEPENDS ${rrrt_scene_files})
+
+# The rrrt Python module: bindings over rrrt_frontend and the libraries.
+if(RRRT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

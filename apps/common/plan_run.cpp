@@ -52,6 +52,13 @@ std::shared_ptr<const planning::Se3Space> problem_space(const datasets::Problem&
   }
 }
 
+planning::PathCertification certify_problem_path(const datasets::Problem& problem, const geometry::Scene& scene,
+                                                 const geometry::CollisionBackend& certifier,
+                                                 const std::vector<geometry::Pose>& path,
+                                                 planning::PlannerStatistics& stats) {
+  return planning::certify_path(*problem_space(problem, scene), certifier, path, nullptr, stats, true);
+}
+
 PlanRun::PlanRun(const datasets::Problem& problem, const geometry::Scene& scene, const PlanRequest& request)
     : problem_(problem), request_(request) {
   const bool baseline = ompl_bridge::is_omplapp_planner_name(request.planner);

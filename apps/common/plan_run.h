@@ -6,6 +6,8 @@
 // CGAL or FCL header.
 #include "datasets/problem_file.h"
 #include "geometry/scene.h"
+#include "geometry/collision_backend.h"
+#include "planning/path_certification.h"
 #include "planning/planner.h"
 #include "planning/planner_result.h"
 #include "planning/se3_space.h"
@@ -31,6 +33,15 @@ constexpr double kDefaultTimeLimit = 60.0;
 /// The problem's SE(3) space (its bounds, DISP over `scene`'s robot). Throws
 /// InputError naming the problem file for degenerate or non-finite bounds.
 std::shared_ptr<const planning::Se3Space> problem_space(const datasets::Problem& problem, const geometry::Scene& scene);
+
+/// Certifies `path` in the problem's space with `certifier`'s clearance
+/// queries (it must be the exact backend, "cgal"), as `rrrt check --certify`
+/// does: segment by segment in path order, stopping at the first that is
+/// not certified. Queries are counted into `stats`.
+planning::PathCertification certify_problem_path(const datasets::Problem& problem, const geometry::Scene& scene,
+                                                 const geometry::CollisionBackend& certifier,
+                                                 const std::vector<geometry::Pose>& path,
+                                                 planning::PlannerStatistics& stats);
 
 /// What to run. Values are checked by the caller (`rrrt plan` names its
 /// options, the Python module its keywords); PlanRun refuses what is left.

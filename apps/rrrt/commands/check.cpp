@@ -80,12 +80,11 @@ int check_path(const datasets::Problem& problem, const geometry::CollisionBacken
 // every segment, stopping at the first that is not certified.
 int certify_path_file(const datasets::Problem& problem, const geometry::Scene& scene, const std::string& file) {
   const std::vector<Pose> poses = datasets::read_path(file);
-  const auto space = problem_space(problem, scene);
   const auto certifier = geometry::make_collision_backend("cgal", scene);
   std::cout << "path " << file << ": " << poses.size() << " poses, " << (poses.size() - 1)
             << " segments, certified by clearance windows (exact backend cgal)\n";
   planning::PlannerStatistics stats;
-  const planning::PathCertification c = planning::certify_path(*space, *certifier, poses, nullptr, stats, true);
+  const planning::PathCertification c = certify_problem_path(problem, scene, *certifier, poses, stats);
   if (c.certified) {
     std::cout << "path: certified (every segment proven collision-free; " << stats.clearance_count
               << " clearance queries)\n";
