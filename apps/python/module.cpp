@@ -327,7 +327,19 @@ last, as in .path files and `rrrt check --pose`): one pose a (7,) array,
 a batch an (N, 7) array. Quaternions must be unit to within 1e-6 and are
 normalized. Bad input raises rrrt.InputError, a ValueError carrying the
 CLI's message (file, line, value and what was expected).)doc";
-  py::register_exception<rrrt::InputError>(m, "InputError", PyExc_ValueError);
+  // InputError -> rrrt.InputError (a ValueError) with the CLI's message;
+  // bytes from a binary file that are not UTF-8 become \x escapes.
+  static py::exception<rrrt::InputError> input_error(m, "InputError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const rrrt::InputError& e) {
+      const std::string what = e.what();
+      PyObject* message = PyUnicode_DecodeUTF8(what.data(), static_cast<Py_ssize_t>(what.size()), "backslashreplace");
+      PyErr_SetObject(input_error.ptr(), message);
+      Py_XDECREF(message);
+    }
+  });
   rrrt::python::bind_meshes(m);
   rrrt::python::bind_queries(m);
   rrrt::python::bind_tasks(m);
