@@ -88,12 +88,24 @@ if(NOT RRRT_LIBRARY_TESTS_ONLY)
 endif()
 
 # The paper's reproduction command at its smallest settings (about a minute).
-find_package(Python3 COMPONENTS Interpreter)
-if(Python3_FOUND)
+if(Python3_Interpreter_FOUND)
   add_test(NAME papers.reproduce_smoke
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/papers/reproduce_smoke_test.py
             $<TARGET_FILE:rrrt> ${CMAKE_BINARY_DIR}/reproduce-smoke)
   set_tests_properties(papers.reproduce_smoke PROPERTIES TIMEOUT 900)
+endif()
+
+# The Python module's tests (tests/python/test_*.py, one ctest each), run by
+# the interpreter the module is built for (Debian's /usr/bin/python3, whose
+# numpy they need), with the module and the rrrt program from this build.
+if(RRRT_BUILD_PYTHON AND NOT RRRT_LIBRARY_TESTS_ONLY)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${python_tests})
+    get_filename_component(stem ${file} NAME_WE)
+    add_test(NAME python.${stem} COMMAND ${Python3_EXECUTABLE} ${file})
+    set_tests_properties(python.${stem} PROPERTIES TIMEOUT 600 ENVIRONMENT
+      "PYTHONPATH=$<TARGET_FILE_DIR:rrrt_python>:${CMAKE_CURRENT_SOURCE_DIR}/python;RRRT_SOURCE_DIR=${CMAKE_SOURCE_DIR};RRRT_SCENES_DIR=${CMAKE_BINARY_DIR}/scenes;RRRT_OMPLAPP_DIR=${RRRT_OMPLAPP_DIR};RRRT_EXE=$<TARGET_FILE:rrrt>;MPLBACKEND=Agg")
+  endforeach()
 endif()
 
 if(RRRT_FUZZ)
