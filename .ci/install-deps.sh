@@ -8,7 +8,7 @@ packages=(
   libassimp-dev libfcl-dev libompl-dev ompl-demos
   libosmesa6-dev libpng-dev
   libgtest-dev libbenchmark-dev
-  nlohmann-json3-dev python3-matplotlib
+  nlohmann-json3-dev python3-matplotlib pybind11-dev python3-numpy
   libboost-filesystem-dev
   clang libclang-rt-14-dev
   slurm-wlm munge

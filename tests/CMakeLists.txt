@@ -21,7 +21,8 @@ if(RRRT_BUILD_EXAMPLES)
   endif()
   add_test(NAME examples.installed_package
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/install_test.sh
-      ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test ${CMAKE_CXX_COMPILER})
+      ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test ${CMAKE_CXX_COMPILER}
+      $<$<BOOL:${RRRT_BUILD_PYTHON}>:${Python3_EXECUTABLE}>)
   set_tests_properties(examples.installed_package PROPERTIES TIMEOUT 900)
 endif()
 

@@ -3,9 +3,11 @@
 # as a project of their own against the installed package
 # (find_package(rrrt), rrrt::planning, rrrt::ompl) and run, on a scene the
 # installed rrrt program generates.
-# usage: install_test.sh BUILD_DIR SOURCE_DIR WORKDIR CXX_COMPILER
+# With PYTHON, the installed Python module too: found under the prefix's
+# lib/python3.X/dist-packages and used on that scene.
+# usage: install_test.sh BUILD_DIR SOURCE_DIR WORKDIR CXX_COMPILER [PYTHON]
 set -euo pipefail
-build=$1 src=$2 work=$3 cxx=$4
+build=$1 src=$2 work=$3 cxx=$4 python=${5:-}
 prefix=$work/prefix
 rm -rf "$prefix" "$work/run"
 mkdir -p "$work/run"
@@ -55,3 +57,17 @@ status=0; "$work/examples-build/rrrt_plan_example" "$work/run/notch/notch.cfg" 2
 test "$status" -le 1
 "$work/examples-build/ompl_rrrt_example" "$work/run/notch/notch.cfg" --time 1 --runs 1 --log "$work/run/benchmark.log"
 test -s "$work/run/benchmark.log"
+
+if [ -n "$python" ]; then
+  module=$(find "$prefix" -name 'rrrt.cpython-*.so')
+  test -n "$module"
+  PYTHONPATH=$(dirname "$module") "$python" - "$work/run/notch/notch.cfg" <<'PY'
+import sys
+import rrrt
+p = rrrt.load_problem(sys.argv[1])
+assert "dist-packages" in rrrt.__file__, rrrt.__file__
+r = rrrt.plan(p, planner="rrrt", seed=1, max_iterations=50)
+hits = p.backend("cgal").collide(rrrt.random_poses(p, 100, seed=1))
+print("installed module:", rrrt.__file__, "-", r.status, "-", int(hits.sum()), "of 100 poses collide")
+PY
+fi
