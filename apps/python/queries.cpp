@@ -6,7 +6,9 @@
 
 #include <pybind11/stl.h>
 
+#include <initializer_list>
 #include <limits>
+#include <utility>
 
 namespace rrrt::python {
 namespace {
@@ -29,6 +31,21 @@ void put_pair(std::int32_t* out, const geometry::TrianglePair& p) {
   out[0] = p.obstacle;
   out[1] = p.obstacle_triangle;
   out[2] = p.robot_triangle;
+}
+
+// The answer of a query as a dict of arrays: as they are for a batch, their
+// first row (a Python scalar for one column) for one pose.
+py::dict answer(bool single, std::initializer_list<std::pair<const char*, py::array>> columns) {
+  py::dict d;
+  for (const auto& [name, a] : columns) {
+    if (!single)
+      d[name] = a;
+    else if (a.ndim() == 1)
+      d[name] = a.attr("item")(0);
+    else
+      d[name] = a.attr("__getitem__")(0);
+  }
+  return d;
 }
 
 // One loop over the poses with the GIL released: `query(i, pose)` writes
@@ -65,19 +82,7 @@ py::object collide(const Backend& b, const py::handle& pose_arg, bool witness) {
     contained_out[i] = r.by_containment;
     put_pair(pair_out + 3 * i, r.pairs.empty() ? geometry::TrianglePair{} : r.pairs.front());
   });
-  py::dict d;
-  if (single) {
-    d["in_collision"] = py::bool_(hit_out[0]);
-    d["by_containment"] = py::bool_(contained_out[0]);
-    d["undecided"] = py::bool_(undecided_out[0]);
-    d["pair"] = pair.attr("reshape")(3);
-  } else {
-    d["in_collision"] = hit;
-    d["by_containment"] = contained;
-    d["undecided"] = undecided;
-    d["pair"] = pair;
-  }
-  return std::move(d);
+  return answer(single, {{"in_collision", hit}, {"by_containment", contained}, {"undecided", undecided}, {"pair", pair}});
 }
 
 py::object distance(const Backend& b, const py::handle& pose_arg, double upper_bound, bool witnesses) {
@@ -106,19 +111,8 @@ py::object distance(const Backend& b, const py::handle& pose_arg, double upper_b
     put_pair(pp + 3 * i, r.pair);
   });
   if (!witnesses) return single ? py::object(py::float_(d_out[0])) : py::object(dist);
-  py::dict d;
-  if (single) {
-    d["distance"] = py::float_(d_out[0]);
-    d["robot_point"] = robot_point.attr("reshape")(3);
-    d["obstacle_point"] = obstacle_point.attr("reshape")(3);
-    d["pair"] = pair.attr("reshape")(3);
-  } else {
-    d["distance"] = dist;
-    d["robot_point"] = robot_point;
-    d["obstacle_point"] = obstacle_point;
-    d["pair"] = pair;
-  }
-  return std::move(d);
+  return answer(single, {{"distance", dist}, {"robot_point", robot_point}, {"obstacle_point", obstacle_point},
+                         {"pair", pair}});
 }
 
 py::dict contacts(const Backend& b, const py::handle& pose_arg, double eps, std::size_t max_pairs) {
@@ -177,13 +171,7 @@ py::dict contacts(const Backend& b, const py::handle& pose_arg, double eps, std:
   d["normal"] = normal;
   d["separation"] = separation;
   d["exact_side"] = side;
-  if (single) {
-    d["in_collision"] = py::bool_(hit.data()[0]);
-    d["truncated"] = py::bool_(truncated.data()[0]);
-  } else {
-    d["in_collision"] = hit;
-    d["truncated"] = truncated;
-  }
+  d.attr("update")(answer(single, {{"in_collision", hit}, {"truncated", truncated}}));
   return d;
 }
 

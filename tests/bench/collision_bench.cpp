@@ -7,6 +7,7 @@
 // free, close to contact).
 //
 //   build/tests/rrrt_microbench --benchmark_filter=Collision
+//   build/tests/rrrt_microbench --benchmark_filter=BM_CollisionBatch   (see below)
 //
 // BM_CollisionRatio/<problem> times both backends over the same pose list in
 // one run (thread CPU time) and reports cgal_us and fcl_us per query and
@@ -17,6 +18,7 @@
 #include "datasets/problem_scene.h"
 #include "geometry/cgal/reference_collision.h"
 #include "geometry/collision_backend.h"
+#include "planning/se3_space.h"
 #include "support/test_meshes.h"
 
 #include <benchmark/benchmark.h>
@@ -206,6 +208,67 @@ void BM_CollisionRatio(benchmark::State& state, const std::string& name) {
   state.counters["disagree"] = static_cast<double>(disagree);
 }
 
+// The C++ side of the Python batch-query comparison: the exact backend's
+// collision query over the pose set rrrt.random_poses(problem, 2000, seed=1)
+// returns in Python (planning::sample_uniform_poses), one plain loop of
+// CollisionBackend::in_collision per iteration, thread CPU time.
+// tests/bench/python_batch_ratio.py runs this and the Python batch call
+// (Backend.collide on an (N, 7) array) on the same poses in one run and
+// reports the ratio. Counters: us (per query), hits (poses in collision).
+constexpr std::size_t kBatchPoses = 2000;
+constexpr std::uint64_t kBatchSeed = 1;
+
+struct BatchProblem {
+  std::unique_ptr<CollisionBackend> backend;
+  std::vector<Pose> poses;
+  std::string error;
+};
+
+std::string batch_cfg(const std::string& name) {
+  if (name == "notch") return std::string(RRRT_SCENES_DIR) + "/notch/notch.cfg";
+  return std::string(RRRT_OMPLAPP_DIR) + "/" + name + ".cfg";
+}
+
+BatchProblem& batch_problem(const std::string& name) {
+  static std::map<std::string, BatchProblem> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  BatchProblem& p = cache[name];
+  const std::string cfg = batch_cfg(name);
+  if (!std::filesystem::exists(cfg)) {
+    p.error = "not found: " + cfg;
+    return p;
+  }
+  try {
+    const rrrt::datasets::Problem problem = rrrt::datasets::read_problem(cfg);
+    p.backend = make_collision_backend("cgal", rrrt::datasets::load_scene(problem));
+    p.poses = rrrt::planning::sample_uniform_poses(problem.bounds, kBatchPoses, kBatchSeed);
+  } catch (const std::exception& e) {
+    p.error = e.what();
+  }
+  return p;
+}
+
+void BM_CollisionBatch(benchmark::State& state, const std::string& name) {
+  BatchProblem& p = batch_problem(name);
+  if (!p.error.empty()) {
+    state.SkipWithError(p.error.c_str());
+    return;
+  }
+  std::vector<char> hit(p.poses.size());
+  double seconds = 0;
+  for (auto _ : state) {
+    const double t0 = thread_seconds();
+    for (std::size_t i = 0; i < p.poses.size(); ++i) hit[i] = p.backend->in_collision(p.poses[i]);
+    seconds += thread_seconds() - t0;
+    benchmark::DoNotOptimize(hit.data());
+  }
+  std::size_t hits = 0;
+  for (char h : hit) hits += h != 0;
+  state.counters["us"] = 1e6 * seconds / (static_cast<double>(p.poses.size()) * static_cast<double>(state.iterations()));
+  state.counters["hits"] = static_cast<double>(hits);
+}
+
 const bool registered = [] {
   for (const std::string name : {"alpha-1.5", "cubicles", "tori", "alpha-1.5-path", "cubicles-path"}) {
     for (const std::string which : {"cgal", "fcl"})
@@ -214,6 +277,9 @@ const bool registered = [] {
     benchmark::RegisterBenchmark(("BM_CollisionRatio/" + name).c_str(), BM_CollisionRatio, name)
         ->Unit(benchmark::kMillisecond);
   }
+  for (const std::string name : {"notch", "alpha-1.5", "cubicles"})
+    benchmark::RegisterBenchmark(("BM_CollisionBatch/" + name).c_str(), BM_CollisionBatch, name)
+        ->Unit(benchmark::kMillisecond);
   return true;
 }();
 

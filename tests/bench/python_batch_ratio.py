@@ -3,7 +3,7 @@
 one run: rrrt.random_poses(problem, 2000, seed=1) through
 Backend.collide(poses) (numpy in, numpy out, the GIL released), timed in
 thread CPU time, alternating with the Google Benchmark case
-BM_CollisionBatch/PROBLEM (tests/bench/batch_bench.cpp: the same poses, a
+BM_CollisionBatch/PROBLEM (tests/bench/collision_bench.cpp: the same poses, a
 plain C++ loop of CollisionBackend::in_collision, thread CPU time).
 
     PYTHONPATH=build/apps/python /usr/bin/python3 tests/bench/python_batch_ratio.py [--rounds 5] [PROBLEM...]

@@ -115,33 +115,24 @@ class Problems(unittest.TestCase):
 class BadInputCorpus(unittest.TestCase):
     """Each corpus file: the exception carries the message the CLI prints."""
 
-    def expect(self, call, path, expected, names):
-        with self.assertRaises(ValueError) as caught:
-            call(path)
-        message = str(caught.exception)
-        self.assertIn(expected, message)
-        self.assertIn(os.path.normpath(names), message)
+    def expect_corpus(self, kind, call, at_least):
+        cases = manifest(kind)
+        self.assertGreater(len(cases), at_least)
+        for path, expected, names in cases:
+            with self.subTest(path=path):
+                with self.assertRaises(ValueError) as caught:
+                    call(path)
+                self.assertIn(expected, str(caught.exception))
+                self.assertIn(os.path.normpath(names), str(caught.exception))
 
     def test_meshes(self):
-        cases = manifest("mesh")
-        self.assertGreater(len(cases), 50)
-        for path, expected, names in cases:
-            with self.subTest(path=path):
-                self.expect(rrrt.load_mesh, path, expected, names)
+        self.expect_corpus("mesh", rrrt.load_mesh, 50)
 
     def test_problems(self):
-        cases = manifest("problem")
-        self.assertGreater(len(cases), 20)
-        for path, expected, names in cases:
-            with self.subTest(path=path):
-                self.expect(rrrt.load_problem, path, expected, names)
+        self.expect_corpus("problem", rrrt.load_problem, 20)
 
     def test_paths(self):
-        cases = manifest("path")
-        self.assertGreater(len(cases), 10)
-        for path, expected, names in cases:
-            with self.subTest(path=path):
-                self.expect(rrrt.load_path, path, expected, names)
+        self.expect_corpus("path", rrrt.load_path, 10)
 
     def test_line_numbers(self):
         with self.assertRaisesRegex(ValueError, r"bad_number\.cfg:6: key 'start\.y': 'abc' is not a number"):
