@@ -340,6 +340,7 @@ CLI's message (file, line, value and what was expected).)doc";
       Py_XDECREF(message);
     }
   });
+  m.attr("__version__") = RRRT_VERSION;
   rrrt::python::bind_meshes(m);
   rrrt::python::bind_queries(m);
   rrrt::python::bind_tasks(m);
