@@ -10,15 +10,12 @@
 #include "datasets/problem_file.h"
 #include "datasets/problem_scene.h"
 #include "geometry/collision_backend.h"
-#include "geometry/disp.h"
 #include "geometry/input_error.h"
 #include "planning/path_certification.h"
 #include "planning/path_check.h"
-#include "planning/se3_space.h"
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>

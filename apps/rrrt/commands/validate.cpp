@@ -13,24 +13,18 @@
 #include "planning/backend_validation.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
-#include <map>
-#include <random>
+#include <memory>
 #include <sstream>
 
 namespace rrrt::app {
 namespace {
 
-using geometry::CollisionBackend;
 using geometry::Pose;
-using Clock = std::chrono::steady_clock;
 
 using planning::BackendValidation;
 using planning::ValidationCounts;
