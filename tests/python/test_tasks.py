@@ -135,6 +135,19 @@ class Planning(unittest.TestCase):
         other = rrrt.plan(self.problem, planner="birrrt", seed=2, time_limit=60, max_iterations=4000)
         self.assertFalse(np.array_equal(other.tree["poses"][: len(t["poses"])], t["poses"][: len(other.tree["poses"])]))
 
+    def test_ompl_planners_and_the_baseline(self):
+        p = rrrt.load_problem(GOOD_CFG)
+        r = rrrt.plan(p, planner="ompl:RRTConnect", seed=1, time_limit=20)
+        self.assertTrue(r.solved, r.summary)
+        self.assertTrue(rrrt.certify(p, r.path)["certified"])
+        b = rrrt.plan(p, planner="omplapp:RRTConnect", seed=1, time_limit=20)
+        s = b.statistics
+        self.assertTrue(s["baseline"])
+        self.assertEqual(s["backend"], "fcl")
+        self.assertIn("omplapp", s)
+        if b.solved:  # OMPL's answer; the exact verdict came after the clock
+            self.assertEqual(s["path_check"], rrrt.certify(p, b.path)["verdict"])
+
     def test_timeout_is_a_status(self):
         r = rrrt.plan(rrrt.load_problem(NOTCH_CFG), planner="rrt", seed=1, max_iterations=20)
         self.assertFalse(r.solved)
