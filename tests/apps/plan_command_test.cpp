@@ -156,7 +156,7 @@ TEST_F(PlanCommand, BadInputsExitTwoWithAClearMessage) {
       {"plan " + cfg("-3 -2 0", "3 -2 0", "4 -4 -4"), "degenerate position bounds: volume.min.x"},
       {"plan " + cfg() + " --time-limit 0", "--time-limit: 0 is not a positive number"},
       {"plan " + cfg() + " --time-limit -3", "--time-limit"},
-      {"plan " + cfg() + " --planner prm", "unknown planner 'prm' (known: rrt"},
+      {"plan " + cfg() + " --planner prm", "unknown planner 'prm' (known: portfolio, rrt"},
       {"plan " + cfg() + " --goal-bias 2", "parameter goal_bias: 2 is out of range"},
       {"plan " + cfg() + " --param nonsense=1", "unknown parameter 'nonsense'"},
       {"plan " + cfg() + " --param range", "not NAME=VALUE"},
