@@ -89,7 +89,7 @@ struct PlannerStatistics {
 /// tree-walk tests (a proximity test, which computes distances, counts 4),
 /// a fixed charge per query, and a nearest-neighbour query's charge growing
 /// with the log of the tree's size. About proportional to the run's time
-/// (within 1.5x across rrrt's planners on the shared problems), but it
+/// (within about 2x across rrrt's planners on the shared problems), but it
 /// depends only on what the search did, never on the clock, so a race
 /// decided by work (PortfolioPlanner) has the same winner on any machine.
 /// Backends that count no tests (FCL) leave the per-query charges.

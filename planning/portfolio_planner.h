@@ -13,15 +13,17 @@ namespace rrrt::planning {
 
 /// Runs several of rrrt's tree planners on one query at once, one thread
 /// each, and returns the certified path of the one that needed the least
-/// work (search_work(): query counts weighted by cost, not seconds).
+/// work (search_work(): counted tree-walk tests and queries, not seconds).
 ///
 /// Why: no single planner is best everywhere. The bidirectional RRRT
 /// (birrrt) solves the narrow passages (bugtrap, Twistycool, Abstract,
 /// flange, notch) where OMPL's planners fail; the bidirectional basic RRT
 /// (birrt) is the faster on open scenes (our alpha, cubicles, torus), where
 /// retraction costs more than it helps. The default races those two; two
-/// cores run both for the wall time of the faster (README, "The default
-/// planner against OMPL.app's best").
+/// cores run both for about the wall time of the faster: the winner waits
+/// until the others have done as much work, which costs up to the ratio of
+/// their time per unit of work (about 2x at most on the shared problems;
+/// README, "The default planner against OMPL.app's best").
 ///
 /// The race is reproducible: each member runs its own planner with the
 /// portfolio's seed (so `--planner NAME --seed S` repeats a member's search
