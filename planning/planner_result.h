@@ -95,6 +95,8 @@ struct PlannerStatistics {
 /// Backends that count no tests (FCL) leave the per-query charges.
 /// `tree_size`: the vertices now (stats.tree_size once the run is published).
 std::uint64_t search_work(const PlannerStatistics& stats, std::size_t tree_size);
+/// The same for a finished run (its stats.tree_size).
+inline std::uint64_t search_work(const PlannerStatistics& stats) { return search_work(stats, stats.tree_size); }
 
 /// The result of a run.
 struct PlannerResult {

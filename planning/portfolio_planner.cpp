@@ -78,7 +78,7 @@ void PortfolioPlanner::setup() {
 
 std::vector<std::uint64_t> PortfolioPlanner::member_work() const {
   std::vector<std::uint64_t> work;
-  for (const auto& m : members_) work.push_back(search_work(m->result().stats, m->result().stats.tree_size));
+  for (const auto& m : members_) work.push_back(search_work(m->result().stats));
   return work;
 }
 
@@ -104,7 +104,7 @@ PlannerStatus PortfolioPlanner::solve(const Termination& termination) {
           },
           "(" + termination.description() + " || another member solved with less work)");
       if (members_[i]->solve(stop) == PlannerStatus::ExactSolution) {
-        solved_work_[i] = search_work(members_[i]->result().stats, members_[i]->result().stats.tree_size);
+        solved_work_[i] = search_work(members_[i]->result().stats);
         lower_to(least_work, solved_work_[i]);
       }
     };
@@ -134,7 +134,6 @@ void PortfolioPlanner::publish(const Termination& termination) {
   result_ = w;
   result_.planner = name();
   result_.stats.total_time = elapsed_;
-  result_.settings = w.settings;
   result_.settings.push_back({"members", parameters_.choice("members"), "", ""});
   if (w.status == PlannerStatus::InvalidStart || w.status == PlannerStatus::InvalidGoal) return;
   if (solved_work_[winner_] == kUnsolved) {
@@ -143,7 +142,7 @@ void PortfolioPlanner::publish(const Termination& termination) {
     p.iterations = w.stats.iterations;
     p.tree_size = w.stats.tree_size;
     p.memory_bytes = w.stats.memory_bytes;
-    p.work = search_work(w.stats, w.stats.tree_size);
+    p.work = search_work(w.stats);
     result_.stop_reason = termination.reason(p);
     if (w.status != PlannerStatus::SolvedNotCertified)
       result_.message = "no path yet (" + to_string(result_.stop_reason) + ")";

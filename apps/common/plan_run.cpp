@@ -145,7 +145,7 @@ std::string PlanRun::stats_json() const {
   j["nearest_queries"] = s.nearest_count;
   j["collision_tests"] = s.collision_tests;
   j["proximity_tests"] = s.proximity_tests;
-  j["work"] = planning::search_work(s, s.tree_size);
+  j["work"] = planning::search_work(s);
   j["nearest_time"] = s.nearest_time;
   j["certification_time"] = s.certification_time;
   j["certified_segments"] = s.certified_segments;

@@ -230,7 +230,7 @@ TEST(Portfolio, RaceByWorkIsReproducibleAndTheWinnerRepeatsAlone) {
   ASSERT_EQ(alone->solve(budget), PlannerStatus::ExactSolution);
   expect_same_tree(a.result(), alone->result());
   ASSERT_EQ(alone->result().path.size(), a.result().path.size());
-  const std::uint64_t winner_work = search_work(alone->result().stats, alone->result().stats.tree_size);
+  const std::uint64_t winner_work = search_work(alone->result().stats);
   const std::vector<std::uint64_t> work = a.member_work();
   ASSERT_EQ(work.size(), 2u);
   const std::size_t w = a.winner() == "birrrt" ? 0 : 1;
