@@ -94,16 +94,20 @@ struct DistanceResult {
   std::uint64_t tests = 0;
 };
 
-/// The certification query ("is the distance at least r?"), with a
-/// clearance that depends on the robot point and on the direction: the
-/// bound on how far a point p (body frame) moves during a window of a motion
-/// (see planning/interpolation.h). Along a unit direction n (world frame) p
-/// moves at most
-///   translation + |n . sweep| + angular * |axis x p|,
-/// and at most translation + |sweep| + angular * |axis x p| in all. So a
-/// robot point farther than the latter from every obstacle, or a plane
-/// separating a robot triangle from an obstacle triangle by more than the
-/// former at each of its corners, stays clear over the window. Surfaces
+/// The certification query: does the robot stay clear of the obstacles
+/// during one window of a motion? The window's configurations are those of
+/// the queried pose moved by
+///   u sweep (world frame) + a rotation by u angular about `axis` (body
+///   frame, through the body origin), u in [-1, 1] (the same u for both, as
+///   along an interpolated motion: see planning/interpolation.h),
+/// plus any further translation of length <= translation (rounding
+/// allowances). Translation and rotation are bound together: a point p
+/// moves along a unit direction n by u n . (sweep + angular w x p) to first
+/// order (w the world axis), so a turn that undoes the translation's
+/// approach, or that moves a point tangentially, costs only the higher
+/// orders (bounded by angular^2 / 2 and angular^3 / 6 times |axis x p|).
+/// The weaker isotropic bound translation + |n . sweep| + angular |axis x p|
+/// holds too, and the exact backend uses whichever proves more. Surfaces
 /// only: containment is not tested (the certifier decides it once per
 /// motion, since it cannot change while the surfaces stay apart).
 /// Where a backend may keep its traversal between the clearance queries of
@@ -121,8 +125,8 @@ struct ClearanceRequest {
   /// walk starts can change which pair is met first and the reach.
   ClearanceFront* front = nullptr;
   double translation = 0;  ///< scene units, >= 0, in every direction (rounding allowances)
-  Eigen::Vector3d sweep = Eigen::Vector3d::Zero();  ///< world frame: the translation runs within +-sweep
-  double angular = 0;      ///< scene units per unit of distance from the axis, >= 0
+  Eigen::Vector3d sweep = Eigen::Vector3d::Zero();  ///< world frame: the translation is u sweep
+  double angular = 0;      ///< radians, >= 0: the rotation is u angular about `axis`
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< body-frame unit axis through the body origin
 };
 
@@ -138,7 +142,9 @@ struct ClearanceResult {
   /// the exact predicate: the pose is in collision. Not clear then.
   bool in_collision = false;
   /// When clear: a factor >= 1 by which translation, sweep and angular may
-  /// all grow and the answer stays clear (infinity when nothing is near).
+  /// all grow and the answer stays clear (infinity when nothing is near;
+  /// the exact backend's bounds that couple translation and rotation claim
+  /// at most 4).
   double reach = 0;
   /// When not clear: the pair found closer than required, and its distance
   /// (0 when in_collision).

@@ -56,11 +56,12 @@ struct CertifierSettings {
 ///
 /// The method: the exact collision query (containment included) at a; then
 /// windows [s0, s1] from left to right, each certified by one clearance
-/// query at its midpoint m: every robot point p moves at most
-/// h (v + w |axis x p|) on the window (h its half-width, v, w the motion's
-/// rates, motion_rates()), so if every p is that far from the obstacles at
-/// m, no surface point meets an obstacle on the window (and containment
-/// cannot change while the surfaces stay apart). A clear answer reports how
+/// query at its midpoint m: on the window the motion is m's pose moved by
+/// u h (t_b - t_a) and turned by u h theta about the motion's fixed body axis
+/// (h the half-width, u in [-1, 1], motion_rates()), which is exactly the
+/// ClearanceRequest's window; a clear answer proves that no surface point
+/// meets an obstacle on it (and containment cannot change while the
+/// surfaces stay apart). A clear answer reports how
 /// much farther it would still hold (its reach), which extends the window,
 /// and the next window is as wide as the span certified; a short one shrinks
 /// the next window toward the distance of the pair that fell short (at least

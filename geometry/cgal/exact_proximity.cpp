@@ -125,7 +125,7 @@ struct ClearanceTraits : ProximityWalk {
   // For every point of robot node r: on its body-frame box, |axis x p| is at
   // most |axis x centre| + sum_i half_i |axis x axis_i| (tight for boxes
   // along the axis, as tubes and rods turning about their length are).
-  double need_node(std::int32_t r) const {
+  double arm_node(std::int32_t r) const {
     const Obb& b = prox.robot_tree.node(r).box;
     const double centre_arm = request.axis.cross(b.center).norm();
     double arm = centre_arm;
@@ -134,12 +134,45 @@ struct ClearanceTraits : ProximityWalk {
       arm += b.half[i] * std::sqrt(std::max(0.0, 1 - c * c));
     }
     // Rounding of that sum: the box holds its points with a margin already.
-    return need(std::min(arm * (1 + 1e-12), centre_arm + b.radius));
+    return std::min(arm * (1 + 1e-12), centre_arm + b.radius);
+  }
+  const Eigen::Vector3d axis_world = robot.map().m * request.axis;
+  // How many times the window's motion a robot corner p (body frame) can
+  // take before it crosses a plane it is `gap` in front of (unit normal n,
+  // n_body in the body frame at the queried pose): the larger of the
+  // isotropic bound and the coupled one of obb_motion_reach, here with the
+  // corner's own n . (axis x p) and n . (axis x (axis x p)), the latter
+  // one-sided (1 - cos >= 0).
+  double corner_reach(double gap, const Eigen::Vector3d& n, const Eigen::Vector3d& n_body,
+                      const Eigen::Vector3d& p) const {
+    if (!(gap > 0)) return 0.0;
+    const Eigen::Vector3d ap = request.axis.cross(p);
+    const double arm = ap.norm();
+    const double phi = request.angular;
+    const double swept = n.dot(request.sweep);
+    const double isotropic = (need(arm) + std::abs(swept)) * (1 + 1e-12);
+    const double k = isotropic > 0 ? gap / isotropic : std::numeric_limits<double>::infinity();
+    const double turn = n_body.dot(ap);
+    const double slack = 1e-8 * (request.sweep.norm() + phi * arm);
+    const double linear = (request.translation + std::abs(swept + phi * turn) + slack) * (1 + 1e-12);
+    const double toward = std::max(0.0, -n_body.dot(request.axis.cross(ap))) + 1e-12 * arm;
+    const double quadratic = 0.5 * phi * phi * toward * (1 + 1e-12);
+    const double cubic = phi * phi * phi * (std::abs(turn) + 1e-12 * arm) / 6 * (1 + 1e-12);
+    return std::max(k, scaled_motion_reach(gap, linear, quadratic, cubic, kCoupledCap));
   }
   // Priority: how many times the motion the pair can take (riskiest first).
   double priority(std::int32_t r, std::int32_t o) {
     // Beyond twice the motion the exact value matters little (the reach).
-    return obb_motion_reach(prox.obstacle_tree.node(o).box, boxes.box(r), margin, need_node(r), request.sweep, 2);
+    const Obb& box = boxes.box(r);
+    BoxMotion motion;
+    motion.translation = request.translation;
+    motion.phi = request.angular;
+    motion.arm = arm_node(r);
+    motion.radius = box.radius;
+    motion.dirs.col(0) = request.sweep;
+    motion.dirs.col(1) = request.sweep + request.angular * axis_world.cross(box.center - robot.map().t);
+    motion.dirs.col(2) = axis_world;
+    return obb_motion_reach(prox.obstacle_tree.node(o).box, box, margin, motion, kBoxReachCap);
   }
   std::vector<std::pair<std::int32_t, std::int32_t>>* cut = nullptr;  // where the walk stops, when kept
   bool visit(std::int32_t r, std::int32_t o, double ratio) {
@@ -171,13 +204,12 @@ struct ClearanceTraits : ProximityWalk {
       const Eigen::Vector3d n = (c.p - c.q) / d;
       double obstacle_side = -std::numeric_limits<double>::infinity();
       for (const auto& o : oc) obstacle_side = std::max(obstacle_side, n.dot(o));
-      const double along = std::abs(n.dot(request.sweep));
+      const Eigen::Vector3d n_body = robot.map().m.transpose() * n;
       double ratio = std::numeric_limits<double>::infinity();
       for (int k = 0; k < 3; ++k) {
         const double gap = (n.dot(rc[static_cast<std::size_t>(k)]) - obstacle_side) * (1 - 1e-9) - margin;
-        const double arm = request.axis.cross(robot.robot().vertices[static_cast<std::size_t>(t[k])]).norm();
-        const double motion = (need(arm) + along) * (1 + 1e-12);
-        ratio = std::min(ratio, motion > 0 ? gap / motion : (gap > 0 ? std::numeric_limits<double>::infinity() : 0.0));
+        const Eigen::Vector3d& p = robot.robot().vertices[static_cast<std::size_t>(t[k])];
+        ratio = std::min(ratio, corner_reach(gap, n, n_body, p));
       }
       if (ratio > 1) {
         reach = std::min(reach, ratio);

@@ -21,29 +21,34 @@ namespace rrrt::geometry::cgal {
 /// axes make the cross product shorter than 1e-3). For each, visit(gap,
 /// along) gets a lower bound on the gap between the boxes along that unit
 /// axis n, less the rounding `margin` of the projections (scaled with the
-/// normalization), and n . sweep (0 when `sweep` is null); it returns true
-/// to stop.
-template <class Visit>
-void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eigen::Vector3d* sweep, Visit&& visit) {
+/// normalization), and the components n . dirs.col(k) (zeros when `dirs` is
+/// null); it returns true to stop. The sign of n is arbitrary.
+template <int K, class Visit>
+void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eigen::Matrix<double, 3, K>* dirs,
+                           Visit&& visit) {
+  using Along = Eigen::Matrix<double, K, 1>;
   const Eigen::Vector3d d = b.center - a.center;
   const double dn = d.norm();
-  const double d_along = sweep != nullptr && dn > 0 ? d.dot(*sweep) / dn : 0.0;
+  const Along d_along = dirs != nullptr && dn > 0 ? Along(dirs->transpose() * d / dn) : Along::Zero();
   if (visit(dn - a.radius - b.radius - margin, d_along)) return;
   Eigen::Matrix3d r;
   r.noalias() = a.axes.transpose() * b.axes;
   const Eigen::Vector3d tt = a.axes.transpose() * d;
-  const Eigen::Vector3d sa = sweep != nullptr ? Eigen::Vector3d(a.axes.transpose() * *sweep) : Eigen::Vector3d::Zero();
+  Eigen::Matrix<double, 3, K> sa = Eigen::Matrix<double, 3, K>::Zero();
+  if (dirs != nullptr) sa.noalias() = a.axes.transpose() * *dirs;
   const Eigen::Matrix3d ar = r.cwiseAbs();
   if (dn > 0) {
     const double extent = (a.half.dot(tt.cwiseAbs()) + b.half.dot((r.transpose() * tt).cwiseAbs())) / dn;
     if (visit(dn - extent - 2 * margin * (1 + 1e-9) - 1e-12 * dn, d_along)) return;
   }
   for (int i = 0; i < 3; ++i)
-    if (visit(std::abs(tt[i]) - a.half[i] - ar.row(i).dot(b.half) - margin, sa[i])) return;
+    if (visit(std::abs(tt[i]) - a.half[i] - ar.row(i).dot(b.half) - margin, Along(sa.row(i).transpose()))) return;
   for (int j = 0; j < 3; ++j)
-    if (visit(std::abs(tt.dot(r.col(j))) - ar.col(j).dot(a.half) - b.half[j] - margin, sa.dot(r.col(j)))) return;
+    if (visit(std::abs(tt.dot(r.col(j))) - ar.col(j).dot(a.half) - b.half[j] - margin,
+              Along(sa.transpose() * r.col(j))))
+      return;
   // a_i x b_j, unnormalized as in the overlap test (in a's frame e_i x r_j):
-  // gap and sweep component e_i . (r_j x sa) are divided by its length.
+  // gap and components e_i . (r_j x sa_k) are divided by its length.
   for (int i = 0; i < 3; ++i) {
     const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
     for (int j = 0; j < 3; ++j) {
@@ -54,7 +59,9 @@ void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eige
       const double ra = a.half[i1] * ar(i2, j) + a.half[i2] * ar(i1, j);
       const double rb = b.half[j1] * ar(i, j2) + b.half[j2] * ar(i, j1);
       const double len = std::sqrt(len2);
-      const double along = sweep != nullptr ? r.col(j).cross(sa)[i] / len : 0.0;
+      Along along = Along::Zero();
+      if (dirs != nullptr)
+        for (int k = 0; k < K; ++k) along[k] = (r(i1, j) * sa(i2, k) - r(i2, j) * sa(i1, k)) / len;
       if (visit((dist - ra - rb - margin) / len, along)) return;
     }
   }
@@ -70,24 +77,77 @@ void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eige
 inline double obb_distance_lower_bound(const Obb& a, const Obb& b, double margin,
                                        double enough = std::numeric_limits<double>::infinity()) {
   double best = 0;
-  visit_separating_axes(a, b, margin, nullptr, [&](double gap, double) {
+  visit_separating_axes<1>(a, b, margin, nullptr, [&](double gap, const Eigen::Matrix<double, 1, 1>&) {
     best = std::max(best, gap);
     return best > enough;
   });
   return best;
 }
 
+/// The largest k in [0, cap] with k linear + k^2 quadratic + k^3 cubic <= gap
+/// (all >= 0; infinity-free): the motion scale a gap takes when a window's
+/// motion, scaled by k, moves a point toward it by at most that much. For
+/// k <= cap the cubic term is at most k^2 cap cubic, which the quadratic
+/// root then covers (relative 1e-12 taken off for its rounding).
+inline double scaled_motion_reach(double gap, double linear, double quadratic, double cubic, double cap) {
+  if (!(gap > 0)) return 0.0;
+  const double q = quadratic + cap * cubic;
+  double k;
+  if (q > 0) {
+    k = 2 * gap / (linear + std::sqrt(linear * linear + 4 * q * gap));
+  } else {
+    k = linear > 0 ? gap / linear : cap;
+  }
+  return std::min(cap, k * (1 - 1e-12));
+}
+
+/// The motion of a posed robot box during a certification window, as a
+/// function of u in [-1, 1]: every point r of the box (offset from the
+/// robot's origin, world frame) moves by u sweep plus a rotation by u phi
+/// about the unit world axis w through the origin, plus an offset of length
+/// <= translation. arm bounds |w x r| over the box, radius is the box's
+/// circumscribed radius, coupled = sweep + phi w x (box centre - origin).
+struct BoxMotion {
+  double translation = 0;
+  double phi = 0;
+  double arm = 0;
+  double radius = 0;
+  Eigen::Matrix3d dirs = Eigen::Matrix3d::Zero();  ///< columns: sweep, coupled, w
+};
+
+/// Reach caps: a box pair's reach is computed up to kBoxReachCap (beyond,
+/// the exact value matters little), the coupled bound's up to kCoupledCap.
+constexpr double kBoxReachCap = 2;
+constexpr double kCoupledCap = 4;
+
 /// How far box `b` (the posed robot node) may move before it can meet box
-/// `a` (an obstacle node), as a multiple of a motion that moves each of b's
-/// points, along a unit direction n, by at most need + |n . sweep|: the
-/// largest over the separating axes of gap(n) / (need + |n . sweep|). Above
-/// 1: the boxes stay apart under every such motion. Returns as soon as it
+/// `a` (an obstacle node), as a multiple k of `motion` (sweep and phi scaled
+/// by k): the largest over the separating axes n of two bounds, each valid
+/// alone. Isotropic: gap / (translation + |n . sweep| + phi arm). Coupled:
+/// a point r moves along n by u n . (sweep + phi w x r) - (u phi -
+/// sin(u phi)) n . (w x r) + (1 - cos(u phi)) n . (w x (w x r)): translation
+/// and rotation are driven by the same u, so a rotation that undoes the
+/// translation's approach (or turns tangentially) costs only the higher
+/// orders. n . (w x r) lies within phi radius |n x w| of its value at the
+/// centre, so L = translation + |n . coupled| + phi radius |n x w|,
+/// quadratic phi^2 / 2 arm, cubic phi^3 / 6 arm (scaled_motion_reach).
+/// Above 1: the boxes stay apart during the window. Returns as soon as it
 /// exceeds `enough`. 0 when they may touch already.
-inline double obb_motion_reach(const Obb& a, const Obb& b, double margin, double need, const Eigen::Vector3d& sweep,
-                               double enough) {
+inline double obb_motion_reach(const Obb& a, const Obb& b, double margin, const BoxMotion& motion, double enough) {
   double best = 0;
-  visit_separating_axes(a, b, margin, &sweep, [&](double gap, double along) {
-    if (gap > 0) best = std::max(best, gap / (need + std::abs(along)));
+  const double isotropic_need = motion.translation + motion.phi * motion.arm;
+  const double phi2 = motion.phi * motion.phi;
+  const double quadratic = 0.5 * phi2 * motion.arm * (1 + 1e-12);
+  const double cubic = phi2 * motion.phi * motion.arm / 6 * (1 + 1e-12);
+  // Rounding of the projections and of the inflated sweep and phi.
+  const double slack = 1e-8 * (motion.dirs.col(0).norm() + motion.phi * (motion.arm + motion.radius));
+  visit_separating_axes<3>(a, b, margin, &motion.dirs, [&](double gap, const Eigen::Vector3d& along) {
+    if (!(gap > 0)) return false;
+    best = std::max(best, gap / (isotropic_need + std::abs(along[0])));
+    if (best > enough) return true;
+    const double turn = motion.radius * std::sqrt(std::max(0.0, 1 - along[2] * along[2]));
+    const double linear = (motion.translation + std::abs(along[1]) + motion.phi * turn + slack) * (1 + 1e-12);
+    best = std::max(best, scaled_motion_reach(gap, linear, quadratic, cubic, kCoupledCap));
     return best > enough;
   });
   return best;

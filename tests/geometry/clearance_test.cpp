@@ -1,5 +1,5 @@
-// The exact backend's certification query ("is every robot point farther
-// than its required clearance?") against exact ground truth.
+// The exact backend's certification query ("does the robot stay clear of
+// every obstacle during the window's motion?") against exact ground truth.
 #include "geometry/collision_backend.h"
 #include "geometry/exact_reference.h"
 #include "geometry/triangle_distance.h"
@@ -87,39 +87,133 @@ TEST(Clearance, AgreesWithTheExactDistanceOnRandomSoups) {
   EXPECT_GT(colliding, 10);
 }
 
-TEST(Clearance, ClearAnswersHoldAtEveryRobotVertexWithItsOwnRequirement) {
+// The window's motion (ClearanceRequest): rotation by u angular about the
+// body axis and translation by u sweep, u in [-1, 1].
+Pose window_pose(const Pose& centre, double u, double angular, const V& axis, const V& sweep) {
+  Pose q = centre;
+  q.rotation = centre.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(u * angular, axis));
+  q.translation = centre.translation + u * sweep;
+  return q;
+}
+
+// The exact collision query (checked against exact_reference by its own
+// tests) at `samples` + 1 poses of the window scaled by `scale`.
+bool window_collides(const CollisionBackend& exact, const Pose& centre, double scale, double angular, const V& axis,
+                     const V& sweep, int samples) {
+  for (int i = 0; i <= samples; ++i) {
+    const double u = scale * (2.0 * i / samples - 1);
+    CollisionResult r;
+    exact.collide(window_pose(centre, u, angular, axis, sweep), CollisionRequest{}, r);
+    if (r.in_collision) return true;
+  }
+  return false;
+}
+
+ClearanceResult window_clearance(const CollisionBackend& backend, const Pose& pose, double angular, const V& axis,
+                                 const V& sweep) {
+  ClearanceRequest request;
+  request.translation = 1e-12;
+  request.angular = angular;
+  request.axis = axis;
+  request.sweep = sweep;
+  ClearanceResult result;
+  backend.clearance(pose, request, result);
+  return result;
+}
+
+TEST(Clearance, ClearAnswersKeepTheWholeWindowFreeUpToTheirReach) {
+  // Random windows (rotation and translation together): wherever the answer
+  // is clear, no sampled configuration of the window, scaled by its reach
+  // (capped at 4), collides; and where a sample of the window collides, the
+  // answer is never clear.
   std::mt19937 rng(9);
-  int clear_cases = 0;
+  int clear_cases = 0, colliding_windows = 0;
+  std::uniform_real_distribution<double> unit(-1, 1);
   for (int trial = 0; trial < 6; ++trial) {
     const Scene scene = random_scene(rng);
     const auto backend = make_collision_backend("cgal", scene);
     for (int k = 0; k < 20; ++k) {
       const Pose pose = rrrt::test::random_pose(rng, 0.0, 6.0);
+      if (exact_reference(scene, pose, false).in_collision) continue;
       const V axis = rrrt::test::random_pose(rng, 0, 0).rotation * V::UnitX();
-      const double translation = 0.02, angular = 0.1;
-      const ClearanceResult r = clearance(*backend, pose, translation, angular, axis);
-      if (!r.clear) continue;
-      ++clear_cases;
-      for (const V& p : scene.robot.vertices) {
-        const double need = r.reach * (translation + angular * axis.cross(p).norm());
-        EXPECT_GT(point_distance(scene, pose.apply(p)), need * (1 - 1e-9)) << trial << "/" << k;
+      const V sweep = 0.3 * V(unit(rng), unit(rng), unit(rng));
+      const double angular = 0.3;
+      const ClearanceResult r = window_clearance(*backend, pose, angular, axis, sweep);
+      if (r.clear) {
+        ++clear_cases;
+        EXPECT_GE(r.reach, 1.0);
+        EXPECT_FALSE(window_collides(*backend, pose, std::min(r.reach, 4.0), angular, axis, sweep, 60))
+            << trial << "/" << k << " reach " << r.reach;
+      } else if (window_collides(*backend, pose, 1.0, angular, axis, sweep, 60)) {
+        ++colliding_windows;
       }
     }
   }
   EXPECT_GT(clear_cases, 10);
+  EXPECT_GT(colliding_windows, 5);
 }
 
 TEST(Clearance, RequirementGrowsWithTheDistanceFromTheAxis) {
-  // A rod along x, 10 long; a block 0.3 above its tip and one 0.3 above its middle.
+  // A rod along x, 10 long; a block 0.3 beside its tip (+y), which a turn
+  // about z sweeps toward it by 5 per radian.
+  Scene scene;
+  scene.robot = rrrt::test::box_mesh(V(-5, -0.05, -0.05), V(5, 0.05, 0.05));
+  scene.obstacles.push_back(rrrt::test::box_mesh(V(4.5, 0.35, -0.5), V(5.5, 1, 0.5)));
+  const auto backend = make_collision_backend("cgal", scene);
+  // 0.05 rad moves the tip's corner to y = 0.30 < 0.35; 0.07 rad to 0.40.
+  EXPECT_TRUE(clearance(*backend, Pose(), 0, 0.05, V::UnitZ()).clear);
+  EXPECT_FALSE(clearance(*backend, Pose(), 0, 0.07, V::UnitZ()).clear);
+  EXPECT_TRUE(window_collides(*backend, Pose(), 1.0, 0.07, V::UnitZ(), V::Zero(), 100));
+  // About the x axis the rod's points stay within 0.071 of the axis.
+  EXPECT_TRUE(clearance(*backend, Pose(), 0, 3.0, V::UnitX()).clear);
+}
+
+TEST(Clearance, ATurnThatMovesPointsTangentiallyCostsOnlyItsHigherOrders) {
+  // The same rod with the block 0.3 above its tip (+z): a turn about z moves
+  // the rod within its own plane, never toward the block. The isotropic
+  // bound (0.07 rad x 5 = 0.35 > 0.3) would refuse it; a tangential turn
+  // costs only its higher orders. (Far larger turns are refused: the
+  // separating planes tried are those of the closest points, and a pair of
+  // the rod's long side triangles with the block's side faces has them
+  // diagonal.)
   Scene scene;
   scene.robot = rrrt::test::box_mesh(V(-5, -0.05, -0.05), V(5, 0.05, 0.05));
   scene.obstacles.push_back(rrrt::test::box_mesh(V(4.5, -0.5, 0.35), V(5.5, 0.5, 1)));
   const auto backend = make_collision_backend("cgal", scene);
-  // Rotation about z sweeps the tip by 5 per radian: 0.05 rad needs 0.25 < 0.3.
-  EXPECT_TRUE(clearance(*backend, Pose(), 0, 0.05, V::UnitZ()).clear);
-  EXPECT_FALSE(clearance(*backend, Pose(), 0, 0.07, V::UnitZ()).clear);
-  // About the x axis the rod's points stay within 0.071 of the axis.
-  EXPECT_TRUE(clearance(*backend, Pose(), 0, 3.0, V::UnitX()).clear);
+  for (const double angular : {0.07, 0.1}) {
+    EXPECT_TRUE(clearance(*backend, Pose(), 0, angular, V::UnitZ()).clear) << angular;
+    EXPECT_FALSE(window_collides(*backend, Pose(), 1.0, angular, V::UnitZ(), V::Zero(), 100)) << angular;
+  }
+  // A turn about y tilts the tip up toward the block: 0.05 rad lifts its
+  // corner by 0.25 (clear of 0.3), 0.08 rad by 0.40 (collides).
+  EXPECT_TRUE(clearance(*backend, Pose(), 0, 0.05, V::UnitY()).clear);
+  EXPECT_FALSE(clearance(*backend, Pose(), 0, 0.08, V::UnitY()).clear);
+  EXPECT_TRUE(window_collides(*backend, Pose(), 1.0, 0.08, V::UnitY(), V::Zero(), 100));
+}
+
+TEST(Clearance, TranslationAndRotationOfOneWindowAreBoundTogether) {
+  // A small block on an arm of 5 (body origin at 0), an obstacle 0.1 beside
+  // it (+y). A turn of 0.05 rad about z moves it by 0.25 toward the
+  // obstacle; a translation by -0.25 y over the same window undoes it (it
+  // then moves by second-order amounts only): clear, and no sampled
+  // configuration collides. The same translation the other way adds to the
+  // turn: not clear, and the window does collide.
+  Scene scene;
+  scene.robot = rrrt::test::box_mesh(V(4.8, -0.05, -0.05), V(5, 0.05, 0.05));
+  scene.obstacles.push_back(rrrt::test::box_mesh(V(4.5, 0.15, -0.5), V(5.5, 1, 0.5)));
+  const auto backend = make_collision_backend("cgal", scene);
+  const double turn = 0.05;
+  const V undo(0, -5 * turn, 0);
+  const ClearanceResult cancelled = window_clearance(*backend, Pose(), turn, V::UnitZ(), undo);
+  EXPECT_TRUE(cancelled.clear);
+  EXPECT_FALSE(window_collides(*backend, Pose(), std::min(cancelled.reach, 4.0), turn, V::UnitZ(), undo, 200));
+  // Each alone is too much: 0.25 > 0.1.
+  EXPECT_FALSE(window_clearance(*backend, Pose(), turn, V::UnitZ(), V::Zero()).clear);
+  EXPECT_FALSE(window_clearance(*backend, Pose(), 0, V::UnitZ(), undo).clear);
+  const ClearanceResult added = window_clearance(*backend, Pose(), turn, V::UnitZ(), -undo);
+  EXPECT_FALSE(added.clear);
+  EXPECT_FALSE(added.in_collision);
+  EXPECT_TRUE(window_collides(*backend, Pose(), 1.0, turn, V::UnitZ(), -undo, 200));
 }
 
 TEST(Clearance, SlidingAlongAFaceIsClearByTheSeparatingPlane) {
