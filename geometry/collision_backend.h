@@ -115,8 +115,16 @@ struct DistanceResult {
 /// there instead of at the tree roots, skipping their upper levels. Owned by
 /// the caller, one per thread and motion; the contents are the backend's.
 struct ClearanceFront {
-  std::vector<std::pair<std::int32_t, std::int32_t>> pairs;  ///< a cut of the backend's two trees
-  const void* owner = nullptr;                               ///< the trees it belongs to
+  /// A pair of the backend's two trees, and the interval of the caller's
+  /// motion parameter over which the query that recorded it proved it apart
+  /// (from = until = the window's centre when it proved nothing beyond the
+  /// pair's own test).
+  struct Entry {
+    std::int32_t robot_node = 0, obstacle_node = 0;
+    double from = 0, until = 0;
+  };
+  std::vector<Entry> pairs;    ///< a cut of the backend's two trees
+  const void* owner = nullptr; ///< the trees it belongs to
 };
 
 struct ClearanceRequest {
@@ -124,6 +132,13 @@ struct ClearanceRequest {
   /// rewritten by the query. Every answer is sound either way; where the
   /// walk starts can change which pair is met first and the reach.
   ClearanceFront* front = nullptr;
+  /// The window along the caller's motion parameter: its centre and
+  /// half-width (> 0 to use it). With a front, pairs that an earlier query
+  /// of the same motion proved apart over an interval covering [centre -
+  /// half, centre + half] are not tested again. A caller that sets it must
+  /// keep one front per motion (the windows of one interpolated motion).
+  double window_centre = 0;
+  double window_half = 0;
   double translation = 0;  ///< scene units, >= 0, in every direction (rounding allowances)
   Eigen::Vector3d sweep = Eigen::Vector3d::Zero();  ///< world frame: the translation is u sweep
   double angular = 0;      ///< radians, >= 0: the rotation is u angular about `axis`
@@ -146,6 +161,10 @@ struct ClearanceResult {
   /// the exact backend's bounds that couple translation and rotation claim
   /// at most 4).
   double reach = 0;
+  /// When clear and the request gave a window: the parameter up to which
+  /// the motion is proven clear, from the window's own pairs and the
+  /// front's (>= centre + half; infinity when nothing is near).
+  double until = 0;
   /// When not clear: the pair found closer than required, and its distance
   /// (0 when in_collision).
   TrianglePair pair;

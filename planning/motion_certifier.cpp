@@ -112,6 +112,8 @@ Certification MotionCertifier::certify(const geometry::Pose& a, const geometry::
     request.sweep = h * (b.translation - a.translation) * (1 + kRequirementRel);
     request.angular = h * rates.angular * (1 + kRequirementRel);
     request.axis = rates.axis;
+    request.window_centre = m;
+    request.window_half = h;
     geometry::ClearanceResult result;
     const auto t0 = Clock::now();
     try {
@@ -127,7 +129,7 @@ Certification MotionCertifier::certify(const geometry::Pose& a, const geometry::
       return finish(CertificationOutcome::NotCertified, s, "clearance query undecided at " + at(m));
     if (result.clear) {
       // The reach k certifies the window of half-width k h about m.
-      const double reach_end = m + h * result.reach * (1 - 1e-9);
+      const double reach_end = std::max(m + h * result.reach * (1 - 1e-9), result.until);
       const double start = s;
       s = std::min(1.0, std::max(end, reach_end));
       if (s >= 1) return finish(CertificationOutcome::Certified, 1, "");

@@ -174,15 +174,34 @@ struct ClearanceTraits : ProximityWalk {
     motion.dirs.col(2) = axis_world;
     return obb_motion_reach(prox.obstacle_tree.node(o).box, box, margin, motion, kBoxReachCap);
   }
-  std::vector<std::pair<std::int32_t, std::int32_t>>* cut = nullptr;  // where the walk stops, when kept
+  std::vector<ClearanceFront::Entry>* cut = nullptr;  // where the walk stops, when kept
+  // The parameter interval a pair's reach `ratio` proves (the window scaled
+  // by it about its centre; rounding: a relative 1e-9 off).
+  ClearanceFront::Entry proven(std::int32_t r, std::int32_t o, double ratio) const {
+    const double c = request.window_centre;
+    const double span = request.window_half > 0 ? request.window_half * ratio * (1 - 1e-9) : 0.0;
+    return {r, o, c - span, c + span};
+  }
   bool visit(std::int32_t r, std::int32_t o, double ratio) {
     if (!(ratio > 1)) {
-      if (cut != nullptr && prox.robot_tree.node(r).leaf() && prox.obstacle_tree.node(o).leaf()) cut->emplace_back(r, o);
+      if (cut != nullptr && prox.robot_tree.node(r).leaf() && prox.obstacle_tree.node(o).leaf()) {
+        // Narrowed by each of its triangle pairs (leaf()).
+        leaf_entry = cut->size();
+        cut->push_back(proven(r, o, std::numeric_limits<double>::infinity()));
+      }
       return true;
     }
     reach = std::min(reach, ratio);
-    if (cut != nullptr) cut->emplace_back(r, o);
+    if (cut != nullptr) cut->push_back(proven(r, o, ratio));
     return false;
+  }
+  std::size_t leaf_entry = 0;  // the cut's entry of the leaf pair being tested (its triangle pairs follow visit())
+  void narrow_leaf_entry(double ratio) {
+    if (cut == nullptr) return;
+    ClearanceFront::Entry& entry = (*cut)[leaf_entry];
+    const ClearanceFront::Entry e = proven(entry.robot_node, entry.obstacle_node, ratio);
+    entry.from = std::max(entry.from, e.from);
+    entry.until = std::min(entry.until, e.until);
   }
   bool leaf(std::int32_t rp, std::int32_t op) {
     const std::int32_t rt = prox.robot_triangle[static_cast<std::size_t>(rp)];
@@ -213,6 +232,7 @@ struct ClearanceTraits : ProximityWalk {
       }
       if (ratio > 1) {
         reach = std::min(reach, ratio);
+        narrow_leaf_entry(ratio);
         return false;
       }
     }
@@ -299,12 +319,40 @@ void exact_clearance(const ExactScene& scene, const ProximityScene& prox, PosedR
   ClearanceTraits traits{{scene, prox, robot, boxes, margin}, request};
   // The walk starts from the cut where the last clear query of this motion
   // stopped, and records its own; a walk that fails part way leaves the old
-  // cut (its record is not a complete cut).
+  // cut (its record is not a complete cut). With a window, the old cut's
+  // pairs proven apart over all of it are carried over untested.
   ClearanceFront* front = request.front;
   const bool reuse = front != nullptr && front->owner == &prox;
-  std::vector<std::pair<std::int32_t, std::int32_t>> cut;
-  if (front != nullptr) traits.cut = &cut;
-  two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits, reuse ? &front->pairs : nullptr);
+  const bool windowed = request.window_half > 0;
+  const double lo = request.window_centre - request.window_half, hi = request.window_centre + request.window_half;
+  std::vector<ClearanceFront::Entry> cut;
+  std::vector<std::pair<std::int32_t, std::int32_t>> start;
+  double carried_until = std::numeric_limits<double>::infinity();
+  double carried_reach = std::numeric_limits<double>::infinity();
+  if (reuse) {
+    start.reserve(front->pairs.size());
+    for (const ClearanceFront::Entry& e : front->pairs) {
+      // Carried only when it also covers a next window as wide: a pair that
+      // barely covers this one would cap the answer's reach, where testing
+      // it again at this pose shows how far it really holds (measured: this
+      // halves the tests on the torus and flange paths; carrying every
+      // covering pair costs 1.5x the queries).
+      if (windowed && e.from <= lo && e.until >= hi + (hi - lo)) {
+        cut.push_back(e);
+        carried_until = std::min(carried_until, e.until);
+        carried_reach = std::min(carried_reach, std::min(e.until - request.window_centre,
+                                                          request.window_centre - e.from) / request.window_half);
+      } else {
+        start.emplace_back(e.robot_node, e.obstacle_node);
+      }
+    }
+  }
+  if (front != nullptr) {
+    cut.reserve(cut.size() + start.size() + 16);
+    traits.cut = &cut;
+  }
+  // Every pair was carried: nothing to walk (an empty start means the roots).
+  if (!reuse || !start.empty()) two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits, reuse ? &start : nullptr);
   if (front != nullptr && !traits.failed) {
     front->pairs.swap(cut);
     front->owner = &prox;
@@ -316,7 +364,11 @@ void exact_clearance(const ExactScene& scene, const ProximityScene& prox, PosedR
     return;
   }
   result.clear = true;
-  result.reach = std::max(1.0, traits.reach);
+  result.reach = std::max(1.0, std::min(traits.reach, carried_reach));
+  if (windowed) {
+    result.until = std::min(carried_until, request.window_centre + request.window_half * traits.reach * (1 - 1e-9));
+    result.until = std::max(result.until, hi);
+  }
 }
 
 }  // namespace rrrt::geometry::cgal

@@ -135,6 +135,16 @@ constexpr double kCoupledCap = 4;
 /// exceeds `enough`. 0 when they may touch already.
 inline double obb_motion_reach(const Obb& a, const Obb& b, double margin, const BoxMotion& motion, double enough) {
   double best = 0;
+  if (!(motion.phi > 0)) {
+    // Translation only: the coupled bound is the isotropic one (one
+    // projection per axis instead of three).
+    const Eigen::Matrix<double, 3, 1> sweep = motion.dirs.col(0);
+    visit_separating_axes<1>(a, b, margin, &sweep, [&](double gap, const Eigen::Matrix<double, 1, 1>& along) {
+      if (gap > 0) best = std::max(best, gap / (motion.translation + std::abs(along[0])));
+      return best > enough;
+    });
+    return best;
+  }
   const double isotropic_need = motion.translation + motion.phi * motion.arm;
   const double phi2 = motion.phi * motion.phi;
   const double quadratic = 0.5 * phi2 * motion.arm * (1 + 1e-12);

@@ -2,7 +2,6 @@
 // every obstacle during the window's motion?") against exact ground truth.
 #include "geometry/collision_backend.h"
 #include "geometry/exact_reference.h"
-#include "geometry/triangle_distance.h"
 #include "support/test_meshes.h"
 
 #include <gtest/gtest.h>
@@ -33,17 +32,6 @@ ClearanceResult clearance(const CollisionBackend& backend, const Pose& pose, dou
   ClearanceResult result;
   backend.clearance(pose, request, result);
   return result;
-}
-
-// Distance of a world point to the obstacle soup, brute force in double.
-double point_distance(const Scene& scene, const V& x) {
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& mesh : scene.obstacles)
-    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-      const TriangleCorners t{mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)};
-      best = std::min(best, (closest_point_on_triangle(x, t) - x).norm());
-    }
-  return best;
 }
 
 TEST(Clearance, AgreesWithTheExactDistanceOnRandomSoups) {
@@ -151,6 +139,79 @@ TEST(Clearance, ClearAnswersKeepTheWholeWindowFreeUpToTheirReach) {
   }
   EXPECT_GT(clear_cases, 10);
   EXPECT_GT(colliding_windows, 5);
+}
+
+TEST(Clearance, WindowsOfOneMotionCarryTheirFrontSoundly) {
+  // Motions pose(s) = start turned by s theta about an axis and moved by s T,
+  // covered left to right by windows sharing one front (pairs proven apart
+  // beyond a window are carried untested into the next): every clear
+  // answer's `until` is collision-free when sampled, and the walk ends at a
+  // colliding sample whenever it stops short.
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int motions = 0, carried_windows = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    const Scene scene = random_scene(rng);
+    const auto backend = make_collision_backend("cgal", scene);
+    for (int k = 0; k < 15; ++k) {
+      const Pose start = rrrt::test::random_pose(rng, 0.0, 6.0);
+      if (exact_reference(scene, start, false).in_collision) continue;
+      const V axis = rrrt::test::random_pose(rng, 0, 0).rotation * V::UnitX();
+      const V travel = 2.0 * V(unit(rng), unit(rng), unit(rng));
+      const double theta = 1.0;
+      auto at = [&](double s) { return window_pose(start, s, theta, axis, travel); };
+      ClearanceFront front;
+      double s = 0, width = 0.02;
+      int windows = 0;
+      bool stalled = false;
+      while (s < 1 && windows < 400) {
+        const double h = 0.5 * width, m = s + h;
+        ClearanceRequest request;
+        request.front = &front;
+        request.translation = 1e-12;
+        request.sweep = h * travel;
+        request.angular = h * theta;
+        request.axis = axis;
+        request.window_centre = m;
+        request.window_half = h;
+        ClearanceResult r;
+        backend->clearance(at(m), request, r);
+        ++windows;
+        if (!r.clear) {
+          width *= 0.5;
+          if (width < 1e-5) {
+            stalled = true;
+            break;
+          }
+          continue;
+        }
+        ASSERT_GE(r.until, m + h);
+        const double until = std::min(r.until, 1.0);
+        for (int i = 0; i <= 40; ++i) {
+          const double si = s + (until - s) * i / 40;
+          CollisionResult c;
+          backend->collide(at(si), CollisionRequest{}, c);
+          ASSERT_FALSE(c.in_collision) << trial << "/" << k << " s " << si << " in [" << s << ", " << until << "]";
+        }
+        if (until > m + h) ++carried_windows;
+        width = until - s;
+        s = until;
+      }
+      if (stalled) {
+        // Stopped against an obstacle: the motion does meet one shortly after.
+        bool hit = false;
+        for (int i = 1; i <= 200 && !hit; ++i) {
+          CollisionResult c;
+          backend->collide(at(std::min(1.0, s + 0.05 * i / 200)), CollisionRequest{}, c);
+          hit = c.in_collision;
+        }
+        EXPECT_TRUE(hit) << trial << "/" << k << " stalled at " << s;
+      }
+      ++motions;
+    }
+  }
+  EXPECT_GT(motions, 20);
+  EXPECT_GT(carried_windows, 20);
 }
 
 TEST(Clearance, RequirementGrowsWithTheDistanceFromTheAxis) {
