@@ -7,6 +7,7 @@
 #include "geometry/triangle_distance.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -32,6 +33,36 @@ TrianglePair pair_of(const ExactScene& scene, std::int32_t rt, std::int32_t ot) 
   p.obstacle_triangle = scene.obstacles.local[static_cast<std::size_t>(ot)];
   p.robot_triangle = rt;
   return p;
+}
+
+/// A candidate separating plane of two triangles: normal to their closest
+/// points' direction (computed as if they were disjoint; nothing here
+/// relies on that), through the obstacle triangle's farthest corner along
+/// it. gap[k] is robot corner k's distance in front of it, in double with a
+/// relative 1e-9 and the culling margin (a bound on the projections'
+/// rounding) taken off: where every gap is positive the plane separates the
+/// triangles (they are disjoint). No plane when the closest points meet.
+struct SeparatingPlane {
+  bool valid = false;
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();  ///< unit, from the obstacle toward the robot
+  std::array<double, 3> gap{};
+  double distance = 0;                          ///< of the closest points
+  bool separates() const { return valid && gap[0] > 0 && gap[1] > 0 && gap[2] > 0; }
+};
+
+SeparatingPlane closest_points_plane(const TriangleCorners& rc, const TriangleCorners& oc, double margin,
+                                     ClosestPoints* closest = nullptr) {
+  SeparatingPlane out;
+  const ClosestPoints c = closest_points_disjoint_triangles(rc, oc);
+  if (closest != nullptr) *closest = c;
+  out.distance = std::sqrt(c.squared_distance);
+  if (!(out.distance > 0)) return out;
+  out.valid = true;
+  out.n = (c.p - c.q) / out.distance;
+  double obstacle_side = -std::numeric_limits<double>::infinity();
+  for (const auto& o : oc) obstacle_side = std::max(obstacle_side, out.n.dot(o));
+  for (std::size_t k = 0; k < 3; ++k) out.gap[k] = (out.n.dot(rc[k]) - obstacle_side) * (1 - 1e-9) - margin;
+  return out;
 }
 
 /// What every proximity walk reads: the scene, its proximity trees, the
@@ -64,14 +95,16 @@ struct DistanceTraits : ProximityWalk {
     const Shape& rs = robot.shape(rt);
     const Shape& os = scene.obstacles.shapes[static_cast<std::size_t>(ot)];
     // Every intersecting pair reaches a leaf (its boxes' bound is 0, below
-    // any positive best): the exact predicate decides collision here.
-    if (shapes_intersect(rs, os)) {
+    // any positive best): the exact predicate decides collision here, for
+    // every pair the closest points' plane does not prove apart.
+    ClosestPoints c;
+    const SeparatingPlane plane = closest_points_plane(corners_of(rs), corners_of(os), margin, &c);
+    if (!plane.separates() && shapes_intersect(rs, os)) {
       touching = true;
       best_r = rt;
       best_o = ot;
       return true;
     }
-    const ClosestPoints c = closest_points_disjoint_triangles(corners_of(rs), corners_of(os));
     if (c.squared_distance < best_sq) {
       best_sq = c.squared_distance;
       best_distance = std::sqrt(best_sq);
@@ -210,25 +243,18 @@ struct ClearanceTraits : ProximityWalk {
     TriangleCorners rc;
     for (int k = 0; k < 3; ++k) rc[static_cast<std::size_t>(k)] = vec(robot.vertex(t[k]));
     const TriangleCorners oc = corners_of(scene.obstacles.shapes[static_cast<std::size_t>(ot)]);
-    // A candidate separating plane: normal to the closest points' direction
-    // (as if the triangles were disjoint; nothing below relies on that). The
-    // robot triangle stays on its side while each corner moves less, along
-    // the normal, than its gap: then no point of it meets the obstacle
-    // triangle (and they are disjoint now). The gaps are doubles: a relative
-    // 1e-9 and the culling margin (a bound on the projections' rounding) are
-    // taken off.
-    const ClosestPoints c = closest_points_disjoint_triangles(rc, oc);
-    const double d = std::sqrt(c.squared_distance);
-    if (d > 0) {
-      const Eigen::Vector3d n = (c.p - c.q) / d;
-      double obstacle_side = -std::numeric_limits<double>::infinity();
-      for (const auto& o : oc) obstacle_side = std::max(obstacle_side, n.dot(o));
+    // The robot triangle stays on its side of the closest points' plane
+    // while each corner moves less, along the normal, than its gap: then no
+    // point of it meets the obstacle triangle (and they are disjoint now).
+    const SeparatingPlane plane = closest_points_plane(rc, oc, margin);
+    const double d = plane.distance;
+    if (plane.valid) {
+      const Eigen::Vector3d& n = plane.n;
       const Eigen::Vector3d n_body = robot.map().m.transpose() * n;
       double ratio = std::numeric_limits<double>::infinity();
       for (int k = 0; k < 3; ++k) {
-        const double gap = (n.dot(rc[static_cast<std::size_t>(k)]) - obstacle_side) * (1 - 1e-9) - margin;
         const Eigen::Vector3d& p = robot.robot().vertices[static_cast<std::size_t>(t[k])];
-        ratio = std::min(ratio, corner_reach(gap, n, n_body, p));
+        ratio = std::min(ratio, corner_reach(plane.gap[static_cast<std::size_t>(k)], n, n_body, p));
       }
       if (ratio > 1) {
         reach = std::min(reach, ratio);
