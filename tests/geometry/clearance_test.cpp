@@ -24,11 +24,12 @@ Scene random_scene(std::mt19937& rng) {
 }
 
 ClearanceResult clearance(const CollisionBackend& backend, const Pose& pose, double translation, double angular = 0,
-                          const V& axis = V::UnitZ()) {
+                          const V& axis = V::UnitZ(), const V& sweep = V::Zero()) {
   ClearanceRequest request;
   request.translation = translation;
   request.angular = angular;
   request.axis = axis;
+  request.sweep = sweep;
   ClearanceResult result;
   backend.clearance(pose, request, result);
   return result;
@@ -97,16 +98,27 @@ bool window_collides(const CollisionBackend& exact, const Pose& centre, double s
   return false;
 }
 
+// A window's query with only the rounding allowance beside its motion.
 ClearanceResult window_clearance(const CollisionBackend& backend, const Pose& pose, double angular, const V& axis,
                                  const V& sweep) {
-  ClearanceRequest request;
-  request.translation = 1e-12;
-  request.angular = angular;
-  request.axis = axis;
-  request.sweep = sweep;
-  ClearanceResult result;
-  backend.clearance(pose, request, result);
-  return result;
+  return clearance(backend, pose, 1e-12, angular, axis, sweep);
+}
+
+// Random soups (`scenes` of them) and `poses` random poses in each: calls
+// visit(backend, pose, axis, scene index, pose index) for the poses that are
+// free (exact reference), with a random unit axis.
+template <class Visit>
+void for_free_random_poses(std::mt19937& rng, int scenes, int poses, Visit&& visit) {
+  for (int trial = 0; trial < scenes; ++trial) {
+    const Scene scene = random_scene(rng);
+    const auto backend = make_collision_backend("cgal", scene);
+    for (int k = 0; k < poses; ++k) {
+      const Pose pose = rrrt::test::random_pose(rng, 0.0, 6.0);
+      if (exact_reference(scene, pose, false).in_collision) continue;
+      const V axis = rrrt::test::random_pose(rng, 0, 0).rotation * V::UnitX();
+      visit(*backend, pose, axis, trial, k);
+    }
+  }
 }
 
 TEST(Clearance, ClearAnswersKeepTheWholeWindowFreeUpToTheirReach) {
@@ -117,13 +129,8 @@ TEST(Clearance, ClearAnswersKeepTheWholeWindowFreeUpToTheirReach) {
   std::mt19937 rng(9);
   int clear_cases = 0, colliding_windows = 0;
   std::uniform_real_distribution<double> unit(-1, 1);
-  for (int trial = 0; trial < 6; ++trial) {
-    const Scene scene = random_scene(rng);
-    const auto backend = make_collision_backend("cgal", scene);
-    for (int k = 0; k < 20; ++k) {
-      const Pose pose = rrrt::test::random_pose(rng, 0.0, 6.0);
-      if (exact_reference(scene, pose, false).in_collision) continue;
-      const V axis = rrrt::test::random_pose(rng, 0, 0).rotation * V::UnitX();
+  for_free_random_poses(rng, 6, 20, [&](const CollisionBackend& exact, const Pose& pose, const V& axis, int trial, int k) {
+      const CollisionBackend* backend = &exact;
       const V sweep = 0.3 * V(unit(rng), unit(rng), unit(rng));
       const double angular = 0.3;
       const ClearanceResult r = window_clearance(*backend, pose, angular, axis, sweep);
@@ -135,8 +142,7 @@ TEST(Clearance, ClearAnswersKeepTheWholeWindowFreeUpToTheirReach) {
       } else if (window_collides(*backend, pose, 1.0, angular, axis, sweep, 60)) {
         ++colliding_windows;
       }
-    }
-  }
+  });
   EXPECT_GT(clear_cases, 10);
   EXPECT_GT(colliding_windows, 5);
 }
@@ -150,13 +156,8 @@ TEST(Clearance, WindowsOfOneMotionCarryTheirFrontSoundly) {
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> unit(-1, 1);
   int motions = 0, carried_windows = 0;
-  for (int trial = 0; trial < 8; ++trial) {
-    const Scene scene = random_scene(rng);
-    const auto backend = make_collision_backend("cgal", scene);
-    for (int k = 0; k < 15; ++k) {
-      const Pose start = rrrt::test::random_pose(rng, 0.0, 6.0);
-      if (exact_reference(scene, start, false).in_collision) continue;
-      const V axis = rrrt::test::random_pose(rng, 0, 0).rotation * V::UnitX();
+  for_free_random_poses(rng, 8, 15, [&](const CollisionBackend& exact, const Pose& start, const V& axis, int trial, int k) {
+      const CollisionBackend* backend = &exact;
       const V travel = 2.0 * V(unit(rng), unit(rng), unit(rng));
       const double theta = 1.0;
       auto at = [&](double s) { return window_pose(start, s, theta, axis, travel); };
@@ -208,8 +209,7 @@ TEST(Clearance, WindowsOfOneMotionCarryTheirFrontSoundly) {
         EXPECT_TRUE(hit) << trial << "/" << k << " stalled at " << s;
       }
       ++motions;
-    }
-  }
+  });
   EXPECT_GT(motions, 20);
   EXPECT_GT(carried_windows, 20);
 }
