@@ -159,7 +159,8 @@ struct ClearanceResult {
   /// When clear: a factor >= 1 by which translation, sweep and angular may
   /// all grow and the answer stays clear (infinity when nothing is near;
   /// the exact backend's bounds that couple translation and rotation claim
-  /// at most 4).
+  /// at most 4, and without a window it computes box pairs' reaches only
+  /// until one exceeds 1, so the factor is then often just above 1).
   double reach = 0;
   /// When clear and the request gave a window: the parameter up to which
   /// the motion is proven clear, from the window's own pairs and the

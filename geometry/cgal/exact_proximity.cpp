@@ -194,18 +194,31 @@ struct ClearanceTraits : ProximityWalk {
     return std::max(k, scaled_motion_reach(gap, linear, quadratic, cubic, kCoupledCap));
   }
   // Priority: how many times the motion the pair can take (riskiest first).
-  double priority(std::int32_t r, std::int32_t o) {
-    // Beyond twice the motion the exact value matters little (the reach).
-    const Obb& box = boxes.box(r);
-    BoxMotion motion;
+  // The motion of robot node r's box, kept for the next call: both children
+  // of a split obstacle node are met with the same robot node.
+  std::int32_t motion_node = -1;
+  BoxMotion motion;
+  const BoxMotion& box_motion(std::int32_t r, const Obb& box) {
+    if (r == motion_node) return motion;
+    motion_node = r;
     motion.translation = request.translation;
     motion.phi = request.angular;
-    motion.arm = arm_node(r);
     motion.radius = box.radius;
     motion.dirs.col(0) = request.sweep;
-    motion.dirs.col(1) = request.sweep + request.angular * axis_world.cross(box.center - robot.map().t);
-    motion.dirs.col(2) = axis_world;
-    return obb_motion_reach(prox.obstacle_tree.node(o).box, box, margin, motion, kBoxReachCap);
+    if (motion.phi > 0) {  // a translation needs neither
+      motion.arm = arm_node(r);
+      motion.dirs.col(1) = request.sweep + request.angular * axis_world.cross(box.center - robot.map().t);
+      motion.dirs.col(2) = axis_world;
+    }
+    return motion;
+  }
+  // Beyond twice the motion the exact value matters little (the reach);
+  // without a window nothing extends by it, and the first axis that proves
+  // a pair apart ends its test (a plain tolerance query).
+  const double reach_cap = request.window_half > 0 ? kBoxReachCap : 1.0;
+  double priority(std::int32_t r, std::int32_t o) {
+    const Obb& box = boxes.box(r);
+    return obb_motion_reach(prox.obstacle_tree.node(o).box, box, margin, box_motion(r, box), reach_cap);
   }
   std::vector<ClearanceFront::Entry>* cut = nullptr;  // where the walk stops, when kept
   // The parameter interval a pair's reach `ratio` proves (the window scaled
