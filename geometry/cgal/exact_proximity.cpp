@@ -193,7 +193,6 @@ struct ClearanceTraits : ProximityWalk {
     const double cubic = phi * phi * phi * (std::abs(turn) + 1e-12 * arm) / 6 * (1 + 1e-12);
     return std::max(k, scaled_motion_reach(gap, linear, quadratic, cubic, kCoupledCap));
   }
-  // Priority: how many times the motion the pair can take (riskiest first).
   // The motion of robot node r's box, kept for the next call: both children
   // of a split obstacle node are met with the same robot node.
   std::int32_t motion_node = -1;
@@ -216,6 +215,7 @@ struct ClearanceTraits : ProximityWalk {
   // without a window nothing extends by it, and the first axis that proves
   // a pair apart ends its test (a plain tolerance query).
   const double reach_cap = request.window_half > 0 ? kBoxReachCap : 1.0;
+  // Priority: how many times the motion the pair can take (riskiest first).
   double priority(std::int32_t r, std::int32_t o) {
     const Obb& box = boxes.box(r);
     return obb_motion_reach(prox.obstacle_tree.node(o).box, box, margin, box_motion(r, box), reach_cap);
