@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <string_view>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -140,6 +141,41 @@ int line_of(const std::string& text, std::size_t pos) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
 }
 
+// assimp 5.2 sizes its buffers by an <input>'s offset (its slot in each <p>
+// tuple) and by count and stride attributes before it checks them against
+// the data (found by the dae fuzzer: offset="01111111111" asked for 26 GB).
+// Each must be a whole number; an offset below the number of <input>
+// elements (a tuple has no more slots), a count or stride at most the
+// file's length (each item takes at least a byte).
+void check_collada_sizes(const std::string& text, const std::string& path) {
+  std::size_t inputs = 0;
+  for (std::size_t at = text.find("<input"); at != std::string::npos; at = text.find("<input", at + 1)) ++inputs;
+  for (std::size_t open = text.find('<'); open != std::string::npos; open = text.find('<', open + 1)) {
+    const std::size_t close = text.find('>', open);
+    if (close == std::string::npos) break;
+    const std::string_view tag(text.data() + open, close - open);  // searched alone: linear in the file
+    for (const char* name : {"offset", "count", "stride"}) {
+      const std::string key = std::string(" ") + name + "=\"";
+      const std::size_t ka = tag.find(key);
+      if (ka == std::string_view::npos) continue;
+      const std::size_t kq = tag.find('"', ka + key.size());
+      if (kq == std::string_view::npos) continue;
+      const std::size_t a = open + ka;
+      const std::string value(tag.substr(ka + key.size(), kq - ka - key.size()));
+      const bool digits = !value.empty() && value.size() <= 18 &&
+                          std::all_of(value.begin(), value.end(), [](char c) { return c >= '0' && c <= '9'; });
+      const unsigned long long n = digits ? std::stoull(value) : 0;
+      const bool offset = std::string(name) == "offset";
+      const unsigned long long limit = offset ? (inputs == 0 ? 0 : inputs - 1) : text.size();
+      if (!digits || n > limit)
+        throw InputError(std::string("COLLADA ") + name + "=\"" + value + "\" is not a whole number " +
+                             (offset ? "below the number of <input> elements (" + std::to_string(inputs) + ")"
+                                     : "at most the file's length (" + std::to_string(text.size()) + " bytes)"),
+                         path, line_of(text, a));
+    }
+  }
+}
+
 // assimp 5.2's COLLADA parser loops forever on an index list (<p>, <vcount>,
 // ...) holding anything but digits and whitespace, and XML forbids control
 // characters anyway: both are rejected here, before assimp sees the file.
@@ -175,6 +211,7 @@ void check_collada_text(const std::string& path) {
                            std::to_string(listed) + " values",
                        path, line_of(text, at));
   }
+  check_collada_sizes(text, path);
   for (const char* tag : {"p", "vcount", "v", "h", "int_array"}) {
     const std::string open = std::string("<") + tag;
     for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
