@@ -98,6 +98,9 @@ class LocalPlanner {
   std::vector<Certification> certify_in_order(const std::vector<std::pair<geometry::Pose, geometry::Pose>>& motions,
                                               const Termination* stop = nullptr, const Progress* progress = nullptr);
   const MotionCertifier& certifier() const { return certifier_; }
+  /// Counts a certification made elsewhere with certifier() (another
+  /// thread's) into the statistics, as certify() counts its own.
+  void record(const Certification& c);
 
  private:
   bool valid_at(const geometry::Pose& a, const geometry::Pose& b, double s);
@@ -107,7 +110,6 @@ class LocalPlanner {
   LocalPlannerSettings settings_;
   PlannerStatistics* stats_;
   MotionCertifier certifier_;
-  void record(const Certification& c);
   std::function<bool()> interrupt_;
   bool interrupted(std::uint64_t count) const { return interrupt_ && count % 256 == 255 && interrupt_(); }
 };

@@ -75,6 +75,12 @@ struct PlannerStatistics {
   std::uint64_t certified_segments = 0;
   std::uint64_t refuted_segments = 0;      ///< certification found a collision on the edge
   std::uint64_t uncertified_segments = 0;  ///< certification could not decide (grazing, step limit, no clearance query)
+  /// Path edges whose answer the background certifier had ready (they
+  /// count in the segments and query counts above, not in
+  /// certification_time), and the seconds its thread spent certifying tree
+  /// edges during the search, answers used or not (CPU on another core).
+  std::uint64_t background_certified_segments = 0;
+  double background_certification_time = 0;
 
   double shortcut_time = 0;        ///< certified path shortcutting after the solution
   std::uint64_t shortcut_attempts = 0;

@@ -60,10 +60,14 @@ PortfolioPlanner::~PortfolioPlanner() = default;
 
 void PortfolioPlanner::setup() {
   members_.clear();
-  for (const std::string& member : member_names(parameters_.choice("members"))) {
+  const std::vector<std::string> names = member_names(parameters_.choice("members"));
+  for (const std::string& member : names) {
     auto planner = make_planner(member, context_, query_, seed_);
     for (const ParameterSpec& spec : planner->parameters().specs())
       planner->parameters().set(spec.name, parameters_.text(spec.name));
+    // Two or more members keep both cores busy: no core is idle for a
+    // background certifier.
+    if (names.size() > 1) planner->parameters().set("certify_background", "false");
     planner->setup();  // throws InputError for a bad value, naming the parameter
     members_.push_back(std::move(planner));
   }

@@ -5,6 +5,8 @@
 #include "planning/path_shortcut.h"
 
 #include <algorithm>
+#include <optional>
+#include <stdexcept>
 #include <sstream>
 
 namespace rrrt::planning {
@@ -14,6 +16,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The background certifier's key of the edge into `child` of tree `tree`.
+std::uint64_t edge_key(int tree, std::size_t child) {
+  return (static_cast<std::uint64_t>(tree) << 40) | static_cast<std::uint64_t>(child);
+}
 
 bool same_pose(const geometry::Pose& a, const geometry::Pose& b) {
   return a.translation == b.translation && a.rotation.coeffs() == b.rotation.coeffs();
@@ -128,6 +135,8 @@ TreePlanner::TreePlanner(std::string name, std::shared_ptr<const PlanningContext
   p.declare_integer("certify_max_steps", "clearance queries", "certification gives up after this many per motion",
                     100000, 1, 1000000000);
   p.declare_integer("certify_threads", "threads", "threads certifying the segments of a found path", 2, 1, 64);
+  p.declare_bool("certify_background",
+                 "certify tree edges on an idle core (lowest priority) while searching; same tree and path", true);
   p.declare_choice("nearest_neighbors", "nearest-neighbour structure (both exact under DISP)", "kdtree",
                    nearest_neighbor_names());
   p.declare_integer("shortcut_attempts", "shortcuts",
@@ -171,11 +180,13 @@ void TreePlanner::setup() {
   strategy_->setup(p, *context_);
 
   // Fresh run state.
+  background_.reset();  // it uses the old local planner's certifier
   stats_ = PlannerStatistics{};
   rng_ = std::make_unique<Rng>(seed_);
   checker_ = std::make_unique<MeteredBackend>(*context_->backend, stats_);
   certifier_ = std::make_unique<MeteredBackend>(context_->certifying_backend(), stats_);
   local_ = std::make_unique<LocalPlanner>(space, *checker_, *certifier_, local, stats_);
+  if (p.flag("certify_background")) background_ = std::make_unique<BackgroundCertifier>(local_->certifier());
   for (Tree& t : trees_) {
     t.nn = make_nearest_neighbors(p.choice("nearest_neighbors"), space.metric_ptr());
     t.nn_to_vertex.clear();
@@ -275,6 +286,7 @@ std::size_t TreePlanner::add_vertex(const geometry::Pose& q, std::size_t parent,
       if (peer != kNoVertex) pending_joins_.push_back(active_ == 0 ? Join{id, peer} : Join{peer, id});
     }
   }
+  if (background_ && parent != kNoVertex) background_->submit(edge_key(active_, id), t.vertices[parent].pose, q);
   t.vertices.push_back(v);
   t.nn->add(q);
   t.nn_to_vertex.push_back(id);
@@ -344,21 +356,36 @@ TreePlanner::JoinOutcome TreePlanner::try_join(const Join& join) {
   }
   const auto t0 = Clock::now();
   const Progress progress_now = progress();
-  // The edges not certified yet, certified in path order on both cores.
+  // The edges not certified yet: the background certifier's finished
+  // answers are taken (up to the first that fails), the rest certified
+  // here in path order on both cores.
+  std::vector<std::optional<Certification>> ready(edges.size());
   std::vector<std::size_t> todo;
   std::vector<std::pair<geometry::Pose, geometry::Pose>> motions;
   for (std::size_t k = 0; k < edges.size(); ++k) {
     const Edge& e = edges[k];
     if (trees_[e.tree].vertices[e.child].certified) continue;
+    if (background_) ready[k] = background_->take(edge_key(e.tree, e.child));
+    if (ready[k]) {
+      if (ready[k]->outcome != CertificationOutcome::Certified) break;
+      continue;
+    }
     todo.push_back(k);
     motions.emplace_back(trees_[e.tree].vertices[e.parent].pose, trees_[e.tree].vertices[e.child].pose);
   }
-  const std::vector<Certification> answers = local_->certify_in_order(motions, termination_, &progress_now);
-  for (std::size_t i = 0; i < answers.size(); ++i) {
-    const std::size_t k = todo[i];
+  const std::vector<Certification> found = local_->certify_in_order(motions, termination_, &progress_now);
+  std::size_t next_found = 0;
+  for (std::size_t k = 0; k < edges.size(); ++k) {
     const Edge& e = edges[k];
     TreeVertex& child = trees_[e.tree].vertices[e.child];
-    const Certification& c = answers[i];
+    if (child.certified) continue;
+    if (ready[k]) {
+      local_->record(*ready[k]);
+      ++stats_.background_certified_segments;
+    } else if (next_found >= found.size() || todo[next_found] != k) {
+      throw std::logic_error("TreePlanner::try_join: a path edge without an answer");
+    }
+    const Certification& c = ready[k] ? *ready[k] : found[next_found++];
     if (c.outcome == CertificationOutcome::Certified) {
       child.certified = true;
       ++stats_.certified_segments;
@@ -436,6 +463,7 @@ PlannerStatus TreePlanner::solve(const Termination& termination) {
   StopReason reason = StopReason::None;
   termination_ = &termination;
   local_->set_interrupt([this] { return termination_ != nullptr && (*termination_)(progress()); });
+  if (background_) background_->resume();
   while (solution_.empty() && !cannot_certify_) {
     const Progress now = progress();
     if (termination(now)) {
@@ -466,6 +494,10 @@ PlannerStatus TreePlanner::solve(const Termination& termination) {
   }
   termination_ = nullptr;
   local_->set_interrupt({});
+  if (background_) {
+    background_->pause();  // no CPU between solve() calls
+    stats_.background_certification_time = background_->busy_seconds();
+  }
   stats_.total_time += seconds_since(t0);
   PlannerStatus status;
   if (!solution_.empty()) {

@@ -1,5 +1,6 @@
 #pragma once
 // The RRT loop shared by every tree planner; the extension is a plug-in.
+#include "planning/background_certifier.h"
 #include "planning/extension_strategy.h"
 #include "planning/planner.h"
 
@@ -36,6 +37,8 @@ namespace rrrt::planning {
 ///   certify_min_clearance  scene units, default auto = 1e-7 x robot radius
 ///   certify_max_steps   clearance queries per certified motion, default 100000
 ///   certify_threads     threads certifying a found path's segments, default 2
+///   certify_background  certify tree edges on an idle core during the
+///                       search (BackgroundCertifier), default true
 ///   nearest_neighbors   kdtree (default) | brute
 ///   shortcut_attempts   certified random shortcuts applied to the solution,
 ///                       default 0 (the paper reports unshortened paths)
@@ -122,6 +125,7 @@ class TreePlanner : public Planner {
   std::unique_ptr<Rng> rng_;
   std::unique_ptr<MeteredBackend> checker_, certifier_;
   std::unique_ptr<LocalPlanner> local_;
+  std::unique_ptr<BackgroundCertifier> background_;  // after local_: uses its certifier
   Tree trees_[2];  // [0] rooted at the start; [1] at the goal (bidirectional mode only)
   int active_ = 0;  // the tree the strategy grows now
   // The connect step's target: a vertex added to the active tree at exactly

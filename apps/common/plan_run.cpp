@@ -149,6 +149,8 @@ std::string PlanRun::stats_json() const {
   j["nearest_time"] = s.nearest_time;
   j["certification_time"] = s.certification_time;
   j["certified_segments"] = s.certified_segments;
+  j["background_certified_segments"] = s.background_certified_segments;
+  j["background_certification_time"] = s.background_certification_time;
   j["refuted_segments"] = s.refuted_segments;
   j["uncertified_segments"] = s.uncertified_segments;
   j["shortcut_time"] = s.shortcut_time;

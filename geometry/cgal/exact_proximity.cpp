@@ -196,7 +196,7 @@ struct ClearanceTraits : ProximityWalk {
   // The motion of robot node r's box, kept for the next call: both children
   // of a split obstacle node are met with the same robot node.
   std::int32_t motion_node = -1;
-  BoxMotion motion;
+  BoxMotion motion{};
   const BoxMotion& box_motion(std::int32_t r, const Obb& box) {
     if (r == motion_node) return motion;
     motion_node = r;

@@ -44,13 +44,15 @@ std::string tree_without_times(const fs::path& p) {
   return out;
 }
 
-// Statistics with every time removed (wall-clock figures differ run to run).
+// Statistics with every time removed (wall-clock figures differ run to
+// run), and how many path edges the background certifier had ready (it
+// races the search on another core, so that too depends on the clock).
 nlohmann::json stats_without_times(const fs::path& p) {
   nlohmann::json j = nlohmann::json::parse(read_file(p));
   for (auto it = j.begin(); it != j.end();) {
     const std::string key = it.key();
     const bool is_time = key == "time" || (key.size() > 5 && key.compare(key.size() - 5, 5, "_time") == 0);
-    it = is_time ? j.erase(it) : std::next(it);
+    it = is_time || key == "background_certified_segments" ? j.erase(it) : std::next(it);
   }
   return j;
 }

@@ -2,6 +2,7 @@
 // certifier: a sliver crossed between two free configurations, a contact of
 // exactly zero distance at one interior parameter, and rotations whose
 // farthest robot point moves most.
+#include "planning/background_certifier.h"
 #include "planning/interpolation.h"
 #include "planning/motion_certifier.h"
 
@@ -11,8 +12,11 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
+#include <thread>
 
 namespace {
 
@@ -163,6 +167,55 @@ TEST(MotionCertifier, InOrderOnTwoThreadsMatchesOneThread) {
   }
   for (std::size_t i = 0; i + 1 < one.size(); ++i) EXPECT_EQ(one[i].outcome, CertificationOutcome::Certified) << i;
   EXPECT_EQ(one.back().outcome, CertificationOutcome::Collision);
+}
+
+// The answer for `key`, waiting for the worker without taking the motion
+// over (a deadline only against a hang: nothing here depends on speed).
+std::optional<Certification> wait_for(BackgroundCertifier& background, std::uint64_t key) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!background.has_answer(key) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  return background.take(key);
+}
+
+TEST(BackgroundCertifier, AnswersAsTheCertifierDoesOnlyWhileResumed) {
+  Scene scene;
+  scene.robot = box_mesh(V(-0.5, -0.5, -0.5), V(0.5, 0.5, 0.5));
+  scene.obstacles.push_back(box_mesh(V(-1, 2, -1), V(10, 3, 1)));
+  const CertifierRig t(scene);
+  const std::vector<std::pair<Pose, Pose>> motions = {
+      {at(0, 0), at(1, 1.4)}, {at(6, 1.4), at(6, 2.4)}, {at(7, 0), at(8, 0)}, {at(0, 0), at(0, 1.49)}};
+  BackgroundCertifier background(*t.certifier);
+  for (std::uint64_t k = 0; k < motions.size(); ++k) background.submit(k, motions[k].first, motions[k].second);
+  // Paused from the start: nothing is certified.
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(background.busy_seconds(), 0.0);
+  // A motion taken over before its answer is dropped, never answered.
+  EXPECT_FALSE(background.take(3).has_value());
+  background.resume();
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    const std::optional<Certification> c = wait_for(background, k);
+    ASSERT_TRUE(c.has_value()) << k;
+    const Certification direct = t.certifier->certify(motions[k].first, motions[k].second);
+    EXPECT_EQ(c->outcome, direct.outcome) << k;
+    EXPECT_EQ(c->s, direct.s) << k;
+    EXPECT_EQ(c->steps, direct.steps) << k;
+    EXPECT_EQ(c->clearance_tests, direct.clearance_tests) << k;
+    EXPECT_FALSE(background.take(k).has_value()) << "an answer is handed over once";
+  }
+  EXPECT_EQ(t.certifier->certify(motions[1].first, motions[1].second).outcome, CertificationOutcome::Collision);
+  EXPECT_FALSE(background.take(3).has_value());
+  EXPECT_GT(background.busy_seconds(), 0.0);
+  // Paused again: a new motion waits for resume().
+  background.pause();
+  const double busy = background.busy_seconds();
+  background.submit(10, at(0, 0), at(2, 0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(background.busy_seconds(), busy);
+  background.resume();
+  const std::optional<Certification> late = wait_for(background, 10);
+  ASSERT_TRUE(late.has_value());
+  EXPECT_EQ(late->outcome, CertificationOutcome::Certified);
 }
 
 TEST(MotionCertifier, FclCannotCertify) {

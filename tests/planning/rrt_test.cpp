@@ -202,6 +202,39 @@ TEST(BasicRrt, CoarseResolutionEdgesThroughThinPlatesAreRepaired) {
   }
 }
 
+TEST(TreePlanner, BackgroundCertificationChangesNothingButTheTime) {
+  // The thin plates' scene: edges through them are refuted and pruned, so
+  // the background certifier's failing answers are taken too.
+  std::vector<Box> boxes = wall_with_hole();
+  for (int i = -2; i <= 2; ++i) boxes.push_back(Box{V(-2, i * 1.5 - 0.01, -4), V(-1.5, i * 1.5 + 0.01, 4)});
+  auto backend = std::make_shared<ToyBackend>(0.3, boxes);
+  const auto ctx = context_for(backend);
+  for (const char* planner : {"rrt", "birrt"}) {
+    SCOPED_TRACE(planner);
+    const auto on = make_planner(planner, ctx, query(), 11), off = make_planner(planner, ctx, query(), 11);
+    on->parameters().set("resolution", "2");
+    off->parameters().set("resolution", "2");
+    off->parameters().set("certify_background", "false");
+    const Termination budget = Termination::iterations(20000);
+    ASSERT_EQ(on->solve(budget), PlannerStatus::ExactSolution) << on->result().message;
+    ASSERT_EQ(off->solve(budget), PlannerStatus::ExactSolution) << off->result().message;
+    const PlannerResult &a = on->result(), &b = off->result();
+    ASSERT_EQ(a.tree.size(), b.tree.size());
+    for (std::size_t i = 0; i < a.tree.size(); ++i) {
+      EXPECT_TRUE(same(a.tree[i].pose, b.tree[i].pose)) << i;
+      EXPECT_EQ(a.tree[i].pruned, b.tree[i].pruned) << i;
+    }
+    ASSERT_EQ(a.path.size(), b.path.size());
+    for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_TRUE(same(a.path[i], b.path[i])) << i;
+    EXPECT_EQ(a.stats.certified_segments, b.stats.certified_segments);
+    EXPECT_EQ(a.stats.refuted_segments, b.stats.refuted_segments);
+    EXPECT_EQ(a.stats.clearance_count, b.stats.clearance_count);
+    EXPECT_LE(a.stats.background_certified_segments, a.stats.certified_segments + a.stats.refuted_segments);
+    EXPECT_EQ(b.stats.background_certified_segments, 0u);
+    EXPECT_EQ(b.stats.background_certification_time, 0.0);
+  }
+}
+
 TEST(BasicRrt, InvalidStartAndGoalAreNamed) {
   auto backend = std::make_shared<ToyBackend>(0.5, wall_with_hole());
   const auto ctx = context_for(backend);
