@@ -53,16 +53,15 @@ void BackgroundCertifier::resume() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     paused_ = false;
+    interrupt_ = quit_;  // a pause just before is undone
   }
   work_ready_.notify_one();
 }
 
 void BackgroundCertifier::pause() {
-  std::unique_lock<std::mutex> lock(mutex_);
+  std::lock_guard<std::mutex> lock(mutex_);
   paused_ = true;
-  interrupt_ = true;
-  idle_.wait(lock, [this] { return !busy_; });
-  interrupt_ = false;
+  if (busy_) interrupt_ = true;  // the worker clears it when it stops
 }
 
 void BackgroundCertifier::clear() {
@@ -71,6 +70,7 @@ void BackgroundCertifier::clear() {
   pending_.clear();
   claimed_.clear();
   done_.clear();
+  ++generation_;  // the motion being certified, if any, is dropped when it stops
 }
 
 double BackgroundCertifier::busy_seconds() const {
@@ -99,20 +99,22 @@ void BackgroundCertifier::run() {
       continue;
     }
     busy_ = true;
+    const std::uint64_t generation = generation_;
     lock.unlock();
     const auto t0 = std::chrono::steady_clock::now();
     Certification c = certifier_.certify(job.a, job.b, stop);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     lock.lock();
     busy_ = false;
+    interrupt_ = false;
     busy_seconds_ += seconds;
+    if (generation != generation_) continue;  // cleared meanwhile
     if (c.interrupted) {
       queue_.push_front(std::move(job));  // still pending
     } else {
       pending_.erase(job.key);
       if (claimed_.erase(job.key) == 0) done_.emplace(job.key, std::move(c));
     }
-    idle_.notify_all();
   }
 }
 

@@ -40,12 +40,15 @@ class BackgroundCertifier {
   std::optional<Certification> take(std::uint64_t key);
   /// Whether the answer for `key` is finished (take() would return it).
   bool has_answer(std::uint64_t key) const;
-  /// Work only between resume() and pause(); pause() interrupts the motion
-  /// being certified and returns once the worker is idle (no CPU is used
-  /// until the next resume()). Starts paused.
+  /// Work only between resume() and pause(). pause() does not wait: it
+  /// interrupts the motion being certified, which stops within 64 clearance
+  /// queries (well under a millisecond on the shared problems) and is
+  /// queued again; then no CPU is used until the next resume(). Starts
+  /// paused.
   void resume();
   void pause();
-  /// Drops every queued motion and unclaimed answer (pause() first).
+  /// Drops every queued motion and unclaimed answer, and the motion being
+  /// certified when it finishes.
   void clear();
   /// Seconds the worker spent certifying, answers used or not.
   double busy_seconds() const;
@@ -59,13 +62,14 @@ class BackgroundCertifier {
 
   const MotionCertifier& certifier_;
   mutable std::mutex mutex_;
-  std::condition_variable work_ready_, idle_;
+  std::condition_variable work_ready_;
   std::deque<Job> queue_;
   std::unordered_set<std::uint64_t> pending_;  // queued or being certified
   std::unordered_set<std::uint64_t> claimed_;  // taken over by the caller: drop
   std::unordered_map<std::uint64_t, Certification> done_;
   bool paused_ = true, quit_ = false, busy_ = false;
   bool interrupt_ = false;  // read by the worker's stop check under the mutex
+  std::uint64_t generation_ = 0;  // counts clear() calls
   double busy_seconds_ = 0;
   std::thread worker_;
 };

@@ -18,34 +18,47 @@ namespace rrrt::geometry::cgal {
 /// circumscribed balls' gap, the centres' direction (the boxes' extents
 /// projected on it; its rounding is allowed for twice), the six face axes
 /// and the nine edge-cross axes (normalized; skipped when nearly parallel
-/// axes make the cross product shorter than 1e-3). For each, visit(gap,
-/// along) gets a lower bound on the gap between the boxes along that unit
-/// axis n, less the rounding `margin` of the projections (scaled with the
-/// normalization), and the components n . dirs.col(k) (zeros when `dirs` is
-/// null); it returns true to stop. The sign of n is arbitrary.
+/// axes make the cross product shorter than 1e-3). visit(gap, along) gets a
+/// lower bound on the gap between the boxes along that unit axis n, less
+/// the rounding `margin` of the projections (scaled with the
+/// normalization), and the K components n . dirs.col(k); it returns true
+/// to stop. The sign of n is arbitrary.
+///
+/// K = 0 (no directions): every axis is visited, gaps <= 0 included, with
+/// no branch on them (the plain distance bound takes their maximum).
+/// K > 0: only the axes that separate the boxes (gap > 0) are visited, and
+/// the components are computed for those only.
 template <int K, class Visit>
-void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eigen::Matrix<double, 3, K>* dirs,
+void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eigen::Matrix<double, 3, K>& dirs,
                            Visit&& visit) {
   using Along = Eigen::Matrix<double, K, 1>;
   const Eigen::Vector3d d = b.center - a.center;
   const double dn = d.norm();
-  const Along d_along = dirs != nullptr && dn > 0 ? Along(dirs->transpose() * d / dn) : Along::Zero();
-  if (visit(dn - a.radius - b.radius - margin, d_along)) return;
+  auto take = [&](double gap, auto&& along) {
+    if constexpr (K == 0) {
+      return visit(gap, Along());
+    } else {
+      return gap > 0 && visit(gap, Along(along()));
+    }
+  };
+  auto d_along = [&] { return dn > 0 ? Along(dirs.transpose() * d / dn) : Along(Along::Zero()); };
+  if (take(dn - a.radius - b.radius - margin, d_along)) return;
   Eigen::Matrix3d r;
   r.noalias() = a.axes.transpose() * b.axes;
   const Eigen::Vector3d tt = a.axes.transpose() * d;
-  Eigen::Matrix<double, 3, K> sa = Eigen::Matrix<double, 3, K>::Zero();
-  if (dirs != nullptr) sa.noalias() = a.axes.transpose() * *dirs;
+  Eigen::Matrix<double, 3, K> sa;
+  if constexpr (K > 0) sa.noalias() = a.axes.transpose() * dirs;
   const Eigen::Matrix3d ar = r.cwiseAbs();
   if (dn > 0) {
     const double extent = (a.half.dot(tt.cwiseAbs()) + b.half.dot((r.transpose() * tt).cwiseAbs())) / dn;
-    if (visit(dn - extent - 2 * margin * (1 + 1e-9) - 1e-12 * dn, d_along)) return;
+    if (take(dn - extent - 2 * margin * (1 + 1e-9) - 1e-12 * dn, d_along)) return;
   }
   for (int i = 0; i < 3; ++i)
-    if (visit(std::abs(tt[i]) - a.half[i] - ar.row(i).dot(b.half) - margin, Along(sa.row(i).transpose()))) return;
+    if (take(std::abs(tt[i]) - a.half[i] - ar.row(i).dot(b.half) - margin, [&] { return sa.row(i).transpose(); }))
+      return;
   for (int j = 0; j < 3; ++j)
-    if (visit(std::abs(tt.dot(r.col(j))) - ar.col(j).dot(a.half) - b.half[j] - margin,
-              Along(sa.transpose() * r.col(j))))
+    if (take(std::abs(tt.dot(r.col(j))) - ar.col(j).dot(a.half) - b.half[j] - margin,
+             [&] { return sa.transpose() * r.col(j); }))
       return;
   // a_i x b_j, unnormalized as in the overlap test (in a's frame e_i x r_j):
   // gap and components e_i . (r_j x sa_k) are divided by its length.
@@ -55,14 +68,15 @@ void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eige
       const double len2 = 1.0 - r(i, j) * r(i, j);
       if (!(len2 > 1e-6)) continue;  // nearly parallel axes: no useful bound
       const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-      const double dist = std::abs(tt[i2] * r(i1, j) - tt[i1] * r(i2, j));
-      const double ra = a.half[i1] * ar(i2, j) + a.half[i2] * ar(i1, j);
-      const double rb = b.half[j1] * ar(i, j2) + b.half[j2] * ar(i, j1);
+      const double gap = std::abs(tt[i2] * r(i1, j) - tt[i1] * r(i2, j)) -
+                         (a.half[i1] * ar(i2, j) + a.half[i2] * ar(i1, j)) -
+                         (b.half[j1] * ar(i, j2) + b.half[j2] * ar(i, j1)) - margin;
+      if constexpr (K > 0)
+        if (!(gap > 0)) continue;  // not separating (the length is positive)
       const double len = std::sqrt(len2);
-      Along along = Along::Zero();
-      if (dirs != nullptr)
-        for (int k = 0; k < K; ++k) along[k] = (r(i1, j) * sa(i2, k) - r(i2, j) * sa(i1, k)) / len;
-      if (visit((dist - ra - rb - margin) / len, along)) return;
+      Along along;
+      for (int k = 0; k < K; ++k) along[k] = (r(i1, j) * sa(i2, k) - r(i2, j) * sa(i1, k)) / len;
+      if (visit(gap / len, along)) return;
     }
   }
 }
@@ -77,7 +91,7 @@ void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eige
 inline double obb_distance_lower_bound(const Obb& a, const Obb& b, double margin,
                                        double enough = std::numeric_limits<double>::infinity()) {
   double best = 0;
-  visit_separating_axes<1>(a, b, margin, nullptr, [&](double gap, const Eigen::Matrix<double, 1, 1>&) {
+  visit_separating_axes<0>(a, b, margin, Eigen::Matrix<double, 3, 0>(), [&](double gap, const Eigen::Matrix<double, 0, 1>&) {
     best = std::max(best, gap);
     return best > enough;
   });
@@ -139,8 +153,8 @@ inline double obb_motion_reach(const Obb& a, const Obb& b, double margin, const 
     // Translation only: the coupled bound is the isotropic one (one
     // projection per axis instead of three).
     const Eigen::Matrix<double, 3, 1> sweep = motion.dirs.col(0);
-    visit_separating_axes<1>(a, b, margin, &sweep, [&](double gap, const Eigen::Matrix<double, 1, 1>& along) {
-      if (gap > 0) best = std::max(best, gap / (motion.translation + std::abs(along[0])));
+    visit_separating_axes<1>(a, b, margin, sweep, [&](double gap, const Eigen::Matrix<double, 1, 1>& along) {
+      best = std::max(best, gap / (motion.translation + std::abs(along[0])));
       return best > enough;
     });
     return best;
@@ -151,8 +165,7 @@ inline double obb_motion_reach(const Obb& a, const Obb& b, double margin, const 
   const double cubic = phi2 * motion.phi * motion.arm / 6 * (1 + 1e-12);
   // Rounding of the projections and of the inflated sweep and phi.
   const double slack = 1e-8 * (motion.dirs.col(0).norm() + motion.phi * (motion.arm + motion.radius));
-  visit_separating_axes<3>(a, b, margin, &motion.dirs, [&](double gap, const Eigen::Vector3d& along) {
-    if (!(gap > 0)) return false;
+  visit_separating_axes<3>(a, b, margin, motion.dirs, [&](double gap, const Eigen::Vector3d& along) {
     best = std::max(best, gap / (isotropic_need + std::abs(along[0])));
     if (best > enough) return true;
     const double turn = motion.radius * std::sqrt(std::max(0.0, 1 - along[2] * along[2]));
