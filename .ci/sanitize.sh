@@ -64,8 +64,10 @@ run_tsan() {
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
   build-tsan/tests/rrrt_geometry_tests --gtest_filter='ConcurrentQueries.*'
   # Path certification on two threads (MotionCertifier::certify_in_order),
-  # and the portfolio's members racing on one backend.
-  build-tsan/tests/rrrt_planning_tests --gtest_filter='MotionCertifier.*:Portfolio.*'
+  # the background certifier beside the search, and the portfolio's members
+  # racing on one backend.
+  build-tsan/tests/rrrt_planning_tests \
+    --gtest_filter='MotionCertifier.*:BackgroundCertifier.*:TreePlanner.Background*:Portfolio.*'
   local out; out="$(mktemp -d)"
   # A tiny matrix: 2 problems x 2 planners x 2 seeds, each run an iteration
   # budget; the bench process's worker threads and every child run under TSan.

@@ -218,6 +218,49 @@ TEST(BackgroundCertifier, AnswersAsTheCertifierDoesOnlyWhileResumed) {
   EXPECT_EQ(late->outcome, CertificationOutcome::Certified);
 }
 
+TEST(BackgroundCertifier, PauseAndClearWhileBusyLeaveNoWrongAnswer) {
+  // A rod's quarter turn under a block 0.05 above it (9 windows, 10 us),
+  // 2,000 times over: pause() and clear() meet the worker busy.
+  Scene scene;
+  scene.robot = rod();
+  scene.obstacles.push_back(box_mesh(V(-0.3, -0.3, 0.15), V(0.3, 0.3, 0.5)));
+  const CertifierRig t(scene);
+  const Pose a = turned(0), b = turned(M_PI / 2);
+  const Certification direct = t.certifier->certify(a, b);
+  ASSERT_EQ(direct.outcome, CertificationOutcome::Certified) << direct.reason;
+  ASSERT_GT(direct.steps, 5u);
+  constexpr std::uint64_t kMotions = 2000;
+  BackgroundCertifier background(*t.certifier);
+  // Interrupted by pause() and queued again (or finished first): the same
+  // answers either way.
+  for (std::uint64_t k = 0; k < kMotions; ++k) background.submit(k, a, b);
+  background.resume();
+  std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  background.pause();
+  background.resume();
+  for (std::uint64_t k = 0; k < kMotions; ++k) {
+    const std::optional<Certification> c = wait_for(background, k);
+    ASSERT_TRUE(c.has_value()) << k;
+    EXPECT_EQ(c->outcome, direct.outcome) << k;
+    EXPECT_EQ(c->steps, direct.steps) << k;
+    EXPECT_EQ(c->clearance_tests, direct.clearance_tests) << k;
+  }
+  // Cleared while busy, then every key reused for a motion into the block:
+  // the answers are the new motions', never a dropped one's.
+  for (std::uint64_t k = 0; k < kMotions; ++k) background.submit(k, a, b);
+  background.resume();
+  std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  background.pause();
+  background.clear();
+  for (std::uint64_t k = 0; k < kMotions; ++k) background.submit(k, at(0, 0, 0), at(0, 0, 0.2));
+  background.resume();
+  for (std::uint64_t k = 0; k < kMotions; ++k) {
+    const std::optional<Certification> c = wait_for(background, k);
+    ASSERT_TRUE(c.has_value()) << k;
+    EXPECT_EQ(c->outcome, CertificationOutcome::Collision) << k;
+  }
+}
+
 TEST(MotionCertifier, FclCannotCertify) {
   Scene scene;
   scene.robot = box_mesh(V(-0.5, -0.5, -0.5), V(0.5, 0.5, 0.5));
