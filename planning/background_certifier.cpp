@@ -17,7 +17,6 @@ BackgroundCertifier::~BackgroundCertifier() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     quit_ = true;
-    interrupt_ = true;
   }
   work_ready_.notify_all();
   worker_.join();
@@ -53,15 +52,13 @@ void BackgroundCertifier::resume() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     paused_ = false;
-    interrupt_ = quit_;  // a pause just before is undone
   }
   work_ready_.notify_one();
 }
 
 void BackgroundCertifier::pause() {
   std::lock_guard<std::mutex> lock(mutex_);
-  paused_ = true;
-  if (busy_) interrupt_ = true;  // the worker clears it when it stops
+  paused_ = true;  // the motion being certified stops at its next check
 }
 
 void BackgroundCertifier::clear() {
@@ -86,7 +83,7 @@ void BackgroundCertifier::run() {
 #endif
   const std::function<bool()> stop = [this] {
     std::lock_guard<std::mutex> lock(mutex_);
-    return interrupt_;
+    return paused_ || quit_;
   };
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
@@ -98,15 +95,12 @@ void BackgroundCertifier::run() {
       pending_.erase(job.key);
       continue;
     }
-    busy_ = true;
     const std::uint64_t generation = generation_;
     lock.unlock();
     const auto t0 = std::chrono::steady_clock::now();
     Certification c = certifier_.certify(job.a, job.b, stop);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     lock.lock();
-    busy_ = false;
-    interrupt_ = false;
     busy_seconds_ += seconds;
     if (generation != generation_) continue;  // cleared meanwhile
     if (c.interrupted) {

@@ -67,8 +67,7 @@ class BackgroundCertifier {
   std::unordered_set<std::uint64_t> pending_;  // queued or being certified
   std::unordered_set<std::uint64_t> claimed_;  // taken over by the caller: drop
   std::unordered_map<std::uint64_t, Certification> done_;
-  bool paused_ = true, quit_ = false, busy_ = false;
-  bool interrupt_ = false;  // read by the worker's stop check under the mutex
+  bool paused_ = true, quit_ = false;  // the worker's stop check reads both
   std::uint64_t generation_ = 0;  // counts clear() calls
   double busy_seconds_ = 0;
   std::thread worker_;

@@ -41,7 +41,11 @@ void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eige
       return gap > 0 && visit(gap, Along(along()));
     }
   };
-  auto d_along = [&] { return dn > 0 ? Along(dirs.transpose() * d / dn) : Along(Along::Zero()); };
+  // The centres' direction serves two axes: its components computed once.
+  Along d_components = Along::Zero();
+  if constexpr (K > 0)
+    if (dn > 0) d_components = dirs.transpose() * d / dn;
+  auto d_along = [&] { return d_components; };
   if (take(dn - a.radius - b.radius - margin, d_along)) return;
   Eigen::Matrix3d r;
   r.noalias() = a.axes.transpose() * b.axes;
@@ -91,7 +95,8 @@ void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eige
 inline double obb_distance_lower_bound(const Obb& a, const Obb& b, double margin,
                                        double enough = std::numeric_limits<double>::infinity()) {
   double best = 0;
-  visit_separating_axes<0>(a, b, margin, Eigen::Matrix<double, 3, 0>(), [&](double gap, const Eigen::Matrix<double, 0, 1>&) {
+  const Eigen::Matrix<double, 3, 0> no_directions;
+  visit_separating_axes<0>(a, b, margin, no_directions, [&](double gap, const Eigen::Matrix<double, 0, 1>&) {
     best = std::max(best, gap);
     return best > enough;
   });
