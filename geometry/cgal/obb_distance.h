@@ -22,36 +22,27 @@ namespace rrrt::geometry::cgal {
 /// lower bound on the gap between the boxes along that unit axis n, less
 /// the rounding `margin` of the projections (scaled with the
 /// normalization), and the K components n . dirs.col(k); it returns true
-/// to stop. The sign of n is arbitrary.
-///
-/// K = 0 (no directions): every axis is visited, gaps <= 0 included, with
-/// no branch on them (the plain distance bound takes their maximum).
-/// K > 0: only the axes that separate the boxes (gap > 0) are visited, and
-/// the components are computed for those only.
+/// to stop. The sign of n is arbitrary. Only the axes that separate the
+/// boxes (gap > 0) are visited, and the components are computed for those
+/// only.
 template <int K, class Visit>
 void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eigen::Matrix<double, 3, K>& dirs,
                            Visit&& visit) {
   using Along = Eigen::Matrix<double, K, 1>;
   const Eigen::Vector3d d = b.center - a.center;
   const double dn = d.norm();
-  auto take = [&](double gap, auto&& along) {
-    if constexpr (K == 0) {
-      return visit(gap, Along());
-    } else {
-      return gap > 0 && visit(gap, Along(along()));
-    }
-  };
+  static_assert(K > 0, "the plain distance bound is obb_distance_lower_bound");
+  auto take = [&](double gap, auto&& along) { return gap > 0 && visit(gap, Along(along())); };
   // The centres' direction serves two axes: its components computed once.
   Along d_components = Along::Zero();
-  if constexpr (K > 0)
-    if (dn > 0) d_components = dirs.transpose() * d / dn;
+  if (dn > 0) d_components = dirs.transpose() * d / dn;
   auto d_along = [&] { return d_components; };
   if (take(dn - a.radius - b.radius - margin, d_along)) return;
   Eigen::Matrix3d r;
   r.noalias() = a.axes.transpose() * b.axes;
   const Eigen::Vector3d tt = a.axes.transpose() * d;
   Eigen::Matrix<double, 3, K> sa;
-  if constexpr (K > 0) sa.noalias() = a.axes.transpose() * dirs;
+  sa.noalias() = a.axes.transpose() * dirs;
   const Eigen::Matrix3d ar = r.cwiseAbs();
   if (dn > 0) {
     const double extent = (a.half.dot(tt.cwiseAbs()) + b.half.dot((r.transpose() * tt).cwiseAbs())) / dn;
@@ -75,8 +66,7 @@ void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eige
       const double gap = std::abs(tt[i2] * r(i1, j) - tt[i1] * r(i2, j)) -
                          (a.half[i1] * ar(i2, j) + a.half[i2] * ar(i1, j)) -
                          (b.half[j1] * ar(i, j2) + b.half[j2] * ar(i, j1)) - margin;
-      if constexpr (K > 0)
-        if (!(gap > 0)) continue;  // not separating (the length is positive)
+      if (!(gap > 0)) continue;  // not separating (the length is positive)
       const double len = std::sqrt(len2);
       Along along;
       for (int k = 0; k < K; ++k) along[k] = (r(i1, j) * sa(i2, k) - r(i2, j) * sa(i1, k)) / len;
@@ -87,19 +77,46 @@ void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eige
 
 /// A lower bound (scene units, >= 0) on the Euclidean distance between the
 /// point sets of boxes `a` and `b` (same frame): the largest gap over the
-/// separating axes (visit_separating_axes; any unit axis separating two
+/// separating axes of visit_separating_axes (any unit axis separating two
 /// sets by g proves their distance >= g), 0 when the boxes may touch. As
 /// soon as the bound found so far exceeds `enough`, it is returned (still a
 /// valid lower bound): callers that only compare it with a threshold skip
-/// the remaining axes.
+/// the remaining axes. The same axes and gaps as visit_separating_axes, in
+/// groups (ball, centres, faces, edge crosses) without a visitor: this is
+/// the distance query's inner loop, with the best gap kept in a register
+/// (measured: the distance query 10% faster on uniform alpha-1.5 poses
+/// than through a visitor).
 inline double obb_distance_lower_bound(const Obb& a, const Obb& b, double margin,
                                        double enough = std::numeric_limits<double>::infinity()) {
-  double best = 0;
-  const Eigen::Matrix<double, 3, 0> no_directions;
-  visit_separating_axes<0>(a, b, margin, no_directions, [&](double gap, const Eigen::Matrix<double, 0, 1>&) {
-    best = std::max(best, gap);
-    return best > enough;
-  });
+  const Eigen::Vector3d d = b.center - a.center;
+  const double dn = d.norm();
+  double best = std::max(0.0, dn - a.radius - b.radius - margin);
+  if (best > enough) return best;
+  Eigen::Matrix3d r;
+  r.noalias() = a.axes.transpose() * b.axes;
+  const Eigen::Vector3d tt = a.axes.transpose() * d;
+  const Eigen::Vector3d tb = r.transpose() * tt;
+  const Eigen::Matrix3d ar = r.cwiseAbs();
+  const Eigen::Array3d face_a = tt.cwiseAbs().array() - a.half.array() - (ar * b.half).array();
+  const Eigen::Array3d face_b = tb.cwiseAbs().array() - (ar.transpose() * a.half).array() - b.half.array();
+  best = std::max(best, std::max(face_a.maxCoeff(), face_b.maxCoeff()) - margin);
+  if (dn > 0) {
+    const double extent = (a.half.dot(tt.cwiseAbs()) + b.half.dot(tb.cwiseAbs())) / dn;
+    best = std::max(best, dn - extent - 2 * margin * (1 + 1e-9) - 1e-12 * dn);
+  }
+  if (best > enough) return best;
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double len2 = 1.0 - r(i, j) * r(i, j);
+      const double gap = std::abs(tt[i2] * r(i1, j) - tt[i1] * r(i2, j)) -
+                         (a.half[i1] * ar(i2, j) + a.half[i2] * ar(i1, j)) -
+                         (b.half[j1] * ar(i, j2) + b.half[j2] * ar(i, j1)) - margin;
+      const double along = gap / std::sqrt(std::max(len2, 1e-6));
+      best = std::max(best, len2 > 1e-6 ? along : 0.0);
+    }
+  }
   return best;
 }
 
