@@ -171,6 +171,10 @@ constexpr double kCoupledCap = 4;
 /// exceeds `enough`. 0 when they may touch already.
 inline double obb_motion_reach(const Obb& a, const Obb& b, double margin, const BoxMotion& motion, double enough) {
   double best = 0;
+  if (!(motion.phi > 0) && motion.translation > 0 && motion.dirs.col(0).isZero(0)) {
+    // No motion but the offset (a plain tolerance query): the distance bound.
+    return obb_distance_lower_bound(a, b, margin, enough * motion.translation) / motion.translation;
+  }
   if (!(motion.phi > 0)) {
     // Translation only: the coupled bound is the isotropic one (one
     // projection per axis instead of three).
