@@ -44,6 +44,10 @@ GENERATED = ["notch", "torus", "flange", "alpha"]
 # OMPL.app's alpha puzzles: 1.0 is the paper's (Yamrom's) puzzle, 1.5 its easier version.
 OMPLAPP_ALPHAS = ["alpha-1.0", "alpha-1.5"]
 DEFAULT_OMPLAPP = os.path.join(os.path.dirname(ROOT), "shared", "datasets", "omplapp")
+# Table I's alpha 1.0 column: these planners get --alpha-time-limit (the paper's
+# RRRT needed 4,130 s there), the others the table's own limit.
+ALPHA_LONG = "alpha-1.0"
+LONG_PLANNERS = ["rrrt", "rrt", "birrrt"]
 
 # The paper's numbers (2.8 GHz PC, 2008), from its Tables I, III and IV.
 PAPER_TABLE_I = {  # problem: (RRRT s, RRRT nodes, RRT s, RRT nodes); ">" = not solved
@@ -86,6 +90,9 @@ def parse_args():
                         "'' for none: only our generated alpha)")
     p.add_argument("--runs", type=int, default=3, help="seeds per problem and planner, Table I (default 3)")
     p.add_argument("--time-limit", type=float, default=30, help="seconds per run, Table I (default 30)")
+    p.add_argument("--alpha-time-limit", type=float, default=600,
+                   help="seconds per run of RRRT, basic RRT and bidirectional RRRT on OMPL.app's alpha 1.0, Table I "
+                        "(default 600; the paper's RRRT took 4,130 s on its 2008 PC)")
     p.add_argument("--scale-runs", type=int, default=3,
                    help="seeds per setting and planner, Table IV and the clearance sweeps (default 3)")
     p.add_argument("--scale-time-limit", type=float, default=20,
@@ -103,16 +110,17 @@ def parse_args():
                    help="extra sbatch option, e.g. --sbatch-arg=--account=A (repeatable; --engine slurm)")
     p.add_argument("--seed", type=int, default=1, help="first seed (default 1)")
     p.add_argument("--full", action="store_true",
-                   help="the paper's scale: 10 runs of up to 1500 s (Table I) and 10 of up to 1500 s (sweeps)")
+                   help="the paper's scale: 10 runs of up to 1500 s (Table I; alpha 1.0 up to 5000 s) and 10 of "
+                        "up to 1500 s (sweeps)")
     p.add_argument("--quiet", action="store_true", help="no stage lines")
     p.add_argument("--report-only", action="store_true",
                    help="no runs: write the report again from the raw output of an earlier run in --work")
     a = p.parse_args()
     if a.full:
-        a.runs, a.time_limit, a.scale_runs, a.scale_time_limit = 10, 1500, 10, 1500
+        a.runs, a.time_limit, a.alpha_time_limit, a.scale_runs, a.scale_time_limit = 10, 1500, 5000, 10, 1500
     if a.runs < 1 or a.scale_runs < 1 or a.jobs < 1:
         p.error("--runs, --scale-runs and --jobs must be at least 1")
-    if not (a.time_limit > 0 and a.scale_time_limit > 0):
+    if not (a.time_limit > 0 and a.alpha_time_limit > 0 and a.scale_time_limit > 0):
         p.error("time limits must be positive")
     if a.engine == "local" and (a.partition or a.sbatch_arg):
         p.error("--partition and --sbatch-arg need --engine slurm")
@@ -218,11 +226,16 @@ def group(rows, problem, planner):
     return [r for r in rows if r["problem"] == problem and r["planner"] == planner]
 
 
+def run_time(r, limit):
+    """A run's time, or its bench's time limit (read_bench) when unsolved; `limit` for rows without one."""
+    return float(r["time"]) if r["solved"] == "1" else float(r.get("limit", limit))
+
+
 def cell(runs, limit):
     """'solved/n, median s (min-max), median nodes' with unsolved runs at the limit."""
     if not runs:
         return "-", "-"
-    times = [float(r["time"]) if r["solved"] == "1" else limit for r in runs]
+    times = [run_time(r, limit) for r in runs]
     solved = sum(r["solved"] == "1" for r in runs)
     med = statistics.median(times)
     nodes = statistics.median(int(r["nodes"]) for r in runs)
@@ -231,7 +244,7 @@ def cell(runs, limit):
 
 
 def median_time(runs, limit):
-    return statistics.median(float(r["time"]) if r["solved"] == "1" else limit for r in runs)
+    return statistics.median(run_time(r, limit) for r in runs)
 
 
 def median_unsolved(runs):
@@ -244,6 +257,8 @@ def speedup(ours, baseline, limit):
     if not ours or not baseline:
         return "-"
     a, b = median_time(ours, limit), median_time(baseline, limit)
+    if median_unsolved(baseline) and not median_unsolved(ours) and b < a:
+        return f"unsolved in {b:g} s"  # a shorter limit than our time (alpha 1.0): no bound worth the name
     if median_unsolved(ours):
         return "none (neither solved)" if median_unsolved(baseline) else "&le; " + ratio(a, b)
     return ("&ge; " if median_unsolved(baseline) else "") + ratio(a, b)
@@ -419,6 +434,11 @@ def write_report(args, out, t1, t4, sweeps, meta):
                   "as a self-contained column." if meta.get("omplapp") else
                   "No OMPL.app data was given (`--omplapp DIR`), so the alpha column is our generated alpha only; "
                   "the paper's puzzle is OMPL.app's `alpha-1.0.cfg`.")
+    alpha_grid = any(r["problem"] == ALPHA_LONG and r.get("limit") == args.alpha_time_limit for r in t1)
+    alpha_limit_note = (f", but at most {args.alpha_time_limit:g} s for {', '.join(LONG_PLANNERS)} on alpha 1.0 (the "
+                        "paper's RRRT took 4,130 s there)" if alpha_grid else "")
+    t1_csvs = sorted({"table1"} | ({"table1-alpha-1.0", "table1-alpha-1.0-others"} if alpha_grid else set()))
+    alpha_plots = ("\n![alpha 1.0, success over time](table1-alpha-1.0-success.png)" if alpha_grid else "")
     sweep_parts = []
     for name in SWEEPS:
         label, text = SWEEP_TEXT[name]
@@ -444,7 +464,7 @@ Generated by `{cmd}` on {meta["started"]} (revision {meta["revision"]}), in {met
 Machine: {meta["machine"]}; {runs_where}.
 
 Runs: Table I {args.runs} seeds per problem and planner (seeds {args.seed}..{args.seed + args.runs - 1}), at most
-{args.time_limit:g} s each; Table IV and the clearance sweeps {args.scale_runs} seeds, at most
+{args.time_limit:g} s each{alpha_limit_note}; Table IV and the clearance sweeps {args.scale_runs} seeds, at most
 {args.scale_time_limit:g} s each. A median with "> " is an unsolved run's time limit (unsolved runs count at the
 limit), so a ratio with "&ge;" is a lower bound (the other planner did not solve its median run in the limit),
 "&le;" an upper bound (RRRT did not), and "none" means neither did. Every
@@ -468,7 +488,7 @@ discrete motion check, the cfg's planner options, no certification in its time);
 Success over time and the time distributions (from `rrrt bench`):
 
 ![success over time](table1-success.png)
-![times](table1-times.png)
+![times](table1-times.png){alpha_plots}
 
 Commands:
 
@@ -498,7 +518,7 @@ RRRT (left): {fig.get('rrrt', '')}. Basic RRT (right), same budget: {fig.get('rr
 
 <img src="fig6-notch-rrrt.png" width="49%"> <img src="fig6-notch-rrt.png" width="49%">
 
-Raw per-run CSVs: `table1.csv`, `table4.csv`, {", ".join(f"`sweep-{n}.csv`" for n in SWEEPS)} (one row per run:
+Raw per-run CSVs: {", ".join(f"`{g}.csv`" for g in t1_csvs)}, `table4.csv`, {", ".join(f"`sweep-{n}.csv`" for n in SWEEPS)} (one row per run:
 status, time, nodes, queries, memory).
 """)
 
@@ -511,14 +531,33 @@ def copy_outputs(bench_dir, out, prefix):
             shutil.copy(src, os.path.join(out, f"{prefix}-{name}"))
 
 
-def read_bench(out):
+def read_bench(out, limit=None):
+    """The bench's rows, each with its run's JSON stats and (when given) the bench's time limit."""
     with open(os.path.join(out, "results.csv")) as f:
         f.readline()  # the header comment
         rows = list(csv.DictReader(f))
     for r in rows:
+        if limit is not None:
+            r["limit"] = limit
         path = os.path.join(out, "runs", f"{r['problem']}-{r['planner']}-{r['seed']}.json")
         r["stats"] = json.load(open(path)) if os.path.exists(path) else {}
     return rows
+
+
+def table_i_benches(args, cols, planners):
+    """Table I's bench grids as (folder name, problems, planners, time limit): every column with every planner
+    at --time-limit, except OMPL.app's alpha 1.0, where RRRT, basic RRT and bidirectional RRRT get
+    --alpha-time-limit (its own grid) and the others --time-limit. `cols` holds (problem, ..., cfg or problem)."""
+    long = [pl for pl in planners if pl in LONG_PLANNERS]
+    rest = [pl for pl in planners if pl not in LONG_PLANNERS]
+    alpha = [c[-1] for c in cols if c[0] == ALPHA_LONG]
+    others = [c[-1] for c in cols if c[0] != ALPHA_LONG]
+    grids = [("table1", others, planners, args.time_limit)]
+    if alpha and long:
+        grids.append(("table1-alpha-1.0", alpha, long, args.alpha_time_limit))
+    if alpha and rest:
+        grids.append(("table1-alpha-1.0-others", alpha, rest, args.time_limit))
+    return grids
 
 
 def run_all(args):
@@ -535,10 +574,10 @@ def run_all(args):
     cols = [(key, label, paper, cfg or generated[key]) for key, label, paper, cfg in table_i_columns(args.omplapp)]
     planners = (["rrrt", "rrt", "birrrt"] + [f"ompl:{p}" for p in args.ompl.split(",") if p] +
                 [f"omplapp:{p}" for p in args.baseline.split(",") if p])
-    say(args, f"Table I: {len(cols)} problems x {len(planners)} planners x {args.runs} runs, "
-              f"<= {args.time_limit:g} s each")
-    commands["table1"].append(bench(args, [c[3] for c in cols], planners, args.runs, args.time_limit,
-                                    os.path.join(args.work, "table1")))
+    t1_grids = table_i_benches(args, cols, planners)
+    for name, cfgs, pls, limit in t1_grids:
+        say(args, f"Table I: {len(cfgs)} problems x {len(pls)} planners x {args.runs} runs, <= {limit:g} s each")
+        commands["table1"].append(bench(args, cfgs, pls, args.runs, limit, os.path.join(args.work, name)))
     say(args, f"Table IV: {len(SCALES)} scales x 2 planners x {args.scale_runs} runs, <= {args.scale_time_limit:g} s each")
     grids = {"table4": ("notch", "--scale", SCALES)}
     grids.update({f"sweep-{n}": (n, "--clearance", CLEARANCES) for n in SWEEPS})
@@ -554,7 +593,7 @@ def run_all(args):
         commands[table].append(f"# the cfg's problem renamed {name}-VALUE (one row name per setting), then")
         commands[table].append(bench(args, cfgs, ["rrt", "rrrt"], args.scale_runs, args.scale_time_limit,
                                      os.path.join(args.work, table)))
-    for table in grids.keys() | {"table1"}:
+    for table in list(grids) + [g[0] for g in t1_grids]:
         finish_bench(args, os.path.join(args.work, table))
     say(args, "Figure 6: RRRT and basic RRT trees on notch 0.95")
     os.makedirs(os.path.join(args.work, "fig6"))
@@ -579,12 +618,15 @@ def main():
                 "revision": revision(), "machine": machine(),
                 "elapsed": time.time() - t0, "planners": planners, "figure_6": fig, "columns": cols,
                 "commands": commands,
-                "settings": {k: getattr(args, k) for k in ("runs", "time_limit", "scale_runs", "scale_time_limit",
-                                                           "jobs", "seed", "engine")},
+                "settings": {k: getattr(args, k) for k in ("runs", "time_limit", "alpha_time_limit", "scale_runs",
+                                                           "scale_time_limit", "jobs", "seed", "engine")},
                 "omplapp": shown(args, args.omplapp) if args.omplapp else ""}
         with open(meta_path, "w") as f:
             json.dump(meta, f, indent=2)
-    t1 = read_bench(os.path.join(args.work, "table1"))
+    t1_grids = table_i_benches(args, meta["columns"], meta["planners"])
+    # (An earlier run's raw output may predate the alpha 1.0 grids: its table1 then holds that column.)
+    t1_grids = [g for g in t1_grids if g[0] == "table1" or os.path.isdir(os.path.join(args.work, g[0]))]
+    t1 = [r for name, _, _, limit in t1_grids for r in read_bench(os.path.join(args.work, name), limit)]
     t4 = read_bench(os.path.join(args.work, "table4"))
     sweeps = {n: read_bench(os.path.join(args.work, f"sweep-{n}")) for n in SWEEPS}
     tmp_out = args.out.rstrip("/") + ".tmp"
@@ -592,7 +634,7 @@ def main():
     os.makedirs(tmp_out)
     for pl in ("rrrt", "rrt"):
         shutil.copy(os.path.join(args.work, "fig6", f"fig6-notch-{pl}.png"), tmp_out)
-    for table in ["table1", "table4"] + [f"sweep-{n}" for n in SWEEPS]:
+    for table in [g[0] for g in t1_grids] + ["table4"] + [f"sweep-{n}" for n in SWEEPS]:
         copy_outputs(os.path.join(args.work, table), tmp_out, table)
     shutil.copy(meta_path, tmp_out)
     write_report(args, tmp_out, t1, t4, sweeps, meta)

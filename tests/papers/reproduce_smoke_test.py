@@ -24,7 +24,7 @@ class ReproduceSmoke(unittest.TestCase):
         cls.proc = subprocess.run(
             [sys.executable, os.path.join(ROOT, "papers", "reproduce.py"), "--rrrt", RRRT, "--out", "report",
              "--work", "raw", "--runs", "1", "--time-limit", "1", "--scale-runs", "1",
-             "--scale-time-limit", "1", "--ompl", "RRTConnect", "--baseline", "RRTConnect", "--quiet"],
+             "--scale-time-limit", "1", "--alpha-time-limit", "1", "--ompl", "RRTConnect", "--baseline", "RRTConnect", "--quiet"],
             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=600, cwd=WORK)
 
     def test_exit_and_files(self):
@@ -61,6 +61,9 @@ class ReproduceSmoke(unittest.TestCase):
             self.assertEqual(len(row), 1, planner)
             self.assertEqual(len(re.findall(r"\b[01]/1, ", row[0])), columns, row[0])
         self.assertEqual(os.path.isfile(OMPLAPP_ALPHA), "alpha 1.0 (OMPL.app)" in table1[2], table1[2])
+        # alpha 1.0 runs RRRT, basic RRT and bidirectional RRRT with its own limit, in a grid of its own.
+        self.assertEqual(os.path.isfile(OMPLAPP_ALPHA), os.path.isfile(os.path.join(self.out, "table1-alpha-1.0.csv")))
+        self.assertEqual(os.path.isfile(OMPLAPP_ALPHA), "at most 1 s for rrrt, rrt, birrrt on alpha 1.0" in report)
         # Table IV has the eight scales, each sweep its five clearances, one run each, for both planners.
         for heading, settings in (("## Table IV", 8), ("## Sweep: torus", 5), ("## Sweep: flange", 5)):
             lines = self.section(heading)
