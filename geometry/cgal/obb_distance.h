@@ -14,6 +14,16 @@
 
 namespace rrrt::geometry::cgal {
 
+/// The gap of boxes `a` and `b` along a_i x b_j, unnormalized (its length
+/// is sqrt(1 - r(i, j)^2)), as in the overlap test: in a's frame, with r =
+/// a's axes^T b's axes, ar = |r| and tt the centres' offset.
+inline double edge_cross_gap(const Obb& a, const Obb& b, const Eigen::Vector3d& tt, const Eigen::Matrix3d& r,
+                             const Eigen::Matrix3d& ar, int i, int j) {
+  const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+  return std::abs(tt[i2] * r(i1, j) - tt[i1] * r(i2, j)) - (a.half[i1] * ar(i2, j) + a.half[i2] * ar(i1, j)) -
+         (b.half[j1] * ar(i, j2) + b.half[j2] * ar(i, j1));
+}
+
 /// Visits the separating axes of boxes `a` and `b` (same frame): the
 /// circumscribed balls' gap, the centres' direction (the boxes' extents
 /// projected on it; its rounding is allowed for twice), the six face axes
@@ -62,10 +72,7 @@ void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eige
     for (int j = 0; j < 3; ++j) {
       const double len2 = 1.0 - r(i, j) * r(i, j);
       if (!(len2 > 1e-6)) continue;  // nearly parallel axes: no useful bound
-      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-      const double gap = std::abs(tt[i2] * r(i1, j) - tt[i1] * r(i2, j)) -
-                         (a.half[i1] * ar(i2, j) + a.half[i2] * ar(i1, j)) -
-                         (b.half[j1] * ar(i, j2) + b.half[j2] * ar(i, j1)) - margin;
+      const double gap = edge_cross_gap(a, b, tt, r, ar, i, j) - margin;
       if (!(gap > 0)) continue;  // not separating (the length is positive)
       const double len = std::sqrt(len2);
       Along along;
@@ -106,13 +113,9 @@ inline double obb_distance_lower_bound(const Obb& a, const Obb& b, double margin
   }
   if (best > enough) return best;
   for (int i = 0; i < 3; ++i) {
-    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
     for (int j = 0; j < 3; ++j) {
-      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
       const double len2 = 1.0 - r(i, j) * r(i, j);
-      const double gap = std::abs(tt[i2] * r(i1, j) - tt[i1] * r(i2, j)) -
-                         (a.half[i1] * ar(i2, j) + a.half[i2] * ar(i1, j)) -
-                         (b.half[j1] * ar(i, j2) + b.half[j2] * ar(i, j1)) - margin;
+      const double gap = edge_cross_gap(a, b, tt, r, ar, i, j) - margin;
       const double along = gap / std::sqrt(std::max(len2, 1e-6));
       best = std::max(best, len2 > 1e-6 ? along : 0.0);
     }
