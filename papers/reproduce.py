@@ -406,7 +406,7 @@ SWEEP_TEXT = {
 
 def write_report(args, out, t1, t4, sweeps, meta):
     """report.md from the runs' rows and the run's metadata (command, date, revision, machine, figure lines)."""
-    fig, planners, cmd, cols = meta["figure_6"], meta["planners"], meta["command"], meta["columns"]
+    fig, planners, cmd, cols = meta["figure_6"], meta["planners"], meta["command"].strip(), meta["columns"]
     commands = meta.get("commands", {})
     runs_where = (f"{args.jobs} runs in parallel" if getattr(args, "engine", "local") == "local" else
                   "benchmark runs on a Slurm cluster (each run's node in the CSVs' host column)")
@@ -614,7 +614,7 @@ def main():
         t0 = time.time()
         started = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
         planners, fig, cols, commands = run_all(args)
-        meta = {"command": "python3 papers/reproduce.py " + " ".join(sys.argv[1:]), "started": started,
+        meta = {"command": " ".join(["python3 papers/reproduce.py"] + sys.argv[1:]), "started": started,
                 "revision": revision(), "machine": machine(),
                 "elapsed": time.time() - t0, "planners": planners, "figure_6": fig, "columns": cols,
                 "commands": commands,
