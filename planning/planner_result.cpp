@@ -1,22 +1,15 @@
 #include "planning/planner_result.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace rrrt::planning {
 
-std::uint64_t query_work(std::uint64_t collision_tests, std::uint64_t proximity_tests, std::uint64_t queries) {
-  constexpr std::uint64_t kPerQuery = 10;  // posing the robot, the call itself
-  return collision_tests + 4 * proximity_tests + kPerQuery * queries;
-}
-
 std::uint64_t search_work(const PlannerStatistics& s, std::size_t tree_size) {
+  constexpr std::uint64_t kPerQuery = 10;  // posing the robot, the call itself
   const double nearest = 16.0 * std::log2(2.0 + static_cast<double>(tree_size));
-  const std::uint64_t all =
-      query_work(s.collision_tests, s.proximity_tests,
-                 s.collision_count + s.clearance_count + s.distance_count + s.contact_count) +
-      static_cast<std::uint64_t>(nearest * static_cast<double>(s.nearest_count));
-  return all - std::min(all, s.certification_work);
+  return s.collision_tests + 4 * s.proximity_tests +
+         kPerQuery * (s.collision_count + s.clearance_count + s.distance_count + s.contact_count) +
+         static_cast<std::uint64_t>(nearest * static_cast<double>(s.nearest_count));
 }
 
 std::string to_string(VertexTag tag) {

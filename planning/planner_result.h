@@ -81,9 +81,6 @@ struct PlannerStatistics {
   /// edges during the search, answers used or not (CPU on another core).
   std::uint64_t background_certified_segments = 0;
   double background_certification_time = 0;
-  /// The part of the counts above that certification made, in search_work's
-  /// units (query_work of its tests and queries): search_work leaves it out.
-  std::uint64_t certification_work = 0;
 
   double shortcut_time = 0;        ///< certified path shortcutting after the solution
   std::uint64_t shortcut_attempts = 0;
@@ -94,22 +91,15 @@ struct PlannerStatistics {
   std::size_t memory_bytes = 0;    ///< estimate of the planner's data at the end
 };
 
-/// Queries' effort in units of about one collision-walk test: their
-/// tree-walk tests (a proximity test, which computes distances, counts 4)
-/// and a fixed charge per query.
-std::uint64_t query_work(std::uint64_t collision_tests, std::uint64_t proximity_tests, std::uint64_t queries);
-
-/// A run's search effort: query_work of its queries and a nearest-neighbour
-/// query's charge growing with the log of the tree's size, less what
-/// certifying found paths took (certification_work). About proportional to
-/// the search's time (within about 2x across rrrt's planners on the shared
-/// problems), but it depends only on what the search did, never on the
-/// clock, so a race decided by work (PortfolioPlanner) has the same winner
-/// on any machine. Certification is left out so that a race's other
-/// members stop at the work the winner needed to find its path, not to
-/// find and certify it. Backends that count no tests (FCL) leave the
-/// per-query charges. `tree_size`: the vertices now (stats.tree_size once
-/// the run is published).
+/// A run's effort in units of about one collision-walk test: its queries'
+/// tree-walk tests (a proximity test, which computes distances, counts 4),
+/// a fixed charge per query, and a nearest-neighbour query's charge growing
+/// with the log of the tree's size. About proportional to the run's time
+/// (within about 2x across rrrt's planners on the shared problems), but it
+/// depends only on what the search did, never on the clock, so a race
+/// decided by work (PortfolioPlanner) has the same winner on any machine.
+/// Backends that count no tests (FCL) leave the per-query charges.
+/// `tree_size`: the vertices now (stats.tree_size once the run is published).
 std::uint64_t search_work(const PlannerStatistics& stats, std::size_t tree_size);
 /// The same for a finished run (its stats.tree_size).
 inline std::uint64_t search_work(const PlannerStatistics& stats) { return search_work(stats, stats.tree_size); }
