@@ -14,15 +14,42 @@
 
 namespace rrrt::geometry::cgal {
 
-/// The gap of boxes `a` and `b` along a_i x b_j, unnormalized (its length
-/// is sqrt(1 - r(i, j)^2)), as in the overlap test: in a's frame, with r =
-/// a's axes^T b's axes, ar = |r| and tt the centres' offset.
-inline double edge_cross_gap(const Obb& a, const Obb& b, const Eigen::Vector3d& tt, const Eigen::Matrix3d& r,
-                             const Eigen::Matrix3d& ar, int i, int j) {
-  const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-  return std::abs(tt[i2] * r(i1, j) - tt[i1] * r(i2, j)) - (a.half[i1] * ar(i2, j) + a.half[i2] * ar(i1, j)) -
-         (b.half[j1] * ar(i, j2) + b.half[j2] * ar(i, j1));
-}
+/// Boxes `a` and `b` (same frame) seen from a's frame, and their gaps along
+/// the separating axes, without the rounding margin: the one spelling of
+/// them that the distance bound and the bounds under motion share.
+struct BoxPairFrame {
+  const Obb& a;
+  const Obb& b;
+  Eigen::Vector3d d;   ///< centres' offset, world frame
+  double dn;           ///< its length
+  Eigen::Matrix3d r;   ///< a's axes^T b's axes
+  Eigen::Matrix3d ar;  ///< |r|
+  Eigen::Vector3d tt;  ///< the offset in a's frame
+  Eigen::Vector3d tb;  ///< and in b's
+
+  BoxPairFrame(const Obb& box_a, const Obb& box_b, const Eigen::Vector3d& offset, double length)
+      : a(box_a), b(box_b), d(offset), dn(length) {
+    r.noalias() = a.axes.transpose() * b.axes;
+    ar = r.cwiseAbs();
+    tt = a.axes.transpose() * d;
+    tb = r.transpose() * tt;
+  }
+  /// Along the centres' direction (dn > 0): the boxes' extents projected on
+  /// it, its rounding allowed for twice.
+  double centre_gap(double margin) const {
+    const double extent = (a.half.dot(tt.cwiseAbs()) + b.half.dot(tb.cwiseAbs())) / dn;
+    return dn - extent - 2 * margin * (1 + 1e-9) - 1e-12 * dn;
+  }
+  double face_a_gap(int i) const { return std::abs(tt[i]) - a.half[i] - ar.row(i).dot(b.half); }
+  double face_b_gap(int j) const { return std::abs(tb[j]) - ar.col(j).dot(a.half) - b.half[j]; }
+  /// Along a_i x b_j, unnormalized (its length is sqrt(1 - r(i, j)^2)), as
+  /// in the overlap test.
+  double edge_cross_gap(int i, int j) const {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+    return std::abs(tt[i2] * r(i1, j) - tt[i1] * r(i2, j)) - (a.half[i1] * ar(i2, j) + a.half[i2] * ar(i1, j)) -
+           (b.half[j1] * ar(i, j2) + b.half[j2] * ar(i, j1));
+  }
+};
 
 /// Visits the separating axes of boxes `a` and `b` (same frame): the
 /// circumscribed balls' gap, the centres' direction (the boxes' extents
@@ -48,23 +75,15 @@ void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eige
   if (dn > 0) d_components = dirs.transpose() * d / dn;
   auto d_along = [&] { return d_components; };
   if (take(dn - a.radius - b.radius - margin, d_along)) return;
-  Eigen::Matrix3d r;
-  r.noalias() = a.axes.transpose() * b.axes;
-  const Eigen::Vector3d tt = a.axes.transpose() * d;
+  const BoxPairFrame f(a, b, d, dn);
+  const Eigen::Matrix3d& r = f.r;
   Eigen::Matrix<double, 3, K> sa;
   sa.noalias() = a.axes.transpose() * dirs;
-  const Eigen::Matrix3d ar = r.cwiseAbs();
-  if (dn > 0) {
-    const double extent = (a.half.dot(tt.cwiseAbs()) + b.half.dot((r.transpose() * tt).cwiseAbs())) / dn;
-    if (take(dn - extent - 2 * margin * (1 + 1e-9) - 1e-12 * dn, d_along)) return;
-  }
+  if (dn > 0 && take(f.centre_gap(margin), d_along)) return;
   for (int i = 0; i < 3; ++i)
-    if (take(std::abs(tt[i]) - a.half[i] - ar.row(i).dot(b.half) - margin, [&] { return sa.row(i).transpose(); }))
-      return;
+    if (take(f.face_a_gap(i) - margin, [&] { return sa.row(i).transpose(); })) return;
   for (int j = 0; j < 3; ++j)
-    if (take(std::abs(tt.dot(r.col(j))) - ar.col(j).dot(a.half) - b.half[j] - margin,
-             [&] { return sa.transpose() * r.col(j); }))
-      return;
+    if (take(f.face_b_gap(j) - margin, [&] { return sa.transpose() * r.col(j); })) return;
   // a_i x b_j, unnormalized as in the overlap test (in a's frame e_i x r_j):
   // gap and components e_i . (r_j x sa_k) are divided by its length.
   for (int i = 0; i < 3; ++i) {
@@ -72,7 +91,7 @@ void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eige
     for (int j = 0; j < 3; ++j) {
       const double len2 = 1.0 - r(i, j) * r(i, j);
       if (!(len2 > 1e-6)) continue;  // nearly parallel axes: no useful bound
-      const double gap = edge_cross_gap(a, b, tt, r, ar, i, j) - margin;
+      const double gap = f.edge_cross_gap(i, j) - margin;
       if (!(gap > 0)) continue;  // not separating (the length is positive)
       const double len = std::sqrt(len2);
       Along along;
@@ -99,23 +118,14 @@ inline double obb_distance_lower_bound(const Obb& a, const Obb& b, double margin
   const double dn = d.norm();
   double best = std::max(0.0, dn - a.radius - b.radius - margin);
   if (best > enough) return best;
-  Eigen::Matrix3d r;
-  r.noalias() = a.axes.transpose() * b.axes;
-  const Eigen::Vector3d tt = a.axes.transpose() * d;
-  const Eigen::Vector3d tb = r.transpose() * tt;
-  const Eigen::Matrix3d ar = r.cwiseAbs();
-  const Eigen::Array3d face_a = tt.cwiseAbs().array() - a.half.array() - (ar * b.half).array();
-  const Eigen::Array3d face_b = tb.cwiseAbs().array() - (ar.transpose() * a.half).array() - b.half.array();
-  best = std::max(best, std::max(face_a.maxCoeff(), face_b.maxCoeff()) - margin);
-  if (dn > 0) {
-    const double extent = (a.half.dot(tt.cwiseAbs()) + b.half.dot(tb.cwiseAbs())) / dn;
-    best = std::max(best, dn - extent - 2 * margin * (1 + 1e-9) - 1e-12 * dn);
-  }
+  const BoxPairFrame f(a, b, d, dn);
+  for (int k = 0; k < 3; ++k) best = std::max(best, std::max(f.face_a_gap(k), f.face_b_gap(k)) - margin);
+  if (dn > 0) best = std::max(best, f.centre_gap(margin));
   if (best > enough) return best;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
-      const double len2 = 1.0 - r(i, j) * r(i, j);
-      const double gap = edge_cross_gap(a, b, tt, r, ar, i, j) - margin;
+      const double len2 = 1.0 - f.r(i, j) * f.r(i, j);
+      const double gap = f.edge_cross_gap(i, j) - margin;
       const double along = gap / std::sqrt(std::max(len2, 1e-6));
       best = std::max(best, len2 > 1e-6 ? along : 0.0);
     }
