@@ -434,10 +434,10 @@ def write_report(args, out, t1, t4, sweeps, meta):
                   "as a self-contained column." if meta.get("omplapp") else
                   "No OMPL.app data was given (`--omplapp DIR`), so the alpha column is our generated alpha only; "
                   "the paper's puzzle is OMPL.app's `alpha-1.0.cfg`.")
-    alpha_grid = any(r["problem"] == ALPHA_LONG and r.get("limit") == args.alpha_time_limit for r in t1)
+    alpha_grid = any(r["grid"] == "table1-alpha-1.0" for r in t1)
     alpha_limit_note = (f", but at most {args.alpha_time_limit:g} s for {', '.join(LONG_PLANNERS)} on alpha 1.0 (the "
                         "paper's RRRT took 4,130 s there)" if alpha_grid else "")
-    t1_csvs = sorted({"table1"} | ({"table1-alpha-1.0", "table1-alpha-1.0-others"} if alpha_grid else set()))
+    t1_csvs = sorted({r["grid"] for r in t1} | {"table1"})
     alpha_plots = ("\n![alpha 1.0, success over time](table1-alpha-1.0-success.png)" if alpha_grid else "")
     sweep_parts = []
     for name in SWEEPS:
@@ -532,11 +532,13 @@ def copy_outputs(bench_dir, out, prefix):
 
 
 def read_bench(out, limit=None):
-    """The bench's rows, each with its run's JSON stats and (when given) the bench's time limit."""
+    """The bench's rows, each with its run's JSON stats, its grid (the folder's name) and (when given) the bench's
+    time limit."""
     with open(os.path.join(out, "results.csv")) as f:
         f.readline()  # the header comment
         rows = list(csv.DictReader(f))
     for r in rows:
+        r["grid"] = os.path.basename(out)
         if limit is not None:
             r["limit"] = limit
         path = os.path.join(out, "runs", f"{r['problem']}-{r['planner']}-{r['seed']}.json")
