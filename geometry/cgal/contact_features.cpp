@@ -7,7 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
+#include <array>
+#include <utility>
 
 namespace rrrt::geometry::cgal {
 namespace {
@@ -87,13 +88,57 @@ Eigen::Vector3d fallback_normal(const FeatureSet& robot, const FeatureSet& obsta
   return Eigen::Vector3d::UnitZ();
 }
 
+/// A feature set's axis-aligned bounds and, for a face that is not a
+/// sliver, its plane, both grown by `margin`: a point or segment outside
+/// them is farther than the margin from every feature of the set, so its
+/// closest points need not be computed.
+struct GrownBounds {
+  Eigen::Vector3d lo, hi;
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit; zero: no plane test
+  double offset = 0, margin;
+  GrownBounds(const FeatureSet& f, double grow) : margin(grow) {
+    const Eigen::Vector3d a = vec(f.corner[0]), b = vec(f.corner[1]), c = vec(f.corner[2]);
+    lo = a.cwiseMin(b).cwiseMin(c).array() - margin;
+    hi = a.cwiseMax(b).cwiseMax(c).array() + margin;
+    // A sliver's normal is too uncertain in direction (sin of its smallest
+    // angle below 1e-6) for the plane to prove a distance.
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    if (f.face && n.squaredNorm() > 1e-12 * (b - a).squaredNorm() * (c - a).squaredNorm()) {
+      normal = n.normalized();
+      offset = normal.dot(a);
+    }
+  }
+  double gap(const Eigen::Vector3d& p) const { return normal.dot(p) - offset; }
+  bool excludes(const Eigen::Vector3d& p) const {
+    return (p.array() < lo.array()).any() || (p.array() > hi.array()).any() || std::abs(gap(p)) > margin;
+  }
+  /// Whether the segment (p, q) lies wholly beyond one face of the bounds
+  /// or on one side of the plane, beyond the margin.
+  bool excludes(const Eigen::Vector3d& p, const Eigen::Vector3d& q) const {
+    if ((p.array().max(q.array()) < lo.array()).any() || (p.array().min(q.array()) > hi.array()).any()) return true;
+    const double gp = gap(p), gq = gap(q);
+    return (gp > margin && gq > margin) || (gp < -margin && gq < -margin);
+  }
+};
+
+/// The margin beyond which nothing is within eps, whatever the rounding of
+/// the closest-point arithmetic (about 1e-16 of the coordinates): the
+/// prefilter below only skips pairs that the exact-size test would reject.
+double prefilter_margin(const FeatureSet& a, const FeatureSet& b, double eps) {
+  double scale = 1;
+  for (const FeatureSet* f : {&a, &b})
+    for (const Point& c : f->corner) scale = std::max({scale, std::abs(c.x()), std::abs(c.y()), std::abs(c.z())});
+  return 2 * eps + 1e-9 * scale;
+}
+
 /// `vertex_side` is the set holding the vertex; `other` the one holding the
 /// nearest feature. robot_is_vertex: whether the vertex is the robot's.
-void vertex_against(const FeatureSet& vertex_side, int v, const FeatureSet& other, bool robot_is_vertex,
-                    const TrianglePair& ids, double eps, std::vector<ContactPair>& out) {
+void vertex_against(const FeatureSet& vertex_side, int v, const FeatureSet& other, const GrownBounds& other_bounds,
+                    bool robot_is_vertex, const TrianglePair& ids, double eps, std::vector<ContactPair>& out) {
   const int slot = vertex_side.vertex[static_cast<std::size_t>(v)];
   const Point& P = vertex_side.corner[static_cast<std::size_t>(slot)];
   const Eigen::Vector3d x = vec(P);
+  if (other_bounds.excludes(x)) return;
   Nearest near = nearest_feature(other, x);
   if (near.where == Nearest::kFace &&
       CGAL::orientation(other.corner[0], other.corner[1], other.corner[2], P) == CGAL::COPLANAR &&
@@ -190,19 +235,23 @@ FeatureSet make_feature_set(const std::array<Point, 3>& corners, const std::arra
 
 void collect_contacts(const FeatureSet& robot, const FeatureSet& obstacle, const TrianglePair& ids, double eps,
                       std::vector<ContactPair>& out) {
-  for (int v = 0; v < robot.num_vertices; ++v) vertex_against(robot, v, obstacle, true, ids, eps, out);
-  for (int v = 0; v < obstacle.num_vertices; ++v) vertex_against(obstacle, v, robot, false, ids, eps, out);
+  const double margin = prefilter_margin(robot, obstacle, eps);
+  const GrownBounds robot_bounds(robot, margin), obstacle_bounds(obstacle, margin);
+  for (int v = 0; v < robot.num_vertices; ++v) vertex_against(robot, v, obstacle, obstacle_bounds, true, ids, eps, out);
+  for (int v = 0; v < obstacle.num_vertices; ++v) vertex_against(obstacle, v, robot, robot_bounds, false, ids, eps, out);
 
   for (int i = 0; i < robot.num_edges; ++i) {
     const auto& er = robot.edge[static_cast<std::size_t>(i)];
     const Point& P0 = robot.corner[static_cast<std::size_t>(er[0])];
     const Point& P1 = robot.corner[static_cast<std::size_t>(er[1])];
     const Eigen::Vector3d p0 = vec(P0), p1 = vec(P1);
+    if (obstacle_bounds.excludes(p0, p1)) continue;
     for (int j = 0; j < obstacle.num_edges; ++j) {
       const auto& eo = obstacle.edge[static_cast<std::size_t>(j)];
       const Point& Q0 = obstacle.corner[static_cast<std::size_t>(eo[0])];
       const Point& Q1 = obstacle.corner[static_cast<std::size_t>(eo[1])];
       const Eigen::Vector3d q0 = vec(Q0), q1 = vec(Q1);
+      if (robot_bounds.excludes(q0, q1)) continue;
       const Eigen::Vector3d u = (p1 - p0).cross(q1 - q0);
       // Nearly parallel edges have no stable line-line normal; their contact
       // is carried by the vertex pairs at the ends of the overlap.
@@ -231,22 +280,39 @@ void collect_contacts(const FeatureSet& robot, const FeatureSet& obstacle, const
 }
 
 bool finish_contacts(std::vector<ContactPair>& pairs, std::size_t max_pairs) {
-  auto key = [](const ContactPair& c) {
+  // The pairs are sorted through light proxies that carry each pair's key,
+  // computed once: the sorts see the same comparisons as on the pairs
+  // themselves, so they make the same permutation (the same duplicate
+  // survives), at a fraction of the cost of moving whole pairs.
+  struct Proxy {
+    std::array<int, 8> key;  // kind, robot feature, obstacle index, obstacle feature
+    double separation;
+    std::size_t index;
+  };
+  static thread_local std::vector<Proxy> proxies;
+  static thread_local std::vector<ContactPair> kept;
+  proxies.clear();
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const ContactPair& c = pairs[i];
     auto r = c.robot_feature, o = c.obstacle_feature;
     // Edges are the same feature either way round.
-    if (c.kind == FeatureKind::EdgeEdge || c.kind == FeatureKind::EdgeVertex) std::sort(r.begin(), r.begin() + 2);
-    if (c.kind == FeatureKind::EdgeEdge || c.kind == FeatureKind::VertexEdge) std::sort(o.begin(), o.begin() + 2);
-    return std::make_tuple(static_cast<int>(c.kind), r, c.triangles.obstacle, o);
-  };
-  std::sort(pairs.begin(), pairs.end(), [&key](const ContactPair& a, const ContactPair& b) { return key(a) < key(b); });
-  pairs.erase(std::unique(pairs.begin(), pairs.end(),
-                          [&key](const ContactPair& a, const ContactPair& b) { return key(a) == key(b); }),
-              pairs.end());
-  std::stable_sort(pairs.begin(), pairs.end(),
-                   [](const ContactPair& a, const ContactPair& b) { return a.separation < b.separation; });
-  if (pairs.size() <= max_pairs) return false;
-  pairs.resize(max_pairs);
-  return true;
+    if ((c.kind == FeatureKind::EdgeEdge || c.kind == FeatureKind::EdgeVertex) && r[1] < r[0]) std::swap(r[0], r[1]);
+    if ((c.kind == FeatureKind::EdgeEdge || c.kind == FeatureKind::VertexEdge) && o[1] < o[0]) std::swap(o[0], o[1]);
+    proxies.push_back({{static_cast<int>(c.kind), r[0], r[1], r[2], c.triangles.obstacle, o[0], o[1], o[2]},
+                       c.separation, i});
+  }
+  std::sort(proxies.begin(), proxies.end(), [](const Proxy& a, const Proxy& b) { return a.key < b.key; });
+  proxies.erase(std::unique(proxies.begin(), proxies.end(),
+                            [](const Proxy& a, const Proxy& b) { return a.key == b.key; }),
+                proxies.end());
+  std::stable_sort(proxies.begin(), proxies.end(),
+                   [](const Proxy& a, const Proxy& b) { return a.separation < b.separation; });
+  const bool truncated = proxies.size() > max_pairs;
+  if (truncated) proxies.resize(max_pairs);
+  kept.clear();
+  for (const Proxy& p : proxies) kept.push_back(pairs[p.index]);
+  pairs.swap(kept);
+  return truncated;
 }
 
 }  // namespace rrrt::geometry::cgal
