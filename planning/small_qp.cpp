@@ -19,14 +19,22 @@ PolyhedronProjection::PolyhedronProjection(const Eigen::MatrixXd& metric, const 
 // row's value and changes row p's at the rate P_pp - P_pK r; the multipliers
 // move as lambda_K -= t r, lambda_p += t. Everything comes from P and S, and
 // |K| <= n, so each step solves one small dense system afresh.
-ProjectionResult PolyhedronProjection::project(const Eigen::VectorXd& z, int max_steps, double tol) const {
+//
+// kMax bounds n (Eigen::Dynamic: any n): the active set and the step's
+// vectors then live on the stack, which saves the allocations that cost as
+// much as the arithmetic at n = 6; the arithmetic is the same.
+template <int kMax>
+ProjectionResult PolyhedronProjection::project_in(const Eigen::VectorXd& z, int max_steps, double tol) const {
+  using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMax, 1>;
+  using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMax, kMax>;
   ProjectionResult out;
   const Eigen::Index m = a_.rows();
   const Eigen::Index n = s_.rows();
   Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
-  Eigen::VectorXd x = z;
+  Vec x = z;
   const double feasible_to = tol * std::max(1.0, m ? (a_ * z - b_).cwiseAbs().maxCoeff() : 0.0);
   std::vector<Eigen::Index> active;
+  active.reserve(static_cast<std::size_t>(n) + 1);
   out.converged = true;
   for (;;) {
     Eigen::Index p = -1;
@@ -46,11 +54,11 @@ ProjectionResult PolyhedronProjection::project(const Eigen::VectorXd& z, int max
       ++out.sweeps;
       const auto k = static_cast<Eigen::Index>(active.size());
       // P is symmetric, so P_pK = P_Kp^T: rate = P_pp - P_Kp . r.
-      Eigen::VectorXd r = Eigen::VectorXd::Zero(k);
+      Vec r = Vec::Zero(k);
       double rate = p_(p, p);
       if (k > 0) {
-        Eigen::MatrixXd pkk(k, k);
-        Eigen::VectorXd pkp(k);
+        Mat pkk(k, k);
+        Vec pkp(k);
         for (Eigen::Index u = 0; u < k; ++u) {
           pkp[u] = p_(active[u], p);
           for (Eigen::Index v = 0; v < k; ++v) pkk(u, v) = p_(active[u], active[v]);
@@ -58,7 +66,7 @@ ProjectionResult PolyhedronProjection::project(const Eigen::VectorXd& z, int max
         r = pkk.ldlt().solve(pkp);
         rate -= pkp.dot(r);
       }
-      Eigen::VectorXd d = s_.col(p);
+      Vec d = s_.col(p);
       for (Eigen::Index u = 0; u < k; ++u) d -= s_.col(active[u]) * r[u];
       // Full step: row p becomes active. None when p depends on the active rows.
       const double violation = b_[p] - a_.row(p).dot(x);
@@ -91,6 +99,11 @@ ProjectionResult PolyhedronProjection::project(const Eigen::VectorXd& z, int max
   out.x = z + s_ * lambda;
   out.max_violation = m ? (b_ - a_ * out.x).maxCoeff() : 0.0;
   return out;
+}
+
+ProjectionResult PolyhedronProjection::project(const Eigen::VectorXd& z, int max_steps, double tol) const {
+  // At most n rows are active (one more ends the solve), so kMax = 6 holds them.
+  return s_.rows() <= 6 ? project_in<6>(z, max_steps, tol) : project_in<Eigen::Dynamic>(z, max_steps, tol);
 }
 
 ProjectionResult project_onto_polyhedron(const Eigen::MatrixXd& metric, const Eigen::VectorXd& z,

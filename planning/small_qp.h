@@ -36,6 +36,9 @@ class PolyhedronProjection {
   ProjectionResult project(const Eigen::VectorXd& z, int max_steps = 500, double tol = 1e-10) const;
 
  private:
+  template <int kMax>
+  ProjectionResult project_in(const Eigen::VectorXd& z, int max_steps, double tol) const;
+
   Eigen::MatrixXd a_;
   Eigen::VectorXd b_;
   Eigen::MatrixXd s_;  // M^-1 A^T: column i is row i's primal direction
