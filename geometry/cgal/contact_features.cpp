@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <array>
 #include <utility>
 
@@ -122,13 +123,14 @@ struct GrownBounds {
 };
 
 /// The margin beyond which nothing is within eps, whatever the rounding of
-/// the closest-point arithmetic (about 1e-16 of the coordinates): the
-/// prefilter below only skips pairs that the exact-size test would reject.
+/// the closest-point arithmetic and of the bounds (about 1e-16 of the
+/// coordinates; a non-sliver plane's direction to 1e-10): the prefilter
+/// below only skips pairs that the distance test would reject.
 double prefilter_margin(const FeatureSet& a, const FeatureSet& b, double eps) {
   double scale = 1;
   for (const FeatureSet* f : {&a, &b})
     for (const Point& c : f->corner) scale = std::max({scale, std::abs(c.x()), std::abs(c.y()), std::abs(c.z())});
-  return 2 * eps + 1e-9 * scale;
+  return eps + 1e-9 * scale;
 }
 
 /// `vertex_side` is the set holding the vertex; `other` the one holding the
@@ -279,40 +281,80 @@ void collect_contacts(const FeatureSet& robot, const FeatureSet& obstacle, const
   }
 }
 
+namespace {
+
+// A feature pair's identity: kind, robot feature, obstacle index, obstacle
+// feature (edges in ascending vertex order).
+using WideKey = std::array<int, 8>;
+// The same fields in 16 bits each (value + 1), when every one fits: the
+// same order, compared in two steps.
+using PackedKey = std::pair<std::uint64_t, std::uint64_t>;
+
+template <class Key>
+struct Proxy {
+  Key key;
+  double separation;
+  std::size_t index;
+};
+
+// Sorts by key, drops repeated keys, sorts stably by separation, keeps
+// `max_pairs`; returns the kept pairs' indices in order and whether any
+// were dropped for the limit.
+template <class Key>
+bool order_pairs(std::vector<Proxy<Key>>& proxies, std::size_t max_pairs) {
+  std::sort(proxies.begin(), proxies.end(), [](const Proxy<Key>& a, const Proxy<Key>& b) { return a.key < b.key; });
+  proxies.erase(std::unique(proxies.begin(), proxies.end(),
+                            [](const Proxy<Key>& a, const Proxy<Key>& b) { return a.key == b.key; }),
+                proxies.end());
+  std::stable_sort(proxies.begin(), proxies.end(),
+                   [](const Proxy<Key>& a, const Proxy<Key>& b) { return a.separation < b.separation; });
+  if (proxies.size() <= max_pairs) return false;
+  proxies.resize(max_pairs);
+  return true;
+}
+
+template <class Key>
+bool finish_with(const std::vector<WideKey>& keys, std::vector<ContactPair>& pairs, std::size_t max_pairs,
+                 Key (*make)(const WideKey&)) {
+  static thread_local std::vector<Proxy<Key>> proxies;
+  static thread_local std::vector<ContactPair> kept;
+  proxies.clear();
+  for (std::size_t i = 0; i < pairs.size(); ++i) proxies.push_back({make(keys[i]), pairs[i].separation, i});
+  const bool truncated = order_pairs(proxies, max_pairs);
+  kept.clear();
+  for (const Proxy<Key>& p : proxies) kept.push_back(pairs[p.index]);
+  pairs.swap(kept);
+  return truncated;
+}
+
+WideKey as_wide(const WideKey& k) { return k; }
+
+PackedKey as_packed(const WideKey& k) {
+  auto field = [&k](std::size_t i) { return static_cast<std::uint64_t>(k[i] + 1); };
+  return {field(0) << 48 | field(1) << 32 | field(2) << 16 | field(3),
+          field(4) << 48 | field(5) << 32 | field(6) << 16 | field(7)};
+}
+
+}  // namespace
+
 bool finish_contacts(std::vector<ContactPair>& pairs, std::size_t max_pairs) {
   // The pairs are sorted through light proxies that carry each pair's key,
   // computed once: the sorts see the same comparisons as on the pairs
   // themselves, so they make the same permutation (the same duplicate
   // survives), at a fraction of the cost of moving whole pairs.
-  struct Proxy {
-    std::array<int, 8> key;  // kind, robot feature, obstacle index, obstacle feature
-    double separation;
-    std::size_t index;
-  };
-  static thread_local std::vector<Proxy> proxies;
-  static thread_local std::vector<ContactPair> kept;
-  proxies.clear();
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const ContactPair& c = pairs[i];
+  static thread_local std::vector<WideKey> keys;
+  keys.clear();
+  bool fits = true;
+  for (const ContactPair& c : pairs) {
     auto r = c.robot_feature, o = c.obstacle_feature;
     // Edges are the same feature either way round.
     if ((c.kind == FeatureKind::EdgeEdge || c.kind == FeatureKind::EdgeVertex) && r[1] < r[0]) std::swap(r[0], r[1]);
     if ((c.kind == FeatureKind::EdgeEdge || c.kind == FeatureKind::VertexEdge) && o[1] < o[0]) std::swap(o[0], o[1]);
-    proxies.push_back({{static_cast<int>(c.kind), r[0], r[1], r[2], c.triangles.obstacle, o[0], o[1], o[2]},
-                       c.separation, i});
+    keys.push_back({static_cast<int>(c.kind), r[0], r[1], r[2], c.triangles.obstacle, o[0], o[1], o[2]});
+    for (int v : keys.back()) fits = fits && v >= -1 && v < 0xffff;
   }
-  std::sort(proxies.begin(), proxies.end(), [](const Proxy& a, const Proxy& b) { return a.key < b.key; });
-  proxies.erase(std::unique(proxies.begin(), proxies.end(),
-                            [](const Proxy& a, const Proxy& b) { return a.key == b.key; }),
-                proxies.end());
-  std::stable_sort(proxies.begin(), proxies.end(),
-                   [](const Proxy& a, const Proxy& b) { return a.separation < b.separation; });
-  const bool truncated = proxies.size() > max_pairs;
-  if (truncated) proxies.resize(max_pairs);
-  kept.clear();
-  for (const Proxy& p : proxies) kept.push_back(pairs[p.index]);
-  pairs.swap(kept);
-  return truncated;
+  return fits ? finish_with<PackedKey>(keys, pairs, max_pairs, as_packed)
+              : finish_with<WideKey>(keys, pairs, max_pairs, as_wide);
 }
 
 }  // namespace rrrt::geometry::cgal

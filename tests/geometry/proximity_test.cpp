@@ -317,6 +317,141 @@ TEST(Contacts, DegenerateTrianglesNeverGiveNaN) {
   EXPECT_GT(pairs, 0u);
 }
 
+/// Whether `pairs` holds a pair of `vertex` (a robot vertex when
+/// robot_vertex, else an obstacle one) with a feature of the other side's
+/// triangle `corners`.
+bool has_vertex_pair(const std::vector<ContactPair>& pairs, int vertex, bool robot_vertex,
+                     const TriangleMesh::Triangle& corners) {
+  for (const ContactPair& c : pairs) {
+    const bool kind_ok = robot_vertex ? (c.kind == FeatureKind::VertexFace || c.kind == FeatureKind::VertexEdge ||
+                                         c.kind == FeatureKind::VertexVertex)
+                                      : (c.kind == FeatureKind::FaceVertex || c.kind == FeatureKind::EdgeVertex ||
+                                         c.kind == FeatureKind::VertexVertex);
+    const auto& mine = robot_vertex ? c.robot_feature : c.obstacle_feature;
+    const auto& theirs = robot_vertex ? c.obstacle_feature : c.robot_feature;
+    if (!kind_ok || mine[0] != vertex) continue;
+    bool inside = true;
+    for (int id : theirs)
+      inside = inside && (id == kNone || id == corners[0] || id == corners[1] || id == corners[2]);
+    if (inside) return true;
+  }
+  return false;
+}
+
+bool proper_triangle(const TriangleCorners& t) {
+  return (t[1] - t[0]).cross(t[2] - t[0]).norm() > 1e-6 * (t[1] - t[0]).norm() * (t[2] - t[0]).norm();
+}
+
+// The contact query skips features outside a triangle's grown bounds or
+// plane before computing closest points: no vertex within eps of a
+// triangle may be lost that way (brute force over every vertex and triangle).
+TEST(Contacts, EveryVertexWithinEpsOfATriangleHasAPair) {
+  std::mt19937_64 rng(5);
+  Scene scene;
+  scene.robot = random_soup(rng, 30, V::Zero(), 0.5, 0.3);
+  scene.obstacles.push_back(random_soup(rng, 40, V::Zero(), 1.0, 0.4));
+  const TriangleMesh& robot = scene.robot;
+  const TriangleMesh& obstacle = scene.obstacles[0];
+  const auto backend = make_collision_backend("cgal", scene);
+  int checked = 0;
+  for (int k = 0; k < 300; ++k) {
+    const Pose pose = random_pose(rng, 1.0);
+    ContactRequest req;
+    req.eps = 0.15;
+    req.max_pairs = 1000000;
+    ContactResult r;
+    backend->contacts(pose, req, r);
+    if (r.in_collision) continue;
+    auto posed_robot = [&](std::size_t t) {
+      TriangleCorners c;
+      for (int j = 0; j < 3; ++j) c[static_cast<std::size_t>(j)] = pose.apply(robot.corner(t, j));
+      return c;
+    };
+    auto obstacle_corners = [&](std::size_t t) {
+      TriangleCorners c;
+      for (int j = 0; j < 3; ++j) c[static_cast<std::size_t>(j)] = obstacle.corner(t, j);
+      return c;
+    };
+    for (std::size_t rt = 0; rt < robot.triangles.size(); ++rt) {
+      const TriangleCorners a = posed_robot(rt);
+      if (!proper_triangle(a)) continue;
+      for (std::size_t ot = 0; ot < obstacle.triangles.size(); ++ot) {
+        const TriangleCorners b = obstacle_corners(ot);
+        if (!proper_triangle(b)) continue;
+        for (int j = 0; j < 3; ++j) {
+          const std::size_t js = static_cast<std::size_t>(j);
+          if ((closest_point_on_triangle(a[js], b) - a[js]).norm() < req.eps * (1 - 1e-6)) {
+            ++checked;
+            EXPECT_TRUE(has_vertex_pair(r.pairs, robot.triangles[rt][js], true, obstacle.triangles[ot]))
+                << "pose " << k << ", robot vertex " << robot.triangles[rt][js] << ", obstacle triangle " << ot;
+          }
+          if ((closest_point_on_triangle(b[js], a) - b[js]).norm() < req.eps * (1 - 1e-6)) {
+            ++checked;
+            EXPECT_TRUE(has_vertex_pair(r.pairs, obstacle.triangles[ot][js], false, robot.triangles[rt]))
+                << "pose " << k << ", obstacle vertex " << obstacle.triangles[ot][js] << ", robot triangle " << rt;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 200);
+}
+
+/// `mesh` with `shift` unused vertices first (its triangles renumbered).
+TriangleMesh shifted(TriangleMesh mesh, int shift) {
+  mesh.vertices.insert(mesh.vertices.begin(), static_cast<std::size_t>(shift), V(50, 50, 50));
+  for (auto& t : mesh.triangles)
+    for (int& v : t) v += shift;
+  return mesh;
+}
+
+// Pairs are ordered by feature keys packed in 16 bits each when they fit,
+// compared in full otherwise: both must give the same pairs in the same
+// order, ties in separation included (the same scenes with 70,000 unused
+// vertices first in every mesh).
+TEST(Contacts, SameAnswersWithVertexIdsAbove16Bits) {
+  constexpr int kShift = 70000;
+  std::mt19937_64 rng(9);
+  std::vector<Scene> scenes(2);
+  scenes[0].robot = random_soup(rng, 30, V::Zero(), 0.5, 0.3);
+  scenes[0].obstacles.push_back(random_soup(rng, 40, V::Zero(), 1.0, 0.4));
+  scenes[1] = box_on_plane(1e-4);  // equal separations: ordered by key
+  scenes[1].obstacles.push_back(box(V(0.6, -0.5, 0), V(1.6, 0.5, 1)));  // shared edges and vertices
+  auto shift = [](int id) { return id == kNone ? kNone : id + kShift; };
+  std::size_t compared = 0;
+  for (std::size_t s = 0; s < scenes.size(); ++s) {
+    Scene large = scenes[s];
+    large.robot = shifted(large.robot, kShift);
+    for (TriangleMesh& m : large.obstacles) m = shifted(m, kShift);
+    const auto a = make_collision_backend("cgal", scenes[s]);
+    const auto b = make_collision_backend("cgal", large);
+    for (int k = 0; k < 40; ++k) {
+      const Pose pose = s == 0 ? random_pose(rng, 1.0) : Pose(V(0, 0, 0.002 * k), Eigen::Quaterniond::Identity());
+      ContactRequest req;
+      req.eps = s == 0 ? 0.15 : 0.2;
+      req.max_pairs = 20;  // also the cut after the closest 20
+      ContactResult ra, rb;
+      a->contacts(pose, req, ra);
+      b->contacts(pose, req, rb);
+      ASSERT_EQ(ra.pairs.size(), rb.pairs.size()) << s << "/" << k;
+      EXPECT_EQ(ra.truncated, rb.truncated);
+      for (std::size_t i = 0; i < ra.pairs.size(); ++i) {
+        const ContactPair &p = ra.pairs[i], &q = rb.pairs[i];
+        EXPECT_EQ(p.kind, q.kind) << s << "/" << k << "/" << i;
+        for (std::size_t j = 0; j < 3; ++j) {
+          EXPECT_EQ(shift(p.robot_feature[j]), q.robot_feature[j]) << s << "/" << k << "/" << i;
+          EXPECT_EQ(shift(p.obstacle_feature[j]), q.obstacle_feature[j]) << s << "/" << k << "/" << i;
+        }
+        EXPECT_EQ(p.triangles.robot_triangle, q.triangles.robot_triangle);
+        EXPECT_EQ(p.separation, q.separation);
+        EXPECT_EQ(p.robot_point, q.robot_point);
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 200u);
+}
+
 TEST(Proximity, ConcurrentQueriesMatchSequentialOnes) {
   std::mt19937_64 rng(21);
   Scene scene;
