@@ -90,9 +90,9 @@ def parse_args():
                         "'' for none: only our generated alpha)")
     p.add_argument("--runs", type=int, default=3, help="seeds per problem and planner, Table I (default 3)")
     p.add_argument("--time-limit", type=float, default=30, help="seconds per run, Table I (default 30)")
-    p.add_argument("--alpha-time-limit", type=float, default=600,
+    p.add_argument("--alpha-time-limit", type=float, default=900,
                    help="seconds per run of RRRT, basic RRT and bidirectional RRRT on OMPL.app's alpha 1.0, Table I "
-                        "(default 600; the paper's RRRT took 4,130 s on its 2008 PC)")
+                        "(default 900; the paper's RRRT took 4,130 s on its 2008 PC)")
     p.add_argument("--scale-runs", type=int, default=3,
                    help="seeds per setting and planner, Table IV and the clearance sweeps (default 3)")
     p.add_argument("--scale-time-limit", type=float, default=20,
