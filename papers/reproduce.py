@@ -16,8 +16,8 @@ report that puts our numbers beside the paper's.
 
 Every run is an isolated `rrrt plan` child of `rrrt bench` with a seed; the
 same options give the same trees (OMPL's planners excepted: they stop on the
-clock). Unsolved runs count at the time limit. Defaults took 50 minutes on
-2 cores (--jobs 2), 34 of them on alpha 1.0; --full uses the paper's scale (days).
+clock). Unsolved runs count at the time limit. Defaults took 57 minutes on
+2 cores (--jobs 2), 41 of them on alpha 1.0; --full uses the paper's scale (days).
 
 usage: python3 papers/reproduce.py [--rrrt build/apps/rrrt] [--out papers/reproduction] [options]
 """
