@@ -1,14 +1,15 @@
 #include "geometry/cgal/contact_features.h"
 
+#include "geometry/mesh.h"
 #include "geometry/triangle_distance.h"
 
 #include <CGAL/intersections.h>
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
-#include <array>
 #include <utility>
 
 namespace rrrt::geometry::cgal {
@@ -94,13 +95,13 @@ Eigen::Vector3d fallback_normal(const FeatureSet& robot, const FeatureSet& obsta
 /// them is farther than the margin from every feature of the set, so its
 /// closest points need not be computed.
 struct GrownBounds {
-  Eigen::Vector3d lo, hi;
+  Bounds3 box;
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit; zero: no plane test
   double offset = 0, margin;
   GrownBounds(const FeatureSet& f, double grow) : margin(grow) {
     const Eigen::Vector3d a = vec(f.corner[0]), b = vec(f.corner[1]), c = vec(f.corner[2]);
-    lo = a.cwiseMin(b).cwiseMin(c).array() - margin;
-    hi = a.cwiseMax(b).cwiseMax(c).array() + margin;
+    box.min = a.cwiseMin(b).cwiseMin(c).array() - margin;
+    box.max = a.cwiseMax(b).cwiseMax(c).array() + margin;
     // A sliver's normal is too uncertain in direction (sin of its smallest
     // angle below 1e-6) for the plane to prove a distance.
     const Eigen::Vector3d n = (b - a).cross(c - a);
@@ -110,13 +111,12 @@ struct GrownBounds {
     }
   }
   double gap(const Eigen::Vector3d& p) const { return normal.dot(p) - offset; }
-  bool excludes(const Eigen::Vector3d& p) const {
-    return (p.array() < lo.array()).any() || (p.array() > hi.array()).any() || std::abs(gap(p)) > margin;
-  }
+  bool excludes(const Eigen::Vector3d& p) const { return !box.contains(p) || std::abs(gap(p)) > margin; }
   /// Whether the segment (p, q) lies wholly beyond one face of the bounds
   /// or on one side of the plane, beyond the margin.
   bool excludes(const Eigen::Vector3d& p, const Eigen::Vector3d& q) const {
-    if ((p.array().max(q.array()) < lo.array()).any() || (p.array().min(q.array()) > hi.array()).any()) return true;
+    if ((p.array().max(q.array()) < box.min.array()).any() || (p.array().min(q.array()) > box.max.array()).any())
+      return true;
     const double gp = gap(p), gq = gap(q);
     return (gp > margin && gq > margin) || (gp < -margin && gq < -margin);
   }
@@ -297,9 +297,8 @@ struct Proxy {
   std::size_t index;
 };
 
-// Sorts by key, drops repeated keys, sorts stably by separation, keeps
-// `max_pairs`; returns the kept pairs' indices in order and whether any
-// were dropped for the limit.
+// Sorts by key, drops repeated keys, sorts stably by separation and keeps
+// the first `max_pairs`; returns whether any were dropped for the limit.
 template <class Key>
 bool order_pairs(std::vector<Proxy<Key>>& proxies, std::size_t max_pairs) {
   std::sort(proxies.begin(), proxies.end(), [](const Proxy<Key>& a, const Proxy<Key>& b) { return a.key < b.key; });

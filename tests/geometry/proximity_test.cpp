@@ -63,10 +63,16 @@ Pose twisted(const Pose& pose, const Twist& xi) {
   return Pose(pose.translation + xi.head<3>(), (dq * pose.rotation).normalized());
 }
 
+/// Triangle `t` of `mesh` with its corners posed.
+TriangleCorners posed_corners(const TriangleMesh& mesh, std::size_t t, const Pose& pose) {
+  TriangleCorners c;
+  for (int k = 0; k < 3; ++k) c[static_cast<std::size_t>(k)] = pose.apply(mesh.corner(t, k));
+  return c;
+}
+
 double posed_triangle_distance(const Scene& scene, const Pose& pose, int robot_triangle, const V& x) {
-  TriangleCorners t;
-  for (int k = 0; k < 3; ++k) t[static_cast<std::size_t>(k)] = pose.apply(scene.robot.corner(static_cast<std::size_t>(robot_triangle), k));
-  return (closest_point_on_triangle(x, t) - x).norm();
+  return (closest_point_on_triangle(x, posed_corners(scene.robot, static_cast<std::size_t>(robot_triangle), pose)) - x)
+      .norm();
 }
 
 TEST(Distance, MatchesBruteForceOnRandomSoups) {
@@ -362,21 +368,11 @@ TEST(Contacts, EveryVertexWithinEpsOfATriangleHasAPair) {
     ContactResult r;
     backend->contacts(pose, req, r);
     if (r.in_collision) continue;
-    auto posed_robot = [&](std::size_t t) {
-      TriangleCorners c;
-      for (int j = 0; j < 3; ++j) c[static_cast<std::size_t>(j)] = pose.apply(robot.corner(t, j));
-      return c;
-    };
-    auto obstacle_corners = [&](std::size_t t) {
-      TriangleCorners c;
-      for (int j = 0; j < 3; ++j) c[static_cast<std::size_t>(j)] = obstacle.corner(t, j);
-      return c;
-    };
     for (std::size_t rt = 0; rt < robot.triangles.size(); ++rt) {
-      const TriangleCorners a = posed_robot(rt);
+      const TriangleCorners a = posed_corners(robot, rt, pose);
       if (!proper_triangle(a)) continue;
       for (std::size_t ot = 0; ot < obstacle.triangles.size(); ++ot) {
-        const TriangleCorners b = obstacle_corners(ot);
+        const TriangleCorners b = posed_corners(obstacle, ot, Pose());
         if (!proper_triangle(b)) continue;
         for (int j = 0; j < 3; ++j) {
           const std::size_t js = static_cast<std::size_t>(j);
