@@ -75,28 +75,28 @@ TEST(SmallQp, FeasiblePointIsUnchanged) {
   EXPECT_EQ(r.sweeps, 0);
 }
 
-TEST(SmallQp, RedundantRowsIn6dGiveTheOptimum) {
-  // Random polyhedra around a known interior point, every row repeated
-  // (contact queries report near-duplicate pairs): the result is feasible,
-  // and no random feasible point is closer to z in the metric.
+// Random polyhedra around a known interior point in n dimensions, every row
+// repeated (contact queries report near-duplicate pairs): the result is
+// feasible, and no random feasible point is closer to z in the metric.
+void expect_optimal_with_redundant_rows(int n) {
   std::mt19937 gen(7);
   std::normal_distribution<double> normal;
   for (int trial = 0; trial < 50; ++trial) {
-    Eigen::MatrixXd l = Eigen::MatrixXd::Identity(6, 6);
-    for (int i = 0; i < 6; ++i)
+    Eigen::MatrixXd l = Eigen::MatrixXd::Identity(n, n);
+    for (int i = 0; i < n; ++i)
       for (int j = 0; j < i; ++j) l(i, j) = 0.3 * normal(gen);
     const Eigen::MatrixXd m = l * l.transpose();
     const int rows = 12;
-    Eigen::MatrixXd a(2 * rows, 6);
+    Eigen::MatrixXd a(2 * rows, n);
     Eigen::VectorXd b(2 * rows);
     for (int i = 0; i < rows; ++i) {
-      for (int j = 0; j < 6; ++j) a(i, j) = normal(gen);
+      for (int j = 0; j < n; ++j) a(i, j) = normal(gen);
       b[i] = -1 - std::abs(normal(gen));  // the origin is strictly inside
       a.row(rows + i) = a.row(i) * (1 + 1e-9 * i);
       b[rows + i] = b[i] * (1 + 1e-9 * i);
     }
-    Eigen::VectorXd z(6);
-    for (int j = 0; j < 6; ++j) z[j] = 4 * normal(gen);
+    Eigen::VectorXd z(n);
+    for (int j = 0; j < n; ++j) z[j] = 4 * normal(gen);
     const auto r = project_onto_polyhedron(m, z, a, b);
     ASSERT_TRUE(r.converged) << "trial " << trial;
     EXPECT_LE(r.max_violation, 1e-8) << "trial " << trial;
@@ -104,12 +104,18 @@ TEST(SmallQp, RedundantRowsIn6dGiveTheOptimum) {
     for (int k = 0; k < 200; ++k) {
       // Points on the segment from the optimum toward a random interior point stay feasible.
       Eigen::VectorXd y = r.x;
-      for (int j = 0; j < 6; ++j) y[j] += 0.05 * normal(gen);
+      for (int j = 0; j < n; ++j) y[j] += 0.05 * normal(gen);
       if (((a * y - b).array() < 0).any()) continue;
       EXPECT_GE((y - z).dot(m * (y - z)), best - 1e-9) << "trial " << trial;
     }
   }
 }
+
+TEST(SmallQp, RedundantRowsIn6dGiveTheOptimum) { expect_optimal_with_redundant_rows(6); }
+
+// Above 6 dimensions the projection keeps its active set on the heap (the
+// general path; the retraction's n = 6 takes the fixed-capacity one).
+TEST(SmallQp, RedundantRowsIn8dGiveTheOptimum) { expect_optimal_with_redundant_rows(8); }
 
 TEST(SmallQp, InfeasibleSystemIsReported) {
   // x >= 1 and x <= 0.
