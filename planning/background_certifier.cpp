@@ -48,6 +48,11 @@ bool BackgroundCertifier::has_answer(std::uint64_t key) const {
   return done_.count(key) != 0;
 }
 
+std::size_t BackgroundCertifier::backlog() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return queue_.size();
+}
+
 void BackgroundCertifier::resume() {
   {
     std::lock_guard<std::mutex> lock(mutex_);

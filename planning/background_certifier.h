@@ -40,6 +40,8 @@ class BackgroundCertifier {
   std::optional<Certification> take(std::uint64_t key);
   /// Whether the answer for `key` is finished (take() would return it).
   bool has_answer(std::uint64_t key) const;
+  /// Motions queued and not started yet.
+  std::size_t backlog() const;
   /// Work only between resume() and pause(). pause() does not wait: it
   /// interrupts the motion being certified, which stops within 64 clearance
   /// queries (well under a millisecond on the shared problems) and is

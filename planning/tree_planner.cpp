@@ -191,8 +191,10 @@ void TreePlanner::setup() {
     t.nn = make_nearest_neighbors(p.choice("nearest_neighbors"), space.metric_ptr());
     t.nn_to_vertex.clear();
     t.vertices.clear();
+    t.order.clear();
   }
   active_ = 0;
+  feed_turn_ = 0;
   connect_target_ = nullptr;
   pending_joins_.clear();
   solution_.clear();
@@ -286,11 +288,33 @@ std::size_t TreePlanner::add_vertex(const geometry::Pose& q, std::size_t parent,
       if (peer != kNoVertex) pending_joins_.push_back(active_ == 0 ? Join{id, peer} : Join{peer, id});
     }
   }
-  if (background_ && parent != kNoVertex) background_->submit(edge_key(active_, id), t.vertices[parent].pose, q);
+  const double edge_length = parent == kNoVertex ? 0.0 : context_->space->distance(t.vertices[parent].pose, q);
   t.vertices.push_back(v);
   t.nn->add(q);
   t.nn_to_vertex.push_back(id);
+  t.order.added(v.parent, edge_length);
+  feed_background();
   return id;
+}
+
+void TreePlanner::feed_background() {
+  // Only a few motions ahead of the worker: the order is decided as late as
+  // possible, when the frontier it follows is known.
+  constexpr std::size_t kLookahead = 8;
+  if (!background_) return;
+  const int trees = mode_ == TreeMode::Bidirectional ? 2 : 1;
+  while (background_->backlog() < kLookahead) {
+    std::optional<std::size_t> child;
+    int t = 0;
+    for (int k = 0; k < trees && !child; ++k) {
+      t = (feed_turn_ + k) % trees;
+      child = trees_[t].order.next(trees_[t].vertices);
+    }
+    if (!child) return;
+    feed_turn_ = (t + 1) % trees;
+    const std::vector<TreeVertex>& vs = trees_[t].vertices;
+    background_->submit(edge_key(t, *child), vs[static_cast<std::size_t>(vs[*child].parent)].pose, vs[*child].pose);
+  }
 }
 
 Neighbor TreePlanner::nearest(const geometry::Pose& q) {
@@ -373,7 +397,12 @@ TreePlanner::JoinOutcome TreePlanner::try_join(const Join& join) {
     todo.push_back(k);
     motions.emplace_back(trees_[e.tree].vertices[e.parent].pose, trees_[e.tree].vertices[e.child].pose);
   }
+  // The background worker waits meanwhile: on a busy core its slices (nice
+  // or not, a few ms each) would stall the path's own certification.
+  if (background_ && !motions.empty()) background_->pause();
   const std::vector<Certification> found = local_->certify_in_order(motions, termination_, &progress_now);
+  if (background_ && !motions.empty()) background_->resume();
+  feed_background();
   std::size_t next_found = 0;
   for (std::size_t k = 0; k < edges.size(); ++k) {
     const Edge& e = edges[k];

@@ -1,6 +1,7 @@
 #pragma once
 // The RRT loop shared by every tree planner; the extension is a plug-in.
 #include "planning/background_certifier.h"
+#include "planning/certification_order.h"
 #include "planning/extension_strategy.h"
 #include "planning/planner.h"
 
@@ -84,6 +85,7 @@ class TreePlanner : public Planner {
     std::vector<TreeVertex> vertices;
     std::unique_ptr<NearestNeighbors> nn;
     std::vector<std::size_t> nn_to_vertex;  // nn id -> vertex id
+    CertificationOrder order;                // of its edges, for the background certifier
   };
   /// A found join: a start-tree vertex and the goal-tree vertex at the same
   /// pose (kNoVertex in single mode, where the start-tree vertex is the goal).
@@ -95,6 +97,8 @@ class TreePlanner : public Planner {
   bool check_query();
   Tree& active() { return trees_[active_]; }
   std::size_t add_vertex(const geometry::Pose& q, std::size_t parent, VertexTag tag);
+  /// Hands the background certifier its next few edges (CertificationOrder).
+  void feed_background();
   /// The vertices from the root of `tree` to `vertex`, root first.
   std::vector<std::size_t> chain_to(int tree, std::size_t vertex) const;
   enum class JoinOutcome { Solved, Refuted, Interrupted };
@@ -128,6 +132,7 @@ class TreePlanner : public Planner {
   std::unique_ptr<BackgroundCertifier> background_;  // after local_: uses its certifier
   Tree trees_[2];  // [0] rooted at the start; [1] at the goal (bidirectional mode only)
   int active_ = 0;  // the tree the strategy grows now
+  int feed_turn_ = 0;  // the tree feed_background() takes an edge from first
   // The connect step's target: a vertex added to the active tree at exactly
   // this pose joins the trees (with connect_peer_ of the other tree).
   const geometry::Pose* connect_target_ = nullptr;

@@ -190,6 +190,7 @@ TEST(BackgroundCertifier, AnswersAsTheCertifierDoesOnlyWhileResumed) {
   // Paused from the start: nothing is certified.
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   EXPECT_EQ(background.busy_seconds(), 0.0);
+  EXPECT_EQ(background.backlog(), motions.size());
   // A motion taken over before its answer is dropped, never answered.
   EXPECT_FALSE(background.take(3).has_value());
   background.resume();
@@ -212,10 +213,12 @@ TEST(BackgroundCertifier, AnswersAsTheCertifierDoesOnlyWhileResumed) {
   background.submit(10, at(0, 0), at(2, 0));
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   EXPECT_EQ(background.busy_seconds(), busy);
+  EXPECT_GE(background.backlog(), 1u);
   background.resume();
   const std::optional<Certification> late = wait_for(background, 10);
   ASSERT_TRUE(late.has_value());
   EXPECT_EQ(late->outcome, CertificationOutcome::Certified);
+  EXPECT_EQ(background.backlog(), 0u);  // the claimed motion 3 was dropped before it (FIFO)
 }
 
 TEST(BackgroundCertifier, PauseAndClearWhileBusyLeaveNoWrongAnswer) {
