@@ -176,6 +176,46 @@ void check_collada_sizes(const std::string& text, const std::string& path) {
   }
 }
 
+// Debian's assimp 5.2 is built with its debug assertions, and aborts the
+// process (found by the dae fuzzer) when a <triangles>, <polylist> or
+// <polygons> element holds other than its count of primitives in <p>
+// elements: one <p> for all the primitives of a <triangles> or <polylist>
+// (any number when count is 0), one <p> per polygon of a <polygons>.
+// assimp counts every <p> below the element (those in a <ph> too), and so
+// does this check, before assimp sees the file.
+void check_collada_primitive_counts(const std::string& text, const std::string& path) {
+  auto starts_tag = [&](std::size_t at, const std::string& open) {
+    const std::size_t after = at + open.size();
+    if (text.compare(at, open.size(), open) != 0 || after >= text.size()) return false;
+    const char next = text[after];
+    return next == '>' || next == '/' || next == ' ' || next == '\t' || next == '\n' || next == '\r';
+  };
+  for (const std::string name : {"triangles", "polylist", "polygons"}) {
+    const std::string open = "<" + name, close_tag = "</" + name + ">";
+    for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+      if (!starts_tag(at, open)) continue;
+      const std::size_t head_end = text.find('>', at);
+      if (head_end == std::string::npos) return;  // malformed XML: assimp refuses it
+      const std::string head = text.substr(at, head_end - at);
+      const std::size_t c = head.find(" count=\"");
+      const long long declared = c == std::string::npos ? 0 : std::atoll(head.c_str() + c + 8);
+      const bool self_closing = text[head_end - 1] == '/';
+      const std::size_t end = self_closing ? head_end : text.find(close_tag, head_end);
+      if (end == std::string::npos) return;
+      long long lists = 0;
+      for (std::size_t p = text.find("<p", head_end); p != std::string::npos && p < end; p = text.find("<p", p + 1))
+        if (starts_tag(p, "<p")) ++lists;
+      const bool polygons = name == "polygons";
+      const long long expected = polygons ? declared : (declared > 0 ? 1 : lists);
+      if (lists != expected)
+        throw InputError("COLLADA <" + name + " count=\"" + std::to_string(declared) + "\"> holds " +
+                             std::to_string(lists) + " <p> index lists (expected " +
+                             (polygons ? "one per polygon" : "one") + ")",
+                         path, line_of(text, at));
+    }
+  }
+}
+
 // assimp 5.2's COLLADA parser loops forever on an index list (<p>, <vcount>,
 // ...) holding anything but digits and whitespace, and XML forbids control
 // characters anyway: both are rejected here, before assimp sees the file.
@@ -212,6 +252,7 @@ void check_collada_text(const std::string& path) {
                        path, line_of(text, at));
   }
   check_collada_sizes(text, path);
+  check_collada_primitive_counts(text, path);
   for (const char* tag : {"p", "vcount", "v", "h", "int_array"}) {
     const std::string open = std::string("<") + tag;
     for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
