@@ -204,6 +204,7 @@ void DispKdTree::search(const geometry::Pose& q, Visit& visit) const {
   storage.reserve(64);
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open(std::greater<Entry>(), std::move(storage));
   auto box = [&](const Tree& t, std::int32_t node) {
+    ++counters_.box_bounds;
     const double* lo = &t.boxes[static_cast<std::size_t>(node) * 2 * dim_];
     return s.box_bound(lo, lo + dim_);
   };

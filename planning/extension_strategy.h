@@ -68,11 +68,14 @@ class ExtensionContext {
   // The standard RRT extension (paper Sec. IV-A), for strategies to compose.
   /// From vertex `from` toward `target`: if the motion passes the discrete
   /// check, add `target` (tagged `tag`); else add q_c (tagged Contact) if it
-  /// is not the start itself.
-  virtual Extension extend_from(std::size_t from, const geometry::Pose& target, VertexTag tag) = 0;
+  /// is not the start itself. to_contact: q_c bisected to the contact
+  /// (LocalPlanner::find_contact's refine), else the last valid
+  /// configuration of the discrete check.
+  virtual Extension extend_from(std::size_t from, const geometry::Pose& target, VertexTag tag,
+                                bool to_contact = true) = 0;
   /// From the nearest live vertex toward `target`, first cut to the planner's
   /// range (the target is moved to parameter range / DISP along the motion).
-  virtual Extension extend(const geometry::Pose& target, VertexTag tag) = 0;
+  virtual Extension extend(const geometry::Pose& target, VertexTag tag, bool to_contact = true) = 0;
 
   // The budget.
   /// The planner's termination condition, evaluated now (long inner loops,

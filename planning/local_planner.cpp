@@ -86,7 +86,7 @@ bool LocalPlanner::check_motion(const geometry::Pose& a, const geometry::Pose& b
   return true;
 }
 
-ContactSearch LocalPlanner::find_contact(const geometry::Pose& a, const geometry::Pose& b) {
+ContactSearch LocalPlanner::find_contact(const geometry::Pose& a, const geometry::Pose& b, bool refine) {
   ScopedLinking scope(*stats_);
   ContactSearch out;
   const std::uint64_t n = intervals(a, b);
@@ -120,7 +120,7 @@ ContactSearch LocalPlanner::find_contact(const geometry::Pose& a, const geometry
     return out;
   }
   // Bisection: lo valid (or the start), hi invalid.
-  while ((hi - lo) * length > settings_.contact_tolerance) {
+  while (refine && (hi - lo) * length > settings_.contact_tolerance) {
     const double mid = 0.5 * (lo + hi);
     if (!(mid > lo && mid < hi)) break;  // parameter resolution exhausted
     ++out.checks;

@@ -83,9 +83,11 @@ class LocalPlanner {
 
   /// The contact search: checks a -> b in increasing s; at the first invalid
   /// configuration, bisects between it and the previous valid one down to
-  /// contact_tolerance. q_c = the last valid configuration found. Counts as
-  /// one linking call.
-  ContactSearch find_contact(const geometry::Pose& a, const geometry::Pose& b);
+  /// contact_tolerance (refine; else no bisection: q_c is the last valid
+  /// configuration of the discrete check, at most one resolution back, as
+  /// in OMPL's planners). q_c = the last valid configuration found. Counts
+  /// as one linking call.
+  ContactSearch find_contact(const geometry::Pose& a, const geometry::Pose& b, bool refine = true);
 
   /// Certified continuous check of a -> b (MotionCertifier::certify on the
   /// certifying backend; its queries go into the run's statistics). `stop`

@@ -26,6 +26,7 @@ struct NearestNeighborCounters {
   std::uint64_t queries = 0;
   std::uint64_t exact_distances = 0;     ///< DISP evaluations (capped or not)
   std::uint64_t embedded_distances = 0;  ///< cheap lower-bound evaluations
+  std::uint64_t box_bounds = 0;          ///< lower bounds of index nodes (kd-tree boxes)
 };
 
 /// A growing set of poses (ids 0, 1, 2, ... in insertion order) answering

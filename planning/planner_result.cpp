@@ -1,15 +1,20 @@
 #include "planning/planner_result.h"
 
-#include <cmath>
 
 namespace rrrt::planning {
 
-std::uint64_t search_work(const PlannerStatistics& s, std::size_t tree_size) {
+std::uint64_t search_work(const PlannerStatistics& s) {
   constexpr std::uint64_t kPerQuery = 10;  // posing the robot, the call itself
-  const double nearest = 16.0 * std::log2(2.0 + static_cast<double>(tree_size));
+  // A nearest-neighbour query's parts in the same units, fitted to their
+  // times on the shared problems and notch (about 1 us a query, 15 ns a
+  // bound, 250 ns an exact DISP, where a collision-walk test takes 40 ns).
+  // A charge by the log of the tree's size before undercounted the queries
+  // of large trees 2x to 3x (birrt's on notch: 20-60 us each at 20k-50k
+  // vertices).
+  constexpr std::uint64_t kPerNearest = 25, kPerExactDisp = 6;
   return s.collision_tests + 4 * s.proximity_tests +
          kPerQuery * (s.collision_count + s.clearance_count + s.distance_count + s.contact_count) +
-         static_cast<std::uint64_t>(nearest * static_cast<double>(s.nearest_count));
+         kPerNearest * s.nearest_count + s.nearest_bounds * 2 / 5 + kPerExactDisp * s.nearest_distances;
 }
 
 std::string to_string(VertexTag tag) {

@@ -70,6 +70,10 @@ struct PlannerStatistics {
 
   double nearest_time = 0;         ///< in nearest-neighbour queries
   std::uint64_t nearest_count = 0;
+  /// Their effort: cheap bounds (embedded distances, index boxes) and exact
+  /// DISP evaluations (NearestNeighborCounters).
+  std::uint64_t nearest_bounds = 0;
+  std::uint64_t nearest_distances = 0;
 
   double certification_time = 0;   ///< certifying returned paths (wall time)
   std::uint64_t certified_segments = 0;
@@ -93,16 +97,13 @@ struct PlannerStatistics {
 
 /// A run's effort in units of about one collision-walk test: its queries'
 /// tree-walk tests (a proximity test, which computes distances, counts 4),
-/// a fixed charge per query, and a nearest-neighbour query's charge growing
-/// with the log of the tree's size. About proportional to the run's time
-/// (within about 2x across rrrt's planners on the shared problems), but it
-/// depends only on what the search did, never on the clock, so a race
-/// decided by work (PortfolioPlanner) has the same winner on any machine.
-/// Backends that count no tests (FCL) leave the per-query charges.
-/// `tree_size`: the vertices now (stats.tree_size once the run is published).
-std::uint64_t search_work(const PlannerStatistics& stats, std::size_t tree_size);
-/// The same for a finished run (its stats.tree_size).
-inline std::uint64_t search_work(const PlannerStatistics& stats) { return search_work(stats, stats.tree_size); }
+/// a fixed charge per query, and its nearest-neighbour queries' own counted
+/// effort (a charge per query, 0.4 per cheap bound, 6 per exact DISP). About
+/// proportional to the run's time, but it depends only on what the search
+/// did, never on the clock, so a race decided by work (PortfolioPlanner)
+/// has the same winner on any machine. Backends that count no tests (FCL)
+/// leave the per-query charges.
+std::uint64_t search_work(const PlannerStatistics& stats);
 
 /// The result of a run.
 struct PlannerResult {

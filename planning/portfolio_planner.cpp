@@ -51,6 +51,11 @@ PortfolioPlanner::PortfolioPlanner(std::shared_ptr<const PlanningContext> contex
   parameters_ = make_planner("birrrt", context_, query_, seed_)->parameters();
   parameters_.declare_choice("members", "planners raced, one thread each (the least work to a certified path wins)",
                              kDefaultMembers, member_sets());
+  // The standard extension's stop (birrt's; birrrt has none): in the race,
+  // where birrt wins on open scenes, at the discrete check's last valid
+  // configuration, as OMPL's planners stop (README, "The default planner").
+  parameters_.declare_choice("extend_stop", "members with the standard extension (birrt): contact or last_valid",
+                             "last_valid", {"contact", "last_valid"});
   result_.planner = name();
   result_.seed = seed_;
   result_.settings = parameters_.snapshot();

@@ -26,15 +26,21 @@ namespace rrrt::planning {
 /// README, "The default planner against OMPL.app's best").
 ///
 /// The race is reproducible: each member runs its own planner with the
-/// portfolio's seed (so `--planner NAME --seed S` repeats a member's search
-/// exactly) and goes on until it has solved or its work exceeds the least
+/// portfolio's seed and parameters (so `--planner NAME --seed S` repeats a
+/// member's search exactly; for birrt add `--param extend_stop=last_valid`,
+/// the race's value, see below) and goes on until it has solved or its work exceeds the least
 /// work at which some member has solved. The winner is the member that
 /// solved with the least work (the first listed on a tie), whichever thread
 /// got there first on the clock. Only a time limit that fires mid-race makes
 /// the result depend on the machine, as for any planner.
 ///
 /// Parameters: `members` (which planners race), and every parameter of the
-/// members (those of birrrt), handed to each member that has it.
+/// members (those of birrrt, and birrt's `extend_stop`), handed to each
+/// member that has it. `extend_stop` is `last_valid` here, where birrt alone
+/// defaults to the paper's `contact`: birrt wins the open scenes, and a
+/// vertex one check short of an obstacle rather than at it extends further
+/// and certifies in fewer windows (README, "The default planner against
+/// OMPL.app's best").
 /// Result: the winner's path, tree, statistics and settings, under the
 /// planner name "portfolio"; total_time is the race's wall time; message
 /// names the winner and each member's work.

@@ -8,10 +8,21 @@ namespace rrrt::planning {
 /// the motion q_n -> q_r passes the discrete check, add q_r, else add q_c,
 /// the last free configuration before contact (bisection to
 /// contact_tolerance). Nothing else: no retraction.
+///
+/// Parameter `extend_stop`: `contact` (the default, the paper's q_c) or
+/// `last_valid`: no bisection, q_c is the last valid configuration of the
+/// discrete check, up to one resolution short of the obstacle, as OMPL's
+/// RRT and RRTConnect stop. A vertex that close to an obstacle has room to
+/// grow and certifies in fewer windows (the default planner's birrt).
 class StandardExtension : public ExtensionStrategy {
  public:
   std::string name() const override { return "standard"; }
+  void declare_parameters(ParameterSet& parameters) override;
+  void setup(ParameterSet& parameters, const PlanningContext& context) override;
   void extend(const geometry::Pose& q_r, bool goal_sample, ExtensionContext& ctx) override;
+
+ private:
+  bool to_contact_ = true;
 };
 
 }  // namespace rrrt::planning

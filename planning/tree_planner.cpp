@@ -51,29 +51,19 @@ class TreePlanner::Context : public ExtensionContext {
   const std::vector<TreeVertex>& vertices() const override { return p_.trees_[p_.active_].vertices; }
   Neighbor nearest(const geometry::Pose& q) override { return p_.nearest(q); }
   std::vector<Neighbor> k_nearest(const geometry::Pose& q, std::size_t k) override {
-    const auto t0 = Clock::now();
-    auto out = p_.active().nn->k_nearest(q, k);
-    for (auto& n : out) n.id = p_.active().nn_to_vertex[n.id];
-    p_.stats_.nearest_time += seconds_since(t0);
-    ++p_.stats_.nearest_count;
-    return out;
+    return p_.query_nearest([&](const NearestNeighbors& nn) { return nn.k_nearest(q, k); });
   }
   std::vector<Neighbor> within_radius(const geometry::Pose& q, double radius) override {
-    const auto t0 = Clock::now();
-    auto out = p_.active().nn->within_radius(q, radius);
-    for (auto& n : out) n.id = p_.active().nn_to_vertex[n.id];
-    p_.stats_.nearest_time += seconds_since(t0);
-    ++p_.stats_.nearest_count;
-    return out;
+    return p_.query_nearest([&](const NearestNeighbors& nn) { return nn.within_radius(q, radius); });
   }
   std::size_t add_vertex(const geometry::Pose& q, std::size_t parent, VertexTag tag) override {
     return p_.add_vertex(q, parent, tag);
   }
-  Extension extend_from(std::size_t from, const geometry::Pose& target, VertexTag tag) override {
+  Extension extend_from(std::size_t from, const geometry::Pose& target, VertexTag tag, bool to_contact) override {
     Extension e;
     e.from = from;
     const geometry::Pose start = p_.active().vertices.at(from).pose;
-    const ContactSearch cs = p_.local_->find_contact(start, target);
+    const ContactSearch cs = p_.local_->find_contact(start, target, to_contact);
     if (!cs.collided) {
       e.outcome = Extension::Outcome::Reached;
       e.vertex = p_.add_vertex(target, from, tag);
@@ -83,7 +73,7 @@ class TreePlanner::Context : public ExtensionContext {
     }
     return e;
   }
-  Extension extend(const geometry::Pose& target, VertexTag tag) override {
+  Extension extend(const geometry::Pose& target, VertexTag tag, bool to_contact) override {
     const Neighbor n = p_.nearest(target);
     if (!(n.distance > 0)) {
       Extension e;
@@ -92,7 +82,7 @@ class TreePlanner::Context : public ExtensionContext {
     }
     geometry::Pose t = target;
     if (n.distance > p_.range_) t = interpolate(p_.active().vertices[n.id].pose, target, p_.range_ / n.distance);
-    return extend_from(n.id, t, tag);
+    return extend_from(n.id, t, tag, to_contact);
   }
   bool should_stop() override { return p_.termination_ != nullptr && (*p_.termination_)(p_.progress()); }
   const Termination& termination() const override {
@@ -226,7 +216,7 @@ Progress TreePlanner::progress() const {
     p.memory_bytes += t.vertices.capacity() * sizeof(TreeVertex) + t.nn_to_vertex.capacity() * sizeof(std::size_t) +
                       (t.nn ? t.nn->memory_bytes() : 0);
   }
-  p.work = search_work(stats_, p.tree_size);
+  p.work = search_work(stats_);
   return p;
 }
 
@@ -317,13 +307,23 @@ void TreePlanner::feed_background() {
   }
 }
 
-Neighbor TreePlanner::nearest(const geometry::Pose& q) {
+template <class Query>
+std::vector<Neighbor> TreePlanner::query_nearest(Query&& query) {
   const auto t0 = Clock::now();
-  Neighbor n = active().nn->nearest(q);
-  n.id = active().nn_to_vertex[n.id];
+  const NearestNeighbors& nn = *active().nn;
+  const NearestNeighborCounters before = nn.counters();
+  std::vector<Neighbor> out = query(nn);
+  for (auto& n : out) n.id = active().nn_to_vertex[n.id];
+  const NearestNeighborCounters& after = nn.counters();
   stats_.nearest_time += seconds_since(t0);
   ++stats_.nearest_count;
-  return n;
+  stats_.nearest_bounds += after.embedded_distances - before.embedded_distances + after.box_bounds - before.box_bounds;
+  stats_.nearest_distances += after.exact_distances - before.exact_distances;
+  return out;
+}
+
+Neighbor TreePlanner::nearest(const geometry::Pose& q) {
+  return query_nearest([&](const NearestNeighbors& nn) { return std::vector<Neighbor>{nn.nearest(q)}; }).front();
 }
 
 void TreePlanner::prune(int tree, std::size_t vertex) {

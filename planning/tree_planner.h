@@ -108,6 +108,10 @@ class TreePlanner : public Planner {
   void prune(int tree, std::size_t vertex);
   void rebuild_nearest(Tree& tree);
   Neighbor nearest(const geometry::Pose& q);
+  /// Runs a query on the active tree's structure: ids made vertex ids, its
+  /// time and effort counted in the statistics.
+  template <class Query>
+  std::vector<Neighbor> query_nearest(Query&& query);
   Progress progress() const;
   double elapsed() const;
   void publish(PlannerStatus status, StopReason reason);

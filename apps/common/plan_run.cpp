@@ -143,6 +143,8 @@ std::string PlanRun::stats_json() const {
   j["retraction_count"] = s.retraction_count;
   j["retraction_time"] = s.retraction_time;
   j["nearest_queries"] = s.nearest_count;
+  j["nearest_bounds"] = s.nearest_bounds;
+  j["nearest_distances"] = s.nearest_distances;
   j["collision_tests"] = s.collision_tests;
   j["proximity_tests"] = s.proximity_tests;
   j["work"] = planning::search_work(s);

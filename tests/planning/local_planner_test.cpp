@@ -118,6 +118,30 @@ TEST(LocalPlanner, ContactSearchFindsTheLastFreeConfigurationBeforeContact) {
   EXPECT_GT(stats.collision_count, 0u);
 }
 
+TEST(LocalPlanner, ContactSearchWithoutRefinementStopsAtTheLastValidCheck) {
+  // The wall of the test above; motion -4 -> 6 checked every 0.25 (40
+  // intervals): x = 1.5 is a check, at which the ball touches the wall.
+  ToyBackend backend{0.5, {Box{V(2, -5, -5), V(3, 5, 5)}}};
+  const Se3Space space(cube(10), backend.metric());
+  PlannerStatistics stats;
+  MeteredBackend meter(backend, stats);
+  LocalPlannerSettings s;
+  s.resolution = 0.25;
+  s.contact_tolerance = 1e-4;
+  LocalPlanner lp(space, meter, meter, s, stats);
+  const ContactSearch refined = lp.find_contact(at(-4), at(6));
+  const std::uint64_t refined_queries = stats.collision_count;
+  const ContactSearch coarse = lp.find_contact(at(-4), at(6), false);
+  ASSERT_TRUE(coarse.collided);
+  EXPECT_TRUE(lp.is_valid(coarse.last_free));
+  EXPECT_DOUBLE_EQ(coarse.last_free.translation.x(), 1.25);  // the check before x = 1.5
+  EXPECT_DOUBLE_EQ(coarse.s_free, 21.0 / 40.0);
+  EXPECT_DOUBLE_EQ(coarse.s_collision, 22.0 / 40.0);
+  EXPECT_LT(coarse.checks, refined.checks);
+  EXPECT_LT(stats.collision_count - refined_queries, refined_queries);
+  EXPECT_GT(refined.last_free.translation.x(), coarse.last_free.translation.x());
+}
+
 TEST(LocalPlanner, BisectionOrderFindsAMidMotionCollisionAtOnce) {
   ToyBackend backend{0.5, {Box{V(-0.2, -5, -5), V(0.2, 5, 5)}}};
   const Se3Space space(cube(100), backend.metric());

@@ -72,8 +72,20 @@ TEST(NearestNeighbors, KdTreeEqualsBruteForceOnTenThousandPoses) {
   EXPECT_EQ(tree.size(), 10000u);
   // Sublinear: far fewer exact DISP evaluations than brute force.
   tree.reset_counters();
-  for (int i = 0; i < 100; ++i) tree.nearest(random_pose(rng, 20));
+  brute.reset_counters();
+  for (int i = 0; i < 100; ++i) {
+    const Pose q = random_pose(rng, 20);
+    tree.nearest(q);
+    brute.nearest(q);
+  }
   EXPECT_LT(tree.counters().exact_distances, 100u * 10000u / 20u);
+  // The counted effort a planner's work is charged (search_work): the
+  // kd-tree's node bounds and cheap embedded bounds, brute force's exact
+  // evaluations only.
+  EXPECT_GT(tree.counters().box_bounds, 100u);
+  EXPECT_GT(tree.counters().embedded_distances, tree.counters().exact_distances);
+  EXPECT_EQ(brute.counters().exact_distances, 100u * 10000u);
+  EXPECT_EQ(brute.counters().box_bounds + brute.counters().embedded_distances, 0u);
 }
 
 TEST(NearestNeighbors, FrontierInsertionOrderStaysExact) {

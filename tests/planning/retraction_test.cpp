@@ -227,6 +227,8 @@ TEST(Portfolio, RaceByWorkIsReproducibleAndTheWinnerRepeatsAlone) {
       << a.result().message;
 
   const auto alone = make_planner(a.winner(), ctx, query, 3);
+  // birrt races with the portfolio's extend_stop (last_valid), not its own default.
+  if (alone->parameters().has("extend_stop")) alone->parameters().set("extend_stop", a.parameters().text("extend_stop"));
   ASSERT_EQ(alone->solve(budget), PlannerStatus::ExactSolution);
   expect_same_tree(a.result(), alone->result());
   ASSERT_EQ(alone->result().path.size(), a.result().path.size());
@@ -246,6 +248,8 @@ TEST(Portfolio, MembersAndParametersReachEachMember) {
   const auto ctx = slot_context();
   const PlanningQuery query{at(-3, 2, 1), at(3, -2, -1)};
   PortfolioPlanner p(ctx, query, 5);
+  EXPECT_EQ(p.parameters().text("extend_stop"), "last_valid");  // birrt's stop in the race
+  EXPECT_EQ(make_planner("birrt", ctx, query, 5)->parameters().text("extend_stop"), "contact");
   p.parameters().set("members", "birrrt+rrrt");
   p.parameters().set("goal_bias", "0.2");
   p.parameters().set("candidates", "8");

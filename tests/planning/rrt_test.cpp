@@ -235,6 +235,41 @@ TEST(TreePlanner, BackgroundCertificationChangesNothingButTheTime) {
   }
 }
 
+TEST(BidirectionalRrt, ExtendStopLastValidKeepsContactVerticesAResolutionOut) {
+  auto backend = std::make_shared<ToyBackend>(0.5, wall_with_hole());
+  const auto ctx = context_for(backend);
+  const auto contact = make_planner("birrt", ctx, query(), 4), last_valid = make_planner("birrt", ctx, query(), 4);
+  EXPECT_EQ(contact->parameters().text("extend_stop"), "contact");  // the paper's q_c stays the default
+  last_valid->parameters().set("extend_stop", "last_valid");
+  for (Planner* p : {contact.get(), last_valid.get()}) {
+    p->parameters().set("resolution", "0.05");
+    ASSERT_EQ(p->solve(Termination::iterations(20000)), PlannerStatus::ExactSolution) << p->result().message;
+    expect_valid(p->result(), *ctx);
+  }
+  // Contact vertices: within contact_tolerance (1% of the resolution) of an
+  // obstacle with the bisection; with last_valid up to a resolution away,
+  // about half of one on average.
+  auto contact_gaps = [&](const PlannerResult& r) {
+    double largest = 0, sum = 0;
+    int n = 0;
+    for (const TreeVertex& v : r.tree)
+      if (v.tag == VertexTag::Contact) {
+        rrrt::geometry::DistanceResult d;
+        backend->distance(v.pose, rrrt::geometry::DistanceRequest{}, d);
+        largest = std::max(largest, d.distance);
+        sum += d.distance;
+        ++n;
+      }
+    EXPECT_GT(n, 0);
+    return std::make_pair(largest, sum / std::max(n, 1));
+  };
+  EXPECT_LE(contact_gaps(contact->result()).first, 0.05 * 0.01 * 1.01);
+  const auto [last_valid_largest, last_valid_mean] = contact_gaps(last_valid->result());
+  EXPECT_LE(last_valid_largest, 0.05 * 1.01);
+  EXPECT_GT(last_valid_mean, 0.05 * 0.2);
+  EXPECT_THROW(last_valid->parameters().set("extend_stop", "halfway"), rrrt::InputError);
+}
+
 TEST(BasicRrt, InvalidStartAndGoalAreNamed) {
   auto backend = std::make_shared<ToyBackend>(0.5, wall_with_hole());
   const auto ctx = context_for(backend);
