@@ -90,16 +90,26 @@ TEST(LocalPlanner, TangentMotionIsNeverCertified) {
   EXPECT_FALSE(c.reason.empty());
 }
 
-TEST(LocalPlanner, ContactSearchFindsTheLastFreeConfigurationBeforeContact) {
-  // A wall at x in [2, 3]: the ball (r = 0.5) touches it when its centre is at x = 1.5.
+// A wall at x in [2, 3]: the ball (r = 0.5) touches it when its centre is
+// at x = 1.5. Checks every 0.25, contact bisected to 1e-4.
+struct WallRig {
   ToyBackend backend{0.5, {Box{V(2, -5, -5), V(3, 5, 5)}}};
-  const Se3Space space(cube(10), backend.metric());
+  Se3Space space{cube(10), backend.metric()};
   PlannerStatistics stats;
-  MeteredBackend meter(backend, stats);
-  LocalPlannerSettings s;
-  s.resolution = 0.25;
-  s.contact_tolerance = 1e-4;
-  LocalPlanner lp(space, meter, meter, s, stats);
+  MeteredBackend meter{backend, stats};
+  static LocalPlannerSettings settings() {
+    LocalPlannerSettings s;
+    s.resolution = 0.25;
+    s.contact_tolerance = 1e-4;
+    return s;
+  }
+  LocalPlanner lp{space, meter, meter, settings(), stats};
+};
+
+TEST(LocalPlanner, ContactSearchFindsTheLastFreeConfigurationBeforeContact) {
+  WallRig rig;
+  LocalPlanner& lp = rig.lp;
+  const PlannerStatistics& stats = rig.stats;
   const ContactSearch cs = lp.find_contact(at(-4), at(6));
   ASSERT_TRUE(cs.collided);
   EXPECT_TRUE(lp.is_valid(cs.last_free));
@@ -119,16 +129,11 @@ TEST(LocalPlanner, ContactSearchFindsTheLastFreeConfigurationBeforeContact) {
 }
 
 TEST(LocalPlanner, ContactSearchWithoutRefinementStopsAtTheLastValidCheck) {
-  // The wall of the test above; motion -4 -> 6 checked every 0.25 (40
-  // intervals): x = 1.5 is a check, at which the ball touches the wall.
-  ToyBackend backend{0.5, {Box{V(2, -5, -5), V(3, 5, 5)}}};
-  const Se3Space space(cube(10), backend.metric());
-  PlannerStatistics stats;
-  MeteredBackend meter(backend, stats);
-  LocalPlannerSettings s;
-  s.resolution = 0.25;
-  s.contact_tolerance = 1e-4;
-  LocalPlanner lp(space, meter, meter, s, stats);
+  // Motion -4 -> 6 checked every 0.25 (40 intervals): x = 1.5 is a check,
+  // at which the ball touches the wall.
+  WallRig rig;
+  LocalPlanner& lp = rig.lp;
+  const PlannerStatistics& stats = rig.stats;
   const ContactSearch refined = lp.find_contact(at(-4), at(6));
   const std::uint64_t refined_queries = stats.collision_count;
   const ContactSearch coarse = lp.find_contact(at(-4), at(6), false);
