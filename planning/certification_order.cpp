@@ -7,7 +7,6 @@ void CertificationOrder::added(std::int64_t parent, double edge_length) {
   const bool root = parent < 0;
   depth_.push_back(root ? 0.0 : depth_[static_cast<std::size_t>(parent)] + edge_length);
   handed_.push_back(root ? 1 : 0);
-  parent_.push_back(parent);
   if (depth_[id] <= depth_[deepest_]) return;
   // Growing the deepest chain by one edge (the common case) keeps the chain.
   if (chain_of_ == deepest_ && parent == static_cast<std::int64_t>(deepest_)) {
@@ -22,7 +21,7 @@ std::optional<std::size_t> CertificationOrder::next(const std::vector<TreeVertex
   if (chain_of_ != deepest_) {
     chain_.clear();
     for (std::int64_t v = static_cast<std::int64_t>(deepest_); v >= 0 && !handed_[static_cast<std::size_t>(v)];
-         v = parent_[static_cast<std::size_t>(v)])
+         v = vertices[static_cast<std::size_t>(v)].parent)
       chain_.push_back(static_cast<std::size_t>(v));
     chain_of_ = deepest_;
   }

@@ -26,13 +26,11 @@ class CertificationOrder {
   /// over; nothing when every edge of a live vertex is. Pruned vertices
   /// (`vertices`, the tree) are skipped.
   std::optional<std::size_t> next(const std::vector<TreeVertex>& vertices);
-  std::size_t size() const { return depth_.size(); }
   void clear();
 
  private:
   std::vector<double> depth_;   // motion length from the root
   std::vector<char> handed_;    // roots count as handed over
-  std::vector<std::int64_t> parent_;
   std::size_t deepest_ = 0;
   // The deepest vertex's unhanded chain, below its first handed ancestor:
   // back() the edge nearest the root. Built for chain_of_.

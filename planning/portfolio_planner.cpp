@@ -1,6 +1,7 @@
 #include "planning/portfolio_planner.h"
 
 #include "planning/planner_factory.h"
+#include "planning/standard_extension.h"
 
 #include <atomic>
 #include <chrono>
@@ -54,8 +55,7 @@ PortfolioPlanner::PortfolioPlanner(std::shared_ptr<const PlanningContext> contex
   // The standard extension's stop (birrt's; birrrt has none): in the race,
   // where birrt wins on open scenes, at the discrete check's last valid
   // configuration, as OMPL's planners stop (README, "The default planner").
-  parameters_.declare_choice("extend_stop", "members with the standard extension (birrt): contact or last_valid",
-                             "last_valid", {"contact", "last_valid"});
+  StandardExtension::declare_extend_stop(parameters_, "last_valid");
   result_.planner = name();
   result_.seed = seed_;
   result_.settings = parameters_.snapshot();

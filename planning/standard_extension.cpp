@@ -4,12 +4,14 @@
 
 namespace rrrt::planning {
 
-void StandardExtension::declare_parameters(ParameterSet& parameters) {
+void StandardExtension::declare_extend_stop(ParameterSet& parameters, const std::string& value) {
   parameters.declare_choice("extend_stop",
                             "where an extension that collides stops: contact (bisected to contact_tolerance, the "
                             "paper's q_c) or last_valid (the discrete check's last valid configuration, as OMPL)",
-                            "contact", {"contact", "last_valid"});
+                            value, {"contact", "last_valid"});
 }
+
+void StandardExtension::declare_parameters(ParameterSet& parameters) { declare_extend_stop(parameters, "contact"); }
 
 void StandardExtension::setup(ParameterSet& parameters, const PlanningContext& context) {
   (void)context;

@@ -18,6 +18,9 @@ class StandardExtension : public ExtensionStrategy {
  public:
   std::string name() const override { return "standard"; }
   void declare_parameters(ParameterSet& parameters) override;
+  /// Declares `extend_stop` with the default `value` (the portfolio's
+  /// differs).
+  static void declare_extend_stop(ParameterSet& parameters, const std::string& value);
   void setup(ParameterSet& parameters, const PlanningContext& context) override;
   void extend(const geometry::Pose& q_r, bool goal_sample, ExtensionContext& ctx) override;
 

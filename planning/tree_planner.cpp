@@ -33,7 +33,29 @@ std::string pose_text(const geometry::Pose& q) {
   return o.str();
 }
 
+// A nearest-neighbour structure's ids made tree vertex ids.
+void to_vertex_ids(const std::vector<std::size_t>& ids, Neighbor& n) { n.id = ids[n.id]; }
+void to_vertex_ids(const std::vector<std::size_t>& ids, std::vector<Neighbor>& out) {
+  for (Neighbor& n : out) to_vertex_ids(ids, n);
+}
+
 }  // namespace
+
+// Defined before Context, which calls it (a deduced return type).
+template <class Query>
+auto TreePlanner::query_nearest(Query&& query) {
+  const auto t0 = Clock::now();
+  const NearestNeighbors& nn = *active().nn;
+  const NearestNeighborCounters before = nn.counters();
+  auto out = query(nn);
+  to_vertex_ids(active().nn_to_vertex, out);
+  const NearestNeighborCounters& after = nn.counters();
+  stats_.nearest_time += seconds_since(t0);
+  ++stats_.nearest_count;
+  stats_.nearest_bounds += after.embedded_distances - before.embedded_distances + after.box_bounds - before.box_bounds;
+  stats_.nearest_distances += after.exact_distances - before.exact_distances;
+  return out;
+}
 
 // ---------------------------------------------------------------------------
 // The ExtensionContext a strategy sees: forwards to the planner's run state.
@@ -278,11 +300,13 @@ std::size_t TreePlanner::add_vertex(const geometry::Pose& q, std::size_t parent,
       if (peer != kNoVertex) pending_joins_.push_back(active_ == 0 ? Join{id, peer} : Join{peer, id});
     }
   }
-  const double edge_length = parent == kNoVertex ? 0.0 : context_->space->distance(t.vertices[parent].pose, q);
+  if (background_) {
+    // The order and its edge lengths only serve the background certifier.
+    t.order.added(v.parent, parent == kNoVertex ? 0.0 : context_->space->distance(t.vertices[parent].pose, q));
+  }
   t.vertices.push_back(v);
   t.nn->add(q);
   t.nn_to_vertex.push_back(id);
-  t.order.added(v.parent, edge_length);
   feed_background();
   return id;
 }
@@ -307,23 +331,8 @@ void TreePlanner::feed_background() {
   }
 }
 
-template <class Query>
-std::vector<Neighbor> TreePlanner::query_nearest(Query&& query) {
-  const auto t0 = Clock::now();
-  const NearestNeighbors& nn = *active().nn;
-  const NearestNeighborCounters before = nn.counters();
-  std::vector<Neighbor> out = query(nn);
-  for (auto& n : out) n.id = active().nn_to_vertex[n.id];
-  const NearestNeighborCounters& after = nn.counters();
-  stats_.nearest_time += seconds_since(t0);
-  ++stats_.nearest_count;
-  stats_.nearest_bounds += after.embedded_distances - before.embedded_distances + after.box_bounds - before.box_bounds;
-  stats_.nearest_distances += after.exact_distances - before.exact_distances;
-  return out;
-}
-
 Neighbor TreePlanner::nearest(const geometry::Pose& q) {
-  return query_nearest([&](const NearestNeighbors& nn) { return std::vector<Neighbor>{nn.nearest(q)}; }).front();
+  return query_nearest([&](const NearestNeighbors& nn) { return nn.nearest(q); });
 }
 
 void TreePlanner::prune(int tree, std::size_t vertex) {

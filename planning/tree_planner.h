@@ -108,10 +108,11 @@ class TreePlanner : public Planner {
   void prune(int tree, std::size_t vertex);
   void rebuild_nearest(Tree& tree);
   Neighbor nearest(const geometry::Pose& q);
-  /// Runs a query on the active tree's structure: ids made vertex ids, its
-  /// time and effort counted in the statistics.
+  /// Runs a query on the active tree's structure (returning a Neighbor or a
+  /// vector of them): ids made vertex ids, its time and effort counted in
+  /// the statistics.
   template <class Query>
-  std::vector<Neighbor> query_nearest(Query&& query);
+  auto query_nearest(Query&& query);
   Progress progress() const;
   double elapsed() const;
   void publish(PlannerStatus status, StopReason reason);

@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <optional>
 
 namespace rrrt::geometry::assimp {
 
@@ -141,6 +142,21 @@ int line_of(const std::string& text, std::size_t pos) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
 }
 
+// Whether `open` ("<p") at `at` opens that element, not a longer name ("<param").
+bool opens_element(const std::string& text, std::size_t at, const std::string& open) {
+  const std::size_t after = at + open.size();
+  if (text.compare(at, open.size(), open) != 0 || after >= text.size()) return false;
+  const char next = text[after];
+  return next == '>' || next == '/' || next == ' ' || next == '\t' || next == '\n' || next == '\r';
+}
+
+// The count attribute of an element's opening tag text, if it has one.
+std::optional<long long> count_attribute(const std::string& tag_text) {
+  const std::size_t c = tag_text.find(" count=\"");
+  if (c == std::string::npos) return std::nullopt;
+  return std::atoll(tag_text.c_str() + c + 8);
+}
+
 // assimp 5.2 sizes its buffers by an <input>'s offset (its slot in each <p>
 // tuple) and by count and stride attributes before it checks them against
 // the data (found by the dae fuzzer: offset="01111111111" asked for 26 GB).
@@ -184,27 +200,19 @@ void check_collada_sizes(const std::string& text, const std::string& path) {
 // assimp counts every <p> below the element (those in a <ph> too), and so
 // does this check, before assimp sees the file.
 void check_collada_primitive_counts(const std::string& text, const std::string& path) {
-  auto starts_tag = [&](std::size_t at, const std::string& open) {
-    const std::size_t after = at + open.size();
-    if (text.compare(at, open.size(), open) != 0 || after >= text.size()) return false;
-    const char next = text[after];
-    return next == '>' || next == '/' || next == ' ' || next == '\t' || next == '\n' || next == '\r';
-  };
   for (const std::string name : {"triangles", "polylist", "polygons"}) {
     const std::string open = "<" + name, close_tag = "</" + name + ">";
     for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
-      if (!starts_tag(at, open)) continue;
+      if (!opens_element(text, at, open)) continue;
       const std::size_t head_end = text.find('>', at);
       if (head_end == std::string::npos) return;  // malformed XML: assimp refuses it
-      const std::string head = text.substr(at, head_end - at);
-      const std::size_t c = head.find(" count=\"");
-      const long long declared = c == std::string::npos ? 0 : std::atoll(head.c_str() + c + 8);
+      const long long declared = count_attribute(text.substr(at, head_end - at)).value_or(0);
       const bool self_closing = text[head_end - 1] == '/';
       const std::size_t end = self_closing ? head_end : text.find(close_tag, head_end);
       if (end == std::string::npos) return;
       long long lists = 0;
       for (std::size_t p = text.find("<p", head_end); p != std::string::npos && p < end; p = text.find("<p", p + 1))
-        if (starts_tag(p, "<p")) ++lists;
+        if (opens_element(text, p, "<p")) ++lists;
       const bool polygons = name == "polygons";
       const long long expected = polygons ? declared : (declared > 0 ? 1 : lists);
       if (lists != expected)
@@ -237,11 +245,9 @@ void check_collada_text(const std::string& path) {
   for (std::size_t at = text.find("<float_array"); at != std::string::npos; at = text.find("<float_array", at + 1)) {
     const std::size_t close = text.find('>', at);
     if (close == std::string::npos) break;
-    const std::string tag_text = text.substr(at, close - at);
-    const std::size_t c = tag_text.find(" count=\"");
-    if (c == std::string::npos)
-      throw InputError("COLLADA <float_array> has no count attribute", path, line_of(text, at));
-    const long long declared = std::atoll(tag_text.c_str() + c + 8);
+    const std::optional<long long> count = count_attribute(text.substr(at, close - at));
+    if (!count) throw InputError("COLLADA <float_array> has no count attribute", path, line_of(text, at));
+    const long long declared = *count;
     const std::size_t end = text.find('<', close + 1);
     std::istringstream values(text.substr(close + 1, (end == std::string::npos ? text.size() : end) - close - 1));
     long long listed = 0;
@@ -256,11 +262,8 @@ void check_collada_text(const std::string& path) {
   for (const char* tag : {"p", "vcount", "v", "h", "int_array"}) {
     const std::string open = std::string("<") + tag;
     for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
-      const std::size_t after = at + open.size();
-      if (after >= text.size()) break;
-      const char next = text[after];
-      if (next != '>' && next != ' ' && next != '\t' && next != '\n' && next != '\r' && next != '/') continue;  // <param ...
-      const std::size_t close = text.find('>', after);
+      if (!opens_element(text, at, open)) continue;  // <param ...
+      const std::size_t close = text.find('>', at + open.size());
       if (close == std::string::npos) break;
       if (text[close - 1] == '/') continue;  // <p/>
       const std::size_t end = text.find('<', close + 1);
