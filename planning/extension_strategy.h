@@ -34,9 +34,18 @@ struct Extension {
   std::size_t vertex = kNoVertex;  ///< the vertex added (kNoVertex when trapped)
 };
 
+/// Where a standard extension whose motion fails the discrete check stops.
+enum class ExtendStop {
+  Contact,    ///< at q_c bisected to contact_tolerance (the paper's)
+  LastValid,  ///< at the discrete check's last valid configuration (OMPL's KPIECE1, SBL)
+  Reached,    ///< nowhere: all or nothing, the check target first (OMPL's RRT, RRTConnect)
+};
+
 /// What an extension strategy sees and may do; implemented by TreePlanner.
 /// Vertex ids index vertices(); nearest-neighbour queries see live vertices
-/// only (not pruned ones) and answer exactly under DISP.
+/// only (not pruned ones) and answer exactly under the planner's
+/// nearest-neighbour metric (DISP, or DISP of the shrunk robot: the
+/// `rotation_weight` parameter).
 class ExtensionContext {
  public:
   virtual ~ExtensionContext() = default;
@@ -67,15 +76,14 @@ class ExtensionContext {
 
   // The standard RRT extension (paper Sec. IV-A), for strategies to compose.
   /// From vertex `from` toward `target`: if the motion passes the discrete
-  /// check, add `target` (tagged `tag`); else add q_c (tagged Contact) if it
-  /// is not the start itself. to_contact: q_c bisected to the contact
-  /// (LocalPlanner::find_contact's refine), else the last valid
-  /// configuration of the discrete check.
+  /// check, add `target` (tagged `tag`); else, by `stop`, add q_c (tagged
+  /// Contact) if it is not the start itself, or nothing (ExtendStop).
   virtual Extension extend_from(std::size_t from, const geometry::Pose& target, VertexTag tag,
-                                bool to_contact = true) = 0;
+                                ExtendStop stop = ExtendStop::Contact) = 0;
   /// From the nearest live vertex toward `target`, first cut to the planner's
-  /// range (the target is moved to parameter range / DISP along the motion).
-  virtual Extension extend(const geometry::Pose& target, VertexTag tag, bool to_contact = true) = 0;
+  /// range (the target is moved to parameter range / d along the motion, d
+  /// the nearest-neighbour metric's distance).
+  virtual Extension extend(const geometry::Pose& target, VertexTag tag, ExtendStop stop = ExtendStop::Contact) = 0;
 
   // The budget.
   /// The planner's termination condition, evaluated now (long inner loops,

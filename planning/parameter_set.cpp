@@ -130,6 +130,11 @@ std::size_t ParameterSet::index(const std::string& name) const {
   throw InputError("unknown parameter '" + name + "' (known: " + known + ")");
 }
 
+void ParameterSet::set_default(const std::string& name, const std::string& text) {
+  set(name, text);
+  specs_[index(name)].default_text = this->text(name);
+}
+
 void ParameterSet::set(const std::string& name, const std::string& text) {
   const std::size_t i = index(name);
   const ParameterSpec& s = specs_[i];

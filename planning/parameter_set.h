@@ -54,6 +54,9 @@ class ParameterSet {
   /// Parses `text` by the parameter's type ("auto" for auto reals).
   void set(const std::string& name, const std::string& text);
   void set_real(const std::string& name, double value);
+  /// Sets the value (as set()) and makes it the parameter's default: for a
+  /// planner that is another one with other defaults.
+  void set_default(const std::string& name, const std::string& text);
 
   /// True when the parameter is "auto" (whether or not resolve_auto gave it
   /// a value since): the planner must (re)compute it in setup().

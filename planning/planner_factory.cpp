@@ -11,8 +11,9 @@ namespace rrrt::planning {
 // list: self-registration from a static library is dropped by the linker).
 std::vector<PlannerInfo> planner_list() {
   return {
-      {"portfolio", "the default: birrrt and birrt raced on two threads, the least work to a certified path wins"},
+      {"portfolio", "the default: birrrt and ranged-rrt raced on two threads, the least work to a certified path wins"},
       {"rrt", "basic RRT: standard extension to the sample or to the contact configuration q_c"},
+      {"ranged-rrt", "basic RRT as OMPL's: steps of 4% of the bounds, turning weighing little, all or nothing"},
       {"rrrt", "retraction-based RRT (Zhang & Manocha 2008): Alg. 1, Optimize, vertex enhancement"},
       {"birrt", "bidirectional basic RRT: start and goal trees, standard extension, connect step"},
       {"birrrt", "bidirectional RRRT: start and goal trees, retraction-based extension and connect step"},
@@ -23,6 +24,7 @@ std::unique_ptr<Planner> make_planner(const std::string& name, std::shared_ptr<c
                                       const PlanningQuery& query, std::uint64_t seed) {
   if (name == "portfolio") return std::make_unique<PortfolioPlanner>(std::move(context), query, seed);
   if (name == "rrt") return std::make_unique<BasicRrt>(std::move(context), query, seed);
+  if (name == "ranged-rrt") return std::make_unique<RangedRrt>(std::move(context), query, seed);
   if (name == "rrrt") return std::make_unique<Rrrt>(std::move(context), query, seed);
   if (name == "birrt")
     return std::make_unique<TreePlanner>("birrt", std::move(context), query, std::make_unique<StandardExtension>(),

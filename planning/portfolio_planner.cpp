@@ -15,12 +15,13 @@ namespace rrrt::planning {
 namespace {
 
 constexpr std::uint64_t kUnsolved = std::numeric_limits<std::uint64_t>::max();
-const char* const kDefaultMembers = "birrrt+birrt";
+const char* const kDefaultMembers = "birrrt+ranged-rrt";
 
 // The member sets one may race; each member gets its own thread.
 const std::vector<std::string>& member_sets() {
-  static const std::vector<std::string> sets = {"birrrt+birrt", "birrrt+rrrt", "birrrt+rrrt+birrt",
-                                                "rrrt+birrt", "birrrt", "rrrt"};
+  static const std::vector<std::string> sets = {"birrrt+birrt",       "birrrt+ranged-rrt", "birrrt+birrt+ranged-rrt",
+                                                "birrrt+rrrt",        "birrrt+rrrt+birrt", "rrrt+birrt",
+                                                "birrrt",             "rrrt"};
   return sets;
 }
 
@@ -52,10 +53,19 @@ PortfolioPlanner::PortfolioPlanner(std::shared_ptr<const PlanningContext> contex
   parameters_ = make_planner("birrrt", context_, query_, seed_)->parameters();
   parameters_.declare_choice("members", "planners raced, one thread each (the least work to a certified path wins)",
                              kDefaultMembers, member_sets());
-  // The standard extension's stop (birrt's; birrrt has none): in the race,
-  // where birrt wins on open scenes, at the discrete check's last valid
-  // configuration, as OMPL's planners stop (README, "The default planner").
-  StandardExtension::declare_extend_stop(parameters_, "last_valid");
+  // The standard extension's stop (birrrt has none): "race" keeps each
+  // member's race value, birrt's last_valid (it wins open scenes with it;
+  // README, "The default planner") and the others' own defaults.
+  std::vector<std::string> stops = StandardExtension::extend_stop_names();
+  stops.insert(stops.begin(), "race");
+  parameters_.declare_choice("extend_stop",
+                             "where a standard extension that collides stops: race (birrt last_valid, the other "
+                             "members their own default) or, for every member, one of " +
+                                 StandardExtension::extend_stop_names()[0] + ", " +
+                                 StandardExtension::extend_stop_names()[1] + ", " +
+                                 StandardExtension::extend_stop_names()[2],
+                             "race", stops);
+  declared_ = parameters_;
   result_.planner = name();
   result_.seed = seed_;
   result_.settings = parameters_.snapshot();
@@ -68,8 +78,16 @@ void PortfolioPlanner::setup() {
   const std::vector<std::string> names = member_names(parameters_.choice("members"));
   for (const std::string& member : names) {
     auto planner = make_planner(member, context_, query_, seed_);
-    for (const ParameterSpec& spec : planner->parameters().specs())
-      planner->parameters().set(spec.name, parameters_.text(spec.name));
+    // Each member keeps its own defaults (ranged-rrt's range and metric);
+    // what the user set on the portfolio goes to every member that has it.
+    for (const ParameterSpec& spec : planner->parameters().specs()) {
+      const std::string value = parameters_.text(spec.name);
+      if (spec.name == "extend_stop" && value == "race") {
+        if (member == "birrt") planner->parameters().set(spec.name, "last_valid");
+      } else if (value != declared_.text(spec.name)) {
+        planner->parameters().set(spec.name, value);
+      }
+    }
     // Two or more members keep both cores busy: no core is idle for a
     // background certifier.
     if (names.size() > 1) planner->parameters().set("certify_background", "false");

@@ -17,30 +17,33 @@ namespace rrrt::planning {
 ///
 /// Why: no single planner is best everywhere. The bidirectional RRRT
 /// (birrrt) solves the narrow passages (bugtrap, Twistycool, Abstract,
-/// flange, notch) where OMPL's planners fail; the bidirectional basic RRT
-/// (birrt) is the faster on open scenes (our alpha, cubicles, torus), where
-/// retraction costs more than it helps. The default races those two; two
-/// cores run both for about the wall time of the faster: the winner waits
-/// until the others have done as much work, which costs up to the ratio of
-/// their time per unit of work (about 2x at most on the shared problems;
-/// README, "The default planner against OMPL.app's best").
+/// flange, notch) where OMPL's planners fail; ranged-rrt (basic RRT as
+/// OMPL's, steps of 4% of the bounds in a metric where turning weighs
+/// little) is the faster on open scenes (alpha-1.5, cubicles, our alpha),
+/// where retraction costs more than it helps. The default races those two;
+/// two cores run both for about the wall time of the faster: the winner
+/// waits until the others have done as much work, which costs up to the
+/// ratio of their time per unit of work (birrrt's is 1.2-1.6x ranged-rrt's
+/// on the open scenes; README, "The default planner against OMPL.app's
+/// best").
 ///
 /// The race is reproducible: each member runs its own planner with the
-/// portfolio's seed and parameters (so `--planner NAME --seed S` repeats a
-/// member's search exactly; for birrt add `--param extend_stop=last_valid`,
-/// the race's value, see below) and goes on until it has solved or its work exceeds the least
-/// work at which some member has solved. The winner is the member that
-/// solved with the least work (the first listed on a tie), whichever thread
-/// got there first on the clock. Only a time limit that fires mid-race makes
-/// the result depend on the machine, as for any planner.
+/// portfolio's seed and its own defaults (so `--planner NAME --seed S`
+/// repeats a member's search exactly; for birrt, a member of other sets,
+/// add `--param extend_stop=last_valid`, its race value) and goes on until
+/// it has solved or its work exceeds the least work at which some member
+/// has solved. The winner is the member that solved with the least work
+/// (the first listed on a tie), whichever thread got there first on the
+/// clock. Only a time limit that fires mid-race makes the result depend on
+/// the machine, as for any planner.
 ///
 /// Parameters: `members` (which planners race), and every parameter of the
-/// members (those of birrrt, and birrt's `extend_stop`), handed to each
-/// member that has it. `extend_stop` is `last_valid` here, where birrt alone
-/// defaults to the paper's `contact`: birrt wins the open scenes, and a
-/// vertex one check short of an obstacle rather than at it extends further
-/// and certifies in fewer windows (README, "The default planner against
-/// OMPL.app's best").
+/// members (those of birrrt, and the standard extension's `extend_stop`):
+/// a value the user sets goes to each member that has the parameter; the
+/// others keep their own defaults. `extend_stop` defaults to `race`: birrt
+/// stops at `last_valid` (a vertex one check short of an obstacle rather
+/// than at it extends further and certifies in fewer windows), the other
+/// members at their own default (ranged-rrt `reached`).
 /// Result: the winner's path, tree, statistics and settings, under the
 /// planner name "portfolio"; total_time is the race's wall time; message
 /// names the winner and each member's work.
@@ -57,6 +60,8 @@ class PortfolioPlanner : public Planner {
 
   /// The member whose result is published (the winner once one solved).
   std::string winner() const { return members_.empty() ? std::string() : members_[winner_]->name(); }
+  /// Member `i` (in `members` order; after setup()).
+  const Planner& member(std::size_t i) const { return *members_.at(i); }
   /// Each member's work so far (search_work), in `members` order.
   std::vector<std::uint64_t> member_work() const;
 
@@ -69,6 +74,7 @@ class PortfolioPlanner : public Planner {
   std::shared_ptr<const PlanningContext> context_;
   PlanningQuery query_;
   std::uint64_t seed_;
+  ParameterSet declared_;  // parameters_ as declared: what the user changed goes to the members
   std::vector<std::unique_ptr<Planner>> members_;
   std::vector<std::uint64_t> solved_work_;  // per member; UINT64_MAX while unsolved
   std::size_t winner_ = 0;

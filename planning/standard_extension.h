@@ -9,23 +9,30 @@ namespace rrrt::planning {
 /// the last free configuration before contact (bisection to
 /// contact_tolerance). Nothing else: no retraction.
 ///
-/// Parameter `extend_stop`: `contact` (the default, the paper's q_c) or
-/// `last_valid`: no bisection, q_c is the last valid configuration of the
-/// discrete check, up to one resolution short of the obstacle, as OMPL's
-/// RRT and RRTConnect stop. A vertex that close to an obstacle has room to
-/// grow and certifies in fewer windows (the default planner's birrt).
+/// Parameter `extend_stop` (ExtendStop): `contact` (the default, the paper's
+/// q_c); `last_valid`: no bisection, q_c is the last valid configuration of
+/// the discrete check, up to one resolution short of the obstacle, as OMPL's
+/// KPIECE1 stops (a vertex that close to an obstacle has room to grow and
+/// certifies in fewer windows: the default planner's birrt); `reached`: a
+/// motion that fails adds nothing, and the check looks at the target first
+/// and then bisects, as OMPL's RRT and RRTConnect do (with a bounded range,
+/// the default planner's rrt).
 class StandardExtension : public ExtensionStrategy {
  public:
+  /// `default_stop`: the default of `extend_stop`.
+  explicit StandardExtension(ExtendStop default_stop = ExtendStop::Contact) : default_stop_(default_stop) {}
   std::string name() const override { return "standard"; }
   void declare_parameters(ParameterSet& parameters) override;
   /// Declares `extend_stop` with the default `value` (the portfolio's
   /// differs).
   static void declare_extend_stop(ParameterSet& parameters, const std::string& value);
+  /// The values of `extend_stop`, in ExtendStop's order.
+  static std::vector<std::string> extend_stop_names();
   void setup(ParameterSet& parameters, const PlanningContext& context) override;
   void extend(const geometry::Pose& q_r, bool goal_sample, ExtensionContext& ctx) override;
 
  private:
-  bool to_contact_ = true;
+  ExtendStop default_stop_, stop_ = ExtendStop::Contact;
 };
 
 }  // namespace rrrt::planning

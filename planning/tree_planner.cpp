@@ -81,11 +81,18 @@ class TreePlanner::Context : public ExtensionContext {
   std::size_t add_vertex(const geometry::Pose& q, std::size_t parent, VertexTag tag) override {
     return p_.add_vertex(q, parent, tag);
   }
-  Extension extend_from(std::size_t from, const geometry::Pose& target, VertexTag tag, bool to_contact) override {
+  Extension extend_from(std::size_t from, const geometry::Pose& target, VertexTag tag, ExtendStop stop) override {
     Extension e;
     e.from = from;
     const geometry::Pose start = p_.active().vertices.at(from).pose;
-    const ContactSearch cs = p_.local_->find_contact(start, target, to_contact);
+    if (stop == ExtendStop::Reached) {
+      if (p_.local_->check_motion(start, target)) {
+        e.outcome = Extension::Outcome::Reached;
+        e.vertex = p_.add_vertex(target, from, tag);
+      }
+      return e;
+    }
+    const ContactSearch cs = p_.local_->find_contact(start, target, stop == ExtendStop::Contact);
     if (!cs.collided) {
       e.outcome = Extension::Outcome::Reached;
       e.vertex = p_.add_vertex(target, from, tag);
@@ -95,7 +102,7 @@ class TreePlanner::Context : public ExtensionContext {
     }
     return e;
   }
-  Extension extend(const geometry::Pose& target, VertexTag tag, bool to_contact) override {
+  Extension extend(const geometry::Pose& target, VertexTag tag, ExtendStop stop) override {
     const Neighbor n = p_.nearest(target);
     if (!(n.distance > 0)) {
       Extension e;
@@ -104,7 +111,7 @@ class TreePlanner::Context : public ExtensionContext {
     }
     geometry::Pose t = target;
     if (n.distance > p_.range_) t = interpolate(p_.active().vertices[n.id].pose, target, p_.range_ / n.distance);
-    return extend_from(n.id, t, tag, to_contact);
+    return extend_from(n.id, t, tag, stop);
   }
   bool should_stop() override { return p_.termination_ != nullptr && (*p_.termination_)(p_.progress()); }
   const Termination& termination() const override {
@@ -132,8 +139,14 @@ TreePlanner::TreePlanner(std::string name, std::shared_ptr<const PlanningContext
   auto& p = parameters_;
   p.declare_real("goal_bias", "probability", "chance that a sample is the goal", 0.05, 0, 1);
   p.declare_real("range", "DISP (scene units)",
-                 "longest extension step; inf extends all the way to the sample (the paper's standard extension)",
+                 "longest extension step (in the nearest-neighbour metric, see rotation_weight); inf extends all the "
+                 "way to the sample (the paper's standard extension)",
                  std::numeric_limits<double>::infinity(), 0, std::numeric_limits<double>::infinity());
+  p.declare_real("rotation_weight", "fraction",
+                 "metric of nearest neighbours and range: DISP of the robot shrunk by this factor about its body "
+                 "origin (1: DISP, the paper's; smaller: turning weighs less against moving, as in OMPL's SE(3) "
+                 "distance); the discrete check and certification always use DISP",
+                 1, 1e-6, 1);
   p.declare_auto_real("resolution", "DISP (scene units)",
                       "discrete motion check: no robot point moves farther between two checked configurations",
                       "1% of the position bounds' largest extent (OMPL's default)", 0,
@@ -149,7 +162,7 @@ TreePlanner::TreePlanner(std::string name, std::shared_ptr<const PlanningContext
   p.declare_integer("certify_threads", "threads", "threads certifying the segments of a found path", 2, 1, 64);
   p.declare_bool("certify_background",
                  "certify tree edges on an idle core (lowest priority) while searching; same tree and path", true);
-  p.declare_choice("nearest_neighbors", "nearest-neighbour structure (both exact under DISP)", "kdtree",
+  p.declare_choice("nearest_neighbors", "nearest-neighbour structure (both exact under the metric: DISP, see rotation_weight)", "kdtree",
                    nearest_neighbor_names());
   p.declare_integer("shortcut_attempts", "shortcuts",
                     "certified random shortcuts applied to a found path (0: the path as the tree gives it)", 0, 0,
@@ -199,8 +212,18 @@ void TreePlanner::setup() {
   certifier_ = std::make_unique<MeteredBackend>(context_->certifying_backend(), stats_);
   local_ = std::make_unique<LocalPlanner>(space, *checker_, *certifier_, local, stats_);
   if (p.flag("certify_background")) background_ = std::make_unique<BackgroundCertifier>(local_->certifier());
+  // Nearest neighbours and range are measured with the search metric: DISP
+  // itself, or DISP of the shrunk robot (the same translations, turns
+  // weighing less).
+  const double w = p.real("rotation_weight");
+  std::shared_ptr<const geometry::DispMetric> search_metric = space.metric_ptr();
+  if (w < 1) {
+    std::vector<Eigen::Vector3d> shrunk = space.metric().hull_vertices();
+    for (Eigen::Vector3d& v : shrunk) v *= w;
+    search_metric = std::make_shared<const geometry::DispMetric>(geometry::DispMetric::from_points(shrunk));
+  }
   for (Tree& t : trees_) {
-    t.nn = make_nearest_neighbors(p.choice("nearest_neighbors"), space.metric_ptr());
+    t.nn = make_nearest_neighbors(p.choice("nearest_neighbors"), search_metric);
     t.nn_to_vertex.clear();
     t.vertices.clear();
     t.order.clear();

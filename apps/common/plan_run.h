@@ -46,7 +46,7 @@ planning::PathCertification certify_problem_path(const datasets::Problem& proble
 /// What to run. Values are checked by the caller (`rrrt plan` names its
 /// options, the Python module its keywords); PlanRun refuses what is left.
 struct PlanRequest {
-  /// rrt, rrrt, birrt, birrrt (planning::planner_list), ompl:NAME or omplapp:NAME.
+  /// rrt, ranged-rrt, rrrt, birrt, birrrt (planning::planner_list), ompl:NAME or omplapp:NAME.
   std::string planner = "portfolio";
   std::uint64_t seed = 1;
   /// Search backend: cgal or fcl; omplapp:NAME always uses fcl, as OMPL.app.

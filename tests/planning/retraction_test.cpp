@@ -6,6 +6,7 @@
 
 #include "geometry/collision_backend.h"
 #include "geometry/input_error.h"
+#include "same_tree.h"
 #include "support/test_meshes.h"
 
 #include <gtest/gtest.h>
@@ -134,14 +135,7 @@ std::shared_ptr<const PlanningContext> slot_context() {
   return ctx;
 }
 
-void expect_same_tree(const PlannerResult& ra, const PlannerResult& rb) {
-  ASSERT_EQ(ra.tree.size(), rb.tree.size());
-  for (std::size_t i = 0; i < ra.tree.size(); ++i) {
-    EXPECT_EQ(ra.tree[i].pose.translation, rb.tree[i].pose.translation) << i;
-    EXPECT_EQ(ra.tree[i].pose.rotation.coeffs(), rb.tree[i].pose.rotation.coeffs()) << i;
-    EXPECT_EQ(ra.tree[i].parent, rb.tree[i].parent);
-  }
-}
+using rrrt::test::expect_same_tree;
 
 // RRRT solves the slot from a fixed seed with a certified path, and the
 // same seed gives the same tree.
@@ -215,7 +209,7 @@ TEST(Bidirectional, TwoTreesJoinThroughTheSlotWithACertifiedPath) {
 TEST(Portfolio, RaceByWorkIsReproducibleAndTheWinnerRepeatsAlone) {
   const auto ctx = slot_context();
   const PlanningQuery query{at(-3, 2, 1), at(3, -2, -1)};
-  const Termination budget = Termination::iterations(6000) || Termination::time_limit(120);
+  const Termination budget = Termination::iterations(100000) || Termination::time_limit(120);
   PortfolioPlanner a(ctx, query, 3), b(ctx, query, 3);
   ASSERT_EQ(a.solve(budget), PlannerStatus::ExactSolution) << a.result().message;
   ASSERT_EQ(b.solve(budget), PlannerStatus::ExactSolution) << b.result().message;
@@ -226,9 +220,8 @@ TEST(Portfolio, RaceByWorkIsReproducibleAndTheWinnerRepeatsAlone) {
   EXPECT_EQ(a.result().message.rfind(a.winner() + ": path found and certified (race by work: birrrt ", 0), 0u)
       << a.result().message;
 
+  // Each member races with its own defaults (ranged-rrt's range and metric).
   const auto alone = make_planner(a.winner(), ctx, query, 3);
-  // birrt races with the portfolio's extend_stop (last_valid), not its own default.
-  if (alone->parameters().has("extend_stop")) alone->parameters().set("extend_stop", a.parameters().text("extend_stop"));
   ASSERT_EQ(alone->solve(budget), PlannerStatus::ExactSolution);
   expect_same_tree(a.result(), alone->result());
   ASSERT_EQ(alone->result().path.size(), a.result().path.size());
@@ -238,18 +231,38 @@ TEST(Portfolio, RaceByWorkIsReproducibleAndTheWinnerRepeatsAlone) {
   const std::size_t w = a.winner() == "birrrt" ? 0 : 1;
   EXPECT_EQ(work[w], winner_work);
   // The loser stopped once past the winner's work (or solved with more).
-  EXPECT_GE(work[1 - w], winner_work);
+  EXPECT_GE(work[1 - w], winner_work) << a.result().message;
   EXPECT_GT(winner_work, 0u);
 }
 
-// Members and their parameters: a member set is a choice, each member gets
-// the portfolio's values of the parameters it has, bad values fail setup().
+// Members and their parameters: a member set is a choice; each member keeps
+// its own defaults (birrt's extend_stop is last_valid in the race) and gets
+// what the user set on the portfolio where it has the parameter; bad values
+// fail setup().
 TEST(Portfolio, MembersAndParametersReachEachMember) {
   const auto ctx = slot_context();
   const PlanningQuery query{at(-3, 2, 1), at(3, -2, -1)};
-  PortfolioPlanner p(ctx, query, 5);
-  EXPECT_EQ(p.parameters().text("extend_stop"), "last_valid");  // birrt's stop in the race
+  PortfolioPlanner defaults(ctx, query, 5);
+  EXPECT_EQ(defaults.parameters().text("members"), "birrrt+ranged-rrt");
+  EXPECT_EQ(defaults.parameters().text("extend_stop"), "race");
+  defaults.parameters().set("members", "birrrt+birrt+ranged-rrt");
+  defaults.parameters().set("goal_bias", "0.1");
+  defaults.setup();
+  ASSERT_EQ(defaults.member(1).name(), "birrt");
+  EXPECT_EQ(defaults.member(1).parameters().text("extend_stop"), "last_valid");
   EXPECT_EQ(make_planner("birrt", ctx, query, 5)->parameters().text("extend_stop"), "contact");
+  const ParameterSet& ranged = defaults.member(2).parameters();
+  const ParameterSet own = make_planner("ranged-rrt", ctx, query, 5)->parameters();
+  EXPECT_EQ(ranged.text("extend_stop"), "reached");
+  EXPECT_EQ(ranged.text("range"), own.text("range"));
+  EXPECT_EQ(ranged.text("rotation_weight"), "0.02");
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(defaults.member(i).parameters().text("goal_bias"), "0.1") << i;
+  defaults.parameters().set("extend_stop", "contact");  // set: every member that has it
+  defaults.setup();
+  EXPECT_EQ(defaults.member(1).parameters().text("extend_stop"), "contact");
+  EXPECT_EQ(defaults.member(2).parameters().text("extend_stop"), "contact");
+
+  PortfolioPlanner p(ctx, query, 5);
   p.parameters().set("members", "birrrt+rrrt");
   p.parameters().set("goal_bias", "0.2");
   p.parameters().set("candidates", "8");

@@ -2,6 +2,7 @@
 #include "planning/planner_factory.h"
 
 #include "geometry/input_error.h"
+#include "same_tree.h"
 #include "toy_backend.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@ using namespace rrrt::planning;
 using rrrt::geometry::Bounds3;
 using rrrt::geometry::Pose;
 using rrrt::test::Box;
+using rrrt::test::expect_same_tree;
 using rrrt::test::ToyBackend;
 using V = Eigen::Vector3d;
 
@@ -268,6 +270,41 @@ TEST(BidirectionalRrt, ExtendStopLastValidKeepsContactVerticesAResolutionOut) {
   EXPECT_LE(last_valid_largest, 0.05 * 1.01);
   EXPECT_GT(last_valid_mean, 0.05 * 0.2);
   EXPECT_THROW(last_valid->parameters().set("extend_stop", "halfway"), rrrt::InputError);
+}
+
+// ranged-rrt: OMPL's RRT on the bounds. Steps of at most 4% of the bounds
+// (0.32 here) measured with the robot shrunk to 2%, so a step may turn the
+// robot far more than 0.32 of DISP; a motion that fails adds nothing (no
+// contact vertex); same seed, same tree.
+TEST(RangedRrt, StepsAreBoundedInTheShrunkMetricAndAllOrNothing) {
+  auto backend = std::make_shared<ToyBackend>(0.5, wall_with_hole());
+  const auto ctx = context_for(backend);
+  const auto p = make_planner("ranged-rrt", ctx, query(), 3), again = make_planner("ranged-rrt", ctx, query(), 3);
+  EXPECT_DOUBLE_EQ(p->parameters().real("range"), 0.04 * 8);
+  EXPECT_EQ(p->parameters().text("rotation_weight"), "0.02");
+  EXPECT_EQ(p->parameters().text("extend_stop"), "reached");
+  EXPECT_EQ(make_planner("rrt", ctx, query(), 3)->parameters().text("rotation_weight"), "1");
+  for (Planner* q : {p.get(), again.get()})
+    ASSERT_EQ(q->solve(Termination::iterations(200000)), PlannerStatus::ExactSolution) << q->result().message;
+  const PlannerResult& r = p->result();
+  expect_valid(r, *ctx);
+  expect_same_tree(r, again->result());
+  std::vector<V> shrunk = ctx->space->metric().hull_vertices();
+  for (V& v : shrunk) v *= 0.02;
+  const auto search = rrrt::geometry::DispMetric::from_points(shrunk);
+  double longest_disp = 0;
+  for (const TreeVertex& v : r.tree) {
+    EXPECT_NE(v.tag, VertexTag::Contact);
+    if (v.parent < 0) continue;
+    const Pose& from = r.tree[static_cast<std::size_t>(v.parent)].pose;
+    // The cut is at parameter range / d: the translation is within range, the
+    // turn's chord within its arc (a factor pi/2 at most).
+    EXPECT_LE((v.pose.translation - from.translation).norm(), 0.32 * (1 + 1e-9));
+    EXPECT_LE(search.distance(from, v.pose), 0.32 * M_PI / 2);
+    longest_disp = std::max(longest_disp, ctx->space->distance(from, v.pose));
+  }
+  EXPECT_GT(longest_disp, 0.5);  // turns that a DISP-bounded step of 0.32 could not make
+  EXPECT_THROW(p->parameters().set("rotation_weight", "0"), rrrt::InputError);
 }
 
 TEST(BasicRrt, InvalidStartAndGoalAreNamed) {

@@ -157,7 +157,7 @@ class Planning(unittest.TestCase):
     def test_bad_requests(self):
         p = self.problem
         cases = [
-            (dict(planner="nosuch"), "unknown planner 'nosuch' (known: portfolio, rrt, rrrt, birrt, birrrt)"),
+            (dict(planner="nosuch"), "unknown planner 'nosuch' (known: portfolio, rrt, ranged-rrt, rrrt, birrt, birrrt)"),
             (dict(params={"nosuch": 1}), "unknown parameter 'nosuch'"),
             (dict(params={"range": -1}), "parameter range: -1 is out of range"),
             (dict(time_limit=0), "time_limit: 0.0 is not a positive number of seconds"),
