@@ -64,7 +64,7 @@ PlanRun::PlanRun(const datasets::Problem& problem, const geometry::Scene& scene,
   const bool baseline = ompl_bridge::is_omplapp_planner_name(request.planner);
   // The baseline checks states as OMPL.app does, with FCL, whatever the
   // request says; it certifies exactly afterwards.
-  backend_name_ = baseline && !getenv("HACK_CGAL") ? "fcl" : request.backend;
+  backend_name_ = baseline ? "fcl" : request.backend;
   time_limit_ = request.time_limit.value_or(problem.time_limit.value_or(kDefaultTimeLimit));
   if (!(time_limit_ > 0)) throw InputError("time limit " + num(time_limit_) + " is not a positive number of seconds");
 
