@@ -23,9 +23,9 @@ namespace rrrt::planning {
 /// where retraction costs more than it helps. The default races those two;
 /// two cores run both for about the wall time of the faster: the winner
 /// waits until the others have done as much work, which costs up to the
-/// ratio of their time per unit of work (birrrt's is 1.2-1.6x ranged-rrt's
-/// on the open scenes; README, "The default planner against OMPL.app's
-/// best").
+/// ratio of their time per unit of work (birrrt's is up to 1.5x
+/// ranged-rrt's on the open scenes; README, "The default planner against
+/// OMPL.app's best").
 ///
 /// The race is reproducible: each member runs its own planner with the
 /// portfolio's seed and its own defaults (so `--planner NAME --seed S`
