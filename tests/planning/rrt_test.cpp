@@ -281,6 +281,7 @@ TEST(RangedRrt, StepsAreBoundedInTheShrunkMetricAndAllOrNothing) {
   const auto ctx = context_for(backend);
   const auto p = make_planner("ranged-rrt", ctx, query(), 3), again = make_planner("ranged-rrt", ctx, query(), 3);
   EXPECT_DOUBLE_EQ(p->parameters().real("range"), 0.04 * 8);
+  EXPECT_DOUBLE_EQ(p->parameters().real("resolution"), 0.02 * 8);
   EXPECT_EQ(p->parameters().text("rotation_weight"), "0.02");
   EXPECT_EQ(p->parameters().text("extend_stop"), "reached");
   EXPECT_EQ(make_planner("rrt", ctx, query(), 3)->parameters().text("rotation_weight"), "1");
