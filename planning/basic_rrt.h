@@ -20,9 +20,10 @@ class BasicRrt : public TreePlanner {
 /// SE(3) distance, where a half turn weighs 1.6 against translations of the
 /// scene's size), all or nothing (`extend_stop` reached), with the discrete
 /// check's `resolution` at 2% of that extent (DISP; OMPL's 1% of its SE(3)
-/// extent checks turns more coarsely still; certification is exact anyway). Where the passage
-/// needs the right turn at the right place (alpha-1.5) this explores the
-/// turns at each place that a DISP-bounded step would not reach. Name
+/// extent checks turns more coarsely still; certification is exact
+/// anyway). Where the passage needs the right turn at the right place
+/// (alpha-1.5) this explores the turns at each place that a DISP-bounded
+/// step would not reach. Name
 /// "ranged-rrt"; the default planner races it (README, "The default planner
 /// against OMPL.app's best").
 class RangedRrt : public TreePlanner {

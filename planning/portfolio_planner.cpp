@@ -57,13 +57,12 @@ PortfolioPlanner::PortfolioPlanner(std::shared_ptr<const PlanningContext> contex
   // member's race value, birrt's last_valid (it wins open scenes with it;
   // README, "The default planner") and the others' own defaults.
   std::vector<std::string> stops = StandardExtension::extend_stop_names();
+  std::string listed;
+  for (const std::string& s : stops) listed += (listed.empty() ? "" : ", ") + s;
   stops.insert(stops.begin(), "race");
   parameters_.declare_choice("extend_stop",
                              "where a standard extension that collides stops: race (birrt last_valid, the other "
-                             "members their own default) or, for every member, one of " +
-                                 StandardExtension::extend_stop_names()[0] + ", " +
-                                 StandardExtension::extend_stop_names()[1] + ", " +
-                                 StandardExtension::extend_stop_names()[2],
+                             "members their own default) or, for every member, one of " + listed,
                              "race", stops);
   declared_ = parameters_;
   result_.planner = name();

@@ -29,7 +29,7 @@ void StandardExtension::declare_parameters(ParameterSet& parameters) {
 void StandardExtension::setup(ParameterSet& parameters, const PlanningContext& context) {
   (void)context;
   const std::string& stop = parameters.choice("extend_stop");
-  for (int i = 0; i < 3; ++i)
+  for (std::size_t i = 0; i < std::size(kStopNames); ++i)
     if (stop == kStopNames[i]) stop_ = static_cast<ExtendStop>(i);
 }
 

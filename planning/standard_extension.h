@@ -15,8 +15,8 @@ namespace rrrt::planning {
 /// KPIECE1 stops (a vertex that close to an obstacle has room to grow and
 /// certifies in fewer windows: the default planner's birrt); `reached`: a
 /// motion that fails adds nothing, and the check looks at the target first
-/// and then bisects, as OMPL's RRT and RRTConnect do (with a bounded range,
-/// the default planner's rrt).
+/// and then bisects, as OMPL's RRT and RRTConnect do (with a bounded range:
+/// ranged-rrt, the default planner's other member).
 class StandardExtension : public ExtensionStrategy {
  public:
   /// `default_stop`: the default of `extend_stop`.
