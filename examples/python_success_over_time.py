@@ -26,7 +26,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("problem", nargs="?", default=DEFAULT, help="problem file (default: the shared Twistycool.cfg)")
     parser.add_argument("--planners", default="birrrt",
-                        help="comma-separated: portfolio, rrt, ranged-rrt, rrrt, birrt, birrrt, ompl:NAME, omplapp:NAME (default birrrt)")
+                        help="comma-separated: portfolio, rrt, ranged-rrt, rrrt, birrt, birrrt, ompl:NAME, "
+                             "omplapp:NAME (default birrrt)")
     parser.add_argument("--seeds", type=int, default=4, help="seeds 1..N (default 4)")
     parser.add_argument("--time-limit", type=float, default=None, help="seconds per run (default: the cfg's, else 60)")
     parser.add_argument("--out", default="success-over-time.png", help="the PNG to write")
