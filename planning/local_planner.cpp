@@ -141,6 +141,7 @@ void LocalPlanner::record(const Certification& c) {
   stats_->collision_time += c.collision_time;
   stats_->collision_tests += c.collision_tests;
   stats_->proximity_tests += c.clearance_tests;
+  stats_->certification_work += query_work(c.collision_tests, c.clearance_tests, c.collision_queries + c.steps);
 }
 
 Certification LocalPlanner::certify(const geometry::Pose& a, const geometry::Pose& b, const Termination* stop,

@@ -1,10 +1,16 @@
 #include "planning/planner_result.h"
 
 
+#include <algorithm>
+
 namespace rrrt::planning {
 
-std::uint64_t search_work(const PlannerStatistics& s) {
+std::uint64_t query_work(std::uint64_t collision_tests, std::uint64_t proximity_tests, std::uint64_t queries) {
   constexpr std::uint64_t kPerQuery = 10;  // posing the robot, the call itself
+  return collision_tests + 4 * proximity_tests + kPerQuery * queries;
+}
+
+std::uint64_t search_work(const PlannerStatistics& s) {
   // A nearest-neighbour query's parts in the same units, fitted to their
   // times on the shared problems and notch (about 1 us a query, 15 ns a
   // bound, 250 ns an exact DISP, where a collision-walk test takes 40 ns).
@@ -12,9 +18,11 @@ std::uint64_t search_work(const PlannerStatistics& s) {
   // of large trees 2x to 3x (birrt's on notch: 20-60 us each at 20k-50k
   // vertices).
   constexpr std::uint64_t kPerNearest = 25, kPerExactDisp = 6;
-  return s.collision_tests + 4 * s.proximity_tests +
-         kPerQuery * (s.collision_count + s.clearance_count + s.distance_count + s.contact_count) +
-         kPerNearest * s.nearest_count + s.nearest_bounds * 2 / 5 + kPerExactDisp * s.nearest_distances;
+  const std::uint64_t all =
+      query_work(s.collision_tests, s.proximity_tests,
+                 s.collision_count + s.clearance_count + s.distance_count + s.contact_count) +
+      kPerNearest * s.nearest_count + s.nearest_bounds * 2 / 5 + kPerExactDisp * s.nearest_distances;
+  return all - std::min(all, s.certification_work);
 }
 
 std::string to_string(VertexTag tag) {

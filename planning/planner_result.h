@@ -85,6 +85,9 @@ struct PlannerStatistics {
   /// edges during the search, answers used or not (CPU on another core).
   std::uint64_t background_certified_segments = 0;
   double background_certification_time = 0;
+  /// The part of the counts above that certification made, in search_work's
+  /// units (query_work of its tests and queries): search_work leaves it out.
+  std::uint64_t certification_work = 0;
 
   double shortcut_time = 0;        ///< certified path shortcutting after the solution
   std::uint64_t shortcut_attempts = 0;
@@ -95,14 +98,22 @@ struct PlannerStatistics {
   std::size_t memory_bytes = 0;    ///< estimate of the planner's data at the end
 };
 
-/// A run's effort in units of about one collision-walk test: its queries'
-/// tree-walk tests (a proximity test, which computes distances, counts 4),
-/// a fixed charge per query, and its nearest-neighbour queries' own counted
-/// effort (a charge per query, 0.4 per cheap bound, 6 per exact DISP). About
-/// proportional to the run's time, but it depends only on what the search
-/// did, never on the clock, so a race decided by work (PortfolioPlanner)
-/// has the same winner on any machine. Backends that count no tests (FCL)
-/// leave the per-query charges.
+/// Queries' effort in units of about one collision-walk test: their
+/// tree-walk tests (a proximity test, which computes distances, counts 4)
+/// and a fixed charge per query.
+std::uint64_t query_work(std::uint64_t collision_tests, std::uint64_t proximity_tests, std::uint64_t queries);
+
+/// A run's search effort in units of about one collision-walk test:
+/// query_work of its queries and its nearest-neighbour queries' own counted
+/// effort (a charge per query, 0.4 per cheap bound, 6 per exact DISP), less
+/// what certifying found paths took (certification_work). About
+/// proportional to the search's time, but it depends only on what the
+/// search did, never on the clock, so a race decided by work
+/// (PortfolioPlanner) has the same winner on any machine. Certification is
+/// left out so that a race's other members stop at the work the winner
+/// needed to find its path, not to find and certify it (and wait while it
+/// certifies). Backends that count no tests (FCL) leave the per-query
+/// charges.
 std::uint64_t search_work(const PlannerStatistics& stats);
 
 /// The result of a run.

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <limits>
 #include <mutex>
 #include <sstream>
@@ -121,9 +122,36 @@ PlannerStatus PortfolioPlanner::solve(const Termination& termination) {
     // The caller's condition may hold state that is not thread safe (a
     // progress line): members evaluate it one at a time.
     std::mutex outer;
+    // While a member certifies a path it found with work W, the others wait
+    // once past W instead of taking the cores its certification needs: if
+    // the path certifies, W is the least work and they stop; if not, they go
+    // on. Waiting changes no member's search, only when it runs.
+    std::vector<std::atomic<std::uint64_t>> certifying_at(members_.size());
+    for (auto& w : certifying_at) w = kUnsolved;
+    std::mutex verdict_mutex;
+    std::condition_variable verdict;
+    auto tell = [&](std::size_t i, std::uint64_t work) {
+      if (certifying_at[i].exchange(work) == work) return;
+      const std::lock_guard<std::mutex> lock(verdict_mutex);
+      verdict.notify_all();
+    };
+    auto another_certifies_below = [&](std::size_t i, std::uint64_t work) {
+      for (std::size_t k = 0; k < members_.size(); ++k)
+        if (k != i && certifying_at[k].load() < work) return true;
+      return false;
+    };
     auto run = [&](std::size_t i) {
       const Termination stop = Termination::watch(
-          [&](const Progress& p) {
+          [&, i](const Progress& p) {
+            tell(i, p.certifying ? p.work : kUnsolved);
+            while (!p.certifying && p.work <= least_work.load() && another_certifies_below(i, p.work)) {
+              {
+                const std::lock_guard<std::mutex> lock(outer);
+                if (termination(p)) return true;  // the time limit holds while waiting
+              }
+              std::unique_lock<std::mutex> lock(verdict_mutex);
+              verdict.wait_for(lock, std::chrono::milliseconds(2));
+            }
             if (p.work > least_work.load()) return true;
             const std::lock_guard<std::mutex> lock(outer);
             return termination(p);
@@ -133,6 +161,7 @@ PlannerStatus PortfolioPlanner::solve(const Termination& termination) {
         solved_work_[i] = search_work(members_[i]->result().stats);
         lower_to(least_work, solved_work_[i]);
       }
+      tell(i, kUnsolved);
     };
     std::vector<std::thread> threads;
     for (std::size_t i = 1; i < members_.size(); ++i) threads.emplace_back(run, i);

@@ -19,6 +19,9 @@ struct Progress {
   /// backend queries weighted by their typical cost (search_work()). Same
   /// seed, same work at the same point of the search.
   std::uint64_t work = 0;
+  /// The planner is certifying a path it found (`work` is the search's at
+  /// the find); it says so once when it starts, then at every check.
+  bool certifying = false;
 };
 
 /// Which kind of condition made a Termination fire.

@@ -411,7 +411,11 @@ TreePlanner::JoinOutcome TreePlanner::try_join(const Join& join) {
     }
   }
   const auto t0 = Clock::now();
-  const Progress progress_now = progress();
+  Progress progress_now = progress();
+  progress_now.certifying = true;
+  // Said once before the first check (a short certification has none); a
+  // stop it asks for is seen at the next check.
+  if (termination_ != nullptr) (void)(*termination_)(progress_now);
   // The edges not certified yet: the background certifier's finished
   // answers are taken (up to the first that fails), the rest certified
   // here in path order on both cores.

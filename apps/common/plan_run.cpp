@@ -148,6 +148,7 @@ std::string PlanRun::stats_json() const {
   j["collision_tests"] = s.collision_tests;
   j["proximity_tests"] = s.proximity_tests;
   j["work"] = planning::search_work(s);
+  j["certification_work"] = s.certification_work;
   j["nearest_time"] = s.nearest_time;
   j["certification_time"] = s.certification_time;
   j["certified_segments"] = s.certified_segments;

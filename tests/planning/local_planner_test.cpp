@@ -208,4 +208,23 @@ TEST(LocalPlanner, BadSettingsThrow) {
   EXPECT_THROW(LocalPlanner(f.space, f.meter, f.meter, s, f.stats), rrrt::InputError);
 }
 
+// Certifying a found path is the price of the answer, not of finding it:
+// search_work (what a race by work compares) leaves it out.
+TEST(LocalPlanner, CertificationIsNotSearchWork) {
+  Fixture f;
+  LocalPlanner lp(f.space, f.meter, f.meter, f.settings(), f.stats);
+  const Pose a(V(-5, -2, 0), Eigen::Quaterniond::Identity());
+  const Pose b(V(5, -2, 0.5), Eigen::Quaterniond(Eigen::AngleAxisd(2.0, V(0, 1, 1).normalized())));
+  EXPECT_TRUE(lp.check_motion(a, b));  // the search's discrete checks
+  const std::uint64_t searched = search_work(f.stats);
+  EXPECT_GT(searched, 0u);
+  const std::uint64_t queries_before = f.stats.collision_count + f.stats.clearance_count;
+  const Certification c = lp.certify(a, b);
+  ASSERT_EQ(c.outcome, CertificationOutcome::Certified) << c.reason;
+  EXPECT_EQ(f.stats.collision_count + f.stats.clearance_count, queries_before + c.collision_queries + c.steps);
+  EXPECT_EQ(f.stats.certification_work, query_work(c.collision_tests, c.clearance_tests, c.collision_queries + c.steps));
+  EXPECT_GT(f.stats.certification_work, 0u);
+  EXPECT_EQ(search_work(f.stats), searched);
+}
+
 }  // namespace
