@@ -32,10 +32,12 @@ namespace rrrt::planning {
 /// repeats a member's search exactly; for birrt, a member of other sets,
 /// add `--param extend_stop=last_valid`, its race value) and goes on until
 /// it has solved or its work exceeds the least work at which some member
-/// has solved. The winner is the member that solved with the least work
-/// (the first listed on a tie), whichever thread got there first on the
-/// clock. Only a time limit that fires mid-race makes the result depend on
-/// the machine, as for any planner.
+/// has solved (search_work: certification left out; while a member
+/// certifies a path it found, the others wait once past its work, so that
+/// the certification has the cores). The winner is the member that solved
+/// with the least work (the first listed on a tie), whichever thread got
+/// there first on the clock. Only a time limit that fires mid-race makes
+/// the result depend on the machine, as for any planner.
 ///
 /// Parameters: `members` (which planners race), and every parameter of the
 /// members (those of birrrt, and the standard extension's `extend_stop`):
