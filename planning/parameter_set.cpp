@@ -130,6 +130,8 @@ std::size_t ParameterSet::index(const std::string& name) const {
   throw InputError("unknown parameter '" + name + "' (known: " + known + ")");
 }
 
+bool ParameterSet::is_default(const std::string& name) const { return text(name) == specs_[index(name)].default_text; }
+
 void ParameterSet::set_default(const std::string& name, const std::string& text) {
   set(name, text);
   specs_[index(name)].default_text = this->text(name);

@@ -61,6 +61,9 @@ class ParameterSet {
   /// True when the parameter is "auto" (whether or not resolve_auto gave it
   /// a value since): the planner must (re)compute it in setup().
   bool is_auto(const std::string& name) const;
+  /// True when the value is the parameter's default (as text: what the user
+  /// has not changed, or set to the default again).
+  bool is_default(const std::string& name) const;
   /// Records the value an auto real resolved to (the snapshot writes that
   /// value with the note "auto: RULE").
   void resolve_auto(const std::string& name, double value);

@@ -1,6 +1,5 @@
 #include "planning/planner_result.h"
 
-
 #include <algorithm>
 
 namespace rrrt::planning {

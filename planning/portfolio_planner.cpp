@@ -65,7 +65,6 @@ PortfolioPlanner::PortfolioPlanner(std::shared_ptr<const PlanningContext> contex
                              "where a standard extension that collides stops: race (birrt last_valid, the other "
                              "members their own default) or, for every member, one of " + listed,
                              "race", stops);
-  declared_ = parameters_;
   result_.planner = name();
   result_.seed = seed_;
   result_.settings = parameters_.snapshot();
@@ -84,7 +83,7 @@ void PortfolioPlanner::setup() {
       const std::string value = parameters_.text(spec.name);
       if (spec.name == "extend_stop" && value == "race") {
         if (member == "birrt") planner->parameters().set(spec.name, "last_valid");
-      } else if (value != declared_.text(spec.name)) {
+      } else if (!parameters_.is_default(spec.name)) {
         planner->parameters().set(spec.name, value);
       }
     }

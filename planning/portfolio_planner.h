@@ -76,7 +76,6 @@ class PortfolioPlanner : public Planner {
   std::shared_ptr<const PlanningContext> context_;
   PlanningQuery query_;
   std::uint64_t seed_;
-  ParameterSet declared_;  // parameters_ as declared: what the user changed goes to the members
   std::vector<std::unique_ptr<Planner>> members_;
   std::vector<std::uint64_t> solved_work_;  // per member; UINT64_MAX while unsolved
   std::size_t winner_ = 0;
