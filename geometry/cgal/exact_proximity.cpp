@@ -202,12 +202,12 @@ struct ClearanceTraits : ProximityWalk {
     motion_node = r;
     motion.translation = request.translation;
     motion.phi = request.angular;
-    motion.radius = box.radius;
+    motion.half = box.half;
     motion.dirs.col(0) = request.sweep;
-    if (motion.phi > 0) {  // a translation needs neither
+    if (motion.phi > 0) {  // a translation needs none of these
       motion.arm = arm_node(r);
       motion.dirs.col(1) = request.sweep + request.angular * axis_world.cross(box.center - robot.map().t);
-      motion.dirs.col(2) = axis_world;
+      for (int i = 0; i < 3; ++i) motion.dirs.col(2 + i) = axis_world.cross(box.axes.col(i));
     }
     return motion;
   }

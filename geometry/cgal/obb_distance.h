@@ -160,8 +160,9 @@ struct BoxMotion {
   double translation = 0;
   double phi = 0;
   double arm = 0;
-  double radius = 0;
-  Eigen::Matrix3d dirs = Eigen::Matrix3d::Zero();  ///< columns: sweep, coupled, w
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  /// columns: sweep, coupled, w x A_0, w x A_1, w x A_2
+  Eigen::Matrix<double, 3, 5> dirs = Eigen::Matrix<double, 3, 5>::Zero();
 };
 
 /// Reach caps: a box pair's reach is computed up to kBoxReachCap (beyond,
@@ -203,11 +204,12 @@ inline double obb_motion_reach(const Obb& a, const Obb& b, double margin, const 
   const double quadratic = 0.5 * phi2 * motion.arm * (1 + 1e-12);
   const double cubic = phi2 * motion.phi * motion.arm / 6 * (1 + 1e-12);
   // Rounding of the projections and of the inflated sweep and phi.
-  const double slack = 1e-8 * (motion.dirs.col(0).norm() + motion.phi * (motion.arm + motion.radius));
-  visit_separating_axes<3>(a, b, margin, motion.dirs, [&](double gap, const Eigen::Vector3d& along) {
+  const double slack = 1e-8 * (motion.dirs.col(0).norm() + motion.phi * (motion.arm + motion.half.sum()));
+  using Along = Eigen::Matrix<double, 5, 1>;
+  visit_separating_axes<5>(a, b, margin, motion.dirs, [&](double gap, const Along& along) {
     best = std::max(best, gap / (isotropic_need + std::abs(along[0])));
     if (best > enough) return true;
-    const double turn = motion.radius * std::sqrt(std::max(0.0, 1 - along[2] * along[2]));
+    const double turn = motion.half.dot(along.tail<3>().cwiseAbs());
     const double linear = (motion.translation + std::abs(along[1]) + motion.phi * turn + slack) * (1 + 1e-12);
     best = std::max(best, scaled_motion_reach(gap, linear, quadratic, cubic, kCoupledCap));
     return best > enough;

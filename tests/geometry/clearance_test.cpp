@@ -252,6 +252,30 @@ TEST(Clearance, ATurnThatMovesPointsTangentiallyCostsOnlyItsHigherOrders) {
   EXPECT_TRUE(window_collides(*backend, Pose(), 1.0, 0.08, V::UnitY(), V::Zero(), 100));
 }
 
+TEST(Clearance, ABoxTurningAboutAnAxisAcrossItsLengthIsBoundByItsOwnExtents) {
+  // The rod along x, 10 long and 0.1 thick, its tip 0.02 short of a block
+  // beyond it (+x). A turn about z moves the tip sideways (+-y), toward the
+  // block only by the rod's half-thickness times the angle and by the
+  // turn's second order: at the root box pair the per-axis bound sees that
+  // (the rod's box is long along x, thin along y), where a bound by the
+  // box's radius (5 x the angle, 0.25 here) would have to descend to the
+  // triangles. Clear, decided by that one pair, and no sample collides.
+  Scene scene;
+  scene.robot = rrrt::test::box_mesh(V(-5, -0.05, -0.05), V(5, 0.05, 0.05));
+  scene.obstacles.push_back(rrrt::test::box_mesh(V(5.02, -1, -1), V(6, 1, 1)));
+  const auto backend = make_collision_backend("cgal", scene);
+  const double turn = 0.05;
+  const ClearanceResult r = window_clearance(*backend, Pose(), turn, V::UnitZ(), V::Zero());
+  ASSERT_TRUE(r.clear);
+  EXPECT_GE(r.reach, 1.0);
+  EXPECT_EQ(r.tests, 1u) << "the root pair is proven apart";
+  EXPECT_FALSE(window_collides(*backend, Pose(), std::min(r.reach, 4.0), turn, V::UnitZ(), V::Zero(), 200));
+  // Moving the rod 0.03 toward the block over the same window is too much.
+  const ClearanceResult toward = window_clearance(*backend, Pose(), turn, V::UnitZ(), V(0.03, 0, 0));
+  EXPECT_FALSE(toward.clear);
+  EXPECT_TRUE(window_collides(*backend, Pose(), 1.0, turn, V::UnitZ(), V(0.03, 0, 0), 200));
+}
+
 TEST(Clearance, TranslationAndRotationOfOneWindowAreBoundTogether) {
   // A small block on an arm of 5 (body origin at 0), an obstacle 0.1 beside
   // it (+y). A turn of 0.05 rad about z moves it by 0.25 toward the
