@@ -388,10 +388,9 @@ void exact_clearance(const ExactScene& scene, const ProximityScene& prox, PosedR
     return;
   }
   ClearanceTraits traits{{scene, prox, robot, boxes, margin}, request};
-  // The walk starts from the cut where the last clear query of this motion
-  // stopped, and records its own; a walk that fails part way leaves the old
-  // cut (its record is not a complete cut). With a window, the old cut's
-  // pairs proven apart over all of it are carried over untested.
+  // The walk starts from the cut where the last query of this motion
+  // stopped, and records its own. With a window, the old cut's pairs proven
+  // apart over all of it are carried over untested.
   ClearanceFront* front = request.front;
   const bool reuse = front != nullptr && front->owner == &prox;
   const bool windowed = request.window_half > 0;
@@ -423,8 +422,22 @@ void exact_clearance(const ExactScene& scene, const ProximityScene& prox, PosedR
     traits.cut = &cut;
   }
   // Every pair was carried: nothing to walk (an empty start means the roots).
-  if (!reuse || !start.empty()) two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits, reuse ? &start : nullptr);
-  if (front != nullptr && !traits.failed) {
+  std::vector<std::pair<std::int32_t, std::int32_t>> unvisited;
+  if (!reuse || !start.empty())
+    two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits, reuse ? &start : nullptr,
+                  front != nullptr ? &unvisited : nullptr);
+  if (front != nullptr) {
+    if (traits.failed) {
+      // A walk that fails part way still leaves a cut: the pairs it proved
+      // apart (each claim holds alone), the failing leaf pair and the pairs
+      // it had not reached, these two proving nothing. The next, narrower
+      // window starts there instead of higher up (measured: the first
+      // windows of a motion fall short, and started from the roots again).
+      const double c = request.window_centre;
+      ClearanceFront::Entry& failing = cut[traits.leaf_entry];
+      failing.from = failing.until = c;
+      for (const auto& pair : unvisited) cut.push_back({pair.first, pair.second, c, c});
+    }
     front->pairs.swap(cut);
     front->owner = &prox;
   }

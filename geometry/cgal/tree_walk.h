@@ -96,10 +96,13 @@ inline std::uint64_t walk_tests() { return detail::walk_tests; }
 /// FCL and RAPID do; leaf pairs go to traits.leaf for every primitive pair.
 /// `start` (optional): a cut of the two trees to begin from instead of the
 /// roots (every primitive pair under exactly one of its pairs), such as the
-/// pairs where an earlier walk stopped.
+/// pairs where an earlier walk stopped. `unvisited` (optional): where a leaf
+/// stops the walk, the pairs it had not visited yet are appended (with the
+/// pairs visited so far they make a cut).
 template <class Traits>
 void two_tree_walk(const ObbTree& robot, const ObbTree& obstacles, Traits& traits,
-                   const std::vector<std::pair<std::int32_t, std::int32_t>>* start = nullptr) {
+                   const std::vector<std::pair<std::int32_t, std::int32_t>>* start = nullptr,
+                   std::vector<std::pair<std::int32_t, std::int32_t>>* unvisited = nullptr) {
   if (robot.empty() || obstacles.empty()) return;
   constexpr bool kOrdered = detail::IsOrdered<Traits>::value;
   struct Pair {
@@ -132,7 +135,14 @@ void two_tree_walk(const ObbTree& robot, const ObbTree& obstacles, Traits& trait
       tally.count += static_cast<std::uint64_t>(rn.count) * static_cast<std::uint64_t>(on.count);
       for (std::int32_t i = rn.first; i < rn.first + rn.count; ++i)
         for (std::int32_t j = on.first; j < on.first + on.count; ++j)
-          if (traits.leaf(robot.primitive(i), obstacles.primitive(j))) return;
+          if (traits.leaf(robot.primitive(i), obstacles.primitive(j))) {
+            if (unvisited != nullptr)
+              while (!stack.empty()) {
+                const Pair rest = stack.pop();
+                unvisited->emplace_back(rest.r, rest.o);
+              }
+            return;
+          }
       continue;
     }
     const bool split_robot = on.leaf() || (!rn.leaf() && rn.box.radius >= on.box.radius);

@@ -214,6 +214,61 @@ TEST(Clearance, WindowsOfOneMotionCarryTheirFrontSoundly) {
   EXPECT_GT(carried_windows, 20);
 }
 
+TEST(Clearance, AWindowThatFallsShortLeavesItsCutForTheNext) {
+  // A small cube in the hole of a finely meshed torus, about 0.1 from its
+  // inner wall, the motion taking it 0.35 toward the wall: its first half as
+  // one window falls short (its centre is about 0.01 from the wall, its
+  // half-motion 0.09), its first quarter is just clear (0.055 against
+  // 0.044). The short walk leaves a cut: the pairs it proved apart over its
+  // window (the tube's far side), which the quarter carries untested, and
+  // the rest, which it tests again. The same answer as from the roots, and
+  // its proven span is free. (Whether starting there saves tests depends on
+  // the geometry: on the benchmark paths it saves 12-25% of them.)
+  Scene scene;
+  scene.robot = rrrt::test::box_mesh(V(-0.1, -0.1, -0.1), V(0.1, 0.1, 0.1));
+  scene.obstacles.push_back(rrrt::test::torus_mesh(3, 1, 96, 48));
+  const auto backend = make_collision_backend("cgal", scene);
+  Pose start;
+  start.translation = V(1.8, 0, 0);
+  const V travel(0.35, 0, 0);
+  auto at = [&](double s) {
+    Pose q = start;
+    q.translation += s * travel;
+    return q;
+  };
+  auto window = [&](ClearanceFront& front, double lo, double hi) {
+    const double h = 0.5 * (hi - lo), m = lo + h;
+    ClearanceRequest request;
+    request.front = &front;
+    request.translation = 1e-12;
+    request.sweep = h * travel;
+    request.window_centre = m;
+    request.window_half = h;
+    ClearanceResult r;
+    backend->clearance(at(m), request, r);
+    return r;
+  };
+  ClearanceFront shared;
+  const ClearanceResult half = window(shared, 0, 0.5);
+  EXPECT_FALSE(half.clear);
+  EXPECT_FALSE(half.in_collision);
+  const std::size_t cut = shared.pairs.size();
+  std::size_t proven = 0;
+  for (const ClearanceFront::Entry& e : shared.pairs) proven += e.from <= 0 && e.until >= 0.5;
+  EXPECT_GT(proven, 0u) << "the short walk's cut is kept, with what it proved";
+  EXPECT_LT(proven, cut);
+  const ClearanceResult after_short = window(shared, 0, 0.25);
+  ClearanceFront fresh;
+  const ClearanceResult from_roots = window(fresh, 0, 0.25);
+  ASSERT_TRUE(after_short.clear);
+  ASSERT_TRUE(from_roots.clear);
+  for (int i = 0; i <= 50; ++i) {
+    CollisionResult c;
+    backend->collide(at(after_short.until * i / 50), CollisionRequest{}, c);
+    EXPECT_FALSE(c.in_collision) << i;
+  }
+}
+
 TEST(Clearance, RequirementGrowsWithTheDistanceFromTheAxis) {
   // A rod along x, 10 long; a block 0.3 beside its tip (+y), which a turn
   // about z sweeps toward it by 5 per radian.
