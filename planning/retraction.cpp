@@ -3,6 +3,10 @@
 #include "geometry/contact_constraint.h"
 #include "geometry/input_error.h"
 
+#include <algorithm>
+#include <utility>
+#include <vector>
+
 namespace rrrt::planning {
 
 CandidateStrategy parse_candidate_strategy(const std::string& word) {
@@ -42,14 +46,23 @@ bool Retraction::descend(const geometry::Pose& q_c, const geometry::Pose& q_r, L
   bool found = false;
   for (int attempt = 0; attempt <= settings_.shrink_attempts && !found; ++attempt, search.trust_region *= 0.5) {
     const auto twists = contact_space_candidates(query, search, settings_.strategy, [&rng] { return rng.normal(); });
+    // The valid candidate nearest q_r (the first of them on a tie): tried
+    // nearest first, so the first valid one is it and the others need no
+    // collision query.
+    std::vector<std::pair<double, geometry::Pose>> ranked;
+    ranked.reserve(twists.size());
     for (const auto& xi : twists) {
       const geometry::Pose candidate = apply_twist(q_c, xi);
       const double d = metric.distance(candidate, q_r);
-      // Cheap test first: only a closer candidate is worth a collision query.
-      if (!(d < best) || !local.is_valid(candidate)) continue;
+      if (d < best) ranked.emplace_back(d, candidate);
+    }
+    std::stable_sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& [d, candidate] : ranked) {
+      if (!local.is_valid(candidate)) continue;
       best = d;
       q_d = {candidate, false, d};
       found = true;
+      break;
     }
   }
   return found;
