@@ -44,13 +44,13 @@ bool Retraction::descend(const geometry::Pose& q_c, const geometry::Pose& q_r, L
   search.margin = settings_.margin;
   search.trust_region = std::min(settings_.trust_region, metric.distance(q_c, q_r));
   bool found = false;
+  std::vector<std::pair<double, geometry::Pose>> ranked;  // candidates closer than `best`, with their DISP
   for (int attempt = 0; attempt <= settings_.shrink_attempts && !found; ++attempt, search.trust_region *= 0.5) {
     const auto twists = contact_space_candidates(query, search, settings_.strategy, [&rng] { return rng.normal(); });
     // The valid candidate nearest q_r (the first of them on a tie): tried
     // nearest first, so the first valid one is it and the others need no
     // collision query.
-    std::vector<std::pair<double, geometry::Pose>> ranked;
-    ranked.reserve(twists.size());
+    ranked.clear();
     for (const auto& xi : twists) {
       const geometry::Pose candidate = apply_twist(q_c, xi);
       const double d = metric.distance(candidate, q_r);

@@ -202,7 +202,6 @@ struct ClearanceTraits : ProximityWalk {
     motion_node = r;
     motion.translation = request.translation;
     motion.phi = request.angular;
-    motion.half = box.half;
     motion.dirs.col(0) = request.sweep;
     if (motion.phi > 0) {  // a translation needs none of these
       motion.arm = arm_node(r);

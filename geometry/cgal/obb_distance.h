@@ -154,14 +154,14 @@ inline double scaled_motion_reach(double gap, double linear, double quadratic, d
 /// function of u in [-1, 1]: every point r of the box (offset from the
 /// robot's origin, world frame) moves by u sweep plus a rotation by u phi
 /// about the unit world axis w through the origin, plus an offset of length
-/// <= translation. arm bounds |w x r| over the box, radius is the box's
-/// circumscribed radius, coupled = sweep + phi w x (box centre - origin).
+/// <= translation. arm bounds |w x r| over the box, coupled = sweep + phi w
+/// x (box centre - origin), A_i are the box's axes.
 struct BoxMotion {
   double translation = 0;
   double phi = 0;
   double arm = 0;
-  Eigen::Vector3d half = Eigen::Vector3d::Zero();
-  /// columns: sweep, coupled, w x A_0, w x A_1, w x A_2
+  /// columns: sweep, coupled, w x A_0, w x A_1, w x A_2 (kept per robot
+  /// node: every obstacle node it meets uses them)
   Eigen::Matrix<double, 3, 5> dirs = Eigen::Matrix<double, 3, 5>::Zero();
 };
 
@@ -178,8 +178,11 @@ constexpr double kCoupledCap = 4;
 /// sin(u phi)) n . (w x r) + (1 - cos(u phi)) n . (w x (w x r)): translation
 /// and rotation are driven by the same u, so a rotation that undoes the
 /// translation's approach (or turns tangentially) costs only the higher
-/// orders. n . (w x r) lies within phi radius |n x w| of its value at the
-/// centre, so L = translation + |n . coupled| + phi radius |n x w|,
+/// orders. n . (w x r) is linear in r: over box b it lies within
+/// sum_i half_i |n . (w x A_i)| of its value at the centre (exact for the
+/// box; radius |n x w| would bound it for any shape of that radius, and is
+/// far larger for a long or flat box whose long side lies along n), so
+/// L = translation + |n . coupled| + phi sum_i half_i |n . (w x A_i)|,
 /// quadratic phi^2 / 2 arm, cubic phi^3 / 6 arm (scaled_motion_reach).
 /// Above 1: the boxes stay apart during the window. Returns as soon as it
 /// exceeds `enough`. 0 when they may touch already.
@@ -204,12 +207,12 @@ inline double obb_motion_reach(const Obb& a, const Obb& b, double margin, const 
   const double quadratic = 0.5 * phi2 * motion.arm * (1 + 1e-12);
   const double cubic = phi2 * motion.phi * motion.arm / 6 * (1 + 1e-12);
   // Rounding of the projections and of the inflated sweep and phi.
-  const double slack = 1e-8 * (motion.dirs.col(0).norm() + motion.phi * (motion.arm + motion.half.sum()));
+  const double slack = 1e-8 * (motion.dirs.col(0).norm() + motion.phi * (motion.arm + b.half.sum()));
   using Along = Eigen::Matrix<double, 5, 1>;
   visit_separating_axes<5>(a, b, margin, motion.dirs, [&](double gap, const Along& along) {
     best = std::max(best, gap / (isotropic_need + std::abs(along[0])));
     if (best > enough) return true;
-    const double turn = motion.half.dot(along.tail<3>().cwiseAbs());
+    const double turn = b.half.dot(along.tail<3>().cwiseAbs());
     const double linear = (motion.translation + std::abs(along[1]) + motion.phi * turn + slack) * (1 + 1e-12);
     best = std::max(best, scaled_motion_reach(gap, linear, quadratic, cubic, kCoupledCap));
     return best > enough;
