@@ -11,7 +11,9 @@ namespace rrrt::planning {
 // list: self-registration from a static library is dropped by the linker).
 std::vector<PlannerInfo> planner_list() {
   return {
-      {"portfolio", "the default: birrrt and ranged-rrt raced on two threads, the least work to a certified path wins"},
+      {"portfolio",
+       "the default: birrrt raced on two threads against ranged-rrt, then rrrt (once ranged-rrt has used 8M work "
+       "units); the least work to a certified path wins"},
       {"rrt", "basic RRT: standard extension to the sample or to the contact configuration q_c"},
       {"ranged-rrt", "basic RRT as OMPL's: steps of 4% of the bounds, turning weighing little, all or nothing"},
       {"rrrt", "retraction-based RRT (Zhang & Manocha 2008): Alg. 1, Optimize, vertex enhancement"},

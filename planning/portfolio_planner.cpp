@@ -16,14 +16,40 @@ namespace rrrt::planning {
 namespace {
 
 constexpr std::uint64_t kUnsolved = std::numeric_limits<std::uint64_t>::max();
-const char* const kDefaultMembers = "birrrt+ranged-rrt";
+// ranged-rrt solved every open problem within this (20 seeds each of
+// alpha-1.5, cubicles, our alpha and Easy, but alpha-1.5's seed 17 at 18.9M,
+// which birrrt solves at 0.3 s), about 0.3 s of its search on notch, where it
+// never solves (README, "The default planner").
+constexpr long long kDefaultStageWork = 8000000;
+const char* const kDefaultMembers = "birrrt+ranged-rrt>rrrt";
 
-// The member sets one may race; each member gets its own thread.
+// The member sets one may race: '+' separates lanes (one thread each), '>'
+// the stages of a lane (the next starts where the last stopped unsolved).
 const std::vector<std::string>& member_sets() {
-  static const std::vector<std::string> sets = {"birrrt+birrt",       "birrrt+ranged-rrt", "birrrt+birrt+ranged-rrt",
-                                                "birrrt+rrrt",        "birrrt+rrrt+birrt", "rrrt+birrt",
-                                                "birrrt",             "rrrt"};
+  static const std::vector<std::string> sets = {"birrrt+ranged-rrt>rrrt",
+                                                "birrrt+ranged-rrt",
+                                                "birrrt+birrt",
+                                                "birrrt+birrt+ranged-rrt",
+                                                "birrrt+rrrt",
+                                                "birrrt+rrrt+birrt",
+                                                "rrrt+birrt",
+                                                "ranged-rrt>rrrt",
+                                                "rrrt>ranged-rrt",
+                                                "birrrt",
+                                                "rrrt"};
   return sets;
+}
+
+// Splits `text` at every `sep`.
+std::vector<std::string> split_at(const std::string& text, char sep) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t at = text.find(sep, start);
+    parts.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
+    if (at == std::string::npos) return parts;
+    start = at + 1;
+  }
 }
 
 // Lowers `target` to `value` if that is smaller (a lock-free running minimum).
@@ -35,15 +61,15 @@ void lower_to(std::atomic<std::uint64_t>& target, std::uint64_t value) {
 
 }  // namespace
 
+std::vector<std::vector<std::string>> PortfolioPlanner::lane_names(const std::string& members) {
+  std::vector<std::vector<std::string>> lanes;
+  for (const std::string& lane : split_at(members, '+')) lanes.push_back(split_at(lane, '>'));
+  return lanes;
+}
+
 std::vector<std::string> PortfolioPlanner::member_names(const std::string& members) {
   std::vector<std::string> names;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t plus = members.find('+', start);
-    names.push_back(members.substr(start, plus == std::string::npos ? std::string::npos : plus - start));
-    if (plus == std::string::npos) break;
-    start = plus + 1;
-  }
+  for (const auto& lane : lane_names(members)) names.insert(names.end(), lane.begin(), lane.end());
   return names;
 }
 
@@ -52,8 +78,13 @@ PortfolioPlanner::PortfolioPlanner(std::shared_ptr<const PlanningContext> contex
     : context_(std::move(context)), query_(query), seed_(seed) {
   // birrrt declares every parameter any member has.
   parameters_ = make_planner("birrrt", context_, query_, seed_)->parameters();
-  parameters_.declare_choice("members", "planners raced, one thread each (the least work to a certified path wins)",
+  parameters_.declare_choice("members",
+                             "planners raced, '+' between threads, '>' between the stages of a thread (the "
+                             "least work to a certified path wins)",
                              kDefaultMembers, member_sets());
+  parameters_.declare_integer("stage_work", "work units (search_work)",
+                              "a stage followed by another stops unsolved once its search work exceeds this",
+                              kDefaultStageWork, 1, 1000000000000000LL);
   // The standard extension's stop (birrrt has none): "race" keeps each
   // member's race value, birrt's last_valid (it wins open scenes with it;
   // README, "The default planner") and the others' own defaults.
@@ -74,24 +105,14 @@ PortfolioPlanner::~PortfolioPlanner() = default;
 
 void PortfolioPlanner::setup() {
   members_.clear();
-  const std::vector<std::string> names = member_names(parameters_.choice("members"));
-  for (const std::string& member : names) {
-    auto planner = make_planner(member, context_, query_, seed_);
-    // Each member keeps its own defaults (ranged-rrt's range and metric);
-    // what the user set on the portfolio goes to every member that has it.
-    for (const ParameterSpec& spec : planner->parameters().specs()) {
-      const std::string value = parameters_.text(spec.name);
-      if (spec.name == "extend_stop" && value == "race") {
-        if (member == "birrt") planner->parameters().set(spec.name, "last_valid");
-      } else if (!parameters_.is_default(spec.name)) {
-        planner->parameters().set(spec.name, value);
-      }
+  lanes_.clear();
+  const std::vector<std::vector<std::string>> lanes = lane_names(parameters_.choice("members"));
+  for (const auto& lane : lanes) {
+    lanes_.emplace_back();
+    for (const std::string& member : lane) {
+      lanes_.back().push_back(members_.size());
+      members_.push_back(make_member(member, lanes.size() > 1));
     }
-    // Two or more members keep both cores busy: no core is idle for a
-    // background certifier.
-    if (names.size() > 1) planner->parameters().set("certify_background", "false");
-    planner->setup();  // throws InputError for a bad value, naming the parameter
-    members_.push_back(std::move(planner));
   }
   solved_work_.assign(members_.size(), kUnsolved);
   winner_ = 0;
@@ -100,6 +121,25 @@ void PortfolioPlanner::setup() {
   result_.planner = name();
   result_.seed = seed_;
   result_.settings = parameters_.snapshot();
+}
+
+std::unique_ptr<Planner> PortfolioPlanner::make_member(const std::string& member, bool racing) const {
+  auto planner = make_planner(member, context_, query_, seed_);
+  // Each member keeps its own defaults (ranged-rrt's range and metric); what
+  // the user set on the portfolio goes to every member that has it.
+  for (const ParameterSpec& spec : planner->parameters().specs()) {
+    const std::string value = parameters_.text(spec.name);
+    if (spec.name == "extend_stop" && value == "race") {
+      if (member == "birrt") planner->parameters().set(spec.name, "last_valid");
+    } else if (!parameters_.is_default(spec.name)) {
+      planner->parameters().set(spec.name, value);
+    }
+  }
+  // Two or more lanes keep both cores busy: no core is idle for a
+  // background certifier.
+  if (racing) planner->parameters().set("certify_background", "false");
+  planner->setup();  // throws InputError for a bad value, naming the parameter
+  return planner;
 }
 
 std::vector<std::uint64_t> PortfolioPlanner::member_work() const {
@@ -125,45 +165,67 @@ PlannerStatus PortfolioPlanner::solve(const Termination& termination) {
     // once past W instead of taking the cores its certification needs: if
     // the path certifies, W is the least work and they stop; if not, they go
     // on. Waiting changes no member's search, only when it runs.
-    std::vector<std::atomic<std::uint64_t>> certifying_at(members_.size());
+    std::vector<std::atomic<std::uint64_t>> certifying_at(lanes_.size());
     for (auto& w : certifying_at) w = kUnsolved;
     std::mutex verdict_mutex;
     std::condition_variable verdict;
-    auto tell = [&](std::size_t i, std::uint64_t work) {
-      if (certifying_at[i].exchange(work) == work) return;
+    auto tell = [&](std::size_t lane, std::uint64_t work) {
+      if (certifying_at[lane].exchange(work) == work) return;
       const std::lock_guard<std::mutex> lock(verdict_mutex);
       verdict.notify_all();
     };
-    auto another_certifies_below = [&](std::size_t i, std::uint64_t work) {
-      for (std::size_t k = 0; k < members_.size(); ++k)
-        if (k != i && certifying_at[k].load() < work) return true;
+    auto another_certifies_below = [&](std::size_t lane, std::uint64_t work) {
+      for (std::size_t k = 0; k < lanes_.size(); ++k)
+        if (k != lane && certifying_at[k].load() < work) return true;
       return false;
     };
-    auto run = [&](std::size_t i) {
-      const Termination stop = Termination::watch(
-          [&, i](const Progress& p) {
-            tell(i, p.certifying ? p.work : kUnsolved);
-            while (!p.certifying && p.work <= least_work.load() && another_certifies_below(i, p.work)) {
-              {
-                const std::lock_guard<std::mutex> lock(outer);
-                if (termination(p)) return true;  // the time limit holds while waiting
+    const auto stage_work = static_cast<std::uint64_t>(parameters_.integer("stage_work"));
+    // A lane's work is its finished stages' plus its current stage's, so a
+    // lane of stages races as one planner would.
+    auto run = [&](std::size_t lane) {
+      std::uint64_t done = 0;
+      const std::vector<std::size_t>& stages = lanes_[lane];
+      for (std::size_t k = 0; k < stages.size(); ++k) {
+        const std::size_t i = stages[k];
+        const bool staged = k + 1 < stages.size();
+        std::atomic<bool> outer_fired{false};  // the caller's condition, not the race, stopped the stage
+        const Termination stop = Termination::watch(
+            [&, lane, done, staged](const Progress& own) {
+              Progress p = own;
+              p.work += done;
+              tell(lane, p.certifying ? p.work : kUnsolved);
+              while (!p.certifying && p.work <= least_work.load() && another_certifies_below(lane, p.work)) {
+                {
+                  const std::lock_guard<std::mutex> lock(outer);
+                  if (termination(p)) return outer_fired = true;  // the time limit holds while waiting
+                }
+                std::unique_lock<std::mutex> lock(verdict_mutex);
+                verdict.wait_for(lock, std::chrono::milliseconds(2));
               }
-              std::unique_lock<std::mutex> lock(verdict_mutex);
-              verdict.wait_for(lock, std::chrono::milliseconds(2));
-            }
-            if (p.work > least_work.load()) return true;
-            const std::lock_guard<std::mutex> lock(outer);
-            return termination(p);
-          },
-          "(" + termination.description() + " || another member solved with less work)");
-      if (members_[i]->solve(stop) == PlannerStatus::ExactSolution) {
-        solved_work_[i] = search_work(members_[i]->result().stats);
-        lower_to(least_work, solved_work_[i]);
+              if (p.work > least_work.load()) return true;
+              if (staged && !own.certifying && own.work > stage_work) return true;
+              const std::lock_guard<std::mutex> lock(outer);
+              if (!termination(p)) return false;
+              return outer_fired = true;
+            },
+            "(" + termination.description() + " || another member solved with less work)");
+        const PlannerStatus status = members_[i]->solve(stop);
+        const std::uint64_t work = done + search_work(members_[i]->result().stats);
+        if (status == PlannerStatus::ExactSolution) {
+          solved_work_[i] = work;
+          lower_to(least_work, work);
+          break;
+        }
+        // The next stage starts only where this one used up its work.
+        if (outer_fired || work > least_work.load() || status == PlannerStatus::InvalidStart ||
+            status == PlannerStatus::InvalidGoal)
+          break;
+        done = work;
       }
-      tell(i, kUnsolved);
+      tell(lane, kUnsolved);
     };
     std::vector<std::thread> threads;
-    for (std::size_t i = 1; i < members_.size(); ++i) threads.emplace_back(run, i);
+    for (std::size_t i = 1; i < lanes_.size(); ++i) threads.emplace_back(run, i);
     run(0);
     for (auto& t : threads) t.join();
   }
@@ -204,8 +266,14 @@ void PortfolioPlanner::publish(const Termination& termination) {
   std::ostringstream note;
   note << members_[winner_]->name() << ": " << result_.message << " (race by work:";
   const std::vector<std::uint64_t> work = member_work();
-  for (std::size_t i = 0; i < members_.size(); ++i)
-    note << (i ? ", " : " ") << members_[i]->name() << " " << work[i] << (solved_work_[i] != kUnsolved ? " solved" : "");
+  for (std::size_t lane = 0; lane < lanes_.size(); ++lane) {
+    for (std::size_t k = 0; k < lanes_[lane].size(); ++k) {
+      const std::size_t i = lanes_[lane][k];
+      if (k > 0 && work[i] == 0) break;  // a stage never started
+      const char* before = k > 0 ? " > " : lane > 0 ? ", " : " ";
+      note << before << members_[i]->name() << " " << work[i] << (solved_work_[i] != kUnsolved ? " solved" : "");
+    }
+  }
   note << ")";
   result_.message = note.str();
 }

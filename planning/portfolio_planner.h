@@ -12,16 +12,23 @@
 namespace rrrt::planning {
 
 /// Runs several of rrrt's tree planners on one query at once, one thread
-/// each, and returns the certified path of the one that needed the least
-/// work (search_work(): counted tree-walk tests and queries, not seconds).
+/// (lane) each, and returns the certified path of the one that needed the
+/// least work (search_work(): counted tree-walk tests and queries, not
+/// seconds). A lane may hold stages, run one after another: a stage followed
+/// by another stops unsolved once its own work exceeds `stage_work`, and the
+/// next starts afresh; the lane's work is the sum of its stages'.
 ///
 /// Why: no single planner is best everywhere. The bidirectional RRRT
 /// (birrrt) solves the narrow passages (bugtrap, Twistycool, Abstract,
 /// flange, notch) where OMPL's planners fail; ranged-rrt (basic RRT as
 /// OMPL's, steps of 4% of the bounds in a metric where turning weighs
 /// little) is the faster on open scenes (alpha-1.5, cubicles, our alpha),
-/// where retraction costs more than it helps. The default races those two;
-/// two cores run both for about the wall time of the faster: the winner
+/// where retraction costs more than it helps, and never solves notch, where
+/// RRRT (rrrt) is the best of all. The default, birrrt+ranged-rrt>rrrt,
+/// races birrrt against ranged-rrt, which gives its thread to rrrt once it
+/// has used 8M units unsolved (past every open-problem solve measured but
+/// one that birrrt wins; about 0.3 s on notch). Two cores run both lanes
+/// for about the wall time of the faster: the winner
 /// waits until the others have done as much work, which costs up to the
 /// ratio of their time per unit of work (birrrt's is up to 1.5x
 /// ranged-rrt's on the open scenes; README, "The default planner against
@@ -39,7 +46,8 @@ namespace rrrt::planning {
 /// there first on the clock. Only a time limit that fires mid-race makes
 /// the result depend on the machine, as for any planner.
 ///
-/// Parameters: `members` (which planners race), and every parameter of the
+/// Parameters: `members` (which planners race, '+' between lanes, '>'
+/// between stages), `stage_work`, and every parameter of the
 /// members (those of birrrt, and the standard extension's `extend_stop`):
 /// a value the user sets goes to each member that has the parameter; the
 /// others keep their own defaults. `extend_stop` defaults to `race`: birrt
@@ -48,7 +56,9 @@ namespace rrrt::planning {
 /// members at their own default (ranged-rrt `reached`).
 /// Result: the winner's path, tree, statistics and settings, under the
 /// planner name "portfolio"; total_time is the race's wall time; message
-/// names the winner and each member's work.
+/// names the winner and each member's work ("birrrt 35068836, ranged-rrt
+/// 8000175 > rrrt 27068575 solved": the second lane's stages; the winner
+/// solved at the lane's 35068750).
 class PortfolioPlanner : public Planner {
  public:
   PortfolioPlanner(std::shared_ptr<const PlanningContext> context, PlanningQuery query, std::uint64_t seed);
@@ -67,17 +77,23 @@ class PortfolioPlanner : public Planner {
   /// Each member's work so far (search_work), in `members` order.
   std::vector<std::uint64_t> member_work() const;
 
-  /// The member planners' names for a `members` value ("birrrt+rrrt").
+  /// The member planners' names for a `members` value ("birrrt+rrrt"), all
+  /// stages of every lane in order.
   static std::vector<std::string> member_names(const std::string& members);
+  /// The lanes of a `members` value, each its stages in order
+  /// ("birrrt+ranged-rrt>rrrt": {birrrt}, {ranged-rrt, rrrt}).
+  static std::vector<std::vector<std::string>> lane_names(const std::string& members);
 
  private:
   void publish(const Termination& termination);
+  std::unique_ptr<Planner> make_member(const std::string& member, bool racing) const;
 
   std::shared_ptr<const PlanningContext> context_;
   PlanningQuery query_;
   std::uint64_t seed_;
   std::vector<std::unique_ptr<Planner>> members_;
-  std::vector<std::uint64_t> solved_work_;  // per member; UINT64_MAX while unsolved
+  std::vector<std::vector<std::size_t>> lanes_;  // indices into members_, each lane's stages in order
+  std::vector<std::uint64_t> solved_work_;       // per member; UINT64_MAX while unsolved
   std::size_t winner_ = 0;
   double elapsed_ = 0;
   PlannerResult result_;

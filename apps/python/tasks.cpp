@@ -330,8 +330,8 @@ s, pose (the (7,) pose at s, ready for Backend.collide) and reason.)doc");
         py::arg("time_limit") = py::none(), py::arg("params") = py::none(), py::arg("backend") = "cgal",
         py::arg("max_iterations") = py::none(), py::arg("memory_limit") = py::none(),
         R"doc(Plans as `rrrt plan` does and returns a PlanResult (path, tree,
-statistics, status). planner: portfolio (the default: birrrt and
-ranged-rrt raced by work on two threads), rrt, ranged-rrt, rrrt, birrt,
+statistics, status). planner: portfolio (the default: birrrt raced by
+work on two threads against ranged-rrt, then rrrt), rrt, ranged-rrt, rrrt, birrt,
 birrrt, ompl:NAME or
 omplapp:NAME[@THREADS]; seed: same seed, same tree (with max_iterations, bit for bit);
 time_limit in seconds (default: the cfg's, else 60); params: {name: value}

@@ -272,16 +272,17 @@ TEST_F(PlanCommand, OmplAppBaselineOnTwoThreadsRunsParallelPlan) {
   EXPECT_TRUE(std::regex_search(json, std::regex("\"path_check\": \"(certified|collides at segment)"))) << json;
 }
 
-// With no --planner, rrrt plan races birrrt and ranged-rrt (the portfolio)
-// and names the winner.
+// With no --planner, rrrt plan races birrrt and ranged-rrt, then rrrt (the
+// portfolio), and names the winner.
 TEST_F(PlanCommand, DefaultPlannerIsThePortfolio) {
   const fs::path stats = dir_ / "default.json";
   const CliRun r = run_rrrt("plan " + cfg() + " --seed 4 --stats-json " + stats.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("portfolio on tiny (seed 4): solved in"), std::string::npos) << r.output;
   const std::string json = read_file(stats);
-  EXPECT_TRUE(std::regex_search(json, std::regex("\"message\": \"(birrrt|ranged-rrt): path found and certified \\(race "
-                                                 "by work: birrrt [0-9]+( solved)?, ranged-rrt [0-9]+( solved)?\\)\"")))
+  EXPECT_TRUE(std::regex_search(json, std::regex("\"message\": \"(birrrt|ranged-rrt|rrrt): path found and certified "
+                                                 "\\(race by work: birrrt [0-9]+( solved)?, ranged-rrt [0-9]+"
+                                                 "( solved)?( > rrrt [0-9]+( solved)?)?\\)\"")))
       << json;
-  EXPECT_NE(json.find("\"members\": \"birrrt+ranged-rrt\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"members\": \"birrrt+ranged-rrt>rrrt\""), std::string::npos) << json;
 }

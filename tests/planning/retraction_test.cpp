@@ -226,12 +226,15 @@ TEST(Portfolio, RaceByWorkIsReproducibleAndTheWinnerRepeatsAlone) {
   expect_same_tree(a.result(), alone->result());
   ASSERT_EQ(alone->result().path.size(), a.result().path.size());
   const std::uint64_t winner_work = search_work(alone->result().stats);
-  const std::vector<std::uint64_t> work = a.member_work();
-  ASSERT_EQ(work.size(), 2u);
-  const std::size_t w = a.winner() == "birrrt" ? 0 : 1;
+  const std::vector<std::uint64_t> work = a.member_work();  // birrrt, ranged-rrt, rrrt
+  ASSERT_EQ(work.size(), 3u);
+  const std::size_t w = a.winner() == "birrrt" ? 0 : a.winner() == "ranged-rrt" ? 1 : 2;
   EXPECT_EQ(work[w], winner_work);
-  // The loser stopped once past the winner's work (or solved with more).
-  EXPECT_GE(work[1 - w], winner_work) << a.result().message;
+  // The loser stopped once past the winner's lane work (or solved with more);
+  // the second lane's work is both its stages'.
+  const std::uint64_t second_lane = work[1] + work[2];
+  if (w == 0) EXPECT_GE(second_lane, winner_work) << a.result().message;
+  if (w > 0) EXPECT_GE(work[0], w == 1 ? winner_work : second_lane) << a.result().message;
   EXPECT_GT(winner_work, 0u);
 }
 
@@ -243,7 +246,7 @@ TEST(Portfolio, MembersAndParametersReachEachMember) {
   const auto ctx = slot_context();
   const PlanningQuery query{at(-3, 2, 1), at(3, -2, -1)};
   PortfolioPlanner defaults(ctx, query, 5);
-  EXPECT_EQ(defaults.parameters().text("members"), "birrrt+ranged-rrt");
+  EXPECT_EQ(defaults.parameters().text("members"), "birrrt+ranged-rrt>rrrt");
   EXPECT_EQ(defaults.parameters().text("extend_stop"), "race");
   defaults.parameters().set("members", "birrrt+birrt+ranged-rrt");
   defaults.parameters().set("goal_bias", "0.1");
@@ -275,11 +278,60 @@ TEST(Portfolio, MembersAndParametersReachEachMember) {
   EXPECT_EQ(settings["candidates"], "8");
   EXPECT_EQ(settings["members"], "birrrt+rrrt");
   EXPECT_EQ(PortfolioPlanner::member_names("birrrt+rrrt+birrt"), (std::vector<std::string>{"birrrt", "rrrt", "birrt"}));
+  EXPECT_EQ(PortfolioPlanner::member_names("birrrt+ranged-rrt>rrrt"),
+            (std::vector<std::string>{"birrrt", "ranged-rrt", "rrrt"}));
+  EXPECT_EQ(PortfolioPlanner::lane_names("birrrt+ranged-rrt>rrrt"),
+            (std::vector<std::vector<std::string>>{{"birrrt"}, {"ranged-rrt", "rrrt"}}));
 
   PortfolioPlanner bad(ctx, query, 5);
   EXPECT_THROW(bad.parameters().set("members", "rrt+nope"), rrrt::InputError);
   bad.parameters().set("range", "0");
   EXPECT_THROW(bad.setup(), rrrt::InputError);
+}
+
+// A lane of stages: ranged-rrt stops unsolved once its work passes
+// stage_work, then rrrt searches from the start as it would alone with the
+// seed; the lane's work is both stages' (the winner's solved work counts
+// the first stage too), and the same seed gives the same result.
+TEST(Portfolio, AStageThatUsesUpItsWorkHandsOverToTheNext) {
+  const auto ctx = slot_context();
+  const PlanningQuery query{at(-3, 2, 1), at(3, -2, -1)};
+  const Termination budget = Termination::iterations(100000) || Termination::time_limit(120);
+  auto staged = [&] {
+    auto p = std::make_unique<PortfolioPlanner>(ctx, query, 4);
+    p->parameters().set("members", "ranged-rrt>rrrt");
+    p->parameters().set("stage_work", "2000");
+    return p;
+  };
+  const auto a = staged(), b = staged();
+  ASSERT_EQ(a->solve(budget), PlannerStatus::ExactSolution) << a->result().message;
+  ASSERT_EQ(b->solve(budget), PlannerStatus::ExactSolution) << b->result().message;
+  EXPECT_EQ(a->winner(), "rrrt") << a->result().message;
+  expect_same_tree(a->result(), b->result());
+  const std::vector<std::uint64_t> work = a->member_work();
+  ASSERT_EQ(work.size(), 2u);
+  EXPECT_GT(work[0], 2000u);  // stopped once past its budget, unsolved
+  EXPECT_EQ(a->member(0).result().status, PlannerStatus::Timeout);
+  EXPECT_TRUE(a->member(0).result().path.empty());
+
+  const auto alone = make_planner("rrrt", ctx, query, 4);
+  ASSERT_EQ(alone->solve(budget), PlannerStatus::ExactSolution);
+  expect_same_tree(a->result(), alone->result());
+  EXPECT_EQ(work[1], search_work(alone->result().stats));
+  EXPECT_NE(a->result().message.find("ranged-rrt " + std::to_string(work[0]) + " > rrrt " + std::to_string(work[1]) +
+                                     " solved"),
+            std::string::npos)
+      << a->result().message;
+
+  // A first stage that solves within its budget ends the lane.
+  PortfolioPlanner roomy(ctx, query, 4);
+  roomy.parameters().set("members", "rrrt>ranged-rrt");
+  roomy.parameters().set("stage_work", std::to_string(work[1] + 1));
+  ASSERT_EQ(roomy.solve(budget), PlannerStatus::ExactSolution) << roomy.result().message;
+  EXPECT_EQ(roomy.winner(), "rrrt") << roomy.result().message;
+  expect_same_tree(roomy.result(), alone->result());
+  EXPECT_EQ(roomy.member_work()[1], 0u);
+  EXPECT_EQ(roomy.result().message.find(" > "), std::string::npos) << roomy.result().message;
 }
 
 // A start in collision: the members' own answer, not a race.
