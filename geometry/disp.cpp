@@ -83,6 +83,33 @@ inline double displacement_sq(const Eigen::Matrix3d& m, const Eigen::Vector3d& d
   return dx * dx + dy * dy + dz * dz;
 }
 
+// Vertices per cluster of the hull (at most; see DispMetric::distance).
+constexpr std::size_t kClusterSize = 16;
+
+// Splits order[begin, end) at the median of its widest axis until each part
+// has at most kClusterSize vertices; appends the parts to `out` in order.
+void split_clusters(const std::vector<Eigen::Vector3d>& points, std::vector<std::size_t>& order, std::size_t begin,
+                    std::size_t end, std::vector<std::pair<std::size_t, std::size_t>>& out) {
+  if (end - begin <= kClusterSize) {
+    out.emplace_back(begin, end);
+    return;
+  }
+  Eigen::Vector3d lo = points[order[begin]], hi = lo;
+  for (std::size_t i = begin; i < end; ++i) {
+    lo = lo.cwiseMin(points[order[i]]);
+    hi = hi.cwiseMax(points[order[i]]);
+  }
+  Eigen::Index axis = 0;
+  (hi - lo).maxCoeff(&axis);
+  const std::size_t mid = begin + (end - begin) / 2;
+  std::nth_element(order.begin() + static_cast<std::ptrdiff_t>(begin), order.begin() + static_cast<std::ptrdiff_t>(mid),
+                   order.begin() + static_cast<std::ptrdiff_t>(end), [&](std::size_t x, std::size_t y) {
+                     return points[x][axis] < points[y][axis] || (points[x][axis] == points[y][axis] && x < y);
+                   });
+  split_clusters(points, order, begin, mid, out);
+  split_clusters(points, order, mid, end, out);
+}
+
 double sin_half_angle(const Pose& a, const Pose& b) {
   // |vec(q_a^* q_b)| = sin(theta / 2), accurate for small angles (unlike acos).
   const Eigen::Quaterniond r = a.rotation.conjugate() * b.rotation;
@@ -103,11 +130,27 @@ DispMetric::DispMetric(std::vector<Eigen::Vector3d> hull) : hull_(std::move(hull
   xs_.resize(n);
   ys_.resize(n);
   zs_.resize(n);
+  std::vector<std::size_t> order(n);
   for (std::size_t i = 0; i < n; ++i) {
-    xs_[i] = hull_[i].x();
-    ys_[i] = hull_[i].y();
-    zs_[i] = hull_[i].z();
+    order[i] = i;
     radius_ = std::max(radius_, hull_[i].norm());
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
+  split_clusters(hull_, order, 0, n, runs);
+  for (std::size_t k = 0; k < n; ++k) {
+    xs_[k] = hull_[order[k]].x();
+    ys_[k] = hull_[order[k]].y();
+    zs_[k] = hull_[order[k]].z();
+  }
+  for (const auto& [begin, end] : runs) {
+    Cluster c;
+    c.begin = begin;
+    c.end = end;
+    for (std::size_t k = begin; k < end; ++k) c.centre += hull_[order[k]];
+    c.centre /= static_cast<double>(end - begin);
+    for (std::size_t k = begin; k < end; ++k) c.radius = std::max(c.radius, (hull_[order[k]] - c.centre).norm());
+    c.radius = c.radius * (1 + 1e-12) + 1e-300;  // rounding of the norms
+    clusters_.push_back(c);
   }
 
   // Affine span of the hull (uniform covariance), then the D-optimal weights in it.
@@ -160,34 +203,58 @@ DispMetric::DispMetric(std::vector<Eigen::Vector3d> hull) : hull_(std::move(hull
   distortion_ = std::sqrt(kappa2) * (1 + 1e-9);  // rounding in the Cauchy-Schwarz factor
 }
 
-double DispMetric::distance(const Pose& a, const Pose& b) const {
+double DispMetric::max_displacement_sq(const Pose& a, const Pose& b, double cap2) const {
   const Eigen::Matrix3d m = a.rotation.toRotationMatrix() - b.rotation.toRotationMatrix();
   const Eigen::Vector3d dt = a.translation - b.translation;
   const double* xs = xs_.data();
   const double* ys = ys_.data();
   const double* zs = zs_.data();
-  double best = 0;
-  const std::size_t n = xs_.size();
-  // No early exit: the loop vectorizes. Same per-vertex arithmetic as
-  // distance_capped (displacement_sq), so both give the same bits.
-  for (std::size_t i = 0; i < n; ++i) best = std::max(best, displacement_sq(m, dt, xs[i], ys[i], zs[i]));
-  return std::sqrt(best);
+  auto cluster_max = [&](const Cluster& c) {
+    double best = 0;
+    // No early exit inside: the loop vectorizes.
+    for (std::size_t i = c.begin; i < c.end; ++i) best = std::max(best, displacement_sq(m, dt, xs[i], ys[i], zs[i]));
+    return best;
+  };
+  // Every vertex p of a cluster moves by |m p + dt| <= |m c + dt| + |m|_F r.
+  // A computed displacement may exceed its true value by rounding, at most
+  // `slack` (far below 1e-12 of the terms' sizes): a cluster is skipped only
+  // when its bound plus slack stays below the largest computed so far, so
+  // the result is the maximum over all vertices, bit for bit.
+  const double spin = m.norm() * (1 + 1e-12);
+  const double slack = 1e-12 * (spin * radius_ + dt.norm()) + 1e-300;
+  const std::size_t count = clusters_.size();
+  constexpr std::size_t kOnStack = 256;
+  double bound_store[kOnStack];
+  std::vector<double> bound_heap(count > kOnStack ? count : 0);
+  double* bound = count > kOnStack ? bound_heap.data() : bound_store;
+  std::size_t first = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Cluster& c = clusters_[k];
+    bound[k] = ((m * c.centre + dt).norm() + spin * c.radius) * (1 + 1e-12) + slack;
+    if (bound[k] > bound[first]) first = k;
+  }
+  // The cluster of the largest bound first: it most often holds the maximum.
+  double best = cluster_max(clusters_[first]);
+  if (best > cap2) return best;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (k == first || bound[k] * bound[k] < best) continue;
+    best = std::max(best, cluster_max(clusters_[k]));
+    if (best > cap2) return best;
+  }
+  return best;
+}
+
+double DispMetric::distance(const Pose& a, const Pose& b) const {
+  return std::sqrt(max_displacement_sq(a, b, std::numeric_limits<double>::infinity()));
 }
 
 double DispMetric::distance_capped(const Pose& a, const Pose& b, double cap) const {
-  const Eigen::Matrix3d m = a.rotation.toRotationMatrix() - b.rotation.toRotationMatrix();
-  const Eigen::Vector3d dt = a.translation - b.translation;
   // Exit only when a vertex's displacement certainly exceeds cap after the
   // square root (the margin covers rounding of cap * cap).
   const double cap2 = std::isinf(cap) ? std::numeric_limits<double>::infinity() : cap * cap * (1 + 1e-14);
-  double best = 0;
-  const std::size_t n = xs_.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double sq = displacement_sq(m, dt, xs_[i], ys_[i], zs_[i]);
-    if (sq > cap2) return std::max(std::sqrt(sq), std::nextafter(cap, std::numeric_limits<double>::infinity()));
-    best = std::max(best, sq);
-  }
-  return std::sqrt(best);
+  const double sq = max_displacement_sq(a, b, cap2);
+  if (sq > cap2) return std::max(std::sqrt(sq), std::nextafter(cap, std::numeric_limits<double>::infinity()));
+  return std::sqrt(sq);
 }
 
 double DispMetric::rms(const Eigen::Matrix3d& m, const Eigen::Vector3d& dt) const {

@@ -44,12 +44,16 @@ class DispMetric {
   /// From a point set in the body frame (same rules as above).
   static DispMetric from_points(const std::vector<Eigen::Vector3d>& points);
 
-  /// Exact DISP over the hull vertex set. Symmetric; 0 for a == b.
+  /// Exact DISP over the hull vertex set. Symmetric; 0 for a == b. The
+  /// maximum of every vertex's displacement, each computed alike, so the
+  /// same bits whatever the order; clusters of vertices whose bound (their
+  /// centre's displacement plus their radius times |R_a - R_b|, with a
+  /// margin for rounding) cannot reach the largest found are skipped.
   double distance(const Pose& a, const Pose& b) const;
 
   /// The same value as distance() when that value is <= cap (bit for bit);
-  /// otherwise some value > cap (it stops at the first hull vertex whose
-  /// displacement exceeds cap). For nearest-neighbour search.
+  /// otherwise some value > cap (it stops at the first cluster whose
+  /// largest displacement exceeds cap). For nearest-neighbour search.
   double distance_capped(const Pose& a, const Pose& b, double cap) const;
 
   /// Upper bound, the smaller of:
@@ -117,9 +121,20 @@ class DispMetric {
  private:
   explicit DispMetric(std::vector<Eigen::Vector3d> hull);
   double rms(const Eigen::Matrix3d& m, const Eigen::Vector3d& dt) const;
+  /// The largest squared displacement over the hull, or, once one exceeds
+  /// `cap2`, that one.
+  double max_displacement_sq(const Pose& a, const Pose& b, double cap2) const;
+
+  /// A run of the arrays below: vertices [begin, end) within `radius` of `centre`.
+  struct Cluster {
+    std::size_t begin = 0, end = 0;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    double radius = 0;
+  };
 
   std::vector<Eigen::Vector3d> hull_;
-  std::vector<double> xs_, ys_, zs_;  // hull_ as structure of arrays (vectorizable loop)
+  std::vector<double> xs_, ys_, zs_;  // hull_ as structure of arrays (vectorizable loop), by cluster
+  std::vector<Cluster> clusters_;
   double radius_ = 0;
   Eigen::Vector3d center_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d axes_ = Eigen::Matrix3d::Identity();  // columns a_k

@@ -105,6 +105,49 @@ TEST(Disp, EqualsBruteForceOverAllMeshVertices) {
   }
 }
 
+// distance() skips clusters of hull vertices whose bound cannot reach the
+// largest displacement found: on a hull of 1,500 vertices (an ellipsoid's
+// surface, every point a vertex) it gives the plain maximum over every
+// vertex, bit for bit, for large motions, pure turns and motions near
+// rounding (1e-9 of the size, far from the origin), and the capped distance
+// agrees with it.
+TEST(Disp, ClusterSkippingKeepsTheExactMaximum) {
+  std::mt19937_64 rng(23);
+  std::normal_distribution<double> normal;
+  std::vector<V> points;
+  for (int i = 0; i < 1500; ++i) {
+    V p(normal(rng), normal(rng), normal(rng));
+    points.push_back(p.normalized().cwiseProduct(V(3, 1, 0.5)) + V(0.7, -0.2, 0.1));
+  }
+  const DispMetric d = DispMetric::from_points(points);
+  ASSERT_GT(d.hull_vertices().size(), 1000u);
+  auto plain = [&](const Pose& a, const Pose& b) {
+    const Eigen::Matrix3d m = a.rotation.toRotationMatrix() - b.rotation.toRotationMatrix();
+    const V dt = a.translation - b.translation;
+    double best = 0;
+    for (const V& p : d.hull_vertices()) {
+      const double dx = m(0, 0) * p.x() + m(0, 1) * p.y() + m(0, 2) * p.z() + dt.x();
+      const double dy = m(1, 0) * p.x() + m(1, 1) * p.y() + m(1, 2) * p.z() + dt.y();
+      const double dz = m(2, 0) * p.x() + m(2, 1) * p.y() + m(2, 2) * p.z() + dt.z();
+      best = std::max(best, dx * dx + dy * dy + dz * dz);
+    }
+    return std::sqrt(best);
+  };
+  for (int i = 0; i < 3000; ++i) {
+    Pose a = random_pose(rng, 4), b = random_pose(rng, 4);
+    if (i % 3 == 1) b.translation = a.translation;  // a pure turn
+    if (i % 3 == 2) {  // a tiny motion far from the origin
+      a.translation += V(1e4, -1e4, 1e4);
+      b = Pose(a.translation + V(1e-9, 2e-9, 0),
+               (a.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(1e-9, V::UnitZ()))).normalized());
+    }
+    const double exact = plain(a, b);
+    ASSERT_EQ(d.distance(a, b), exact) << i;
+    EXPECT_EQ(d.distance_capped(a, b, exact), exact) << i;
+    EXPECT_GT(d.distance_capped(a, b, exact * 0.999), exact * 0.999) << i;
+  }
+}
+
 TEST(Disp, BoundsBracketTheExactValue) {
   std::mt19937_64 rng(9);
   const DispMetric d(random_mesh(rng, 200, 4, 1, 1));

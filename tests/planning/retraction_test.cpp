@@ -233,8 +233,11 @@ TEST(Portfolio, RaceByWorkIsReproducibleAndTheWinnerRepeatsAlone) {
   // The loser stopped once past the winner's lane work (or solved with more);
   // the second lane's work is both its stages'.
   const std::uint64_t second_lane = work[1] + work[2];
-  if (w == 0) EXPECT_GE(second_lane, winner_work) << a.result().message;
-  if (w > 0) EXPECT_GE(work[0], w == 1 ? winner_work : second_lane) << a.result().message;
+  if (w == 0) {
+    EXPECT_GE(second_lane, winner_work) << a.result().message;
+  } else {
+    EXPECT_GE(work[0], w == 1 ? winner_work : second_lane) << a.result().message;
+  }
   EXPECT_GT(winner_work, 0u);
 }
 
