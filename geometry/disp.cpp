@@ -118,13 +118,22 @@ double sin_half_angle(const Pose& a, const Pose& b) {
 
 }  // namespace
 
-DispMetric::DispMetric(const TriangleMesh& robot) : DispMetric(convex_hull_vertices(referenced_vertices(robot))) {}
+DispMetric::DispMetric(const TriangleMesh& robot) : DispMetric(convex_hull_vertices(referenced_vertices(robot)), {}) {}
 
 DispMetric DispMetric::from_points(const std::vector<Eigen::Vector3d>& points) {
-  return DispMetric(convex_hull_vertices(points));
+  return DispMetric(convex_hull_vertices(points), {});
 }
 
-DispMetric::DispMetric(std::vector<Eigen::Vector3d> hull) : hull_(std::move(hull)) {
+DispMetric DispMetric::scaled(double factor) const {
+  if (!(factor > 0) || !std::isfinite(factor))
+    throw InputError("DISP metric: scale factor must be positive and finite, got " + std::to_string(factor));
+  std::vector<Eigen::Vector3d> hull = hull_;
+  for (Eigen::Vector3d& v : hull) v *= factor;
+  return DispMetric(std::move(hull), weights_);
+}
+
+DispMetric::DispMetric(std::vector<Eigen::Vector3d> hull, std::vector<double> weights)
+    : hull_(std::move(hull)), weights_(std::move(weights)) {
   if (hull_.empty()) throw InputError("DISP metric: the robot has no vertices");
   const std::size_t n = hull_.size();
   xs_.resize(n);
@@ -169,9 +178,13 @@ DispMetric::DispMetric(std::vector<Eigen::Vector3d> hull) : hull_(std::move(hull
   std::vector<int> kept0;
   for (int k = 0; k < 3; ++k)
     if (size2 > 0 && es0.eigenvalues()(k) > flat2) kept0.push_back(k);
-  Eigen::MatrixXd basis(3, static_cast<Eigen::Index>(kept0.size()));
-  for (std::size_t j = 0; j < kept0.size(); ++j) basis.col(static_cast<Eigen::Index>(j)) = es0.eigenvectors().col(kept0[j]);
-  const std::vector<double> w = d_optimal_weights(hull_, mean, basis);
+  if (weights_.size() != n) {
+    Eigen::MatrixXd basis(3, static_cast<Eigen::Index>(kept0.size()));
+    for (std::size_t j = 0; j < kept0.size(); ++j)
+      basis.col(static_cast<Eigen::Index>(j)) = es0.eigenvectors().col(kept0[j]);
+    weights_ = d_optimal_weights(hull_, mean, basis);
+  }
+  const std::vector<double>& w = weights_;
 
   center_.setZero();
   for (std::size_t i = 0; i < n; ++i) center_ += w[i] * hull_[i];

@@ -44,6 +44,12 @@ class DispMetric {
   /// From a point set in the body frame (same rules as above).
   static DispMetric from_points(const std::vector<Eigen::Vector3d>& points);
 
+  /// DISP of the robot scaled by `factor` (> 0) about its body origin: the
+  /// hull vertices scaled, the embedding's D-optimal weights kept (they do
+  /// not change with scale), the embedding's bounds computed afresh from the
+  /// scaled vertices. O(hull size): no hull or design is computed again.
+  DispMetric scaled(double factor) const;
+
   /// Exact DISP over the hull vertex set. Symmetric; 0 for a == b. The
   /// maximum of every vertex's displacement, each computed alike, so the
   /// same bits whatever the order; clusters of vertices whose bound (their
@@ -119,7 +125,8 @@ class DispMetric {
   std::vector<Eigen::Vector3d> anchors(std::size_t count) const;
 
  private:
-  explicit DispMetric(std::vector<Eigen::Vector3d> hull);
+  /// `weights`: the embedding's design weights over `hull`; empty: computed.
+  DispMetric(std::vector<Eigen::Vector3d> hull, std::vector<double> weights);
   double rms(const Eigen::Matrix3d& m, const Eigen::Vector3d& dt) const;
   /// The largest squared displacement over the hull, or, once one exceeds
   /// `cap2`, that one.
@@ -135,6 +142,7 @@ class DispMetric {
   std::vector<Eigen::Vector3d> hull_;
   std::vector<double> xs_, ys_, zs_;  // hull_ as structure of arrays (vectorizable loop), by cluster
   std::vector<Cluster> clusters_;
+  std::vector<double> weights_;  // the embedding's D-optimal design over hull_
   double radius_ = 0;
   Eigen::Vector3d center_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d axes_ = Eigen::Matrix3d::Identity();  // columns a_k

@@ -217,11 +217,7 @@ void TreePlanner::setup() {
   // weighing less).
   const double w = p.real("rotation_weight");
   std::shared_ptr<const geometry::DispMetric> search_metric = space.metric_ptr();
-  if (w < 1) {
-    std::vector<Eigen::Vector3d> shrunk = space.metric().hull_vertices();
-    for (Eigen::Vector3d& v : shrunk) v *= w;
-    search_metric = std::make_shared<const geometry::DispMetric>(geometry::DispMetric::from_points(shrunk));
-  }
+  if (w < 1) search_metric = std::make_shared<const geometry::DispMetric>(space.metric().scaled(w));
   for (Tree& t : trees_) {
     t.nn = make_nearest_neighbors(p.choice("nearest_neighbors"), search_metric);
     t.nn_to_vertex.clear();

@@ -148,6 +148,31 @@ TEST(Disp, ClusterSkippingKeepsTheExactMaximum) {
   }
 }
 
+// scaled(): DISP of the robot shrunk about its origin (the search metric of
+// ranged-rrt) without a new hull or design: the same distances as a metric
+// built from the scaled points, to rounding, and valid embedding bounds.
+TEST(Disp, ScaledMetricIsTheShrunkRobotsDisp) {
+  std::mt19937_64 rng(29);
+  const DispMetric d(random_mesh(rng, 300, 2, 1, 0.5));
+  for (const double f : {0.02, 0.5, 3.0}) {
+    const DispMetric s = d.scaled(f);
+    std::vector<V> points = d.hull_vertices();
+    for (V& p : points) p *= f;
+    const DispMetric rebuilt = DispMetric::from_points(points);
+    EXPECT_DOUBLE_EQ(s.radius(), f * d.radius());
+    for (int i = 0; i < 300; ++i) {
+      const Pose a = random_pose(rng, 2), b = random_pose(rng, 2);
+      const double exact = s.distance(a, b);
+      EXPECT_NEAR(exact, rebuilt.distance(a, b), 1e-12 * (1 + exact)) << f << " " << i;
+      EXPECT_NEAR(exact, rrrt::geometry::disp_brute_force(points, a, b), 1e-12 * (1 + exact)) << f << " " << i;
+      EXPECT_LE(s.lower_bound(a, b), exact) << f << " " << i;
+      EXPECT_GE(s.upper_bound(a, b), exact) << f << " " << i;
+    }
+  }
+  EXPECT_THROW(d.scaled(0), rrrt::InputError);
+  EXPECT_THROW(d.scaled(std::nan("")), rrrt::InputError);
+}
+
 TEST(Disp, BoundsBracketTheExactValue) {
   std::mt19937_64 rng(9);
   const DispMetric d(random_mesh(rng, 200, 4, 1, 1));
