@@ -174,11 +174,11 @@ DispMetric::DispMetric(std::vector<Eigen::Vector3d> hull, std::vector<double> we
   }
   cov /= static_cast<double>(n);
   const double flat2 = kFlatRatio * kFlatRatio * size2;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es0(cov);
-  std::vector<int> kept0;
-  for (int k = 0; k < 3; ++k)
-    if (size2 > 0 && es0.eigenvalues()(k) > flat2) kept0.push_back(k);
-  if (weights_.size() != n) {
+  if (weights_.size() != n) {  // not given (scaled() gives its source's)
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es0(cov);
+    std::vector<int> kept0;
+    for (int k = 0; k < 3; ++k)
+      if (size2 > 0 && es0.eigenvalues()(k) > flat2) kept0.push_back(k);
     Eigen::MatrixXd basis(3, static_cast<Eigen::Index>(kept0.size()));
     for (std::size_t j = 0; j < kept0.size(); ++j)
       basis.col(static_cast<Eigen::Index>(j)) = es0.eigenvectors().col(kept0[j]);
@@ -235,22 +235,30 @@ double DispMetric::max_displacement_sq(const Pose& a, const Pose& b, double cap2
   // the result is the maximum over all vertices, bit for bit.
   const double spin = m.norm() * (1 + 1e-12);
   const double slack = 1e-12 * (spin * radius_ + dt.norm()) + 1e-300;
-  const std::size_t count = clusters_.size();
-  constexpr std::size_t kOnStack = 256;
-  double bound_store[kOnStack];
-  std::vector<double> bound_heap(count > kOnStack ? count : 0);
-  double* bound = count > kOnStack ? bound_heap.data() : bound_store;
-  std::size_t first = 0;
-  for (std::size_t k = 0; k < count; ++k) {
-    const Cluster& c = clusters_[k];
-    bound[k] = ((m * c.centre + dt).norm() + spin * c.radius) * (1 + 1e-12) + slack;
-    if (bound[k] > bound[first]) first = k;
-  }
+  auto bound = [&](const Cluster& c) {
+    return ((m * c.centre + dt).norm() + spin * c.radius) * (1 + 1e-12) + slack;
+  };
+  // Bounds of the first kStored clusters are kept for the second pass (on
+  // the stack: no allocation per call); those of any others are recomputed.
+  constexpr std::size_t kStored = 128;
+  double stored[kStored];
   // The cluster of the largest bound first: it most often holds the maximum.
+  std::size_t first = 0;
+  double first_bound = -1;
+  for (std::size_t k = 0; k < clusters_.size(); ++k) {
+    const double b = bound(clusters_[k]);
+    if (k < kStored) stored[k] = b;
+    if (b > first_bound) {
+      first = k;
+      first_bound = b;
+    }
+  }
   double best = cluster_max(clusters_[first]);
   if (best > cap2) return best;
-  for (std::size_t k = 0; k < count; ++k) {
-    if (k == first || bound[k] * bound[k] < best) continue;
+  for (std::size_t k = 0; k < clusters_.size(); ++k) {
+    if (k == first) continue;
+    const double b = k < kStored ? stored[k] : bound(clusters_[k]);
+    if (b * b < best) continue;
     best = std::max(best, cluster_max(clusters_[k]));
     if (best > cap2) return best;
   }

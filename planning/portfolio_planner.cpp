@@ -67,12 +67,6 @@ std::vector<std::vector<std::string>> PortfolioPlanner::lane_names(const std::st
   return lanes;
 }
 
-std::vector<std::string> PortfolioPlanner::member_names(const std::string& members) {
-  std::vector<std::string> names;
-  for (const auto& lane : lane_names(members)) names.insert(names.end(), lane.begin(), lane.end());
-  return names;
-}
-
 PortfolioPlanner::PortfolioPlanner(std::shared_ptr<const PlanningContext> context, PlanningQuery query,
                                    std::uint64_t seed)
     : context_(std::move(context)), query_(query), seed_(seed) {
@@ -208,7 +202,8 @@ PlannerStatus PortfolioPlanner::solve(const Termination& termination) {
               if (!termination(p)) return false;
               return outer_fired = true;
             },
-            "(" + termination.description() + " || another member solved with less work)");
+            "(" + termination.description() + " || another member solved with less work" +
+                (staged ? " || the stage used up stage_work)" : ")"));
         const PlannerStatus status = members_[i]->solve(stop);
         const std::uint64_t work = done + search_work(members_[i]->result().stats);
         if (status == PlannerStatus::ExactSolution) {

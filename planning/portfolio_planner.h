@@ -77,9 +77,6 @@ class PortfolioPlanner : public Planner {
   /// Each member's work so far (search_work), in `members` order.
   std::vector<std::uint64_t> member_work() const;
 
-  /// The member planners' names for a `members` value ("birrrt+rrrt"), all
-  /// stages of every lane in order.
-  static std::vector<std::string> member_names(const std::string& members);
   /// The lanes of a `members` value, each its stages in order
   /// ("birrrt+ranged-rrt>rrrt": {birrrt}, {ranged-rrt, rrrt}).
   static std::vector<std::vector<std::string>> lane_names(const std::string& members);

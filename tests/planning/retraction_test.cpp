@@ -280,9 +280,8 @@ TEST(Portfolio, MembersAndParametersReachEachMember) {
   EXPECT_EQ(settings["goal_bias"], "0.2");
   EXPECT_EQ(settings["candidates"], "8");
   EXPECT_EQ(settings["members"], "birrrt+rrrt");
-  EXPECT_EQ(PortfolioPlanner::member_names("birrrt+rrrt+birrt"), (std::vector<std::string>{"birrrt", "rrrt", "birrt"}));
-  EXPECT_EQ(PortfolioPlanner::member_names("birrrt+ranged-rrt>rrrt"),
-            (std::vector<std::string>{"birrrt", "ranged-rrt", "rrrt"}));
+  EXPECT_EQ(PortfolioPlanner::lane_names("birrrt+rrrt+birrt"),
+            (std::vector<std::vector<std::string>>{{"birrrt"}, {"rrrt"}, {"birrt"}}));
   EXPECT_EQ(PortfolioPlanner::lane_names("birrrt+ranged-rrt>rrrt"),
             (std::vector<std::vector<std::string>>{{"birrrt"}, {"ranged-rrt", "rrrt"}}));
 
