@@ -1,6 +1,27 @@
-# rrrt::render: offscreen figures. Only render/osmesa/*.cpp include OSMesa/GL.
-file(GLOB RRRT_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/osmesa/*.cpp)
-add_library(rrrt_render ${RRRT_RENDER_SOURCES})
+# rrrt::render: offscreen figures. Only render/osmesa/*.cpp include OSMesa/GL,
+# and they are built as the module rrrt_osmesa, which render() opens on the
+# first drawing (render/osmesa/osmesa_module.h): a process that draws
+# nothing does not pay for loading OSMesa and libLLVM.
+include(GNUInstallDirs)
+
+# The GL-free pieces the module draws with, compiled once for both.
+add_library(rrrt_render_drawing OBJECT camera.cpp color.cpp distinct_triangles.cpp downsample.cpp feature_edges.cpp
+  image.cpp render_scene.cpp)
+target_include_directories(rrrt_render_drawing PUBLIC $<BUILD_INTERFACE:${RRRT_INCLUDE_ROOT}>)
+target_link_libraries(rrrt_render_drawing PUBLIC Eigen3::Eigen rrrt_geometry PRIVATE rrrt_warnings PNG::PNG)
+
+add_library(rrrt_osmesa MODULE osmesa/osmesa_renderer.cpp $<TARGET_OBJECTS:rrrt_render_drawing>)
+target_link_libraries(rrrt_osmesa PRIVATE rrrt_render_drawing rrrt_warnings PkgConfig::OSMESA PNG::PNG)
+# No undefined symbol may wait for dlopen to fail on it.
+target_link_options(rrrt_osmesa PRIVATE -Wl,--no-undefined)
+install(TARGETS rrrt_osmesa LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/rrrt)
+
+add_library(rrrt_render renderer.cpp planning_figure.cpp tree_file.cpp $<TARGET_OBJECTS:rrrt_render_drawing>)
 add_library(rrrt::render ALIAS rrrt_render)
 target_include_directories(rrrt_render PUBLIC $<BUILD_INTERFACE:${RRRT_INCLUDE_ROOT}>)
-target_link_libraries(rrrt_render PUBLIC Eigen3::Eigen rrrt_geometry PRIVATE $<BUILD_INTERFACE:rrrt_warnings> PkgConfig::OSMESA PNG::PNG)
+target_link_libraries(rrrt_render PUBLIC Eigen3::Eigen rrrt_geometry PRIVATE $<BUILD_INTERFACE:rrrt_warnings> PNG::PNG
+  ${CMAKE_DL_LIBS})
+target_compile_definitions(rrrt_render PRIVATE RRRT_OSMESA_BUILD_PATH="$<TARGET_FILE:rrrt_osmesa>"
+  RRRT_OSMESA_FILE_NAME="$<TARGET_FILE_NAME:rrrt_osmesa>" RRRT_OSMESA_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/rrrt")
+# Whatever links rrrt_render can draw: the module is built with it.
+add_dependencies(rrrt_render rrrt_osmesa)

@@ -1,5 +1,8 @@
 // The only translation unit that includes OSMesa/GL: legacy fixed-function
 // OpenGL into an offscreen OSMesa buffer (Mesa's llvmpipe), no display.
+// Built as the module rrrt_osmesa, which render/renderer.cpp opens on the
+// first drawing (see osmesa_module.h).
+#include "render/osmesa/osmesa_module.h"
 #include "render/renderer.h"
 
 #include "render/distinct_triangles.h"
@@ -17,6 +20,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace rrrt::render {
@@ -309,12 +313,9 @@ class Drawer {
 
 }  // namespace
 
-Image render(const RenderScene& scene, const Camera& camera) {
-  CameraView unused;
-  return render(scene, camera, unused);
-}
+namespace {
 
-Image render(const RenderScene& scene, const Camera& camera, CameraView& view_out) {
+Image render_with_osmesa(const RenderScene& scene, const Camera& camera, CameraView& view_out) {
   const CameraView view = resolve_camera(camera, scene);
   view_out = view;
   const int k = camera.supersample;
@@ -385,4 +386,16 @@ Image render(const RenderScene& scene, const Camera& camera, CameraView& view_ou
   return image;
 }
 
+}  // namespace
+
 }  // namespace rrrt::render
+
+extern "C" __attribute__((visibility("default"))) void rrrt_osmesa_render(const rrrt::render::RenderScene* scene,
+                                                      const rrrt::render::Camera* camera,
+                                                      rrrt::render::CameraView* view_out,
+                                                      rrrt::render::Image* image_out) {
+  *image_out = rrrt::render::render_with_osmesa(*scene, *camera, *view_out);
+}
+
+// Checked against the loader's type, so that the two cannot drift apart.
+static_assert(std::is_same_v<decltype(&rrrt_osmesa_render), rrrt::render::OsmesaEntryPoint>);

@@ -58,8 +58,8 @@ class RenderCommand : public ::testing::Test {
   void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
-  CommandRun rrrt(const std::string& args) const {
-    const std::string cmd = std::string("'") + RRRT_EXE + "' render " + args + " >'" + path("stdout") + "' 2>'" +
+  CommandRun rrrt(const std::string& args, const std::string& environment = "") const {
+    const std::string cmd = environment + " '" + RRRT_EXE + "' render " + args + " >'" + path("stdout") + "' 2>'" +
                             path("stderr") + "'";
     CommandRun r;
     const int raw = std::system(cmd.c_str());
@@ -151,6 +151,15 @@ TEST_F(RenderCommand, BadInput) {
   expect_bad_input(cfg + " --out " + path("out.jpg"), "must name a .png file");
   expect_bad_input(cfg, "missing --out");
   expect_bad_input(path("missing.cfg") + out, "missing.cfg");
+}
+
+TEST_F(RenderCommand, AMissingRendererModuleIsAClearError) {
+  const CommandRun r = rrrt(path("problem.cfg") + " --out " + path("out.png"),
+                            "RRRT_OSMESA_MODULE='" + path("nothere.so") + "'");
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("cannot load the OSMesa renderer module.*nothere\\.so"))) << r.err;
+  EXPECT_FALSE(fs::exists(path("out.png")));
+  EXPECT_FALSE(fs::exists(path("out.png.tmp")));
 }
 
 }  // namespace

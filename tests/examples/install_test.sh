@@ -2,7 +2,7 @@
 # ctest: `cmake --install` into a temporary prefix, then the examples built
 # as a project of their own against the installed package
 # (find_package(rrrt), rrrt::planning, rrrt::ompl) and run, on a scene the
-# installed rrrt program generates.
+# installed rrrt program generates, which it also draws.
 # With PYTHON, the installed Python module too: found under the prefix's
 # lib/python3.X/dist-packages and used on that scene.
 # usage: install_test.sh BUILD_DIR SOURCE_DIR WORKDIR CXX_COMPILER [PYTHON]
@@ -58,6 +58,14 @@ test "$status" -le 1
 "$work/examples-build/ompl_rrrt_example" "$work/run/notch/notch.cfg" --time 1 --runs 1 --log "$work/run/benchmark.log"
 test -s "$work/run/benchmark.log"
 
+# The OSMesa renderer module is installed and the installed program opens
+# that one, beside it (LD_DEBUG=files names each object the loader opens).
+test -n "$(find "$prefix" -name 'librrrt_osmesa.so')"
+LD_DEBUG=files "$prefix/bin/rrrt" render "$work/run/notch/notch.cfg" --size 64x48 --out "$work/run/notch.png" \
+  2> "$work/run/render.log" > /dev/null
+test -s "$work/run/notch.png"
+grep -F "file=$(cd "$prefix/bin" && pwd -P)/../" "$work/run/render.log" | grep -q "/rrrt/librrrt_osmesa.so"
+
 if [ -n "$python" ]; then
   module=$(find "$prefix" -name 'rrrt.cpython-*.so')
   test -n "$module"
@@ -68,6 +76,14 @@ p = rrrt.load_problem(sys.argv[1])
 assert "dist-packages" in rrrt.__file__, rrrt.__file__
 r = rrrt.plan(p, planner="rrrt", seed=1, max_iterations=50)
 hits = p.backend("cgal").collide(rrrt.random_poses(p, 100, seed=1))
-print("installed module:", rrrt.__file__, "-", r.status, "-", int(hits.sum()), "of 100 poses collide")
+image = rrrt.render(p, size=(64, 48))
+# the renderer module the installed Python module opened: the installed one
+prefix = rrrt.__file__.split("/lib/python")[0]
+maps = open("/proc/self/maps").read()
+assert prefix + "/lib/python" in maps and "/rrrt/librrrt_osmesa.so" in maps, "renderer module not loaded"
+loaded = [l.split()[-1] for l in maps.splitlines() if l.endswith("librrrt_osmesa.so")]
+assert all(path.startswith(prefix) for path in loaded), loaded
+print("installed module:", rrrt.__file__, "-", r.status, "-", int(hits.sum()), "of 100 poses collide -",
+      image.shape, "image")
 PY
 fi

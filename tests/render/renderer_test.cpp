@@ -9,6 +9,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <thread>
 
 namespace rrrt::render {
@@ -16,10 +19,23 @@ namespace {
 
 using Eigen::Vector3d;
 
-// No window system: every render test runs with DISPLAY unset.
+bool osmesa_is_loaded() {
+  std::ifstream maps("/proc/self/maps");
+  const std::string text((std::istreambuf_iterator<char>(maps)), std::istreambuf_iterator<char>());
+  EXPECT_FALSE(text.empty()) << "cannot read /proc/self/maps";
+  return text.find("libOSMesa") != std::string::npos;
+}
+
+// No window system: every render test runs with DISPLAY unset. And whether
+// OSMesa was loaded before any test drew (it must not be: see
+// render/osmesa/osmesa_module.h).
+bool osmesa_loaded_at_start = true;
 class NoDisplay : public ::testing::Environment {
  public:
-  void SetUp() override { unsetenv("DISPLAY"); }
+  void SetUp() override {
+    unsetenv("DISPLAY");
+    osmesa_loaded_at_start = osmesa_is_loaded();
+  }
 };
 const auto* const no_display = ::testing::AddGlobalTestEnvironment(new NoDisplay);
 
@@ -169,6 +185,14 @@ TEST(Renderer, RepeatedCallsGiveIdenticalImages) {
   scene.meshes.push_back(obstacle_box());
   const Image first = render(scene, small_camera());
   for (int i = 0; i < 5; ++i) EXPECT_EQ(render(scene, small_camera()).rgba, first.rgba);
+}
+
+TEST(Renderer, LoadsOsmesaOnlyWhenItFirstDraws) {
+  EXPECT_FALSE(osmesa_loaded_at_start) << "the process mapped libOSMesa before anything was drawn";
+  RenderScene scene;
+  scene.meshes.push_back(obstacle_box());
+  EXPECT_EQ(render(scene, small_camera()).width, small_camera().width);
+  EXPECT_TRUE(osmesa_is_loaded());
 }
 
 TEST(Renderer, ConcurrentCallsOnTwoThreadsMatchSequentialOnes) {

@@ -1,0 +1,89 @@
+// render(): draws through the OSMesa module, opened on the first call (see
+// render/osmesa/osmesa_module.h for why it is a module).
+#include "render/renderer.h"
+
+#include "render/osmesa/osmesa_module.h"
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rrrt::render {
+
+namespace {
+
+std::string folder_of(const std::string& file) {
+  const auto slash = file.rfind('/');
+  return slash == std::string::npos ? "." : file.substr(0, slash);
+}
+
+/// Where the module may be, in order: $RRRT_OSMESA_MODULE alone if set;
+/// PREFIX/LIBDIR/rrrt/ of an installed program (PREFIX/bin/rrrt) or Python
+/// module (PREFIX/lib/python3.X/dist-packages/rrrt.*.so, the object holding
+/// this code); the build tree it was built in.
+std::vector<std::string> module_candidates() {
+  if (const char* path = std::getenv("RRRT_OSMESA_MODULE"); path && *path) return {path};
+  std::vector<std::string> out;
+  const std::string installed = "/../" RRRT_OSMESA_INSTALL_DIR "/" RRRT_OSMESA_FILE_NAME;
+  std::vector<char> exe(4096);
+  const ssize_t n = readlink("/proc/self/exe", exe.data(), exe.size() - 1);
+  if (n > 0) out.push_back(folder_of(std::string(exe.data(), static_cast<std::size_t>(n))) + installed);
+  Dl_info self{};
+  const bool found = dladdr(reinterpret_cast<void*>(&folder_of), &self) && self.dli_fname;
+  if (found && std::string(self.dli_fname).find('/') != std::string::npos)
+    out.push_back(folder_of(self.dli_fname) + "/../.." + installed);
+  out.push_back(RRRT_OSMESA_BUILD_PATH);
+  return out;
+}
+
+struct LoadedModule {
+  OsmesaEntryPoint entry = nullptr;
+  std::string error;  ///< why it could not be loaded (entry null)
+};
+
+LoadedModule load_module() {
+  LoadedModule m;
+  m.error = "render: cannot load the OSMesa renderer module (set RRRT_OSMESA_MODULE to its path);";
+  for (const auto& path : module_candidates()) {
+    // Never closed: Mesa and LLVM do not support being unloaded.
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      const char* why = dlerror();
+      m.error += " " + (why ? std::string(why) : path + ": dlopen failed") + ";";
+      continue;
+    }
+    if (void* entry = dlsym(handle, kOsmesaEntryPoint)) {
+      m.entry = reinterpret_cast<OsmesaEntryPoint>(entry);
+      return m;
+    }
+    m.error += " " + path + ": no symbol " + kOsmesaEntryPoint + ";";
+  }
+  return m;
+}
+
+const LoadedModule& module() {
+  static const LoadedModule loaded = load_module();  // thread-safe, once
+  return loaded;
+}
+
+}  // namespace
+
+Image render(const RenderScene& scene, const Camera& camera) {
+  CameraView unused;
+  return render(scene, camera, unused);
+}
+
+Image render(const RenderScene& scene, const Camera& camera, CameraView& view_out) {
+  const LoadedModule& m = module();
+  if (!m.entry) throw std::runtime_error(m.error);
+  Image image;
+  m.entry(&scene, &camera, &view_out, &image);
+  return image;
+}
+
+}  // namespace rrrt::render
