@@ -12,8 +12,11 @@ target_link_libraries(rrrt_render_drawing PUBLIC Eigen3::Eigen rrrt_geometry PRI
 
 add_library(rrrt_osmesa MODULE osmesa/osmesa_renderer.cpp $<TARGET_OBJECTS:rrrt_render_drawing>)
 target_link_libraries(rrrt_osmesa PRIVATE rrrt_render_drawing rrrt_warnings PkgConfig::OSMESA PNG::PNG)
-# No undefined symbol may wait for dlopen to fail on it.
-target_link_options(rrrt_osmesa PRIVATE -Wl,--no-undefined)
+# No undefined symbol may wait for dlopen to fail on it (but a sanitizer's
+# runtime, which clang links into executables only, is one).
+if(NOT RRRT_SANITIZE)
+  target_link_options(rrrt_osmesa PRIVATE -Wl,--no-undefined)
+endif()
 install(TARGETS rrrt_osmesa LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/rrrt)
 
 add_library(rrrt_render renderer.cpp planning_figure.cpp tree_file.cpp $<TARGET_OBJECTS:rrrt_render_drawing>)
