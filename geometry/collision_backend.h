@@ -192,6 +192,10 @@ const char* feature_kind_name(FeatureKind kind);
 struct ContactRequest {
   double eps = 1e-3;            ///< feature pairs at distance <= eps are reported (scene units, >= 0)
   std::size_t max_pairs = 256;  ///< at most this many, closest first
+  /// The caller vouches that this backend's collision query found the pose
+  /// free (as the contact search's last free configuration was): the query
+  /// then reports in_collision false without checking again.
+  bool known_free = false;
 };
 
 /// One certified contact constraint: a robot feature near an obstacle feature.

@@ -25,6 +25,7 @@ bool Retraction::descend(const geometry::Pose& q_c, const geometry::Pose& q_r, L
   geometry::ContactRequest request;
   request.eps = settings_.contact_eps;
   request.max_pairs = settings_.max_contacts;
+  request.known_free = true;  // q_c: the contact search's last free configuration
   geometry::ContactResult contacts;
   backend.contacts(q_c, request, contacts);
   if (contacts.in_collision || contacts.status != geometry::QueryStatus::Decided) return false;

@@ -347,11 +347,13 @@ void exact_distance(const ExactScene& scene, const ProximityScene& prox, PosedRo
 void exact_contacts(const ExactScene& scene, const ProximityScene& prox, PosedRobot& robot, double margin,
                     const ContactRequest& request, ContactResult& result) {
   result = ContactResult{};
-  CollisionRequest creq;
-  CollisionResult cres;
-  exact_collide(scene, robot, margin, creq, cres);
-  result.in_collision = cres.in_collision || cres.status == QueryStatus::Undecided;
-  result.status = cres.status;
+  if (!request.known_free) {
+    CollisionRequest creq;
+    CollisionResult cres;
+    exact_collide(scene, robot, margin, creq, cres);
+    result.in_collision = cres.in_collision || cres.status == QueryStatus::Undecided;
+    result.status = cres.status;
+  }
   const double eps = std::max(0.0, request.eps);
   PosedProximityBoxes boxes(prox.robot_tree, robot.map());
   ContactTraits traits{{scene, prox, robot, boxes, margin}, eps, result.pairs};

@@ -164,6 +164,30 @@ TEST(Contacts, BoxRestingOnPlaneGivesFourVertexFacePairs) {
   EXPECT_EQ(vertices, (std::set<int>{0, 1, 2, 3}));  // the bottom corners (z = lo)
 }
 
+TEST(Contacts, AKnownFreePoseSkipsOnlyTheCollisionCheck) {
+  const Scene scene = box_on_plane(1e-4);
+  const auto backend = make_collision_backend("cgal", scene);
+  ContactRequest req;
+  req.eps = 1e-3;
+  ContactResult checked, vouched;
+  backend->contacts(Pose(), req, checked);
+  req.known_free = true;
+  backend->contacts(Pose(), req, vouched);
+  EXPECT_FALSE(vouched.in_collision);
+  EXPECT_EQ(vouched.status, QueryStatus::Decided);
+  ASSERT_EQ(vouched.pairs.size(), checked.pairs.size());
+  for (std::size_t i = 0; i < checked.pairs.size(); ++i) {
+    EXPECT_EQ(vouched.pairs[i].robot_feature, checked.pairs[i].robot_feature);
+    EXPECT_EQ(vouched.pairs[i].separation, checked.pairs[i].separation);
+  }
+  EXPECT_LT(vouched.tests, checked.tests);  // the collision walk's tests are not made
+  // Without the flag a colliding pose is still reported as colliding.
+  req.known_free = false;
+  ContactResult sunk;
+  backend->contacts(Pose(V(0, 0, -0.5), Eigen::Quaterniond::Identity()), req, sunk);
+  EXPECT_TRUE(sunk.in_collision);
+}
+
 TEST(Contacts, SideOfAFlippedFaceIsExactAndNormalStillPointsToTheRobot) {
   Scene scene = box_on_plane(1e-4);
   std::swap(scene.obstacles[0].triangles[0][1], scene.obstacles[0].triangles[0][2]);
