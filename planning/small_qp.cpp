@@ -11,7 +11,21 @@ namespace rrrt::planning {
 
 PolyhedronProjection::PolyhedronProjection(const Eigen::MatrixXd& metric, const Eigen::MatrixXd& a,
                                            const Eigen::VectorXd& b)
-    : a_(a), b_(b), s_(Eigen::LDLT<Eigen::MatrixXd>(metric).solve(a.transpose())), p_(a * s_) {}
+    : a_(a), at_(a.transpose()), b_(b), s_(Eigen::LDLT<Eigen::MatrixXd>(metric).solve(a.transpose())), p_(a * s_) {}
+
+namespace {
+
+/// Row `row` (n contiguous coefficients) times x, summed left to right as
+/// Eigen sums a row of a column-major matrix: the same value, without the
+/// strided reads.
+double row_times(const double* row, const double* x, Eigen::Index n) {
+  if (n == 0) return 0.0;
+  double v = row[0] * x[0];
+  for (Eigen::Index j = 1; j < n; ++j) v += row[j] * x[j];
+  return v;
+}
+
+}  // namespace
 
 // Goldfarb-Idnani with x = z + S lambda throughout (lambda: the multipliers,
 // nonzero on the active set K only). With the rows K active, adding row p
@@ -41,7 +55,7 @@ ProjectionResult PolyhedronProjection::project_in(const Eigen::VectorXd& z, int 
     double worst = -feasible_to;
     for (Eigen::Index i = 0; i < m; ++i) {
       if (!(p_(i, i) > 0)) continue;  // a zero row: nothing to project
-      const double value = a_.row(i).dot(x) - b_[i];
+      const double value = row_times(at_.col(i).data(), x.data(), n) - b_[i];
       if (value < worst) worst = value, p = i;
     }
     if (p < 0) break;
@@ -69,7 +83,7 @@ ProjectionResult PolyhedronProjection::project_in(const Eigen::VectorXd& z, int 
       Vec d = s_.col(p);
       for (Eigen::Index u = 0; u < k; ++u) d -= s_.col(active[u]) * r[u];
       // Full step: row p becomes active. None when p depends on the active rows.
-      const double violation = b_[p] - a_.row(p).dot(x);
+      const double violation = b_[p] - row_times(at_.col(p).data(), x.data(), n);
       const double t_full = rate > 1e-12 * p_(p, p) ? violation / rate : std::numeric_limits<double>::infinity();
       // Partial step: the first active multiplier to reach zero.
       double t_part = std::numeric_limits<double>::infinity();

@@ -40,6 +40,7 @@ class PolyhedronProjection {
   ProjectionResult project_in(const Eigen::VectorXd& z, int max_steps, double tol) const;
 
   Eigen::MatrixXd a_;
+  Eigen::MatrixXd at_;  // A^T: column i is row i, contiguous for the row scans
   Eigen::VectorXd b_;
   Eigen::MatrixXd s_;  // M^-1 A^T: column i is row i's primal direction
   Eigen::MatrixXd p_;  // A M^-1 A^T: the rows' inner products in the metric's inverse
