@@ -228,6 +228,8 @@ double DispMetric::max_displacement_sq(const Pose& a, const Pose& b, double cap2
     for (std::size_t i = c.begin; i < c.end; ++i) best = std::max(best, displacement_sq(m, dt, xs[i], ys[i], zs[i]));
     return best;
   };
+  // One cluster (hulls of at most kClusterSize vertices): no bound can skip it.
+  if (clusters_.size() == 1) return cluster_max(clusters_[0]);
   // Every vertex p of a cluster moves by |m p + dt| <= |m c + dt| + |m|_F r.
   // A computed displacement may exceed its true value by rounding, at most
   // `slack` (far below 1e-12 of the terms' sizes): a cluster is skipped only

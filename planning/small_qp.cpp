@@ -11,7 +11,7 @@ namespace rrrt::planning {
 
 PolyhedronProjection::PolyhedronProjection(const Eigen::MatrixXd& metric, const Eigen::MatrixXd& a,
                                            const Eigen::VectorXd& b)
-    : a_(a), at_(a.transpose()), b_(b), s_(Eigen::LDLT<Eigen::MatrixXd>(metric).solve(a.transpose())), p_(a * s_) {}
+    : a_(a), at_(a.transpose()), b_(b), s_(Eigen::LDLT<Eigen::MatrixXd>(metric).solve(at_)), p_(a * s_) {}
 
 namespace {
 

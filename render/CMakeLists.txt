@@ -10,8 +10,9 @@ add_library(rrrt_render_drawing OBJECT camera.cpp color.cpp distinct_triangles.c
 target_include_directories(rrrt_render_drawing PUBLIC $<BUILD_INTERFACE:${RRRT_INCLUDE_ROOT}>)
 target_link_libraries(rrrt_render_drawing PUBLIC Eigen3::Eigen rrrt_geometry PRIVATE rrrt_warnings PNG::PNG)
 
-add_library(rrrt_osmesa MODULE osmesa/osmesa_renderer.cpp $<TARGET_OBJECTS:rrrt_render_drawing>)
-target_link_libraries(rrrt_osmesa PRIVATE rrrt_render_drawing rrrt_warnings PkgConfig::OSMESA PNG::PNG)
+# Linking the OBJECT library links its objects (and their PNG) into the module.
+add_library(rrrt_osmesa MODULE osmesa/osmesa_renderer.cpp)
+target_link_libraries(rrrt_osmesa PRIVATE rrrt_render_drawing rrrt_warnings PkgConfig::OSMESA)
 # No undefined symbol may wait for dlopen to fail on it (but a sanitizer's
 # runtime, which clang links into executables only, is one).
 if(NOT RRRT_SANITIZE)
