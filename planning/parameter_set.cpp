@@ -116,6 +116,18 @@ void ParameterSet::declare_choice(const std::string& name, const std::string& he
   declare(std::move(s), v);
 }
 
+void ParameterSet::allow_auto(const std::string& name, const std::string& auto_rule) {
+  const std::size_t i = index(name);
+  ParameterSpec& s = specs_[i];
+  if (s.type != ParameterType::Real && s.type != ParameterType::Integer)
+    throw std::logic_error("parameter " + name + " is not numeric");
+  s.allows_auto = true;
+  s.auto_rule = auto_rule;
+  s.default_text = "auto";
+  values_[i].is_auto = true;
+  values_[i].resolved = false;
+}
+
 bool ParameterSet::has(const std::string& name) const {
   for (const auto& s : specs_)
     if (s.name == name) return true;
@@ -141,17 +153,14 @@ void ParameterSet::set(const std::string& name, const std::string& text) {
   const std::size_t i = index(name);
   const ParameterSpec& s = specs_[i];
   Value& v = values_[i];
+  if (text == "auto" && (s.type == ParameterType::Real || s.type == ParameterType::Integer)) {
+    if (!s.allows_auto) throw InputError("parameter " + name + ": 'auto' is not accepted (expected a number in " + range_text(s) + ")");
+    v.is_auto = true;
+    v.resolved = false;
+    return;
+  }
   switch (s.type) {
-    case ParameterType::Real: {
-      if (text == "auto") {
-        if (!s.allows_auto) throw InputError("parameter " + name + ": 'auto' is not accepted (expected a number in " + range_text(s) + ")");
-        v.is_auto = true;
-        v.resolved = false;
-        return;
-      }
-      set_real(name, parse_number(s, text));
-      return;
-    }
+    case ParameterType::Real: set_real(name, parse_number(s, text)); return;
     case ParameterType::Integer: {
       const double x = parse_number(s, text);
       if (x != std::floor(x))
@@ -159,6 +168,7 @@ void ParameterSet::set(const std::string& name, const std::string& text) {
       if (x < s.min || x > s.max)
         throw InputError("parameter " + name + ": " + text + " is out of range (expected an integer in " + range_text(s) + ")");
       v.number = x;
+      v.is_auto = false;
       return;
     }
     case ParameterType::Bool: {
@@ -208,9 +218,7 @@ double ParameterSet::real(const std::string& name) const {
   return v.number;
 }
 
-long long ParameterSet::integer(const std::string& name) const {
-  return static_cast<long long>(values_[index(name)].number);
-}
+long long ParameterSet::integer(const std::string& name) const { return static_cast<long long>(real(name)); }
 
 bool ParameterSet::flag(const std::string& name) const { return values_[index(name)].number != 0; }
 
@@ -222,7 +230,8 @@ std::string ParameterSet::text(const std::string& name) const {
   const Value& v = values_[i];
   switch (s.type) {
     case ParameterType::Real: return v.is_auto && !v.resolved ? "auto" : format_number(v.number);
-    case ParameterType::Integer: return std::to_string(static_cast<long long>(v.number));
+    case ParameterType::Integer:
+      return v.is_auto && !v.resolved ? "auto" : std::to_string(static_cast<long long>(v.number));
     case ParameterType::Bool: return v.number != 0 ? "true" : "false";
     case ParameterType::Choice: return v.choice;
   }

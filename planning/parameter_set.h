@@ -18,7 +18,7 @@ struct ParameterSpec {
   double min = 0;             ///< Real/Integer: inclusive range
   double max = 0;
   std::vector<std::string> choices;  ///< Choice: the accepted values
-  /// Real only: "auto" is accepted and means "the planner chooses in setup()";
+  /// Real (or Integer after allow_auto): "auto" is accepted and means "the planner chooses in setup()";
   /// auto_rule says how (e.g. "1% of the position bounds' largest extent").
   bool allows_auto = false;
   std::string auto_rule;
@@ -49,6 +49,9 @@ class ParameterSet {
   void declare_bool(const std::string& name, const std::string& help, bool value);
   void declare_choice(const std::string& name, const std::string& help, const std::string& value,
                       const std::vector<std::string>& choices);
+  /// Makes a declared Real or Integer default to "auto" under `auto_rule`
+  /// (a planner that wraps others: "auto" lets each keep its own value).
+  void allow_auto(const std::string& name, const std::string& auto_rule);
 
   bool has(const std::string& name) const;
   /// Parses `text` by the parameter's type ("auto" for auto reals).
@@ -69,7 +72,7 @@ class ParameterSet {
   void resolve_auto(const std::string& name, double value);
 
   double real(const std::string& name) const;  ///< throws std::logic_error for an unresolved auto
-  long long integer(const std::string& name) const;
+  long long integer(const std::string& name) const;  ///< throws std::logic_error for an unresolved auto
   bool flag(const std::string& name) const;
   const std::string& choice(const std::string& name) const;
   /// The current value as text (what snapshot() writes).

@@ -23,6 +23,22 @@ constexpr std::uint64_t kUnsolved = std::numeric_limits<std::uint64_t>::max();
 constexpr long long kDefaultStageWork = 8000000;
 const char* const kDefaultMembers = "birrrt+ranged-rrt>rrrt";
 
+// A member's value for a parameter the user left at the portfolio's default
+// (extend_stop race, retraction_iterations auto); the other members keep
+// their own defaults.
+struct RaceValue {
+  const char* member;
+  const char* parameter;
+  const char* value;
+};
+// birrt: a vertex one check short of an obstacle extends further and
+// certifies in fewer windows (it wins open scenes with it). rrrt: 20
+// retraction iterations instead of the paper's 5 let a retraction slide
+// further along the contact space: notch 0.95, seeds 1-30, a median 12.0M
+// units of work against 28.7M (README, "The default planner").
+constexpr RaceValue kRaceValues[] = {{"birrt", "extend_stop", "last_valid"},
+                                     {"rrrt", "retraction_iterations", "20"}};
+
 // The member sets one may race: '+' separates lanes (one thread each), '>'
 // the stages of a lane (the next starts where the last stopped unsolved).
 const std::vector<std::string>& member_sets() {
@@ -72,6 +88,7 @@ PortfolioPlanner::PortfolioPlanner(std::shared_ptr<const PlanningContext> contex
     : context_(std::move(context)), query_(query), seed_(seed) {
   // birrrt declares every parameter any member has.
   parameters_ = make_planner("birrrt", context_, query_, seed_)->parameters();
+  parameters_.allow_auto("retraction_iterations", "each member's race value (rrrt 20, birrrt the paper's 5)");
   parameters_.declare_choice("members",
                              "planners raced, '+' between threads, '>' between the stages of a thread (the "
                              "least work to a certified path wins)",
@@ -122,12 +139,12 @@ std::unique_ptr<Planner> PortfolioPlanner::make_member(const std::string& member
   // Each member keeps its own defaults (ranged-rrt's range and metric); what
   // the user set on the portfolio goes to every member that has it.
   for (const ParameterSpec& spec : planner->parameters().specs()) {
-    const std::string value = parameters_.text(spec.name);
-    if (spec.name == "extend_stop" && value == "race") {
-      if (member == "birrt") planner->parameters().set(spec.name, "last_valid");
-    } else if (!parameters_.is_default(spec.name)) {
-      planner->parameters().set(spec.name, value);
+    if (!parameters_.is_default(spec.name)) {
+      planner->parameters().set(spec.name, parameters_.text(spec.name));
+      continue;
     }
+    for (const RaceValue& race : kRaceValues)
+      if (member == race.member && spec.name == race.parameter) planner->parameters().set(spec.name, race.value);
   }
   // Two or more lanes keep both cores busy: no core is idle for a
   // background certifier.

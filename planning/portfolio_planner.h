@@ -36,8 +36,9 @@ namespace rrrt::planning {
 ///
 /// The race is reproducible: each member runs its own planner with the
 /// portfolio's seed and its own defaults (so `--planner NAME --seed S`
-/// repeats a member's search exactly; for birrt, a member of other sets,
-/// add `--param extend_stop=last_valid`, its race value) and goes on until
+/// repeats a member's search exactly, adding its race values: for rrrt
+/// `--param retraction_iterations=20`, for birrt, a member of other sets,
+/// `--param extend_stop=last_valid`) and goes on until
 /// it has solved or its work exceeds the least work at which some member
 /// has solved (search_work: certification left out; while a member
 /// certifies a path it found, the others wait once past its work, so that
@@ -50,10 +51,13 @@ namespace rrrt::planning {
 /// between stages), `stage_work`, and every parameter of the
 /// members (those of birrrt, and the standard extension's `extend_stop`):
 /// a value the user sets goes to each member that has the parameter; the
-/// others keep their own defaults. `extend_stop` defaults to `race`: birrt
-/// stops at `last_valid` (a vertex one check short of an obstacle rather
-/// than at it extends further and certifies in fewer windows), the other
-/// members at their own default (ranged-rrt `reached`).
+/// others keep their own defaults. Two default to race values:
+/// `extend_stop` (`race`: birrt stops at `last_valid`, a vertex one check
+/// short of an obstacle, which extends further and certifies in fewer
+/// windows; the others at their own default, ranged-rrt `reached`) and
+/// `retraction_iterations` (`auto`: rrrt 20, which slides further along the
+/// contact space and solves notch with less than half the paper's 5's work;
+/// birrrt the paper's 5).
 /// Result: the winner's path, tree, statistics and settings, under the
 /// planner name "portfolio"; total_time is the race's wall time; message
 /// names the winner and each member's work ("birrrt 35068836, ranged-rrt

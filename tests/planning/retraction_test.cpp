@@ -220,8 +220,10 @@ TEST(Portfolio, RaceByWorkIsReproducibleAndTheWinnerRepeatsAlone) {
   EXPECT_EQ(a.result().message.rfind(a.winner() + ": path found and certified (race by work: birrrt ", 0), 0u)
       << a.result().message;
 
-  // Each member races with its own defaults (ranged-rrt's range and metric).
+  // Each member races with its own defaults (ranged-rrt's range and metric)
+  // but for its race values (rrrt's 20 retraction iterations).
   const auto alone = make_planner(a.winner(), ctx, query, 3);
+  if (a.winner() == "rrrt") alone->parameters().set("retraction_iterations", "20");
   ASSERT_EQ(alone->solve(budget), PlannerStatus::ExactSolution);
   expect_same_tree(a.result(), alone->result());
   ASSERT_EQ(alone->result().path.size(), a.result().path.size());
@@ -242,15 +244,25 @@ TEST(Portfolio, RaceByWorkIsReproducibleAndTheWinnerRepeatsAlone) {
 }
 
 // Members and their parameters: a member set is a choice; each member keeps
-// its own defaults (birrt's extend_stop is last_valid in the race) and gets
-// what the user set on the portfolio where it has the parameter; bad values
-// fail setup().
+// its own defaults but for its race values (birrt's extend_stop is
+// last_valid, rrrt's retraction_iterations 20) and gets what the user set
+// on the portfolio where it has the parameter; bad values fail setup().
 TEST(Portfolio, MembersAndParametersReachEachMember) {
   const auto ctx = slot_context();
   const PlanningQuery query{at(-3, 2, 1), at(3, -2, -1)};
   PortfolioPlanner defaults(ctx, query, 5);
   EXPECT_EQ(defaults.parameters().text("members"), "birrrt+ranged-rrt>rrrt");
   EXPECT_EQ(defaults.parameters().text("extend_stop"), "race");
+  EXPECT_EQ(defaults.parameters().text("retraction_iterations"), "auto");
+  defaults.setup();
+  ASSERT_EQ(defaults.member(2).name(), "rrrt");
+  EXPECT_EQ(defaults.member(2).parameters().text("retraction_iterations"), "20");
+  EXPECT_EQ(defaults.member(0).parameters().text("retraction_iterations"), "5");  // birrrt: the paper's
+  EXPECT_EQ(make_planner("rrrt", ctx, query, 5)->parameters().text("retraction_iterations"), "5");
+  defaults.parameters().set("retraction_iterations", "5");  // set, even to the paper's: every member
+  defaults.setup();
+  EXPECT_EQ(defaults.member(2).parameters().text("retraction_iterations"), "5");
+  defaults.parameters().set("retraction_iterations", "auto");
   defaults.parameters().set("members", "birrrt+birrt+ranged-rrt");
   defaults.parameters().set("goal_bias", "0.1");
   defaults.setup();
@@ -317,6 +329,7 @@ TEST(Portfolio, AStageThatUsesUpItsWorkHandsOverToTheNext) {
   EXPECT_TRUE(a->member(0).result().path.empty());
 
   const auto alone = make_planner("rrrt", ctx, query, 4);
+  alone->parameters().set("retraction_iterations", "20");  // its race value
   ASSERT_EQ(alone->solve(budget), PlannerStatus::ExactSolution);
   expect_same_tree(a->result(), alone->result());
   EXPECT_EQ(work[1], search_work(alone->result().stats));

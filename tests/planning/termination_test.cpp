@@ -113,6 +113,32 @@ TEST(ParameterSet, DeclareSetSnapshot) {
   EXPECT_EQ(p.real("resolution"), 2.5);
 }
 
+// allow_auto: an integer a wrapping planner leaves to each member reads
+// "auto" until set, and refuses to give a number while it is.
+TEST(ParameterSet, AnIntegerAllowedAutoDefaultsToAuto) {
+  ParameterSet p;
+  p.declare_integer("iterations", "", "retraction iterations", 5, 1, 1000);
+  p.declare_integer("n", "", "count", 5, 1, 10);
+  p.allow_auto("iterations", "each member's own");
+  EXPECT_TRUE(p.is_auto("iterations"));
+  EXPECT_TRUE(p.is_default("iterations"));
+  EXPECT_EQ(p.text("iterations"), "auto");
+  EXPECT_EQ(p.specs()[0].default_text, "auto");
+  EXPECT_THROW(p.integer("iterations"), std::logic_error);
+  EXPECT_EQ(p.snapshot()[0].note, "auto: each member's own");
+  p.set("iterations", "7");
+  EXPECT_FALSE(p.is_auto("iterations"));
+  EXPECT_FALSE(p.is_default("iterations"));
+  EXPECT_EQ(p.integer("iterations"), 7);
+  EXPECT_THROW(p.set("iterations", "0"), rrrt::InputError);
+  p.set("iterations", "auto");
+  EXPECT_TRUE(p.is_default("iterations"));
+  EXPECT_THROW(p.set("n", "auto"), rrrt::InputError);
+  EXPECT_EQ(p.integer("n"), 5);
+  p.declare_bool("flag", "a flag", true);
+  EXPECT_THROW(p.allow_auto("flag", "no"), std::logic_error);
+}
+
 TEST(ParameterSet, BadValuesNameTheParameter) {
   ParameterSet p;
   p.declare_real("goal_bias", "probability", "goal chance", 0.05, 0, 1);
