@@ -34,8 +34,10 @@ struct RaceValue {
 // birrt: a vertex one check short of an obstacle extends further and
 // certifies in fewer windows (it wins open scenes with it). rrrt: 20
 // retraction iterations instead of the paper's 5 let a retraction slide
-// further along the contact space: notch 0.95, seeds 1-30, a median 12.0M
-// units of work against 28.7M (README, "The default planner").
+// further along the contact space: notch 0.95, seeds 1-60, a median 17.5M
+// units of work against 28.7M (seeds 1-30) and 51.6M (31-60) with 5 (README,
+// "On 347ab58"). birrrt keeps 5: with 20 it loses Easy's and the flange's
+// races it wins now.
 constexpr RaceValue kRaceValues[] = {{"birrt", "extend_stop", "last_valid"},
                                      {"rrrt", "retraction_iterations", "20"}};
 
@@ -136,8 +138,9 @@ void PortfolioPlanner::setup() {
 
 std::unique_ptr<Planner> PortfolioPlanner::make_member(const std::string& member, bool racing) const {
   auto planner = make_planner(member, context_, query_, seed_);
-  // Each member keeps its own defaults (ranged-rrt's range and metric); what
-  // the user set on the portfolio goes to every member that has it.
+  // Each member keeps its own defaults (ranged-rrt's range and metric) but
+  // for its race values; what the user set on the portfolio goes to every
+  // member that has it.
   for (const ParameterSpec& spec : planner->parameters().specs()) {
     if (!parameters_.is_default(spec.name)) {
       planner->parameters().set(spec.name, parameters_.text(spec.name));
