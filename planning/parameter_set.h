@@ -54,7 +54,7 @@ class ParameterSet {
   void allow_auto(const std::string& name, const std::string& auto_rule);
 
   bool has(const std::string& name) const;
-  /// Parses `text` by the parameter's type ("auto" for auto reals).
+  /// Parses `text` by the parameter's type ("auto" where allows_auto).
   void set(const std::string& name, const std::string& text);
   void set_real(const std::string& name, double value);
   /// Sets the value (as set()) and makes it the parameter's default: for a
