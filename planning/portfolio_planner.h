@@ -60,9 +60,9 @@ namespace rrrt::planning {
 /// birrrt the paper's 5).
 /// Result: the winner's path, tree, statistics and settings, under the
 /// planner name "portfolio"; total_time is the race's wall time; message
-/// names the winner and each member's work ("birrrt 35068836, ranged-rrt
-/// 8000175 > rrrt 27068575 solved": the second lane's stages; the winner
-/// solved at the lane's 35068750).
+/// names the winner and each member's work ("birrrt 12326929, ranged-rrt
+/// 8000175 > rrrt 4323967 solved": the second lane's stages; the winner
+/// solved at the lane's 12324142, notch seed 1).
 class PortfolioPlanner : public Planner {
  public:
   PortfolioPlanner(std::shared_ptr<const PlanningContext> context, PlanningQuery query, std::uint64_t seed);
