@@ -41,6 +41,15 @@ struct RaceValue {
 constexpr RaceValue kRaceValues[] = {{"birrt", "extend_stop", "last_valid"},
                                      {"rrrt", "retraction_iterations", "20"}};
 
+// "birrt last_valid, the other members their own default": what the race
+// gives `parameter`, for its help text.
+std::string race_rule(const std::string& parameter) {
+  std::string rule;
+  for (const RaceValue& race : kRaceValues)
+    if (parameter == race.parameter) rule += std::string(race.member) + " " + race.value + ", ";
+  return rule + "the other members their own default";
+}
+
 // The member sets one may race: '+' separates lanes (one thread each), '>'
 // the stages of a lane (the next starts where the last stopped unsolved).
 const std::vector<std::string>& member_sets() {
@@ -79,6 +88,13 @@ void lower_to(std::atomic<std::uint64_t>& target, std::uint64_t value) {
 
 }  // namespace
 
+std::vector<std::pair<std::string, std::string>> PortfolioPlanner::race_values(const std::string& member) {
+  std::vector<std::pair<std::string, std::string>> values;
+  for (const RaceValue& race : kRaceValues)
+    if (member == race.member) values.emplace_back(race.parameter, race.value);
+  return values;
+}
+
 std::vector<std::vector<std::string>> PortfolioPlanner::lane_names(const std::string& members) {
   std::vector<std::vector<std::string>> lanes;
   for (const std::string& lane : split_at(members, '+')) lanes.push_back(split_at(lane, '>'));
@@ -90,7 +106,7 @@ PortfolioPlanner::PortfolioPlanner(std::shared_ptr<const PlanningContext> contex
     : context_(std::move(context)), query_(query), seed_(seed) {
   // birrrt declares every parameter any member has.
   parameters_ = make_planner("birrrt", context_, query_, seed_)->parameters();
-  parameters_.allow_auto("retraction_iterations", "each member's race value (rrrt 20, birrrt the paper's 5)");
+  parameters_.allow_auto("retraction_iterations", "each member's race value: " + race_rule("retraction_iterations"));
   parameters_.declare_choice("members",
                              "planners raced, '+' between threads, '>' between the stages of a thread (the "
                              "least work to a certified path wins)",
@@ -106,8 +122,8 @@ PortfolioPlanner::PortfolioPlanner(std::shared_ptr<const PlanningContext> contex
   for (const std::string& s : stops) listed += (listed.empty() ? "" : ", ") + s;
   stops.insert(stops.begin(), "race");
   parameters_.declare_choice("extend_stop",
-                             "where a standard extension that collides stops: race (birrt last_valid, the other "
-                             "members their own default) or, for every member, one of " + listed,
+                             "where a standard extension that collides stops: race (" + race_rule("extend_stop") +
+                                 ") or, for every member, one of " + listed,
                              "race", stops);
   result_.planner = name();
   result_.seed = seed_;
@@ -146,8 +162,8 @@ std::unique_ptr<Planner> PortfolioPlanner::make_member(const std::string& member
       planner->parameters().set(spec.name, parameters_.text(spec.name));
       continue;
     }
-    for (const RaceValue& race : kRaceValues)
-      if (member == race.member && spec.name == race.parameter) planner->parameters().set(spec.name, race.value);
+    for (const auto& [parameter, value] : race_values(member))
+      if (spec.name == parameter) planner->parameters().set(parameter, value);
   }
   // Two or more lanes keep both cores busy: no core is idle for a
   // background certifier.

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rrrt::planning {
@@ -84,6 +85,9 @@ class PortfolioPlanner : public Planner {
   /// The lanes of a `members` value, each its stages in order
   /// ("birrrt+ranged-rrt>rrrt": {birrrt}, {ranged-rrt, rrrt}).
   static std::vector<std::vector<std::string>> lane_names(const std::string& members);
+  /// The parameters `member` races with where the user left the portfolio's
+  /// default, as (name, value) ({"retraction_iterations", "20"} for rrrt).
+  static std::vector<std::pair<std::string, std::string>> race_values(const std::string& member);
 
  private:
   void publish(const Termination& termination);

@@ -223,7 +223,7 @@ TEST(Portfolio, RaceByWorkIsReproducibleAndTheWinnerRepeatsAlone) {
   // Each member races with its own defaults (ranged-rrt's range and metric)
   // but for its race values (rrrt's 20 retraction iterations).
   const auto alone = make_planner(a.winner(), ctx, query, 3);
-  if (a.winner() == "rrrt") alone->parameters().set("retraction_iterations", "20");
+  for (const auto& [name, value] : PortfolioPlanner::race_values(a.winner())) alone->parameters().set(name, value);
   ASSERT_EQ(alone->solve(budget), PlannerStatus::ExactSolution);
   expect_same_tree(a.result(), alone->result());
   ASSERT_EQ(alone->result().path.size(), a.result().path.size());
@@ -329,7 +329,7 @@ TEST(Portfolio, AStageThatUsesUpItsWorkHandsOverToTheNext) {
   EXPECT_TRUE(a->member(0).result().path.empty());
 
   const auto alone = make_planner("rrrt", ctx, query, 4);
-  alone->parameters().set("retraction_iterations", "20");  // its race value
+  for (const auto& [name, value] : PortfolioPlanner::race_values("rrrt")) alone->parameters().set(name, value);
   ASSERT_EQ(alone->solve(budget), PlannerStatus::ExactSolution);
   expect_same_tree(a->result(), alone->result());
   EXPECT_EQ(work[1], search_work(alone->result().stats));
