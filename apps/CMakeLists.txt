@@ -1,19 +1,42 @@
 # What the front ends share (the rrrt program and the Python module):
-# option parsing, figure options, planning runs by planner name. Plain
-# interfaces over the libraries; no second implementation of anything.
-file(GLOB RRRT_FRONTEND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
-add_library(rrrt_frontend STATIC ${RRRT_FRONTEND_SOURCES})
+# option parsing, figure options, planning runs by planner name, the
+# validation of approximate backends. Plain interfaces over the libraries;
+# no second implementation of anything.
+add_library(rrrt_frontend STATIC
+  common/args.cpp
+  common/backend_validation.cpp
+  common/figure_options.cpp
+  common/plan_run.cpp)
+rrrt_target_defaults(rrrt_frontend)
 target_include_directories(rrrt_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rrrt_frontend PUBLIC rrrt_ompl rrrt_planning rrrt_datasets rrrt_geometry rrrt_render
-  PRIVATE rrrt_warnings)
+target_link_libraries(rrrt_frontend PUBLIC rrrt_ompl rrrt_planning rrrt_datasets rrrt_geometry rrrt_render)
 
 # The rrrt program: one file per sub-command under rrrt/commands/, each
-# registering itself, so adding a command touches no shared file.
-file(GLOB RRRT_APP_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/rrrt/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/rrrt/commands/*.cpp)
-add_executable(rrrt ${RRRT_APP_SOURCES})
+# registering itself, so adding a command touches no shared file; the
+# benchmark runner (rrrt bench) in rrrt/bench/.
+add_executable(rrrt
+  rrrt/main.cpp
+  rrrt/command.cpp
+  rrrt/progress.cpp
+  rrrt/subprocess.cpp
+  rrrt/commands/bench.cpp
+  rrrt/commands/check.cpp
+  rrrt/commands/datasets.cpp
+  rrrt/commands/mesh_info.cpp
+  rrrt/commands/pd.cpp
+  rrrt/commands/plan.cpp
+  rrrt/commands/render.cpp
+  rrrt/commands/validate.cpp
+  rrrt/bench/collect.cpp
+  rrrt/bench/engine_local.cpp
+  rrrt/bench/engine_slurm.cpp
+  rrrt/bench/json.cpp
+  rrrt/bench/modes.cpp
+  rrrt/bench/plan.cpp
+  rrrt/bench/report.cpp)
+rrrt_target_defaults(rrrt)
 target_include_directories(rrrt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rrrt PRIVATE rrrt_frontend rrrt_ompl rrrt_planning rrrt_datasets rrrt_geometry rrrt_render rrrt_warnings)
+target_link_libraries(rrrt PRIVATE rrrt_frontend)
 target_compile_definitions(rrrt PRIVATE RRRT_OMPLAPP_DIR="${RRRT_OMPLAPP_DIR}")
 target_compile_definitions(rrrt PRIVATE RRRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
@@ -35,6 +58,6 @@ endforeach()
 add_custom_target(rrrt_scenes ALL DEPENDS ${rrrt_scene_files})
 
 # The rrrt Python module: bindings over rrrt_frontend and the libraries.
-if(RRRT_BUILD_PYTHON)
+if(RRRT_WITH_PYTHON)
   add_subdirectory(python)
 endif()

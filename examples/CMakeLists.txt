@@ -14,13 +14,13 @@ if(NOT TARGET rrrt::planning)
   find_package(rrrt 0.1 REQUIRED)
 endif()
 
-# rrrt's own RRRT on a problem file (rrrt::planning, no OMPL).
+# rrrt's own RRRT on a problem file (rrrt::planning and rrrt::datasets, no OMPL).
 add_executable(rrrt_plan_example rrrt_plan_example.cpp)
-target_link_libraries(rrrt_plan_example PRIVATE rrrt::planning)
+target_link_libraries(rrrt_plan_example PRIVATE rrrt::planning rrrt::datasets)
 
 # RRRT as an OMPL planner, benchmarked beside RRTConnect by OMPL's Benchmark.
 add_executable(ompl_rrrt_example ompl_rrrt_example.cpp)
-target_link_libraries(ompl_rrrt_example PRIVATE rrrt::ompl)
+target_link_libraries(ompl_rrrt_example PRIVATE rrrt::ompl rrrt::datasets)
 
 if(TARGET rrrt_warnings)
   target_link_libraries(rrrt_plan_example PRIVATE rrrt_warnings)

@@ -10,10 +10,10 @@
 #include "geometry/collision_backend.h"
 #include "geometry/disp.h"
 #include "geometry/input_error.h"
-#include "planning/planner.h"
+#include "planning/base/planner.h"
 #include "planning/planner_factory.h"
-#include "planning/planning_context.h"
-#include "planning/se3_space.h"
+#include "planning/base/planning_context.h"
+#include "planning/space/se3_space.h"
 
 #include <iostream>
 #include <memory>

@@ -1,13 +1,51 @@
-# rrrt::geometry: meshes, poses, DISP, the collision backends.
-# Only geometry/cgal/*.cpp include CGAL, geometry/fcl/*.cpp FCL, geometry/assimp/*.cpp assimp.
-file(GLOB RRRT_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-file(GLOB RRRT_GEOMETRY_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cgal/*.cpp)
-file(GLOB RRRT_GEOMETRY_FCL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fcl/*.cpp)
-file(GLOB RRRT_GEOMETRY_ASSIMP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/assimp/*.cpp)
+# rrrt::geometry: meshes, poses, DISP, the collision backends. Only
+# geometry/cgal/ includes CGAL, geometry/fcl/ FCL, geometry/assimp/ assimp.
+set(geometry_sources
+  atomic_file.cpp
+  collision_backend.cpp
+  collision_backend_factory.cpp
+  contact_constraint.cpp
+  disp.cpp
+  mesh.cpp
+  mesh_file_checks.cpp
+  mesh_io.cpp
+  mesh_stats.cpp
+  pose.cpp
+  triangle_distance.cpp)
+# The exact backend: a handful of medium-sized CGAL translation units, so
+# two cores build them in parallel.
+set(geometry_cgal_sources
+  cgal/brute_force_collision.cpp
+  cgal/cgal_backend.cpp
+  cgal/contact_features.cpp
+  cgal/convex_hull.cpp
+  cgal/exact_collinear.cpp
+  cgal/exact_collision.cpp
+  cgal/exact_proximity.cpp
+  cgal/exact_reference.cpp
+  cgal/exact_scene.cpp
+  cgal/exact_shapes.cpp
+  cgal/mesh_readers.cpp
+  cgal/obb_tree.cpp
+  cgal/proximity_scene.cpp
+  cgal/soup_topology.cpp
+  cgal/stock_cgal_collision.cpp)
 
-add_library(rrrt_geometry ${RRRT_GEOMETRY_SOURCES} ${RRRT_GEOMETRY_CGAL_SOURCES} ${RRRT_GEOMETRY_FCL_SOURCES} ${RRRT_GEOMETRY_ASSIMP_SOURCES})
+add_library(rrrt_geometry ${geometry_sources} ${geometry_cgal_sources})
 add_library(rrrt::geometry ALIAS rrrt_geometry)
+rrrt_target_defaults(rrrt_geometry)
 target_include_directories(rrrt_geometry PUBLIC $<BUILD_INTERFACE:${RRRT_INCLUDE_ROOT}>)
-target_link_libraries(rrrt_geometry
-  PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE $<BUILD_INTERFACE:rrrt_warnings> CGAL::CGAL assimp::assimp fcl)
+target_link_libraries(rrrt_geometry PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL)
+
+# The approximate backend (FCL) and the COLLADA reader (assimp): bridges
+# that a build can leave out (RRRT_WITH_FCL, RRRT_WITH_ASSIMP).
+if(RRRT_WITH_FCL)
+  target_sources(rrrt_geometry PRIVATE fcl/fcl_backend.cpp)
+  target_link_libraries(rrrt_geometry PRIVATE fcl)
+endif()
+if(RRRT_WITH_ASSIMP)
+  target_sources(rrrt_geometry PRIVATE assimp/collada_reader.cpp)
+  target_link_libraries(rrrt_geometry PRIVATE assimp::assimp)
+endif()
+rrrt_bridge_definition(RRRT_WITH_FCL collision_backend_factory.cpp)
+rrrt_bridge_definition(RRRT_WITH_ASSIMP mesh_io.cpp)

@@ -99,7 +99,7 @@ struct DistanceResult {
 /// the queried pose moved by
 ///   u sweep (world frame) + a rotation by u angular about `axis` (body
 ///   frame, through the body origin), u in [-1, 1] (the same u for both, as
-///   along an interpolated motion: see planning/interpolation.h),
+///   along an interpolated motion: see planning/space/interpolation.h),
 /// plus any further translation of length <= translation (rounding
 /// allowances). Translation and rotation are bound together: a point p
 /// moves along a unit direction n by u n . (sweep + angular w x p) to first

@@ -8,7 +8,7 @@
 //   xi.tail<3>() the world-frame rotation vector (axis times angle, radians)
 //   about that point. To first order a robot point p (world frame) moves by
 //       dp = v + w x (p - t),
-//   planning/twist.h (apply_twist, twist_between) maps a pose to the pose
+//   planning/retraction/twist.h (apply_twist, twist_between) maps a pose to the pose
 //   this describes exactly: translation t + v, rotation exp(w) * R.
 #include "geometry/collision_backend.h"
 #include "geometry/pose.h"

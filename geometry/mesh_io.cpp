@@ -1,6 +1,8 @@
 #include "geometry/mesh_io.h"
 
+#if RRRT_WITH_ASSIMP
 #include "geometry/assimp/collada_reader.h"
+#endif
 #include "geometry/cgal/mesh_readers.h"
 #include "geometry/atomic_file.h"
 #include "geometry/input_error.h"
@@ -125,6 +127,15 @@ TriangleMesh read_with_cgal(const std::string& path, MeshFormat format, MeshRead
 
 }  // namespace
 
+#if !RRRT_WITH_ASSIMP
+// OMPL.app's robot origin is the mean of the vertices as assimp imports them
+// (which merges and splits vertices by its own rules): without assimp it
+// cannot be reproduced, and an approximation would move the robot silently.
+constexpr const char* kNoAssimpOrigin =
+    "robot_origin = mean (OMPL.app's vertex mean) needs assimp, which this build leaves out "
+    "(RRRT_WITH_ASSIMP=OFF): set robot_origin = mesh in the problem's [rrrt] section";
+#endif
+
 TriangleMesh read_mesh(const std::string& path, MeshReadInfo* info_out) {
   const MeshFormat format = mesh_format_of(path);
   std::error_code ec;
@@ -137,6 +148,9 @@ TriangleMesh read_mesh(const std::string& path, MeshReadInfo* info_out) {
   info.format = format;
   TriangleMesh mesh;
   if (format == MeshFormat::Collada) {
+#if !RRRT_WITH_ASSIMP
+    throw InputError("COLLADA (.dae) files need assimp, which this build leaves out (RRRT_WITH_ASSIMP=OFF)", path);
+#else
     assimp::ColladaSoup soup = assimp::read_collada(path);
     info.float_coordinates = true;
     info.polygons = soup.faces - soup.skipped_primitives;
@@ -144,6 +158,7 @@ TriangleMesh read_mesh(const std::string& path, MeshReadInfo* info_out) {
     info.vertex_mean = soup.ompl_vertex_mean;
     info.vertex_mean_count = soup.ompl_vertex_count;
     mesh = std::move(soup.mesh);
+#endif
   } else {
     mesh = read_with_cgal(path, format, info);
   }
@@ -154,12 +169,21 @@ TriangleMesh read_mesh(const std::string& path, MeshReadInfo* info_out) {
 
 Eigen::Vector3d ompl_app_robot_origin(const std::string& path, const MeshReadInfo& info) {
   if (info.format == MeshFormat::Collada) return info.vertex_mean;  // read_collada computed it
+#if RRRT_WITH_ASSIMP
   return assimp::ompl_app_center(path).center;
+#else
+  throw InputError(kNoAssimpOrigin, path);
+#endif
 }
 
 Eigen::Vector3d ompl_app_robot_origin(const TriangleMesh& mesh, MeshFormat format) {
+#if RRRT_WITH_ASSIMP
   const std::string extension = format == MeshFormat::Off ? "off" : "obj";
   return assimp::ompl_app_center_of_text(mesh_text(mesh, format, mesh.name), extension, mesh.name).center;
+#else
+  (void)format;
+  throw InputError(kNoAssimpOrigin, mesh.name);
+#endif
 }
 
 std::string mesh_text(const TriangleMesh& mesh, MeshFormat format, const std::string& path) {

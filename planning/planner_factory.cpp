@@ -1,9 +1,10 @@
 #include "planning/planner_factory.h"
 
 #include "geometry/input_error.h"
-#include "planning/basic_rrt.h"
-#include "planning/portfolio_planner.h"
-#include "planning/rrrt_planner.h"
+#include "planning/planners/basic_rrt.h"
+#include "planning/planners/ranged_rrt.h"
+#include "planning/planners/portfolio_planner.h"
+#include "planning/planners/rrrt_planner.h"
 
 namespace rrrt::planning {
 

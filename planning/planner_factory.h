@@ -1,7 +1,7 @@
 #pragma once
 // Planners by name, for the CLI and the benchmark runner.
-#include "planning/planner.h"
-#include "planning/planning_context.h"
+#include "planning/base/planner.h"
+#include "planning/base/planning_context.h"
 
 #include <cstdint>
 #include <memory>

@@ -36,7 +36,9 @@ std::vector<std::string> module_candidates() {
   const bool found = dladdr(reinterpret_cast<void*>(&folder_of), &self) && self.dli_fname;
   if (found && std::string(self.dli_fname).find('/') != std::string::npos)
     out.push_back(folder_of(self.dli_fname) + "/../.." + installed);
+#if RRRT_WITH_OSMESA
   out.push_back(RRRT_OSMESA_BUILD_PATH);
+#endif
   return out;
 }
 
@@ -47,7 +49,12 @@ struct LoadedModule {
 
 LoadedModule load_module() {
   LoadedModule m;
+#if RRRT_WITH_OSMESA
   m.error = "render: cannot load the OSMesa renderer module (set RRRT_OSMESA_MODULE to its path);";
+#else
+  m.error = "render: this build leaves out the OSMesa renderer (RRRT_WITH_OSMESA=OFF); set RRRT_OSMESA_MODULE to a "
+            "module built elsewhere;";
+#endif
   for (const auto& path : module_candidates()) {
     // Never closed: Mesa and LLVM do not support being unloaded.
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);

@@ -22,7 +22,7 @@ if(RRRT_BUILD_EXAMPLES)
   add_test(NAME examples.installed_package
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/install_test.sh
       ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test ${CMAKE_CXX_COMPILER}
-      $<$<BOOL:${RRRT_BUILD_PYTHON}>:${Python3_EXECUTABLE}>)
+      $<$<BOOL:${RRRT_WITH_PYTHON}>:${Python3_EXECUTABLE}>)
   set_tests_properties(examples.installed_package PROPERTIES TIMEOUT 900)
 endif()
 
@@ -32,56 +32,126 @@ target_compile_definitions(rrrt_test_support INTERFACE
   RRRT_OMPLAPP_DIR="${RRRT_OMPLAPP_DIR}"
   RRRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   RRRT_BINARY_DIR="${CMAKE_BINARY_DIR}"
-  RRRT_EXE="$<TARGET_FILE:rrrt>"
   # The default benchmark scenes the build generates (apps/CMakeLists.txt).
   RRRT_SCENES_DIR="${CMAKE_BINARY_DIR}/scenes")
+if(RRRT_BUILD_APPS)
+  target_compile_definitions(rrrt_test_support INTERFACE RRRT_EXE="$<TARGET_FILE:rrrt>")
+endif()
 
+# rrrt_add_test_area(AREA SOURCES files... LIBRARIES targets...): one
+# GoogleTest executable for the tests of one area (tests/AREA/ mirrors the
+# sources' AREA/). Test files may ask RRRT_WITH_FCL and RRRT_WITH_ASSIMP.
 function(rrrt_add_test_area area)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
-  if(NOT sources)
-    return()
-  endif()
+  cmake_parse_arguments(arg "" "" "SOURCES;LIBRARIES" ${ARGN})
   set(target rrrt_${area}_tests)
-  add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE ${ARGN} rrrt_test_support rrrt_warnings GTest::gtest GTest::gtest_main)
-  if(NOT RRRT_LIBRARY_TESTS_ONLY)
+  list(TRANSFORM arg_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${area}/)
+  add_executable(${target} ${arg_SOURCES})
+  rrrt_target_defaults(${target})
+  target_link_libraries(${target} PRIVATE ${arg_LIBRARIES} rrrt_test_support GTest::gtest GTest::gtest_main)
+  foreach(bridge RRRT_WITH_FCL RRRT_WITH_ASSIMP)
+    if(${bridge})
+      target_compile_definitions(${target} PRIVATE ${bridge}=1)
+    else()
+      target_compile_definitions(${target} PRIVATE ${bridge}=0)
+    endif()
+  endforeach()
+  if(RRRT_BUILD_APPS AND NOT RRRT_LIBRARY_TESTS_ONLY)
     add_dependencies(${target} rrrt)
   endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-rrrt_add_test_area(geometry rrrt_geometry)
-rrrt_add_test_area(datasets rrrt_datasets rrrt_geometry)
-rrrt_add_test_area(planning rrrt_planning rrrt_datasets rrrt_geometry)
-rrrt_add_test_area(render rrrt_render)
-rrrt_add_test_area(ompl rrrt_ompl rrrt_planning rrrt_datasets rrrt_geometry)
-# The OMPL.app-convention loader (tests/ompl/omplapp_convention_test.cpp)
-# imports with assimp and checks with FCL itself, apart from rrrt's code.
-if(TARGET rrrt_ompl_tests)
-  target_link_libraries(rrrt_ompl_tests PRIVATE assimp::assimp fcl)
+# The core's tests: what a build without any bridge runs.
+set(geometry_tests
+  clearance_test.cpp
+  collision_backends_test.cpp
+  collision_exact_test.cpp
+  concurrent_queries_test.cpp
+  convex_hull_test.cpp
+  disp_test.cpp
+  mesh_io_test.cpp
+  mesh_stats_test.cpp
+  proximity_test.cpp
+  soup_topology_test.cpp
+  triangle_distance_test.cpp)
+if(RRRT_WITH_FCL)
+  list(APPEND geometry_tests collision_random_test.cpp)
 endif()
-rrrt_add_test_area(apps rrrt_planning rrrt_datasets rrrt_render rrrt_geometry)
-# Tests that read the generated scenes run after the build made them.
-foreach(area datasets apps)
-  if(TARGET rrrt_${area}_tests AND NOT RRRT_LIBRARY_TESTS_ONLY)
-    add_dependencies(rrrt_${area}_tests rrrt_scenes)
-  endif()
-endforeach()
+set(datasets_tests
+  degenerate_suite_test.cpp
+  path_file_test.cpp
+  problem_file_test.cpp
+  problem_scene_test.cpp
+  scene_parameters_test.cpp)
+if(RRRT_BUILD_APPS)
+  # Read the scenes that the rrrt program generates, and OMPL.app's meshes.
+  list(APPEND datasets_tests omplapp_collision_test.cpp scenes_test.cpp)
+endif()
+set(planning_tests
+  base/termination_test.cpp
+  space/sampling_test.cpp
+  nearest/nearest_neighbors_test.cpp
+  certification/certification_order_test.cpp
+  certification/local_planner_test.cpp
+  certification/motion_certifier_test.cpp
+  retraction/contact_space_search_test.cpp
+  retraction/retraction_test.cpp
+  planners/portfolio_planner_test.cpp
+  planners/rrrt_planner_test.cpp
+  planners/tree_planner_test.cpp)
+rrrt_add_test_area(geometry SOURCES ${geometry_tests} LIBRARIES rrrt_geometry)
+rrrt_add_test_area(datasets SOURCES ${datasets_tests} LIBRARIES rrrt_datasets rrrt_geometry)
+rrrt_add_test_area(planning SOURCES ${planning_tests} LIBRARIES rrrt_planning rrrt_datasets rrrt_geometry)
 
-if(RRRT_BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
-  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
-  if(bench_sources)
-    add_executable(rrrt_microbench ${bench_sources})
-    target_link_libraries(rrrt_microbench PRIVATE rrrt_planning rrrt_datasets rrrt_render rrrt_geometry
-      rrrt_test_support rrrt_warnings benchmark::benchmark benchmark::benchmark_main)
+if(RRRT_BUILD_APPS)
+  rrrt_add_test_area(render LIBRARIES rrrt_render SOURCES
+    feature_edges_test.cpp
+    image_test.cpp
+    planning_figure_test.cpp
+    renderer_test.cpp
+    tree_file_test.cpp)
+  rrrt_add_test_area(ompl LIBRARIES rrrt_ompl rrrt_planning rrrt_datasets rrrt_geometry SOURCES
+    omplapp_convention_test.cpp
+    omplapp_setup_test.cpp
+    retraction_rrt_test.cpp)
+  # The OMPL.app-convention loader (tests/ompl/omplapp_convention_test.cpp)
+  # imports with assimp and checks with FCL itself, apart from rrrt's code.
+  target_link_libraries(rrrt_ompl_tests PRIVATE assimp::assimp fcl)
+  rrrt_add_test_area(apps LIBRARIES rrrt_planning rrrt_datasets rrrt_render rrrt_geometry SOURCES
+    bad_input_corpus_test.cpp
+    bench_command_test.cpp
+    bench_resume_test.cpp
+    check_cli_test.cpp
+    datasets_command_test.cpp
+    determinism_test.cpp
+    pd_command_test.cpp
+    plan_command_test.cpp
+    render_command_test.cpp
+    resource_limits_test.cpp
+    validate_command_test.cpp)
+  # Tests that read the generated scenes run after the build made them.
+  if(NOT RRRT_LIBRARY_TESTS_ONLY)
+    add_dependencies(rrrt_datasets_tests rrrt_scenes)
+    add_dependencies(rrrt_apps_tests rrrt_scenes)
   endif()
+endif()
+
+if(RRRT_BUILD_BENCHMARKS AND RRRT_BUILD_APPS)
+  find_package(benchmark REQUIRED)
+  add_executable(rrrt_microbench
+    bench/collision_bench.cpp
+    bench/nearest_bench.cpp
+    bench/proximity_bench.cpp
+    bench/render_bench.cpp)
+  rrrt_target_defaults(rrrt_microbench)
+  target_link_libraries(rrrt_microbench PRIVATE rrrt_planning rrrt_datasets rrrt_render rrrt_geometry
+    rrrt_test_support benchmark::benchmark benchmark::benchmark_main)
 endif()
 
 # rrrt bench --engine slurm on a real single-node Slurm cluster the script
 # starts and stops itself (root, Debian slurm-wlm and munge; skipped, exit
 # 77, without them unless CI=true).
-if(NOT RRRT_LIBRARY_TESTS_ONLY)
+if(RRRT_BUILD_APPS AND NOT RRRT_LIBRARY_TESTS_ONLY)
   add_test(NAME apps.slurm_cluster
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/slurm_cluster_test.sh $<TARGET_FILE:rrrt> ${CMAKE_SOURCE_DIR}
             ${CMAKE_BINARY_DIR}/scenes)
@@ -89,7 +159,7 @@ if(NOT RRRT_LIBRARY_TESTS_ONLY)
 endif()
 
 # The paper's reproduction command at its smallest settings (about a minute).
-if(Python3_Interpreter_FOUND)
+if(RRRT_BUILD_APPS AND Python3_Interpreter_FOUND)
   add_test(NAME papers.reproduce_smoke
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/papers/reproduce_smoke_test.py
             $<TARGET_FILE:rrrt> ${CMAKE_BINARY_DIR}/reproduce-smoke)
@@ -99,11 +169,9 @@ endif()
 # The Python module's tests (tests/python/test_*.py, one ctest each), run by
 # the interpreter the module is built for (Debian's /usr/bin/python3, whose
 # numpy they need), with the module and the rrrt program from this build.
-if(RRRT_BUILD_PYTHON AND NOT RRRT_LIBRARY_TESTS_ONLY)
-  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
-  foreach(file ${python_tests})
-    get_filename_component(stem ${file} NAME_WE)
-    add_test(NAME python.${stem} COMMAND ${Python3_EXECUTABLE} ${file})
+if(RRRT_WITH_PYTHON AND NOT RRRT_LIBRARY_TESTS_ONLY)
+  foreach(stem test_docs_and_example test_problems test_queries test_tasks)
+    add_test(NAME python.${stem} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/${stem}.py)
     set_tests_properties(python.${stem} PROPERTIES TIMEOUT 600 ENVIRONMENT
       "PYTHONPATH=$<TARGET_FILE_DIR:rrrt_python>:${CMAKE_CURRENT_SOURCE_DIR}/python;RRRT_SOURCE_DIR=${CMAKE_SOURCE_DIR};RRRT_SCENES_DIR=${CMAKE_BINARY_DIR}/scenes;RRRT_OMPLAPP_DIR=${RRRT_OMPLAPP_DIR};RRRT_EXE=$<TARGET_FILE:rrrt>;MPLBACKEND=Agg")
   endforeach()

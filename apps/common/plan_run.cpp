@@ -6,7 +6,7 @@
 #include "planning/ompl/ompl_planner.h"
 #include "planning/ompl/omplapp_setup.h"
 #include "planning/planner_factory.h"
-#include "planning/planning_context.h"
+#include "planning/base/planning_context.h"
 
 #include <nlohmann/json.hpp>
 
@@ -42,6 +42,14 @@ int tree_tag(VertexTag tag) {
 }
 
 }  // namespace
+
+ompl_bridge::OmplAppCfg omplapp_cfg(const datasets::Problem& problem) {
+  ompl_bridge::OmplAppCfg cfg;
+  cfg.file = problem.file;
+  cfg.planner_entries = problem.planner_entries;
+  if (const auto it = problem.sections.find("problem"); it != problem.sections.end()) cfg.problem_keys = it->second;
+  return cfg;
+}
 
 std::shared_ptr<const planning::Se3Space> problem_space(const datasets::Problem& problem, const geometry::Scene& scene) {
   try {
@@ -83,7 +91,7 @@ PlanRun::PlanRun(const datasets::Problem& problem, const geometry::Scene& scene,
   if (baseline) {
     const ompl_bridge::BaselineName name = ompl_bridge::parse_baseline_name(request.planner.substr(8));
     omplapp_setup_ = std::make_unique<ompl_bridge::OmplAppPlannerSetup>(
-        ompl_bridge::omplapp_planner_setup(problem, name.planner));
+        ompl_bridge::omplapp_planner_setup(omplapp_cfg(problem), name.planner));
     planner_ = ompl_bridge::OmplPlanner::baseline(*omplapp_setup_, context, query, request.seed, name.threads);
   } else if (ompl_bridge::is_ompl_planner_name(request.planner)) {
     planner_ = std::make_unique<ompl_bridge::OmplPlanner>(request.planner.substr(5), context, query, request.seed);

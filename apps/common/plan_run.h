@@ -7,11 +7,12 @@
 #include "datasets/problem_file.h"
 #include "geometry/scene.h"
 #include "geometry/collision_backend.h"
-#include "planning/path_certification.h"
-#include "planning/planner.h"
-#include "planning/planner_result.h"
-#include "planning/se3_space.h"
-#include "planning/termination.h"
+#include "planning/certification/path_certification.h"
+#include "planning/base/planner.h"
+#include "planning/base/planner_result.h"
+#include "planning/space/se3_space.h"
+#include "planning/base/termination.h"
+#include "planning/ompl/omplapp_setup.h"
 #include "render/tree_drawing.h"
 
 #include <cstdint>
@@ -21,11 +22,11 @@
 #include <utility>
 #include <vector>
 
-namespace rrrt::ompl_bridge {
-struct OmplAppPlannerSetup;
-}
 
 namespace rrrt::app {
+
+/// What OMPL.app reads of `problem` to set its planners up.
+ompl_bridge::OmplAppCfg omplapp_cfg(const datasets::Problem& problem);
 
 /// Seconds, when neither the caller nor the cfg's [benchmark] time_limit sets one.
 constexpr double kDefaultTimeLimit = 60.0;

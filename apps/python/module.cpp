@@ -8,7 +8,7 @@
 #include "geometry/input_error.h"
 #include "geometry/mesh_io.h"
 #include "geometry/mesh_stats.h"
-#include "planning/se3_space.h"
+#include "planning/space/se3_space.h"
 
 #include <pybind11/stl.h>
 

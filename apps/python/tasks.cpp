@@ -7,8 +7,8 @@
 #include "common/plan_run.h"
 #include "datasets/degenerate_suite.h"
 #include "geometry/input_error.h"
-#include "planning/backend_validation.h"
-#include "planning/path_check.h"
+#include "common/backend_validation.h"
+#include "planning/certification/path_check.h"
 #include "render/image.h"
 #include "render/tree_file.h"
 
@@ -213,7 +213,7 @@ py::array_t<std::uint8_t> render_figure(const Problem& p, const py::handle& path
   return pixels;
 }
 
-py::dict counts_dict(const planning::ValidationCounts& c) {
+py::dict counts_dict(const validation::ValidationCounts& c) {
   return py::dict(py::arg("poses") = c.poses, py::arg("exact_collisions") = c.exact_collisions,
                   py::arg("agree") = c.agree, py::arg("false_positive") = c.false_positive,
                   py::arg("false_negative") = c.false_negative);
@@ -223,10 +223,10 @@ py::dict validate(Problem& p, std::size_t samples, std::uint64_t seed) {
   if (samples < 1 || samples > 100000000) throw InputError("samples: expected 1 to 1e+08 poses");
   const Backend exact = p.scene->backend("cgal");
   const Backend fcl = p.scene->backend("fcl");
-  planning::BackendValidation v;
+  validation::BackendValidation v;
   {
     py::gil_scoped_release release;
-    v = planning::validate_backends(*exact.backend, *fcl.backend, p.problem.bounds, p.problem.start, samples, seed);
+    v = validation::validate_backends(*exact.backend, *fcl.backend, p.problem.bounds, p.problem.start, samples, seed);
   }
   std::vector<Pose> poses;
   py::list sets, exact_answers, fcl_answers, exact_distances, fcl_distances;
@@ -269,10 +269,10 @@ py::dict validate(Problem& p, std::size_t samples, std::uint64_t seed) {
 
 py::list validate_suite() {
   const auto cases = datasets::degenerate_suite();
-  std::vector<planning::SuiteRow> rows;
+  std::vector<validation::SuiteRow> rows;
   {
     py::gil_scoped_release release;
-    rows = planning::validate_suite(cases);
+    rows = validation::validate_suite(cases);
   }
   py::list out;
   for (const auto& r : rows)
@@ -308,7 +308,7 @@ s, pose (the (7,) pose at s, ready for Backend.collide) and reason.)doc");
 
   py::class_<PlanResult>(m, "PlanResult", "The outcome of rrrt.plan().")
       .def_property_readonly("status", [](const PlanResult& r) { return planning::to_string(r.result.status); },
-                             "\"exact solution\", \"timeout\", ... (planning/planner_status.h).")
+                             "\"exact solution\", \"timeout\", ... (planning/base/planner_status.h).")
       .def_property_readonly("solved", [](const PlanResult& r) { return planning::solved(r.result.status); },
                              "True only for an exact solution (with rrrt's planners: a certified path).")
       .def_property_readonly("certified", [](const PlanResult& r) { return r.result.path_certified; })

@@ -1,6 +1,6 @@
-// brute_force_pairs (declared in reference_collision.h).
+#include "geometry/cgal/brute_force_collision.h"
+
 #include "geometry/cgal/exact_shapes.h"
-#include "geometry/cgal/reference_collision.h"
 #include "geometry/cgal/rigid_map.h"
 
 namespace rrrt::geometry::cgal {

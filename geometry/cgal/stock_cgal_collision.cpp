@@ -1,4 +1,4 @@
-// StockCgalCollision (declared in reference_collision.h): CGAL's own
+// StockCgalCollision: CGAL's own
 // Rigid_triangle_mesh_collision_detection, a correctness reference and a
 // speed baseline. Its own TU: Surface_mesh and PMP are heavy to compile.
 // GCC 12 reports a false -Wuse-after-free inside CGAL's reference-counted
@@ -8,7 +8,7 @@
 #endif
 
 #include "geometry/cgal/cgal_types.h"
-#include "geometry/cgal/reference_collision.h"
+#include "geometry/cgal/stock_cgal_collision.h"
 #include "geometry/cgal/rigid_map.h"
 #include "geometry/input_error.h"
 

@@ -2,7 +2,7 @@
 
 #include "geometry/input_error.h"
 #include "planning/ompl/ompl_bridge.h"
-#include "planning/path_certification.h"
+#include "planning/certification/path_certification.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>

@@ -1,8 +1,8 @@
 #pragma once
 // OMPL's geometric planners as rrrt Planners (`--planner ompl:RRTConnect`).
 #include "planning/ompl/omplapp_setup.h"
-#include "planning/planner.h"
-#include "planning/planning_context.h"
+#include "planning/base/planner.h"
+#include "planning/base/planning_context.h"
 
 #include <cstdint>
 #include <memory>

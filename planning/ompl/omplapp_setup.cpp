@@ -38,11 +38,10 @@ bool declared_problem_key(const std::string& key) {
 
 // OMPL.app's planner context from [problem]: the keys its BenchmarkOptions
 // does not declare, lower-cased as it reads them.
-std::map<std::string, std::string> problem_context(const datasets::Problem& problem) {
+std::map<std::string, std::string> problem_context(const OmplAppCfg& problem) {
   std::map<std::string, std::string> context;
-  if (const auto it = problem.sections.find("problem"); it != problem.sections.end())
-    for (const auto& [key, value] : it->second)
-      if (!declared_problem_key(lower(key))) context[lower(key)] = value;
+  for (const auto& [key, value] : problem.problem_keys)
+    if (!declared_problem_key(lower(key))) context[lower(key)] = value;
   return context;
 }
 
@@ -60,7 +59,7 @@ std::string omplapp_key(const std::string& ompl_name) {
   return "";
 }
 
-std::vector<OmplAppPlannerSetup> omplapp_planner_instances(const datasets::Problem& problem) {
+std::vector<OmplAppPlannerSetup> omplapp_planner_instances(const OmplAppCfg& problem) {
   std::vector<OmplAppPlannerSetup> instances;
   std::map<std::string, std::string> pending_context;  // "problem." lines before any instance
   int last = -1;
@@ -111,7 +110,7 @@ std::vector<OmplAppPlannerSetup> omplapp_planner_instances(const datasets::Probl
   return instances;
 }
 
-OmplAppPlannerSetup omplapp_planner_setup(const datasets::Problem& problem, const std::string& name) {
+OmplAppPlannerSetup omplapp_planner_setup(const OmplAppCfg& problem, const std::string& name) {
   const auto instances = omplapp_planner_instances(problem);
   for (const auto& instance : instances)
     if (!instance.name.empty() && instance.name == name) return instance;

@@ -2,13 +2,21 @@
 // How OMPL.app's benchmark program sets a planner up from a problem file: the
 // [planner] instances with their options, and the [problem] keys it hands to
 // the SpaceInformation and the valid state sampler.
-#include "datasets/problem_file.h"
-
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rrrt::ompl_bridge {
+
+/// What OMPL.app reads of a problem file to set its planners up (the
+/// fields of datasets::Problem of the same names).
+struct OmplAppCfg {
+  std::string file;  ///< the .cfg, for messages
+  /// The [planner] section's (key, value) entries in file order, repeats included.
+  std::vector<std::pair<std::string, std::string>> planner_entries;
+  std::map<std::string, std::string> problem_keys;  ///< the [problem] section as read
+};
 
 /// One planner instance of a cfg, as OMPL.app's BenchmarkOptions reads it.
 struct OmplAppPlannerSetup {
@@ -37,13 +45,13 @@ std::string omplapp_key(const std::string& ompl_name);
 /// options and context), or OMPL's defaults with the problem's context when
 /// the cfg lists none. Throws InputError for a NAME that is neither, naming
 /// the known ones.
-OmplAppPlannerSetup omplapp_planner_setup(const datasets::Problem& problem, const std::string& name);
+OmplAppPlannerSetup omplapp_planner_setup(const OmplAppCfg& problem, const std::string& name);
 
 /// Every instance of the cfg's [planner] section, in order (OMPL.app's
 /// rules: "KEY=" adds an instance, "KEY.OPTION=V" sets an option of the
 /// latest KEY instance, creating one when there is none, "problem.OPTION=V"
 /// sets the context of the latest instance, or of the next one before any).
 /// Planner keys OMPL.app's benchmark does not know are ignored, as it does.
-std::vector<OmplAppPlannerSetup> omplapp_planner_instances(const datasets::Problem& problem);
+std::vector<OmplAppPlannerSetup> omplapp_planner_instances(const OmplAppCfg& problem);
 
 }  // namespace rrrt::ompl_bridge

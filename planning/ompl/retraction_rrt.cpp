@@ -4,7 +4,7 @@
 #include "geometry/input_error.h"
 #include "planning/ompl/ompl_bridge.h"
 #include "planning/planner_factory.h"
-#include "planning/se3_space.h"
+#include "planning/space/se3_space.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>

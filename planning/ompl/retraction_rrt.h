@@ -5,9 +5,9 @@
 // includes OMPL; link rrrt::ompl.
 #include "geometry/collision_backend.h"
 #include "geometry/scene.h"
-#include "planning/parameter_set.h"
-#include "planning/planner.h"
-#include "planning/planning_context.h"
+#include "planning/base/parameter_set.h"
+#include "planning/base/planner.h"
+#include "planning/base/planning_context.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/util/RandomNumbers.h>

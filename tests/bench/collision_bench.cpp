@@ -16,9 +16,9 @@
 #include "datasets/path_file.h"
 #include "datasets/problem_file.h"
 #include "datasets/problem_scene.h"
-#include "geometry/cgal/reference_collision.h"
+#include "geometry/cgal/stock_cgal_collision.h"
 #include "geometry/collision_backend.h"
-#include "planning/se3_space.h"
+#include "planning/space/se3_space.h"
 #include "support/test_meshes.h"
 
 #include <benchmark/benchmark.h>

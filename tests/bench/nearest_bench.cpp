@@ -3,9 +3,9 @@
 //   ./build/tests/rrrt_microbench --benchmark_filter=Nearest
 // BM_NearestSpeedup times both structures on the same queries in the same
 // run and reports speedup = brute time / kd-tree time.
-#include "planning/brute_force_nearest.h"
-#include "planning/disp_kd_tree.h"
-#include "planning/random.h"
+#include "planning/nearest/brute_force_nearest.h"
+#include "planning/nearest/disp_kd_tree.h"
+#include "planning/space/random.h"
 
 #include <benchmark/benchmark.h>
 

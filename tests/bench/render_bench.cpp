@@ -6,7 +6,7 @@
 #include "render/image.h"
 #include "render/planning_figure.h"
 #include "render/renderer.h"
-#include "tests/render/test_meshes.h"
+#include "render/render_meshes.h"
 
 #include <benchmark/benchmark.h>
 

@@ -16,7 +16,7 @@ cmake --install "$build" --prefix "$prefix" > "$work/install.log"
 # The include layout of the source tree, and the quarantine: installed
 # headers include only installed headers, the standard library, Eigen and
 # (planning/ompl/ only) OMPL.
-test -f "$prefix/include/planning/planner.h"
+test -f "$prefix/include/planning/base/planner.h"
 test -f "$prefix/include/planning/ompl/retraction_rrt.h"
 config=$(find "$prefix" -name rrrtConfig.cmake)
 test -n "$config" && test -f "$(dirname "$config")/rrrtConfigVersion.cmake"

@@ -1,7 +1,8 @@
 // Hand-built cases with known exact answers for the exact backend: touching,
 // coplanar, tiny gaps, degenerate triangles, containment, far-off coordinates.
 #include "geometry/cgal/cgal_backend.h"
-#include "geometry/cgal/reference_collision.h"
+#include "geometry/cgal/brute_force_collision.h"
+#include "geometry/cgal/stock_cgal_collision.h"
 #include "support/test_meshes.h"
 
 #include <gtest/gtest.h>

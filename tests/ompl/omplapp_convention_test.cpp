@@ -11,8 +11,8 @@
 #include "datasets/scene_generator.h"
 #include "geometry/collision_backend.h"
 #include "geometry/disp.h"
-#include "planning/path_certification.h"
-#include "planning/se3_space.h"
+#include "planning/certification/path_certification.h"
+#include "planning/space/se3_space.h"
 #include "planning/ompl/ompl_bridge.h"
 #include "support/scratch_dir.h"
 

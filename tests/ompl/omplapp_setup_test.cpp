@@ -9,14 +9,14 @@ namespace {
 using rrrt::ompl_bridge::omplapp_planner_instances;
 using rrrt::ompl_bridge::omplapp_planner_setup;
 
-rrrt::datasets::Problem problem_with(std::vector<std::pair<std::string, std::string>> planner,
-                                     std::map<std::string, std::string> problem_keys = {}) {
-  rrrt::datasets::Problem p;
+rrrt::ompl_bridge::OmplAppCfg problem_with(std::vector<std::pair<std::string, std::string>> planner,
+                                           std::map<std::string, std::string> problem_keys = {}) {
+  rrrt::ompl_bridge::OmplAppCfg p;
   p.file = "p.cfg";
   p.planner_entries = std::move(planner);
-  problem_keys["name"] = "p";          // OMPL.app's own keys are not context
+  problem_keys["name"] = "p";  // OMPL.app's own keys are not context
   problem_keys["start.x"] = "0";
-  p.sections["problem"] = problem_keys;
+  p.problem_keys = problem_keys;
   return p;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Same seed, same tree: two results' trees vertex for vertex, bit for bit.
-#include "planning/planner_result.h"
+#include "planning/base/planner_result.h"
 
 #include <gtest/gtest.h>
 

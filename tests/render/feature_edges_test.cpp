@@ -3,7 +3,7 @@
 #include "render/distinct_triangles.h"
 #include "render/downsample.h"
 #include "render/feature_edges.h"
-#include "tests/render/test_meshes.h"
+#include "render/render_meshes.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 #include "render/planning_figure.h"
 
 #include "render/renderer.h"
-#include "tests/render/test_meshes.h"
+#include "render/render_meshes.h"
 
 #include <gtest/gtest.h>
 

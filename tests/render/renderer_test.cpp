@@ -3,7 +3,7 @@
 
 #include "geometry/input_error.h"
 #include "geometry/pose.h"
-#include "tests/render/test_meshes.h"
+#include "render/render_meshes.h"
 
 #include <gtest/gtest.h>
 

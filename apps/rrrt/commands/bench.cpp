@@ -1,13 +1,14 @@
 // rrrt bench: a matrix of problems x planners x seeds, each run an isolated
 // `rrrt plan` child process, written as CSV, JSON, OMPL logs and plots. The
-// runs go on this machine's cores or to a Slurm cluster (bench_engine.h).
-#include "rrrt/bench_modes.h"
+// runs go on this machine's cores or to a Slurm cluster (bench/engine.h).
+#include "rrrt/bench/modes.h"
 #include "rrrt/command.h"
 
 #include "datasets/problem_file.h"
 #include "geometry/input_error.h"
 #include "planning/ompl/ompl_bridge.h"
 #include "planning/ompl/ompl_planner.h"
+#include "common/plan_run.h"
 #include "planning/ompl/omplapp_setup.h"
 #include "planning/planner_factory.h"
 
@@ -94,7 +95,7 @@ int run_bench(const Args& args) {
     setup.problems.push_back(problem.name);
     for (const auto& planner : planners)
       if (ompl_bridge::is_omplapp_planner_name(planner))
-        ompl_bridge::omplapp_planner_setup(problem, ompl_bridge::parse_baseline_name(planner.substr(8)).planner);  // throws for an unknown name
+        ompl_bridge::omplapp_planner_setup(omplapp_cfg(problem), ompl_bridge::parse_baseline_name(planner.substr(8)).planner);  // throws for an unknown name
     for (const auto& planner : planners)
       for (int k = 0; k < runs; ++k)
         plan.cells.push_back({fs::absolute(cfg).string(), problem.name, planner,

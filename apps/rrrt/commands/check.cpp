@@ -11,8 +11,8 @@
 #include "datasets/problem_scene.h"
 #include "geometry/collision_backend.h"
 #include "geometry/input_error.h"
-#include "planning/path_certification.h"
-#include "planning/path_check.h"
+#include "planning/certification/path_certification.h"
+#include "planning/certification/path_check.h"
 
 #include <algorithm>
 #include <array>

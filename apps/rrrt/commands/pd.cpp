@@ -8,9 +8,9 @@
 #include "geometry/collision_backend.h"
 #include "geometry/disp.h"
 #include "geometry/input_error.h"
-#include "planning/local_planner.h"
-#include "planning/retraction.h"
-#include "planning/se3_space.h"
+#include "planning/certification/local_planner.h"
+#include "planning/retraction/retraction.h"
+#include "planning/space/se3_space.h"
 
 #include <algorithm>
 #include <array>

@@ -10,7 +10,7 @@
 #include "geometry/collision_backend.h"
 #include "geometry/atomic_file.h"
 #include "geometry/input_error.h"
-#include "planning/backend_validation.h"
+#include "common/backend_validation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,11 +26,11 @@ namespace {
 
 using geometry::Pose;
 
-using planning::BackendValidation;
-using planning::ValidationCounts;
+using validation::BackendValidation;
+using validation::ValidationCounts;
 
 /// One progress line per stage of validate_backends / validate_suite.
-planning::ValidationProgress progress_lines(std::unique_ptr<ProgressLine>& line, bool quiet) {
+validation::ValidationProgress progress_lines(std::unique_ptr<ProgressLine>& line, bool quiet) {
   return [&line, quiet, stage = std::string()](const std::string& what, std::size_t done, std::size_t total) mutable {
     if (what != stage || !line) {
       line = std::make_unique<ProgressLine>(what, quiet);
@@ -85,7 +85,7 @@ int run_problem(const Args& args) {
 
   std::unique_ptr<ProgressLine> line;
   const BackendValidation v =
-      planning::validate_backends(*exact, *fcl, problem.bounds, problem.start, samples, seed, progress_lines(line, quiet));
+      validation::validate_backends(*exact, *fcl, problem.bounds, problem.start, samples, seed, progress_lines(line, quiet));
   const auto& disagreements = v.disagreements;
 
   std::ostream& out = std::cout;
@@ -185,7 +185,7 @@ int run_suite(const Args& args) {
 
   const auto cases = datasets::degenerate_suite();
   std::unique_ptr<ProgressLine> line;
-  const std::vector<planning::SuiteRow> rows = planning::validate_suite(cases, progress_lines(line, quiet));
+  const std::vector<validation::SuiteRow> rows = validation::validate_suite(cases, progress_lines(line, quiet));
 
   std::ostream& out = std::cout;
   std::size_t w = 4;
