@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Configures and builds rrrt in ./build (Release, ccache).
+# Configures and builds rrrt in ./build (the release preset, ccache).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/install-deps.sh
 export CCACHE_BASEDIR="$PWD"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-cmake --build build -j "$(nproc)"
+cmake --preset release "$@" >/dev/null
+cmake --build --preset release -j "$(nproc)"

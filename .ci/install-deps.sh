@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   nlohmann-json3-dev python3-matplotlib pybind11-dev python3-numpy
   libboost-filesystem-dev
-  clang libclang-rt-14-dev
+  clang clang-format libclang-rt-14-dev
   slurm-wlm munge
 )
 missing=()

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sanitizer runs (issue #9), each in its own build folder, with ccache:
+# Sanitizer runs, each in its own build folder (CMakePresets.json), with ccache:
 #   build-asan  clang, AddressSanitizer + UBSan (UB fatal), -O1 with
 #               assertions on, plus the libFuzzer targets (.ci/fuzz-smoke.sh
 #               runs them): the geometry, datasets and planning unit tests.
@@ -17,14 +17,11 @@ export CCACHE_NOHASHDIR=1
 jobs="$(nproc)"
 steps=("$@")
 [ ${#steps[@]} -gt 0 ] || steps=(asan tsan)
-common=(-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O1 -g"
-        -DRRRT_BUILD_BENCHMARKS=OFF -DRRRT_BUILD_EXAMPLES=OFF)
 seconds() { date +%s; }
 
 run_asan() {
   local t0; t0="$(seconds)"
-  cmake -S . -B build-asan "${common[@]}" -DRRRT_SANITIZE=address,undefined -DRRRT_FUZZ=ON \
-    -DRRRT_LIBRARY_TESTS_ONLY=ON >/dev/null
+  cmake --preset asan >/dev/null
   cmake --build build-asan -j "$jobs" --target rrrt_geometry_tests rrrt_datasets_tests rrrt_planning_tests rrrt_fuzzers
   local t1; t1="$(seconds)"
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
@@ -57,8 +54,7 @@ run_tsan() {
   # gcc with the Release flags, and only the collision backends (rrrt_geometry)
   # and the rrrt program (bench's worker threads) instrumented: every other
   # object compiles exactly as in ./build, so ccache has it already.
-  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DRRRT_BUILD_BENCHMARKS=OFF -DRRRT_BUILD_EXAMPLES=OFF -DRRRT_SANITIZE=thread \
-    -DRRRT_SANITIZE_TARGETS="rrrt_geometry;rrrt_planning;rrrt" -DRRRT_LIBRARY_TESTS_ONLY=ON >/dev/null
+  cmake --preset tsan >/dev/null
   cmake --build build-tsan -j "$jobs" --target rrrt rrrt_geometry_tests rrrt_planning_tests
   local t1; t1="$(seconds)"
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"

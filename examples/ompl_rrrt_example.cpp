@@ -1,14 +1,14 @@
 // RRRT inside OMPL: an ompl::geometric::SimpleSetup on SE(3) for an rrrt
 // problem file (OMPL.app's .cfg format, e.g. the scenes `rrrt datasets
 // generate` writes), benchmarked by ompl::tools::Benchmark with rrrt's
-// RetractionRrt beside OMPL's RRTConnect. Writes OMPL's benchmark log, which
+// RrrtAsOmplPlanner beside OMPL's RRTConnect. Writes OMPL's benchmark log, which
 // `ompl_benchmark_statistics LOG -d DB` turns into a Planner Arena database.
 //
 //   ompl_rrrt_example PROBLEM.cfg [--time S] [--runs N] [--log FILE]
 //                     [--checker cgal|fcl] [--seed N] [--planners A,B,...]
 //
 // --planners (default RRRT,RRTConnect): RRRT and BiRRRT (rrrt's, through
-// RetractionRrt) and OMPL's RRT, RRTConnect, KPIECE1, BKPIECE1, LBKPIECE1,
+// RrrtAsOmplPlanner) and OMPL's RRT, RRTConnect, KPIECE1, BKPIECE1, LBKPIECE1,
 // BiTRRT, EST, SBL, STRIDE, PRM.
 //
 // OMPL's planners see the scene through the SI's validity checker (rrrt's
@@ -20,7 +20,7 @@
 #include "geometry/collision_backend.h"
 #include "geometry/input_error.h"
 #include "planning/ompl/ompl_bridge.h"
-#include "planning/ompl/retraction_rrt.h"
+#include "planning/ompl/rrrt_as_ompl_planner.h"
 
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -129,7 +129,7 @@ int run(const Options& o) {
   for (const auto& name : o.planners) {
     if (name == "RRRT" || name == "BiRRRT") {
       // RRRT needs the meshes (exact contact queries), besides the SI.
-      auto planner = std::make_shared<rrrt::ompl_bridge::RetractionRrt>(si, scene, "cgal",
+      auto planner = std::make_shared<rrrt::ompl_bridge::RrrtAsOmplPlanner>(si, scene, "cgal",
                                                                         name == "RRRT" ? "rrrt" : "birrrt");
       planner->params().setParam("goal_bias", "0.05");  // any rrrt parameter, by OMPL's name
       benchmark.addPlanner(planner);

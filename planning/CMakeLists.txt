@@ -48,7 +48,7 @@ if(RRRT_WITH_OMPL)
     ompl/ompl_bridge.cpp
     ompl/ompl_planner.cpp
     ompl/omplapp_setup.cpp
-    ompl/retraction_rrt.cpp)
+    ompl/rrrt_as_ompl_planner.cpp)
   add_library(rrrt::ompl ALIAS rrrt_ompl)
   rrrt_target_defaults(rrrt_ompl)
   target_include_directories(rrrt_ompl SYSTEM PUBLIC "$<BUILD_INTERFACE:${OMPL_INCLUDE_DIRS}>")

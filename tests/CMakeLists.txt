@@ -81,8 +81,11 @@ set(datasets_tests
   degenerate_suite_test.cpp
   path_file_test.cpp
   problem_file_test.cpp
-  problem_scene_test.cpp
-  scene_parameters_test.cpp)
+  problem_scene_test.cpp)
+if(RRRT_WITH_ASSIMP)
+  # The generator centres robots on OMPL.app's origin, which takes assimp.
+  list(APPEND datasets_tests scene_parameters_test.cpp)
+endif()
 if(RRRT_BUILD_APPS)
   # Read the scenes that the rrrt program generates, and OMPL.app's meshes.
   list(APPEND datasets_tests omplapp_collision_test.cpp scenes_test.cpp)
@@ -113,7 +116,7 @@ if(RRRT_BUILD_APPS)
   rrrt_add_test_area(ompl LIBRARIES rrrt_ompl rrrt_planning rrrt_datasets rrrt_geometry SOURCES
     omplapp_convention_test.cpp
     omplapp_setup_test.cpp
-    retraction_rrt_test.cpp)
+    rrrt_as_ompl_planner_test.cpp)
   # The OMPL.app-convention loader (tests/ompl/omplapp_convention_test.cpp)
   # imports with assimp and checks with FCL itself, apart from rrrt's code.
   target_link_libraries(rrrt_ompl_tests PRIVATE assimp::assimp fcl)

@@ -48,6 +48,7 @@ class ProblemSceneTest : public ::testing::Test {
 
 }  // namespace
 
+#if RRRT_WITH_ASSIMP
 TEST_F(ProblemSceneTest, MeanOriginShiftsTheRobotByOmplAppsVertexMean) {
   SceneLoadInfo info;
   const auto scene = load_scene(read_problem(cfg("")), &info);
@@ -80,6 +81,19 @@ TEST_F(ProblemSceneTest, MeanOriginIsWhatAssimpImportsPerFormat) {
     EXPECT_EQ(info.robot_origin, origin);
   }
 }
+#else
+TEST_F(ProblemSceneTest, MeanOriginWithoutAssimpIsAClearError) {
+  try {
+    load_scene(read_problem(cfg("")));
+    FAIL() << "expected InputError";
+  } catch (const rrrt::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot_origin = mean (OMPL.app's vertex mean) needs assimp"), std::string::npos)
+        << e.what();
+  }
+  const auto scene = load_scene(read_problem(cfg("[rrrt]\nrobot_origin = mesh\n")));
+  EXPECT_EQ(scene.robot.vertices[0], Eigen::Vector3d(1, 0, 0));  // the file's coordinates
+}
+#endif
 
 TEST_F(ProblemSceneTest, MeshOriginKeepsTheRobotCoordinates) {
   SceneLoadInfo info;
@@ -99,6 +113,7 @@ TEST_F(ProblemSceneTest, BadMeshIsReportedWithItsFile) {
   }
 }
 
+#if RRRT_WITH_ASSIMP
 TEST(ProblemSceneShared, ColladaRobotOriginIsOmplAppsCenter) {
   // cubicles' start rotation is the identity and its start position is the
   // robot's center to 2 decimals: the origin rule is OMPL.app's.
@@ -110,3 +125,4 @@ TEST(ProblemSceneShared, ColladaRobotOriginIsOmplAppsCenter) {
   EXPECT_LT((info.robot_origin - problem.start.translation).norm(), 0.01);
   EXPECT_EQ(info.robot.vertex_mean_count, 72u);
 }
+#endif

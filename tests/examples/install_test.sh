@@ -17,7 +17,7 @@ cmake --install "$build" --prefix "$prefix" > "$work/install.log"
 # headers include only installed headers, the standard library, Eigen and
 # (planning/ompl/ only) OMPL.
 test -f "$prefix/include/planning/base/planner.h"
-test -f "$prefix/include/planning/ompl/retraction_rrt.h"
+test -f "$prefix/include/planning/ompl/rrrt_as_ompl_planner.h"
 config=$(find "$prefix" -name rrrtConfig.cmake)
 test -n "$config" && test -f "$(dirname "$config")/rrrtConfigVersion.cmake"
 python3 - "$prefix/include" <<'PY'

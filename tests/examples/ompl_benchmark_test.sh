@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ctest: the OMPL example runs rrrt's RetractionRrt and OMPL's RRTConnect
+# ctest: the OMPL example runs rrrt's RrrtAsOmplPlanner and OMPL's RRTConnect
 # through ompl::tools::Benchmark on an easy scene (notch, robot scale 0.80);
 # the log it writes must load into a database with OMPL's
 # ompl_benchmark_statistics, and the database must hold RRRT's runs, its

@@ -381,6 +381,7 @@ TEST(Clearance, SlidingAlongAFaceIsClearByTheSeparatingPlane) {
   EXPECT_NEAR(toward.pair_distance, 1e-3, 1e-12);
 }
 
+#if RRRT_WITH_FCL
 TEST(Clearance, FclHasNoClearanceQuery) {
   Scene scene;
   scene.robot = rrrt::test::unit_box();
@@ -390,5 +391,6 @@ TEST(Clearance, FclHasNoClearanceQuery) {
   ClearanceResult r;
   EXPECT_THROW(fcl->clearance(Pose(), ClearanceRequest{}, r), std::logic_error);
 }
+#endif
 
 }  // namespace

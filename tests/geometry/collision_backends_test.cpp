@@ -1,7 +1,9 @@
 // The same clear-cut cases over both backends (TYPED_TEST), and the factory.
 #include "geometry/cgal/cgal_backend.h"
 #include "geometry/collision_backend.h"
+#if RRRT_WITH_FCL
 #include "geometry/fcl/fcl_backend.h"
+#endif
 #include "geometry/input_error.h"
 #include "support/test_meshes.h"
 
@@ -27,6 +29,14 @@ struct FclName {
   static constexpr const char* name = "fcl";
 };
 
+// Every backend this build has.
+const std::vector<std::string> kBackends = {"cgal"
+#if RRRT_WITH_FCL
+                                            ,
+                                            "fcl"
+#endif
+};
+
 template <class Name>
 class CollisionBackendTest : public ::testing::Test {
  protected:
@@ -40,7 +50,11 @@ class CollisionBackendTest : public ::testing::Test {
   static Pose at(double x, double y, double z) { return Pose(V(x, y, z), Eigen::Quaterniond::Identity()); }
 };
 
+#if RRRT_WITH_FCL
 using BackendNames = ::testing::Types<CgalName, FclName>;
+#else
+using BackendNames = ::testing::Types<CgalName>;
+#endif
 TYPED_TEST_SUITE(CollisionBackendTest, BackendNames);
 
 TYPED_TEST(CollisionBackendTest, NameAndCapabilities) {
@@ -181,7 +195,7 @@ TYPED_TEST(CollisionBackendTest, ConcurrentQueriesMatchSerial) {
 // ---- factory ----
 
 TEST(CollisionBackendFactory, KnowsItsNames) {
-  EXPECT_EQ(collision_backend_names(), (std::vector<std::string>{"cgal", "fcl"}));
+  EXPECT_EQ(collision_backend_names(), kBackends);
   Scene scene;
   scene.robot = unit_box();
   for (const auto& name : collision_backend_names()) EXPECT_EQ(make_collision_backend(name, scene)->name(), name);
@@ -194,13 +208,13 @@ TEST(CollisionBackendFactory, UnknownNameListsTheKnownOnes) {
     make_collision_backend("bullet", scene);
     FAIL() << "expected InputError";
   } catch (const rrrt::InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex("unknown collision backend 'bullet'.*cgal, fcl")))
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex(RRRT_WITH_FCL ? "unknown collision backend 'bullet'.*cgal, fcl" : "unknown collision backend 'bullet'.*cgal")))
         << e.what();
   }
 }
 
 TEST(CollisionBackendFactory, RejectsBadScenes) {
-  for (const std::string name : {"cgal", "fcl"}) {
+  for (const std::string& name : kBackends) {
     Scene empty_robot;
     empty_robot.obstacles.push_back(unit_box());
     try {

@@ -103,6 +103,8 @@ void expect_thread_safe(const std::string& name) {
 
 TEST(ConcurrentQueries, ExactBackendFromFourThreads) { expect_thread_safe("cgal"); }
 
+#if RRRT_WITH_FCL
 TEST(ConcurrentQueries, FclBackendFromFourThreads) { expect_thread_safe("fcl"); }
+#endif
 
 }  // namespace

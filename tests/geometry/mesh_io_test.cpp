@@ -237,6 +237,7 @@ TEST_F(MeshIoTest, ObjFaceTokensAreIndicesOrErrors) {
   EXPECT_EQ(m.triangles, expected);
 }
 
+#if RRRT_WITH_ASSIMP
 // ---------------------------------------------------------------- COLLADA
 
 namespace {
@@ -335,6 +336,12 @@ TEST(MeshIoShared, ReadsOmplAppMeshes) {
   // The cfg's start position is the robot's mean (its start rotation is the identity).
   EXPECT_LT((info.vertex_mean - Eigen::Vector3d(-4.96, -40.62, 70.57)).norm(), 0.01);
 }
+
+#else
+TEST_F(MeshIoTest, ColladaWithoutAssimpIsAClearError) {
+  expect_error("s.dae", "<?xml version=\"1.0\"?><COLLADA/>", "COLLADA \\(.dae\\) files need assimp.*RRRT_WITH_ASSIMP=OFF");
+}
+#endif
 
 // ---------------------------------------------------------------- bad input
 
@@ -449,6 +456,7 @@ TEST_F(MeshIoTest, RejectsMalformedPly) {
   expect_error("btrunc.ply", binary.substr(0, binary.size() - 2), "file ends inside property 'z'");
 }
 
+#if RRRT_WITH_ASSIMP
 TEST_F(MeshIoTest, RejectsBadCollada) {
   expect_error("x.dae", "<?xml version=\"1.0\"?><COLLADA>", "cannot import COLLADA file");
   expect_error("t.dae", small_collada("Z_UP").substr(0, 900), "cannot import COLLADA file");
@@ -472,3 +480,4 @@ TEST_F(MeshIoTest, RejectsBadCollada) {
   control.replace(control.find("<p>0 1 2</p>"), 12, "<p>0 1\x1f 2</p>");
   expect_error("control.dae", control, "control character 0x1f");
 }
+#endif

@@ -264,6 +264,7 @@ TEST(BackgroundCertifier, PauseAndClearWhileBusyLeaveNoWrongAnswer) {
   }
 }
 
+#if RRRT_WITH_FCL
 TEST(MotionCertifier, FclCannotCertify) {
   Scene scene;
   scene.robot = box_mesh(V(-0.5, -0.5, -0.5), V(0.5, 0.5, 0.5));
@@ -275,5 +276,6 @@ TEST(MotionCertifier, FclCannotCertify) {
   EXPECT_EQ(c.outcome, CertificationOutcome::NotCertified);
   EXPECT_TRUE(c.unsupported);
 }
+#endif
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "planning/ompl/retraction_rrt.h"
+#include "planning/ompl/rrrt_as_ompl_planner.h"
 
 #include "geometry/input_error.h"
 #include "planning/ompl/ompl_bridge.h"
@@ -39,7 +39,7 @@ Pose at(double x, double y, double z = 0) { return Pose(V(x, y, z), Eigen::Quate
 struct WallProblem {
   std::shared_ptr<ob::SE3StateSpace> space = std::make_shared<ob::SE3StateSpace>();
   std::unique_ptr<og::SimpleSetup> ss;
-  std::shared_ptr<rrrt::ompl_bridge::RetractionRrt> planner;
+  std::shared_ptr<rrrt::ompl_bridge::RrrtAsOmplPlanner> planner;
 
   explicit WallProblem(const Pose& start = at(-3, -2), const Pose& goal = at(3, -2)) {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
@@ -53,13 +53,13 @@ struct WallProblem {
     rrrt::ompl_bridge::to_state(start, s.get());
     rrrt::ompl_bridge::to_state(goal, g.get());
     ss->setStartAndGoalStates(s, g);
-    planner = std::make_shared<rrrt::ompl_bridge::RetractionRrt>(ss->getSpaceInformation(), wall_scene(), "cgal", "rrrt");
+    planner = std::make_shared<rrrt::ompl_bridge::RrrtAsOmplPlanner>(ss->getSpaceInformation(), wall_scene(), "cgal", "rrrt");
     ss->setPlanner(planner);
     ss->setup();
   }
 };
 
-TEST(RetractionRrt, SolvesThroughTheHoleWithACertifiedPathAndFillsPlannerData) {
+TEST(RrrtAsOmplPlanner, SolvesThroughTheHoleWithACertifiedPathAndFillsPlannerData) {
   WallProblem s;
   EXPECT_EQ(s.planner->getName(), "RRRT");
   s.planner->params().setParam("seed", "3");
@@ -94,7 +94,7 @@ TEST(RetractionRrt, SolvesThroughTheHoleWithACertifiedPathAndFillsPlannerData) {
   EXPECT_EQ(data.properties.at("rrrt certified BOOLEAN"), "1");
 }
 
-TEST(RetractionRrt, FixedSeedRepeatsAfterClearAndSeedZeroDrawsNewSeeds) {
+TEST(RrrtAsOmplPlanner, FixedSeedRepeatsAfterClearAndSeedZeroDrawsNewSeeds) {
   WallProblem s;
   s.planner->params().setParam("seed", "5");
   const auto budget = [] { return ob::timedPlannerTerminationCondition(60.0); };
@@ -118,7 +118,7 @@ TEST(RetractionRrt, FixedSeedRepeatsAfterClearAndSeedZeroDrawsNewSeeds) {
   EXPECT_NE(a, s.planner->rrrtResult().seed);
 }
 
-TEST(RetractionRrt, DeclaresRrrtParametersForOmpl) {
+TEST(RrrtAsOmplPlanner, DeclaresRrrtParametersForOmpl) {
   WallProblem s;
   auto& params = s.planner->params();
   for (const char* name : {"goal_bias", "range", "retraction_iterations", "resolution", "seed"})
@@ -134,7 +134,7 @@ TEST(RetractionRrt, DeclaresRrrtParametersForOmpl) {
   EXPECT_EQ(all.at("resolution"), "auto");
 }
 
-TEST(RetractionRrt, StartInCollisionIsInvalidStartAndAnImmediateStopIsATimeoutWithoutPath) {
+TEST(RrrtAsOmplPlanner, StartInCollisionIsInvalidStartAndAnImmediateStopIsATimeoutWithoutPath) {
   {
     WallProblem s(at(0, 0), at(3, -2));  // inside the wall
     EXPECT_EQ(s.planner->solve(ob::timedPlannerTerminationCondition(10.0)), ob::PlannerStatus::INVALID_START);
@@ -144,9 +144,9 @@ TEST(RetractionRrt, StartInCollisionIsInvalidStartAndAnImmediateStopIsATimeoutWi
   EXPECT_FALSE(s.ss->getProblemDefinition()->hasSolution());
 }
 
-TEST(RetractionRrt, BidirectionalRrrtGivesTwoTreesInPlannerData) {
+TEST(RrrtAsOmplPlanner, BidirectionalRrrtGivesTwoTreesInPlannerData) {
   WallProblem s;
-  auto bi = std::make_shared<rrrt::ompl_bridge::RetractionRrt>(s.ss->getSpaceInformation(), wall_scene(), "cgal", "birrrt");
+  auto bi = std::make_shared<rrrt::ompl_bridge::RrrtAsOmplPlanner>(s.ss->getSpaceInformation(), wall_scene(), "cgal", "birrrt");
   EXPECT_EQ(bi->getName(), "BiRRRT");
   bi->setProblemDefinition(s.ss->getProblemDefinition());
   bi->params().setParam("seed", "2");
@@ -161,9 +161,9 @@ TEST(RetractionRrt, BidirectionalRrrtGivesTwoTreesInPlannerData) {
 
 // The default planner solves under OMPL with a certified path and says which
 // member won.
-TEST(RetractionRrt, DefaultPortfolioSolvesWithACertifiedPath) {
+TEST(RrrtAsOmplPlanner, DefaultPortfolioSolvesWithACertifiedPath) {
   WallProblem s;
-  auto portfolio = std::make_shared<rrrt::ompl_bridge::RetractionRrt>(s.ss->getSpaceInformation(), wall_scene());
+  auto portfolio = std::make_shared<rrrt::ompl_bridge::RrrtAsOmplPlanner>(s.ss->getSpaceInformation(), wall_scene());
   portfolio->setProblemDefinition(s.ss->getProblemDefinition());
   portfolio->params().setParam("seed", "4");
   ASSERT_EQ(portfolio->solve(ob::timedPlannerTerminationCondition(60.0)), ob::PlannerStatus::EXACT_SOLUTION);
@@ -173,24 +173,24 @@ TEST(RetractionRrt, DefaultPortfolioSolvesWithACertifiedPath) {
       << portfolio->rrrtResult().message;
 }
 
-TEST(RetractionRrt, RunsOtherRrrtPlannersByNameAndRejectsUnknownOnes) {
+TEST(RrrtAsOmplPlanner, RunsOtherRrrtPlannersByNameAndRejectsUnknownOnes) {
   WallProblem s;
-  auto rrt = std::make_shared<rrrt::ompl_bridge::RetractionRrt>(s.ss->getSpaceInformation(), wall_scene(), "cgal", "rrt");
+  auto rrt = std::make_shared<rrrt::ompl_bridge::RrrtAsOmplPlanner>(s.ss->getSpaceInformation(), wall_scene(), "cgal", "rrt");
   EXPECT_EQ(rrt->getName(), "rrrt_rrt");
   // The default is the portfolio, under a name of its own.
-  EXPECT_EQ(rrrt::ompl_bridge::RetractionRrt(s.ss->getSpaceInformation(), wall_scene()).getName(), "RRRTPortfolio");
+  EXPECT_EQ(rrrt::ompl_bridge::RrrtAsOmplPlanner(s.ss->getSpaceInformation(), wall_scene()).getName(), "RRRTPortfolio");
   EXPECT_FALSE(rrt->params().hasParam("retraction_iterations"));  // basic RRT has no retraction
   EXPECT_TRUE(rrt->params().hasParam("goal_bias"));
-  EXPECT_THROW(rrrt::ompl_bridge::RetractionRrt(s.ss->getSpaceInformation(), wall_scene(), "cgal", "nope"),
+  EXPECT_THROW(rrrt::ompl_bridge::RrrtAsOmplPlanner(s.ss->getSpaceInformation(), wall_scene(), "cgal", "nope"),
                rrrt::InputError);
-  EXPECT_THROW(rrrt::ompl_bridge::RetractionRrt(s.ss->getSpaceInformation(), wall_scene(), "nope"), rrrt::InputError);
+  EXPECT_THROW(rrrt::ompl_bridge::RrrtAsOmplPlanner(s.ss->getSpaceInformation(), wall_scene(), "nope"), rrrt::InputError);
 }
 
-TEST(RetractionRrt, RejectsASpaceThatIsNotSe3) {
+TEST(RrrtAsOmplPlanner, RejectsASpaceThatIsNotSe3) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(3);
   space->setBounds(-1, 1);
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  EXPECT_THROW(rrrt::ompl_bridge::RetractionRrt(si, wall_scene()), rrrt::InputError);
+  EXPECT_THROW(rrrt::ompl_bridge::RrrtAsOmplPlanner(si, wall_scene()), rrrt::InputError);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "planning/ompl/retraction_rrt.h"
+#include "planning/ompl/rrrt_as_ompl_planner.h"
 
 #include "geometry/disp.h"
 #include "geometry/input_error.h"
@@ -91,11 +91,11 @@ std::shared_ptr<const planning::PlanningContext> make_planning_context(const geo
   return context;
 }
 
-RetractionRrt::RetractionRrt(const ob::SpaceInformationPtr& si,
+RrrtAsOmplPlanner::RrrtAsOmplPlanner(const ob::SpaceInformationPtr& si,
                              std::shared_ptr<const planning::PlanningContext> context, const std::string& planner)
     : ob::Planner(si, ompl_name(planner)), planner_(planner), context_(std::move(context)) {
   if (!context_ || !context_->space || !context_->backend)
-    throw InputError("RetractionRrt: the PlanningContext needs a space (for its DISP metric) and a backend");
+    throw InputError("RrrtAsOmplPlanner: the PlanningContext needs a space (for its DISP metric) and a backend");
   se3_bounds(*si);  // throws for a space that is not SE(3)
   specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
   specs_.approximateSolutions = false;
@@ -110,13 +110,13 @@ RetractionRrt::RetractionRrt(const ob::SpaceInformationPtr& si,
   addPlannerProgressProperty("rrrt tree size INTEGER", [this] { return std::to_string(progress_tree_size_.load()); });
 }
 
-RetractionRrt::RetractionRrt(const ob::SpaceInformationPtr& si, const geometry::Scene& scene,
+RrrtAsOmplPlanner::RrrtAsOmplPlanner(const ob::SpaceInformationPtr& si, const geometry::Scene& scene,
                              const std::string& backend, const std::string& planner)
-    : RetractionRrt(si, make_planning_context(se3_bounds(*si), scene, backend), planner) {}
+    : RrrtAsOmplPlanner(si, make_planning_context(se3_bounds(*si), scene, backend), planner) {}
 
-RetractionRrt::~RetractionRrt() { free_tree_states(); }
+RrrtAsOmplPlanner::~RrrtAsOmplPlanner() { free_tree_states(); }
 
-void RetractionRrt::declare_ompl_parameters() {
+void RrrtAsOmplPlanner::declare_ompl_parameters() {
   for (const auto& spec : settings_.specs()) {
     const std::string name = spec.name;
     params_.declareParam<std::string>(
@@ -137,13 +137,13 @@ void RetractionRrt::declare_ompl_parameters() {
       [this] { return std::to_string(seed_); });
 }
 
-void RetractionRrt::set_setting(const std::string& name, const std::string& value) {
+void RrrtAsOmplPlanner::set_setting(const std::string& name, const std::string& value) {
   settings_.set(name, value);  // throws InputError for a bad value
   search_.reset();             // the next solve() starts over with the new value
   free_tree_states();
 }
 
-void RetractionRrt::setup() {
+void RrrtAsOmplPlanner::setup() {
   ob::Planner::setup();
   // The SI's bounds are the space; the model (backends, metric) is ours.
   auto context = std::make_shared<planning::PlanningContext>(*context_);
@@ -153,7 +153,7 @@ void RetractionRrt::setup() {
   free_tree_states();
 }
 
-void RetractionRrt::clear() {
+void RrrtAsOmplPlanner::clear() {
   ob::Planner::clear();
   search_.reset();
   free_tree_states();
@@ -161,11 +161,11 @@ void RetractionRrt::clear() {
   progress_tree_size_ = 0;
 }
 
-const planning::PlannerResult& RetractionRrt::rrrtResult() const {
+const planning::PlannerResult& RrrtAsOmplPlanner::rrrtResult() const {
   return search_ ? search_->result() : empty_result_;
 }
 
-ob::PlannerStatus RetractionRrt::solve(const ob::PlannerTerminationCondition& ptc) {
+ob::PlannerStatus RrrtAsOmplPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();  // OMPL's convention: a missing problem definition throws
   if (pdef_->getStartStateCount() == 0) {
     OMPL_ERROR("%s: no start state", getName().c_str());
@@ -237,7 +237,7 @@ ob::PlannerStatus RetractionRrt::solve(const ob::PlannerTerminationCondition& pt
   }
 }
 
-const ob::State* RetractionRrt::tree_state(std::size_t vertex) const {
+const ob::State* RrrtAsOmplPlanner::tree_state(std::size_t vertex) const {
   const auto& tree = search_->result().tree;
   while (tree_states_.size() <= vertex) {
     ob::State* s = si_->allocState();
@@ -247,12 +247,12 @@ const ob::State* RetractionRrt::tree_state(std::size_t vertex) const {
   return tree_states_[vertex];
 }
 
-void RetractionRrt::free_tree_states() {
+void RrrtAsOmplPlanner::free_tree_states() {
   for (ob::State* s : tree_states_) si_->freeState(s);
   tree_states_.clear();
 }
 
-void RetractionRrt::getPlannerData(ob::PlannerData& data) const {
+void RrrtAsOmplPlanner::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
   if (!search_) return;
   const planning::PlannerResult& r = search_->result();
