@@ -167,6 +167,11 @@ if(RRRT_BUILD_APPS AND Python3_Interpreter_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/papers/reproduce_smoke_test.py
             $<TARGET_FILE:rrrt> ${CMAKE_BINARY_DIR}/reproduce-smoke)
   set_tests_properties(papers.reproduce_smoke PROPERTIES TIMEOUT 900)
+  # The results page's generator on a tiny grid.
+  add_test(NAME papers.results_smoke
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/papers/results_smoke_test.py
+            $<TARGET_FILE:rrrt> ${CMAKE_BINARY_DIR}/results-smoke)
+  set_tests_properties(papers.results_smoke PROPERTIES TIMEOUT 300)
 endif()
 
 # The Python module's tests (tests/python/test_*.py, one ctest each), run by
