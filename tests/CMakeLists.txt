@@ -161,6 +161,15 @@ if(RRRT_BUILD_APPS AND NOT RRRT_LIBRARY_TESTS_ONLY)
   set_tests_properties(apps.slurm_cluster PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 
+# The README's and docs/' example commands run as shown, and their links resolve.
+if(RRRT_BUILD_APPS AND Python3_Interpreter_FOUND)
+  foreach(mode examples links)
+    add_test(NAME docs.${mode} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_test.py ${mode}
+                                       $<TARGET_FILE:rrrt>)
+    set_tests_properties(docs.${mode} PROPERTIES TIMEOUT 900)
+  endforeach()
+endif()
+
 # The paper's reproduction command at its smallest settings (about a minute).
 if(RRRT_BUILD_APPS AND Python3_Interpreter_FOUND)
   add_test(NAME papers.reproduce_smoke
