@@ -61,20 +61,12 @@ void report(const ValidationProgress& progress, const std::string& stage, std::s
   if (progress) progress(stage, done, total);
 }
 
-}  // namespace
-
-BackendValidation validate_backends(const CollisionBackend& exact, const CollisionBackend& approximate,
-                                    const geometry::Bounds3& bounds, const Pose& start, std::size_t samples,
-                                    std::uint64_t seed, const ValidationProgress& progress) {
-  BackendValidation out;
-  Rng rng(seed);
-  auto& poses = out.poses;
-  poses.reserve(2 * samples);
-  for (std::size_t i = 0; i < samples; ++i) poses.emplace_back("uniform", sample_uniform_pose(rng, bounds));
-
-  // Near-contact poses: bisect between a random free and a random colliding
-  // pose (the start when no free pose turns up), alternating which side of
-  // the contact the pose is taken from.
+/// Near-contact poses: bisect between a random free and a random colliding
+/// pose (the start when no free pose turns up), alternating which side of
+/// the contact the pose is taken from.
+void add_near_contact_poses(const CollisionBackend& exact, const geometry::Bounds3& bounds, const Pose& start,
+                            std::size_t samples, Rng& rng, std::vector<std::pair<std::string, Pose>>& poses,
+                            const ValidationProgress& progress) {
   const bool start_free = !exact.in_collision(start);
   for (std::size_t i = 0; i < samples; ++i) {
     report(progress, "validate: near-contact poses", i, samples);
@@ -92,7 +84,13 @@ BackendValidation validate_backends(const CollisionBackend& exact, const Collisi
     poses.emplace_back("near-contact", bisect_to_contact(exact, *free_pose, *colliding, i % 2 == 0));
   }
   report(progress, "validate: near-contact poses", samples, samples);
+}
 
+/// Both backends' collision answers on every pose (timed): the counts per
+/// set and the disagreements with both distances.
+void compare_collisions(const CollisionBackend& exact, const CollisionBackend& approximate, BackendValidation& out,
+                        const ValidationProgress& progress) {
+  const auto& poses = out.poses;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     if (i % 64 == 0) report(progress, "validate: collision queries", i, poses.size());
     const auto& [set, pose] = poses[i];
@@ -126,33 +124,51 @@ BackendValidation validate_backends(const CollisionBackend& exact, const Collisi
     out.all.false_negative += s->false_negative;
     out.all.exact_collisions += s->exact_collisions;
   }
+}
 
-  // Timing on each pose set (both backends, the same poses, up to 1000 of
-  // each): distance, and the certification query (exact clearance at one
-  // motion resolution, 1% of the bounds' largest extent) against the
-  // approximate collision query, the cheapest thing FCL could answer instead.
-  out.tolerance = 0.01 * bounds.extent().maxCoeff();
-  if (exact.capabilities().distance && approximate.capabilities().distance) {
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-      if (i % 32 == 0) report(progress, "validate: distance and clearance queries", i, poses.size());
-      ValidationTimes& t = out.times[poses[i].first];
-      if (t.n >= 1000) continue;
-      double ta = 0, tb = 0;
-      distance_or_nan(exact, poses[i].second, &ta);
-      distance_or_nan(approximate, poses[i].second, &tb);
-      t.exact_distance += ta;
-      t.approximate_distance += tb;
-      geometry::ClearanceRequest request;
-      request.translation = out.tolerance;
-      geometry::ClearanceResult clear;
-      const auto t0 = Clock::now();
-      exact.clearance(poses[i].second, request, clear);
-      t.exact_clearance += std::chrono::duration<double>(Clock::now() - t0).count();
-      t.approximate_collision += timed_collide(approximate, poses[i].second).seconds;
-      ++t.n;
-    }
-    report(progress, "validate: distance and clearance queries", poses.size(), poses.size());
+/// Timing on each pose set (both backends, the same poses, up to 1000 of
+/// each): distance, and the certification query (exact clearance at one
+/// motion resolution, out.tolerance) against the approximate collision
+/// query, the cheapest thing FCL could answer instead.
+void time_distance_and_clearance(const CollisionBackend& exact, const CollisionBackend& approximate,
+                                 BackendValidation& out, const ValidationProgress& progress) {
+  const auto& poses = out.poses;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (i % 32 == 0) report(progress, "validate: distance and clearance queries", i, poses.size());
+    ValidationTimes& t = out.times[poses[i].first];
+    if (t.n >= 1000) continue;
+    double ta = 0, tb = 0;
+    distance_or_nan(exact, poses[i].second, &ta);
+    distance_or_nan(approximate, poses[i].second, &tb);
+    t.exact_distance += ta;
+    t.approximate_distance += tb;
+    geometry::ClearanceRequest request;
+    request.translation = out.tolerance;
+    geometry::ClearanceResult clear;
+    const auto t0 = Clock::now();
+    exact.clearance(poses[i].second, request, clear);
+    t.exact_clearance += std::chrono::duration<double>(Clock::now() - t0).count();
+    t.approximate_collision += timed_collide(approximate, poses[i].second).seconds;
+    ++t.n;
   }
+  report(progress, "validate: distance and clearance queries", poses.size(), poses.size());
+}
+
+}  // namespace
+
+BackendValidation validate_backends(const CollisionBackend& exact, const CollisionBackend& approximate,
+                                    const geometry::Bounds3& bounds, const Pose& start, std::size_t samples,
+                                    std::uint64_t seed, const ValidationProgress& progress) {
+  BackendValidation out;
+  Rng rng(seed);  // one generator: the uniform poses, then the near-contact ones
+  out.poses.reserve(2 * samples);
+  for (std::size_t i = 0; i < samples; ++i) out.poses.emplace_back("uniform", sample_uniform_pose(rng, bounds));
+  add_near_contact_poses(exact, bounds, start, samples, rng, out.poses, progress);
+  compare_collisions(exact, approximate, out, progress);
+  // The clearance of the timed certification queries: 1% of the bounds' largest extent.
+  out.tolerance = 0.01 * bounds.extent().maxCoeff();
+  if (exact.capabilities().distance && approximate.capabilities().distance)
+    time_distance_and_clearance(exact, approximate, out, progress);
   return out;
 }
 

@@ -199,9 +199,8 @@ geometry::Bounds3 bounds_from(const py::handle& lo, const py::handle& hi) {
   return b;
 }
 
-}  // namespace
-
-void bind_meshes(py::module_& m) {
+/// rrrt.Mesh and load_mesh.
+void bind_mesh_class(py::module_& m) {
   py::class_<geometry::TriangleMesh>(m, "Mesh", R"doc(A triangle soup: vertices (V, 3) float64 and faces (F, 3) vertex
 indices, kept exactly as given (nothing merged, repaired or re-oriented).
 
@@ -234,7 +233,10 @@ equality; collinearity is CGAL's exact predicate.)doc")
 .dae through assimp in float) as `rrrt mesh-info` does. Raises InputError
 (a ValueError) naming the file, the line and what was expected for a
 missing, empty, truncated or malformed file.)doc");
+}
 
+/// rrrt.Scene.
+void bind_scene_class(py::module_& m) {
   py::class_<SceneHolder, std::shared_ptr<SceneHolder>>(m, "Scene", R"doc(One robot (body frame) and obstacles (world frame),
 the input of a collision backend. Scene(robot, obstacles): robot a Mesh,
 obstacles a list of Meshes. Backends are built on first use, one per name,
@@ -249,7 +251,10 @@ and shared.)doc")
            R"doc(The collision backend `name` over this scene: "cgal" (exact, the
 default) or "fcl" (approximate). Built once per name. Raises InputError for
 an unknown name or an empty robot.)doc");
+}
 
+/// rrrt.Problem and load_problem.
+void bind_problem_class(py::module_& m) {
   py::class_<Problem>(m, "Problem", R"doc(A planning problem read from an OMPL.app-style .cfg with its scene
 loaded as `rrrt plan` loads it (the robot re-centred by OMPL.app's rule
 unless [rrrt] robot_origin = mesh). Poses are (7,) float64 arrays
@@ -286,7 +291,10 @@ x y z qx qy qz qw.)doc")
         py::arg("file"), R"doc(Reads a problem file (.cfg) and its meshes, as `rrrt plan` does.
 Raises InputError (a ValueError) with the CLI's message, naming the file,
 the line or key and what was expected.)doc");
+}
 
+/// .path files and random poses.
+void bind_path_functions(py::module_& m) {
   m.def("load_path", [](const std::string& file) { return poses_to_array(datasets::read_path(file)); }, py::arg("file"),
         "Reads an OMPL.app .path file as an (N, 7) array x y z qx qy qz qw. InputError names the file and line.");
   m.def("save_path",
@@ -309,6 +317,15 @@ and the batch micro-benchmark draw): same seed, same poses.)doc");
         },
         py::arg("min"), py::arg("max"), py::arg("count"), py::arg("seed"),
         "The same within the box [min, max] (3 numbers each).");
+}
+
+}  // namespace
+
+void bind_meshes(py::module_& m) {
+  bind_mesh_class(m);
+  bind_scene_class(m);
+  bind_problem_class(m);
+  bind_path_functions(m);
 }
 
 }  // namespace rrrt::python

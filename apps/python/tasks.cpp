@@ -284,9 +284,8 @@ py::list validate_suite() {
   return out;
 }
 
-}  // namespace
-
-void bind_tasks(py::module_& m) {
+/// The discrete path check and certification.
+void bind_path_checks(py::module_& m) {
   m.def("check_path", &check_path, py::arg("problem"), py::arg("path"), py::arg("backend") = "cgal",
         py::arg("resolution") = py::none(),
         R"doc(The discrete check of `rrrt check --path`: every pose of `path` (an
@@ -305,7 +304,10 @@ CLI's wording: "certified", "collides at segment k, s = ...", "not
 certified: ..."), outcome ("certified", "collision", "not certified"),
 segments, certified_segments, clearance_queries, and for a failure segment,
 s, pose (the (7,) pose at s, ready for Backend.collide) and reason.)doc");
+}
 
+/// rrrt.PlanResult and plan.
+void bind_planning(py::module_& m) {
   py::class_<PlanResult>(m, "PlanResult", "The outcome of rrrt.plan().")
       .def_property_readonly("status", [](const PlanResult& r) { return planning::to_string(r.result.status); },
                              "\"exact solution\", \"timeout\", ... (planning/base/planner_status.h).")
@@ -340,7 +342,10 @@ as `--param` (see `rrrt plan --list-params`); backend: the search's
 GIL is released while planning. An invalid start or goal, an unknown
 planner or parameter raises InputError with the CLI's message; how the
 search ended is the status.)doc");
+}
 
+/// rrrt.render: figures as `rrrt render` draws them.
+void bind_rendering(py::module_& m) {
   m.def("render", &render_figure, py::arg("problem"), py::arg("path") = py::none(), py::arg("tree") = py::none(),
         py::arg("out") = py::none(),
         R"doc(render(problem, path=None, tree=None, out=None, **options)
@@ -355,7 +360,10 @@ look_at=(x, y, z), up="y", fit="content"|"scene"|"bounds", ortho=True,
 fov, supersample, transparent=True, translucent=True, ghosts, color_by,
 frame_size, no_frames=True, no_outline=True, line_scale. Bad values raise
 InputError with the CLI's message (naming the option, e.g. --size).)doc");
+}
 
+/// FCL against the exact backend: validate and validate_suite.
+void bind_validation(py::module_& m) {
   m.def("validate", &validate, py::arg("problem"), py::arg("samples") = 1000, py::arg("seed") = 1,
         R"doc(FCL against the exact backend, as `rrrt validate PROBLEM.cfg` runs it:
 `samples` uniform poses and as many near-contact poses (bisected onto the
@@ -368,6 +376,15 @@ query times and the seed. Same seed, same poses and counts.)doc");
         R"doc(The degenerate suite of `rrrt validate --suite degenerate`: one dict per
 case with its name, category, exact ground truth (truth, truth_distance)
 and both backends' answers (cgal, cgal_distance, fcl, fcl_distance).)doc");
+}
+
+}  // namespace
+
+void bind_tasks(py::module_& m) {
+  bind_path_checks(m);
+  bind_planning(m);
+  bind_rendering(m);
+  bind_validation(m);
 }
 
 }  // namespace rrrt::python

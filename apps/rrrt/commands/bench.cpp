@@ -57,72 +57,79 @@ std::string now_text() {
   return buffer;
 }
 
-int run_bench(const Args& args) {
-  const auto& positional = args.positional();
-  if (!positional.empty() && positional[0] == "collect") return run_collect(args);
-  if (!positional.empty() && positional[0] == "task") return run_task(args);
-  const EngineChoice engine = engine_of(args);
-  if (args.has("--resume")) return run_resume(args, engine);
-  if (args.positional().empty()) throw InputError("missing PROBLEM.cfg (one or more)");
-  const std::string out_dir = args.text("--out", "");
-  if (out_dir.empty()) throw InputError("--out DIR is required");
-  const auto planners = split(args.text("--planners", "portfolio,rrrt,rrt"), ',');
-  if (planners.empty()) throw InputError("--planners: expected a comma-separated list");
-  // Unknown names fail here, before any run (each run would only record an error).
+// Unknown names fail here, before any run (each run would only record an error).
+void check_planner_names(const std::vector<std::string>& planners) {
   for (const auto& planner : planners) {
     bool known = false;
     if (ompl_bridge::is_ompl_planner_name(planner)) {
       for (const auto& n : ompl_bridge::planner_names()) known = known || "ompl:" + n == planner;
     } else if (ompl_bridge::is_omplapp_planner_name(planner)) {
-      known = true;  // an OMPL name or a cfg instance's .name: checked per problem below
+      known = true;  // an OMPL name or a cfg instance's .name: checked per problem in grid_plan
     } else {
       for (const auto& p : planning::planner_list()) known = known || p.name == planner;
     }
     if (!known) throw InputError("--planners: unknown planner '" + planner + "' (see rrrt plan --help)");
   }
-  const int runs = static_cast<int>(args.integer("--runs", 10, 1, 100000));
-  const auto first_seed = static_cast<std::uint64_t>(args.integer("--seed", 1, 0, (1LL << 62)));
-  const std::string backend = args.text("--backend", "cgal");
+}
 
-  // Validate every problem before running anything.
+/// What every problem of the grid is run with.
+struct GridOptions {
+  std::vector<std::string> planners;
+  int runs = 0;
+  std::uint64_t first_seed = 0;
+  std::string backend;
+};
+
+/// The grid's cells, problem by problem, planner by planner, seed by seed;
+/// reads every problem (and sets up its omplapp: planners) before anything runs.
+BenchPlan grid_plan(const Args& args, const GridOptions& grid) {
+  const auto& planners = grid.planners;
   BenchPlan plan;
   plan.plan_args = split(args.text("--plan-args", ""), ' ');
-  BenchSetup& setup = plan.setup;
   for (const auto& cfg : args.positional()) {
     const datasets::Problem problem = datasets::read_problem(cfg);
     const double limit = args.has("--time-limit") ? args.number_in("--time-limit", 0, 1e-3, 1e6)
                                                   : problem.time_limit.value_or(60.0);
-    setup.problems.push_back(problem.name);
+    plan.setup.problems.push_back(problem.name);
     for (const auto& planner : planners)
       if (ompl_bridge::is_omplapp_planner_name(planner))
         ompl_bridge::omplapp_planner_setup(omplapp_cfg(problem), ompl_bridge::parse_baseline_name(planner.substr(8)).planner);  // throws for an unknown name
     for (const auto& planner : planners)
-      for (int k = 0; k < runs; ++k)
+      for (int k = 0; k < grid.runs; ++k)
         plan.cells.push_back({fs::absolute(cfg).string(), problem.name, planner,
-                              first_seed + static_cast<std::uint64_t>(k), limit});
+                              grid.first_seed + static_cast<std::uint64_t>(k), limit});
   }
-  const fs::path dir = fs::absolute(out_dir);
+  return plan;
+}
+
+void refuse_existing_results(const fs::path& dir) {
   for (const char* existing : {"results.csv", "bench.json"})
     if (fs::exists(dir / existing))
       throw InputError("--out: '" + (dir / existing).string() +
                        "' already holds results (results are never overwritten: choose another folder, or "
                        "rrrt bench --resume to run what is missing)");
-  std::vector<std::size_t> cells(plan.cells.size());
-  for (std::size_t i = 0; i < cells.size(); ++i) cells[i] = i;
-  if (engine.name == "slurm") check_slurm(plan, cells, engine.slurm);
+}
 
+/// The grid's settings and this machine, as bench.json and the reports show them.
+void describe_setup(BenchPlan& plan, const fs::path& dir, std::size_t cells, const EngineChoice& engine,
+                    const GridOptions& grid) {
+  BenchSetup& setup = plan.setup;
   setup.name = dir.filename().string();
   setup.time_limit = plan.cells.front().time_limit;
-  setup.runs = runs;
-  setup.first_seed = first_seed;
-  setup.jobs = engine.name == "local" ? engine.jobs : static_cast<int>(cells.size());
-  setup.backend = backend;
-  setup.planners = planners;
+  setup.runs = grid.runs;
+  setup.first_seed = grid.first_seed;
+  setup.jobs = engine.name == "local" ? engine.jobs : static_cast<int>(cells);
+  setup.backend = grid.backend;
+  setup.planners = grid.planners;
   setup.host = host_name();
   setup.cpu = cpu_model();
   setup.revision = first_line_of("git -C '" RRRT_SOURCE_DIR "' rev-parse --short HEAD 2>/dev/null");
   setup.date = now_text();
+}
 
+/// Creates the folder, writes the plan and runs or submits its cells.
+int write_and_execute(const fs::path& dir, const std::string& out_dir, const BenchPlan& plan,
+                      const std::vector<std::size_t>& cells, const EngineChoice& engine, const Args& args) {
   const bool fresh = !fs::exists(dir);
   std::error_code ec;
   fs::create_directories(dir / "runs", ec);
@@ -140,6 +147,33 @@ int run_bench(const Args& args) {
     }
     throw;
   }
+}
+
+int run_bench(const Args& args) {
+  const auto& positional = args.positional();
+  if (!positional.empty() && positional[0] == "collect") return run_collect(args);
+  if (!positional.empty() && positional[0] == "task") return run_task(args);
+  const EngineChoice engine = engine_of(args);
+  if (args.has("--resume")) return run_resume(args, engine);
+  if (args.positional().empty()) throw InputError("missing PROBLEM.cfg (one or more)");
+  const std::string out_dir = args.text("--out", "");
+  if (out_dir.empty()) throw InputError("--out DIR is required");
+  GridOptions grid;
+  grid.planners = split(args.text("--planners", "portfolio,rrrt,rrt"), ',');
+  if (grid.planners.empty()) throw InputError("--planners: expected a comma-separated list");
+  check_planner_names(grid.planners);
+  grid.runs = static_cast<int>(args.integer("--runs", 10, 1, 100000));
+  grid.first_seed = static_cast<std::uint64_t>(args.integer("--seed", 1, 0, (1LL << 62)));
+  grid.backend = args.text("--backend", "cgal");
+
+  BenchPlan plan = grid_plan(args, grid);
+  const fs::path dir = fs::absolute(out_dir);
+  refuse_existing_results(dir);
+  std::vector<std::size_t> cells(plan.cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) cells[i] = i;
+  if (engine.name == "slurm") check_slurm(plan, cells, engine.slurm);
+  describe_setup(plan, dir, cells.size(), engine, grid);
+  return write_and_execute(dir, out_dir, plan, cells, engine, args);
 }
 
 const CommandRegistrar registrar({

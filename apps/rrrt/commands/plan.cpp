@@ -65,24 +65,18 @@ void parse_params(const std::string& list, std::vector<std::pair<std::string, st
   }
 }
 
-int run_plan(const Args& args) {
-  const std::string cfg = args.single_positional("PROBLEM.cfg");
-  const bool quiet = args.has("--quiet");
-  PlanRequest request;
-  request.planner = args.text("--planner", "portfolio");
-  request.seed = static_cast<std::uint64_t>(args.integer("--seed", 1, 0, (1LL << 62)));
-  request.backend = args.text("--backend", "cgal");
-
-  // Output locations fail before any planning.
+// Output locations and figure options fail before any planning.
+void check_outputs(const Args& args) {
   for (const char* option : {"--path-out", "--tree-out", "--stats-json"})
     if (args.has(option)) check_output_file(args.text(option, ""), option);
   if (args.has("--render")) {
-    // Bad figure options fail before any planning.
     check_png_output(args.text("--render", ""), "--render");
     check_figure_options(args);
   }
-  const datasets::Problem problem = datasets::read_problem(cfg);
-  const geometry::Scene scene = datasets::load_scene(problem);
+}
+
+/// The limits and planner parameters of the command line, into `request`.
+void read_limits_and_params(const Args& args, PlanRequest& request) {
   if (args.has("--time-limit")) {
     request.time_limit = args.number("--time-limit", 0);
     if (!(*request.time_limit > 0))
@@ -102,14 +96,11 @@ int run_plan(const Args& args) {
   for (const auto& [option, name] : shorthands)
     if (args.has(option)) request.params.emplace_back(name, args.text(option, ""));
   if (args.has("--param")) parse_params(args.text("--param", ""), request.params);
+}
 
-  PlanRun run(problem, scene, request);
-  if (args.has("--list-params")) {
-    list_parameters(run.planner(), std::cout);
-    return 0;
-  }
-
-  // A progress line on a terminal: a condition that watches and never fires.
+/// Solves, with a progress line on a terminal unless `quiet`: a condition
+/// that watches and never fires.
+PlannerStatus solve_with_progress(PlanRun& run, const std::string& planner, bool quiet) {
   const bool progress_line = !quiet && isatty(2);
   auto last_print = std::chrono::steady_clock::now();
   const Termination watch = Termination::watch(
@@ -117,16 +108,20 @@ int run_plan(const Args& args) {
         const auto now = std::chrono::steady_clock::now();
         if (now - last_print > std::chrono::milliseconds(500)) {
           last_print = now;
-          std::cerr << "\r" << request.planner << ": " << p.iterations << " iterations, " << p.tree_size
-                    << " nodes   " << std::flush;
+          std::cerr << "\r" << planner << ": " << p.iterations << " iterations, " << p.tree_size << " nodes   "
+                    << std::flush;
         }
         return false;
       },
       "progress line");
   const PlannerStatus status = run.solve(progress_line ? &watch : nullptr);
   if (progress_line) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
-  const PlannerResult& result = run.result();
+  return status;
+}
 
+/// --path-out, --tree-out, --stats-json and --render, as asked.
+void write_outputs(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene, const PlanRun& run) {
+  const PlannerResult& result = run.result();
   if (args.has("--path-out") && !result.path.empty())
     datasets::write_path(result.path, args.text("--path-out", ""));
   if (args.has("--tree-out")) {
@@ -145,6 +140,29 @@ int run_plan(const Args& args) {
     figure.tree = tree_drawing(result);
     write_figure(args, problem, scene, figure, args.text("--render", ""));
   }
+}
+
+int run_plan(const Args& args) {
+  const std::string cfg = args.single_positional("PROBLEM.cfg");
+  const bool quiet = args.has("--quiet");
+  PlanRequest request;
+  request.planner = args.text("--planner", "portfolio");
+  request.seed = static_cast<std::uint64_t>(args.integer("--seed", 1, 0, (1LL << 62)));
+  request.backend = args.text("--backend", "cgal");
+
+  check_outputs(args);
+  const datasets::Problem problem = datasets::read_problem(cfg);
+  const geometry::Scene scene = datasets::load_scene(problem);
+  read_limits_and_params(args, request);
+
+  PlanRun run(problem, scene, request);
+  if (args.has("--list-params")) {
+    list_parameters(run.planner(), std::cout);
+    return 0;
+  }
+  const PlannerStatus status = solve_with_progress(run, request.planner, quiet);
+  write_outputs(args, problem, scene, run);
+  const PlannerResult& result = run.result();
   std::cout << run.summary() << "\n";
   if (!planning::solved(status) && !result.message.empty()) std::cout << "  " << result.message << "\n";
   return planning::solved(status) ? 0 : 1;

@@ -68,6 +68,98 @@ std::string pose_text(const Pose& p) {
 }
 
 
+/// The agreement table: one row per pose set.
+void print_counts(std::ostream& out, const BackendValidation& v) {
+  out << pad("poses", 14) << pad("count", 8, true) << pad("exact hits", 12, true) << pad("agree", 8, true)
+      << pad("rate", 9, true) << pad("FCL false +", 13, true) << pad("FCL false -", 13, true) << "\n";
+  auto row = [&](const std::string& name, const ValidationCounts& s) {
+    out << pad(name, 14) << pad(std::to_string(s.poses), 8, true) << pad(std::to_string(s.exact_collisions), 12, true)
+        << pad(std::to_string(s.agree), 8, true)
+        << pad(s.poses ? fmt("%.2f%%", 100.0 * static_cast<double>(s.agree) / static_cast<double>(s.poses)) : "-", 9, true)
+        << pad(std::to_string(s.false_positive), 13, true) << pad(std::to_string(s.false_negative), 13, true) << "\n";
+  };
+  row("uniform", v.uniform);
+  row("near-contact", v.near_contact);
+  row("all", v.all);
+}
+
+/// Time per query of both backends: collision, then distance and clearance per pose set.
+void print_query_times(std::ostream& out, const BackendValidation& v, const std::string& exact_name,
+                       const std::string& fcl_name) {
+  out << "\n" << pad("per query", 14) << pad(exact_name, 12, true) << pad(fcl_name, 12, true)
+      << pad("ratio", 9, true) << "\n";
+  auto us = [](double total, std::size_t n) { return n ? fmt("%.1f us", 1e6 * total / static_cast<double>(n)) : "-"; };
+  const double exact_time = v.exact_collision_time, fcl_time = v.approximate_collision_time;
+  out << pad("collision", 14) << pad(us(exact_time, v.all.poses), 12, true) << pad(us(fcl_time, v.all.poses), 12, true)
+      << pad(fcl_time > 0 ? fmt("%.2f", exact_time / fcl_time) : "-", 9, true) << "\n";
+  auto ratio = [](double a, double b) { return b > 0 ? fmt("%.2f", a / b) : std::string("-"); };
+  for (const auto& [set, t] : v.times) {
+    out << pad("distance", 14) << pad(us(t.exact_distance, t.n), 12, true)
+        << pad(us(t.approximate_distance, t.n), 12, true) << pad(ratio(t.exact_distance, t.approximate_distance), 9, true)
+        << "  (" << t.n << " " << set << " poses)\n";
+    out << pad("clearance", 14) << pad(us(t.exact_clearance, t.n), 12, true)
+        << pad(us(t.approximate_collision, t.n), 12, true) << pad(ratio(t.exact_clearance, t.approximate_collision), 9, true)
+        << "  (" << set << "; cgal's certification query at " << fmt("%.3g", v.tolerance)
+        << " against fcl's collision query)\n";
+  }
+  out << "(ratio = " << exact_name << " time / " << fcl_name << " time; collision over all poses)\n";
+}
+
+/// How far from contact the disagreements are, and the first of them.
+void print_disagreements(std::ostream& out, const std::vector<validation::Disagreement>& disagreements) {
+  if (disagreements.empty()) return;
+  // The exact gap FCL missed (false +) and the separation FCL claimed where
+  // the exact answer is contact or overlap (false -).
+  double fp_max = 0, fn_max = 0;
+  for (const auto& d : disagreements) {
+    if (d.approximate && std::isfinite(d.exact_distance)) fp_max = std::max(fp_max, d.exact_distance);
+    if (!d.approximate && std::isfinite(d.approximate_distance)) fn_max = std::max(fn_max, d.approximate_distance);
+  }
+  out << "\nlargest exact gap behind an FCL false +: " << fmt("%.3e", fp_max)
+      << "; largest FCL distance behind an FCL false -: " << fmt("%.3e", fn_max) << "\n";
+  out << "disagreements (exact distance: the gap FCL missed for a false +, 0 for a false -):\n";
+  out << pad("#", 7, true) << "  " << pad("set", 13) << pad("exact", 9) << pad("fcl", 9) << pad("exact distance", 16, true)
+      << pad("fcl distance", 16, true) << "\n";
+  const std::size_t shown = std::min<std::size_t>(disagreements.size(), 20);
+  for (std::size_t k = 0; k < shown; ++k) {
+    const auto& d = disagreements[k];
+    out << pad(std::to_string(d.index), 7, true) << "  " << pad(d.set, 13) << pad(d.exact ? "collide" : "free", 9)
+        << pad(d.approximate ? "collide" : "free", 9) << pad(distance_text(d.exact_distance), 16, true)
+        << pad(fmt("%.3e", d.approximate_distance), 16, true) << "\n";
+  }
+  if (shown < disagreements.size()) out << "  ... " << disagreements.size() - shown << " more\n";
+}
+
+/// --csv: every disagreeing pose with both answers and distances.
+void write_disagreements_csv(std::ostream& out, const std::vector<validation::Disagreement>& disagreements,
+                             const std::string& csv) {
+  std::ostringstream text;
+  text.precision(17);
+  text << "x,y,z,qx,qy,qz,qw,set,index,exact,fcl,exact_distance,fcl_distance\n";
+  for (const auto& d : disagreements) {
+    std::string pose = pose_text(d.pose);
+    std::replace(pose.begin(), pose.end(), ' ', ',');
+    text << pose << ',' << d.set << ',' << d.index << ',' << (d.exact ? "collide" : "free") << ','
+         << (d.approximate ? "collide" : "free") << ',' << d.exact_distance << ',' << d.approximate_distance << "\n";
+  }
+  write_file_atomically(csv, text.str(), "CSV file");
+  out << "\nwrote " << disagreements.size() << " disagreeing poses to " << csv << "\n";
+}
+
+/// --path-out: the disagreeing poses as a .path file that rrrt check replays.
+void write_disagreements_path(std::ostream& out, const std::vector<validation::Disagreement>& disagreements,
+                              const std::string& path_out, const std::string& cfg) {
+  if (disagreements.empty()) {
+    out << "no disagreeing poses: " << path_out << " not written (a .path file needs at least one pose)\n";
+    return;
+  }
+  std::vector<Pose> replay;
+  for (const auto& d : disagreements) replay.push_back(d.pose);
+  datasets::write_path(replay, path_out);
+  out << "wrote " << replay.size() << " disagreeing poses to " << path_out << " (replay: rrrt check " << cfg
+      << " --path " << path_out << ")\n";
+}
+
 int run_problem(const Args& args) {
   const std::string cfg = args.single_positional("PROBLEM.cfg");
   const auto samples = static_cast<std::size_t>(args.integer("--samples", 1000, 1, 100000000));
@@ -86,90 +178,16 @@ int run_problem(const Args& args) {
   std::unique_ptr<ProgressLine> line;
   const BackendValidation v =
       validation::validate_backends(*exact, *fcl, problem.bounds, problem.start, samples, seed, progress_lines(line, quiet));
-  const auto& disagreements = v.disagreements;
 
   std::ostream& out = std::cout;
   out << "validate " << problem.name << ": robot " << scene.robot.num_triangles() << " triangles, obstacles "
       << obstacle_triangles << " triangles; seed " << seed << "\n";
   out << "exact = " << exact->name() << " (reference), approximate = " << fcl->name() << "\n\n";
-  out << pad("poses", 14) << pad("count", 8, true) << pad("exact hits", 12, true) << pad("agree", 8, true)
-      << pad("rate", 9, true) << pad("FCL false +", 13, true) << pad("FCL false -", 13, true) << "\n";
-  auto row = [&](const std::string& name, const ValidationCounts& s) {
-    out << pad(name, 14) << pad(std::to_string(s.poses), 8, true) << pad(std::to_string(s.exact_collisions), 12, true)
-        << pad(std::to_string(s.agree), 8, true)
-        << pad(s.poses ? fmt("%.2f%%", 100.0 * static_cast<double>(s.agree) / static_cast<double>(s.poses)) : "-", 9, true)
-        << pad(std::to_string(s.false_positive), 13, true) << pad(std::to_string(s.false_negative), 13, true) << "\n";
-  };
-  row("uniform", v.uniform);
-  row("near-contact", v.near_contact);
-  row("all", v.all);
-
-  out << "\n" << pad("per query", 14) << pad(exact->name(), 12, true) << pad(fcl->name(), 12, true)
-      << pad("ratio", 9, true) << "\n";
-  auto us = [](double total, std::size_t n) { return n ? fmt("%.1f us", 1e6 * total / static_cast<double>(n)) : "-"; };
-  const double exact_time = v.exact_collision_time, fcl_time = v.approximate_collision_time;
-  out << pad("collision", 14) << pad(us(exact_time, v.all.poses), 12, true) << pad(us(fcl_time, v.all.poses), 12, true)
-      << pad(fcl_time > 0 ? fmt("%.2f", exact_time / fcl_time) : "-", 9, true) << "\n";
-  auto ratio = [](double a, double b) { return b > 0 ? fmt("%.2f", a / b) : std::string("-"); };
-  for (const auto& [set, t] : v.times) {
-    out << pad("distance", 14) << pad(us(t.exact_distance, t.n), 12, true)
-        << pad(us(t.approximate_distance, t.n), 12, true) << pad(ratio(t.exact_distance, t.approximate_distance), 9, true)
-        << "  (" << t.n << " " << set << " poses)\n";
-    out << pad("clearance", 14) << pad(us(t.exact_clearance, t.n), 12, true)
-        << pad(us(t.approximate_collision, t.n), 12, true) << pad(ratio(t.exact_clearance, t.approximate_collision), 9, true)
-        << "  (" << set << "; cgal's certification query at " << fmt("%.3g", v.tolerance)
-        << " against fcl's collision query)\n";
-  }
-  out << "(ratio = " << exact->name() << " time / " << fcl->name() << " time; collision over all poses)\n";
-
-  if (!disagreements.empty()) {
-    // How far from contact the disagreements are: the exact gap FCL missed
-    // (false +) and the separation FCL claimed where the exact answer is
-    // contact or overlap (false -).
-    double fp_max = 0, fn_max = 0;
-    for (const auto& d : disagreements) {
-      if (d.approximate && std::isfinite(d.exact_distance)) fp_max = std::max(fp_max, d.exact_distance);
-      if (!d.approximate && std::isfinite(d.approximate_distance)) fn_max = std::max(fn_max, d.approximate_distance);
-    }
-    out << "\nlargest exact gap behind an FCL false +: " << fmt("%.3e", fp_max)
-        << "; largest FCL distance behind an FCL false -: " << fmt("%.3e", fn_max) << "\n";
-    out << "disagreements (exact distance: the gap FCL missed for a false +, 0 for a false -):\n";
-    out << pad("#", 7, true) << "  " << pad("set", 13) << pad("exact", 9) << pad("fcl", 9) << pad("exact distance", 16, true)
-        << pad("fcl distance", 16, true) << "\n";
-    const std::size_t shown = std::min<std::size_t>(disagreements.size(), 20);
-    for (std::size_t k = 0; k < shown; ++k) {
-      const auto& d = disagreements[k];
-      out << pad(std::to_string(d.index), 7, true) << "  " << pad(d.set, 13) << pad(d.exact ? "collide" : "free", 9)
-          << pad(d.approximate ? "collide" : "free", 9) << pad(distance_text(d.exact_distance), 16, true)
-          << pad(fmt("%.3e", d.approximate_distance), 16, true) << "\n";
-    }
-    if (shown < disagreements.size()) out << "  ... " << disagreements.size() - shown << " more\n";
-  }
-
-  if (!csv.empty()) {
-    std::ostringstream text;
-    text.precision(17);
-    text << "x,y,z,qx,qy,qz,qw,set,index,exact,fcl,exact_distance,fcl_distance\n";
-    for (const auto& d : disagreements) {
-      std::string pose = pose_text(d.pose);
-      std::replace(pose.begin(), pose.end(), ' ', ',');
-      text << pose << ',' << d.set << ',' << d.index << ',' << (d.exact ? "collide" : "free") << ','
-           << (d.approximate ? "collide" : "free") << ',' << d.exact_distance << ',' << d.approximate_distance << "\n";
-    }
-    write_file_atomically(csv, text.str(), "CSV file");
-    out << "\nwrote " << disagreements.size() << " disagreeing poses to " << csv << "\n";
-  }
-  if (!path_out.empty()) {
-    if (disagreements.empty()) {
-      out << "no disagreeing poses: " << path_out << " not written (a .path file needs at least one pose)\n";
-    } else {
-      std::vector<Pose> replay;
-      for (const auto& d : disagreements) replay.push_back(d.pose);
-      datasets::write_path(replay, path_out);
-      out << "wrote " << replay.size() << " disagreeing poses to " << path_out << " (replay: rrrt check " << cfg
-          << " --path " << path_out << ")\n";
-    }
-  }
+  print_counts(out, v);
+  print_query_times(out, v, exact->name(), fcl->name());
+  print_disagreements(out, v.disagreements);
+  if (!csv.empty()) write_disagreements_csv(out, v.disagreements, csv);
+  if (!path_out.empty()) write_disagreements_path(out, v.disagreements, path_out, cfg);
   return 0;
 }
 

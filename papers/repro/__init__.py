@@ -1,0 +1,2 @@
+"""The pieces of papers/reproduce.py: its settings (constants), the runs, the
+tables and the report."""
