@@ -160,7 +160,8 @@ Projection perspective_projection(const Camera& camera, const std::vector<Eigen:
   const double tv = t * frame.keep, th = t * frame.keep * frame.aspect;
   for (const auto& p : fit) {
     const Eigen::Vector3d q = p - frame.target;
-    distance = std::max(distance, q.dot(axes.d) + std::max(std::abs(q.dot(axes.up)) / tv, std::abs(q.dot(axes.right)) / th));
+    distance = std::max(distance,
+                        q.dot(axes.d) + std::max(std::abs(q.dot(axes.up)) / tv, std::abs(q.dot(axes.right)) / th));
   }
   if (!(distance > 0)) distance = 0.5 * frame.scale / tv;
   double n = distance - frame.zmax_all - frame.pad;

@@ -120,7 +120,8 @@ PlannerStatus solve_with_progress(PlanRun& run, const std::string& planner, bool
 }
 
 /// --path-out, --tree-out, --stats-json and --render, as asked.
-void write_outputs(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene, const PlanRun& run) {
+void write_outputs(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene,
+                   const PlanRun& run) {
   const PlannerResult& result = run.result();
   if (args.has("--path-out") && !result.path.empty())
     datasets::write_path(result.path, args.text("--path-out", ""));
