@@ -2,14 +2,27 @@
 # option parsing, figure options, planning runs by planner name, the
 # validation of approximate backends. Plain interfaces over the libraries;
 # no second implementation of anything.
+# The revision, captured at build time (not read from the checkout when
+# the program runs): a header rewritten only when the revision changes.
+set(RRRT_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(rrrt_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${RRRT_GENERATED_DIR}/rrrt_revision.h
+          -P ${CMAKE_SOURCE_DIR}/cmake/rrrt_revision.cmake
+  BYPRODUCTS ${RRRT_GENERATED_DIR}/rrrt_revision.h
+  COMMENT "Reading the revision")
+
 add_library(rrrt_frontend STATIC
   common/args.cpp
   common/backend_validation.cpp
+  common/build_info.cpp
   common/figure_options.cpp
   common/plan_run.cpp)
 rrrt_target_defaults(rrrt_frontend)
 target_include_directories(rrrt_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rrrt_frontend PUBLIC rrrt_ompl rrrt_planning rrrt_datasets rrrt_geometry rrrt_render)
+add_dependencies(rrrt_frontend rrrt_revision)
+set_property(SOURCE common/build_info.cpp APPEND PROPERTY COMPILE_DEFINITIONS RRRT_VERSION="${PROJECT_VERSION}")
+set_property(SOURCE common/build_info.cpp APPEND PROPERTY INCLUDE_DIRECTORIES ${RRRT_GENERATED_DIR})
 
 # The rrrt program: one file per sub-command under rrrt/commands/, each
 # registering itself, so adding a command touches no shared file; the

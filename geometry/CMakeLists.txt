@@ -6,6 +6,7 @@ set(geometry_sources
   collision_backend_factory.cpp
   contact_constraint.cpp
   disp.cpp
+  library_versions.cpp
   mesh.cpp
   mesh_file_checks.cpp
   mesh_io.cpp
@@ -25,6 +26,7 @@ set(geometry_cgal_sources
   cgal/exact_reference.cpp
   cgal/exact_scene.cpp
   cgal/exact_shapes.cpp
+  cgal/library_version.cpp
   cgal/mesh_readers.cpp
   cgal/obb_tree.cpp
   cgal/proximity_scene.cpp
@@ -40,12 +42,12 @@ target_link_libraries(rrrt_geometry PUBLIC Eigen3::Eigen Threads::Threads PRIVAT
 # The approximate backend (FCL) and the COLLADA reader (assimp): bridges
 # that a build can leave out (RRRT_WITH_FCL, RRRT_WITH_ASSIMP).
 if(RRRT_WITH_FCL)
-  target_sources(rrrt_geometry PRIVATE fcl/fcl_backend.cpp)
+  target_sources(rrrt_geometry PRIVATE fcl/fcl_backend.cpp fcl/library_version.cpp)
   target_link_libraries(rrrt_geometry PRIVATE fcl)
 endif()
 if(RRRT_WITH_ASSIMP)
-  target_sources(rrrt_geometry PRIVATE assimp/collada_reader.cpp)
+  target_sources(rrrt_geometry PRIVATE assimp/collada_reader.cpp assimp/library_version.cpp)
   target_link_libraries(rrrt_geometry PRIVATE assimp::assimp)
 endif()
-rrrt_bridge_definition(RRRT_WITH_FCL collision_backend_factory.cpp)
-rrrt_bridge_definition(RRRT_WITH_ASSIMP mesh_io.cpp)
+rrrt_bridge_definition(RRRT_WITH_FCL collision_backend_factory.cpp library_versions.cpp)
+rrrt_bridge_definition(RRRT_WITH_ASSIMP mesh_io.cpp library_versions.cpp)

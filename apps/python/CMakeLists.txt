@@ -7,7 +7,6 @@ pybind11_add_module(rrrt_python MODULE NO_EXTRAS module.cpp queries.cpp tasks.cp
 set_target_properties(rrrt_python PROPERTIES OUTPUT_NAME rrrt)
 rrrt_target_defaults(rrrt_python)
 target_link_libraries(rrrt_python PRIVATE rrrt_frontend)
-target_compile_definitions(rrrt_python PRIVATE RRRT_VERSION="${PROJECT_VERSION}")
 
 # cmake --install: into PREFIX/lib/python3.X/dist-packages, which Debian's
 # python3 has on its path for PREFIX /usr/local.

@@ -2,6 +2,7 @@
 // (queries.cpp), certification, planning, rendering and validation
 // (tasks.cpp), over the libraries the rrrt program uses.
 #include "apps/python/bindings.h"
+#include "common/build_info.h"
 
 #include "datasets/path_file.h"
 #include "datasets/problem_scene.h"
@@ -357,7 +358,8 @@ CLI's message (file, line, value and what was expected).)doc";
       Py_XDECREF(message);
     }
   });
-  m.attr("__version__") = RRRT_VERSION;
+  m.attr("__version__") = rrrt::app::build_info().version;
+  m.attr("__revision__") = rrrt::app::build_info().revision;
   rrrt::python::bind_meshes(m);
   rrrt::python::bind_queries(m);
   rrrt::python::bind_tasks(m);

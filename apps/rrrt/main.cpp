@@ -1,4 +1,5 @@
 // rrrt: the command-line front end. Sub-commands register themselves.
+#include "common/build_info.h"
 #include "rrrt/command.h"
 
 #include "geometry/input_error.h"
@@ -15,7 +16,7 @@ void print_help(std::ostream& out) {
     for (std::size_t pad = c.name.size(); pad < 14; ++pad) out << ' ';
     out << c.summary << "\n";
   }
-  out << "\n'rrrt COMMAND --help' lists a command's options.\n";
+  out << "\n'rrrt COMMAND --help' lists a command's options; 'rrrt --version' the version and libraries.\n";
 }
 
 void print_command_help(const rrrt::app::Command& c, std::ostream& out) {
@@ -35,6 +36,10 @@ int main(int argc, char** argv) {
   if (tokens.empty() || tokens[0] == "help" || tokens[0] == "--help" || tokens[0] == "-h") {
     print_help(tokens.empty() ? std::cerr : std::cout);
     return tokens.empty() ? 2 : 0;
+  }
+  if (tokens[0] == "--version" || tokens[0] == "version") {
+    std::cout << rrrt::app::version_text();
+    return 0;
   }
   const std::string name = tokens[0];
   tokens.erase(tokens.begin());

@@ -1,5 +1,7 @@
 #include "planning/ompl/ompl_bridge.h"
 
+#include <ompl/config.h>
+
 #include "geometry/input_error.h"
 
 #include <ompl/base/samplers/BridgeTestValidStateSampler.h>
@@ -25,6 +27,11 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace rrrt::ompl_bridge {
+
+std::string ompl_version() {
+  return std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+         std::to_string(OMPL_PATCH_VERSION);
+}
 
 geometry::Pose to_pose(const ob::State* state) {
   const auto* s = state->as<ob::SE3StateSpace::StateType>();

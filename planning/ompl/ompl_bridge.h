@@ -16,6 +16,9 @@
 
 namespace rrrt::ompl_bridge {
 
+/// The OMPL version this bridge was built with ("1.5.2").
+std::string ompl_version();
+
 /// SE(3) state <-> pose (OMPL's rotation is x, y, z, w like ours).
 geometry::Pose to_pose(const ompl::base::State* state);
 void to_state(const geometry::Pose& pose, ompl::base::State* state);

@@ -8,6 +8,7 @@
 #include "geometry/input_error.h"
 #include "planning/ompl/ompl_bridge.h"
 #include "planning/ompl/ompl_planner.h"
+#include "common/build_info.h"
 #include "common/plan_run.h"
 #include "planning/ompl/omplapp_setup.h"
 #include "planning/planner_factory.h"
@@ -29,17 +30,6 @@ std::vector<std::string> split(const std::string& text, char sep) {
   while (std::getline(in, item, sep))
     if (!item.empty()) out.push_back(item);
   return out;
-}
-
-std::string first_line_of(const std::string& command) {
-  std::string out;
-  if (FILE* pipe = popen(command.c_str(), "r")) {
-    char buffer[512];
-    if (fgets(buffer, sizeof(buffer), pipe)) out = buffer;
-    pclose(pipe);
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out.empty() ? "unknown" : out;
 }
 
 std::string cpu_model() {
@@ -123,7 +113,7 @@ void describe_setup(BenchPlan& plan, const fs::path& dir, std::size_t cells, con
   setup.planners = grid.planners;
   setup.host = host_name();
   setup.cpu = cpu_model();
-  setup.revision = first_line_of("git -C '" RRRT_SOURCE_DIR "' rev-parse --short HEAD 2>/dev/null");
+  setup.revision = build_info().revision;
   setup.date = now_text();
 }
 
