@@ -28,12 +28,21 @@ add_library(rrrt_planning
   retraction/retraction.cpp
   retraction/small_qp.cpp
   retraction/twist.cpp
+  planners/active_tree_host.cpp
+  planners/background_feed.cpp
+  planners/join_certification.cpp
   planners/path_shortcut.cpp
   planners/portfolio_planner.cpp
   planners/ranged_rrt.cpp
   planners/retraction_extension.cpp
   planners/standard_extension.cpp
+  planners/tree_growth.cpp
+  planners/tree_joins.cpp
   planners/tree_planner.cpp
+  planners/tree_planner_setup.cpp
+  planners/tree_pruning.cpp
+  planners/tree_query_check.cpp
+  planners/tree_result.cpp
   planner_factory.cpp)
 add_library(rrrt::planning ALIAS rrrt_planning)
 rrrt_target_defaults(rrrt_planning)

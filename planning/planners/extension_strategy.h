@@ -41,14 +41,16 @@ enum class ExtendStop {
   Reached,    ///< nowhere: all or nothing, the check target first (OMPL's RRT, RRTConnect)
 };
 
-/// What an extension strategy sees and may do; implemented by TreePlanner.
+/// What the tree planner hands an extension strategy, the host of the
+/// plug-in: the problem, the run's tools, the tree being grown and the
+/// budget; implemented by TreePlanner.
 /// Vertex ids index vertices(); nearest-neighbour queries see live vertices
 /// only (not pruned ones) and answer exactly under the planner's
 /// nearest-neighbour metric (DISP, or DISP of the shrunk robot: the
 /// `rotation_weight` parameter).
-class ExtensionContext {
+class ExtensionHost {
  public:
-  virtual ~ExtensionContext() = default;
+  virtual ~ExtensionHost() = default;
 
   // The problem.
   virtual const Se3Space& space() const = 0;
@@ -108,7 +110,7 @@ class ExtensionStrategy {
   }
   /// Grows the tree toward q_r; `goal_sample` is true when q_r is the goal
   /// drawn by the goal bias.
-  virtual void extend(const geometry::Pose& q_r, bool goal_sample, ExtensionContext& ctx) = 0;
+  virtual void extend(const geometry::Pose& q_r, bool goal_sample, ExtensionHost& host) = 0;
   /// Drops state kept between calls (the planner's clear()).
   virtual void clear() {}
 };

@@ -47,27 +47,27 @@ void RetractionExtension::setup(ParameterSet& p, const PlanningContext& context)
   enhancement_radius_ = p.real("enhancement_radius");
 }
 
-void RetractionExtension::extend(const geometry::Pose& q_r, bool goal_sample, ExtensionContext& ctx) {
+void RetractionExtension::extend(const geometry::Pose& q_r, bool goal_sample, ExtensionHost& host) {
   (void)goal_sample;
-  const Neighbor n = ctx.nearest(q_r);
+  const Neighbor n = host.nearest(q_r);
   if (!(n.distance > 0)) return;  // already in the tree
-  const geometry::Pose q_n = ctx.vertices()[n.id].pose;
-  LocalPlanner& local = ctx.local_planner();
+  const geometry::Pose q_n = host.vertices()[n.id].pose;
+  LocalPlanner& local = host.local_planner();
   const ContactSearch contact = local.find_contact(q_n, q_r);
   if (!contact.collided) {
-    ctx.add_vertex(q_r, n.id, VertexTag::FreeSample);
+    host.add_vertex(q_r, n.id, VertexTag::FreeSample);
     return;
   }
   if (!retract_free_samples_ && local.is_valid(q_r)) {
     // Ablation: free samples get only the standard extension.
-    if (contact.s_free > 0) ctx.add_vertex(contact.last_free, n.id, VertexTag::Contact);
+    if (contact.s_free > 0) host.add_vertex(contact.last_free, n.id, VertexTag::Contact);
     return;
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  const RetractionOutcome s = retraction_->optimize(q_r, q_n, local, ctx.backend(), ctx.space().metric(), ctx.rng(),
-                                                    [&ctx] { return ctx.should_stop(); }, &contact);
-  PlannerStatistics& stats = ctx.statistics();
+  const RetractionOutcome s = retraction_->optimize(q_r, q_n, local, host.backend(), host.space().metric(), host.rng(),
+                                                    [&host] { return host.should_stop(); }, &contact);
+  PlannerStatistics& stats = host.statistics();
   stats.retraction_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++stats.retraction_count;
 
@@ -76,34 +76,34 @@ void RetractionExtension::extend(const geometry::Pose& q_r, bool goal_sample, Ex
   // added) was checked on exactly that motion: it is linked to it directly.
   std::size_t linked_from = n.id;
   for (const auto& q_i : s.sequence) {
-    if (ctx.should_stop()) return;
+    if (host.should_stop()) return;
     if (q_i.from_contact_search && linked_from != kNoVertex) {
-      if (ctx.space().distance(ctx.vertices()[linked_from].pose, q_i.pose) > 0)
-        linked_from = ctx.add_vertex(q_i.pose, linked_from, VertexTag::Contact);
+      if (host.space().distance(host.vertices()[linked_from].pose, q_i.pose) > 0)
+        linked_from = host.add_vertex(q_i.pose, linked_from, VertexTag::Contact);
       continue;
     }
     const VertexTag tag = q_i.from_contact_search ? VertexTag::Contact
                           : q_i.disp_to_target == 0 ? VertexTag::FreeSample
                                                     : VertexTag::Retracted;
-    const Extension e = ctx.extend(q_i.pose, tag);
+    const Extension e = host.extend(q_i.pose, tag);
     linked_from = e.outcome == Extension::Outcome::Reached ? e.vertex : kNoVertex;
     if (e.outcome != Extension::Outcome::Reached && enhancement_samples_ > 0 && e.from != kNoVertex &&
-        ctx.space().distance(ctx.vertices()[e.from].pose, q_i.pose) <= enhancement_radius_)
-      enhance(q_i.pose, ctx);
+        host.space().distance(host.vertices()[e.from].pose, q_i.pose) <= enhancement_radius_)
+      enhance(q_i.pose, host);
   }
 }
 
-void RetractionExtension::enhance(const geometry::Pose& q_i, ExtensionContext& ctx) {
-  const double radius = ctx.space().metric().radius();
+void RetractionExtension::enhance(const geometry::Pose& q_i, ExtensionHost& host) {
+  const double radius = host.space().metric().radius();
   const double r = radius > 0 ? radius : 1.0;
-  for (int k = 0; k < enhancement_samples_ && !ctx.should_stop(); ++k) {
+  for (int k = 0; k < enhancement_samples_ && !host.should_stop(); ++k) {
     Twist xi;
-    for (int j = 0; j < 6; ++j) xi[j] = ctx.rng().normal() * (j < 3 ? 1.0 : 1.0 / r);
+    for (int j = 0; j < 6; ++j) xi[j] = host.rng().normal() * (j < 3 ? 1.0 : 1.0 / r);
     const double bound = twist_disp_bound(xi, r);
     if (!(bound > 0)) continue;
-    xi *= enhancement_radius_ * ctx.rng().uniform01() / bound;
+    xi *= enhancement_radius_ * host.rng().uniform01() / bound;
     const geometry::Pose sample = apply_twist(q_i, xi);
-    if (ctx.local_planner().is_valid(sample)) ctx.extend(sample, VertexTag::Enhancement);
+    if (host.local_planner().is_valid(sample)) host.extend(sample, VertexTag::Enhancement);
   }
 }
 

@@ -33,10 +33,10 @@ class RetractionExtension : public ExtensionStrategy {
   std::string name() const override { return "retraction"; }
   void declare_parameters(ParameterSet& parameters) override;
   void setup(ParameterSet& parameters, const PlanningContext& context) override;
-  void extend(const geometry::Pose& q_r, bool goal_sample, ExtensionContext& ctx) override;
+  void extend(const geometry::Pose& q_r, bool goal_sample, ExtensionHost& host) override;
 
  private:
-  void enhance(const geometry::Pose& q_i, ExtensionContext& ctx);
+  void enhance(const geometry::Pose& q_i, ExtensionHost& host);
 
   std::unique_ptr<Retraction> retraction_;
   bool retract_free_samples_ = true;

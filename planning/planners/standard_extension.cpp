@@ -33,9 +33,9 @@ void StandardExtension::setup(ParameterSet& parameters, const PlanningContext& c
     if (stop == kStopNames[i]) stop_ = static_cast<ExtendStop>(i);
 }
 
-void StandardExtension::extend(const geometry::Pose& q_r, bool goal_sample, ExtensionContext& ctx) {
+void StandardExtension::extend(const geometry::Pose& q_r, bool goal_sample, ExtensionHost& host) {
   (void)goal_sample;  // the goal is extended toward like any sample
-  ctx.extend(q_r, VertexTag::FreeSample, stop_);
+  host.extend(q_r, VertexTag::FreeSample, stop_);
 }
 
 }  // namespace rrrt::planning

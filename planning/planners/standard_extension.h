@@ -29,7 +29,7 @@ class StandardExtension : public ExtensionStrategy {
   /// The values of `extend_stop`, in ExtendStop's order.
   static std::vector<std::string> extend_stop_names();
   void setup(ParameterSet& parameters, const PlanningContext& context) override;
-  void extend(const geometry::Pose& q_r, bool goal_sample, ExtensionContext& ctx) override;
+  void extend(const geometry::Pose& q_r, bool goal_sample, ExtensionHost& host) override;
 
  private:
   ExtendStop default_stop_, stop_ = ExtendStop::Contact;

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 
 namespace rrrt::planning {
 
@@ -77,8 +78,8 @@ class TreePlanner : public Planner {
   TreeMode mode() const { return mode_; }
 
  private:
-  class Context;  // the ExtensionContext handed to the strategy
-  friend class Context;
+  class ActiveTreeHost;  // the ExtensionHost handed to the strategy (active_tree_host.h)
+  friend class ActiveTreeHost;
 
   /// One search tree: its vertices and their nearest-neighbour structure.
   struct Tree {
@@ -93,28 +94,101 @@ class TreePlanner : public Planner {
     std::size_t start_vertex;
     std::size_t goal_vertex;
   };
+  /// An edge of a joined path: tree `tree`'s edge parent -> child.
+  struct PathEdge {
+    int tree;
+    std::size_t parent, child;
+  };
+  /// The path a join makes: its poses, and its edges in path order.
+  struct JoinedPath {
+    std::vector<geometry::Pose> poses;
+    std::vector<PathEdge> edges;
+  };
+  /// The answers for a joined path's edges not certified yet: the background
+  /// certifier's (by path edge), and those certified on the path's threads.
+  struct EdgeAnswers {
+    std::vector<std::optional<Certification>> from_background;  // one per path edge
+    std::vector<std::size_t> certified_now;  // the path edges certified here, in path order
+    std::vector<Certification> found;        // their answers, up to the first that fails
+  };
+  enum class JoinOutcome { Solved, Refuted, Interrupted };
 
+  // Set-up (tree_planner_setup.cpp).
+  void declare_parameters();
+  /// Reads and validates the parameters, resolving "auto" values.
+  LocalPlannerSettings read_parameters();
+  void reset_run_state(const LocalPlannerSettings& local);
+
+  // The shared loop (tree_planner.cpp).
+  /// The first solve(): checks the query and plants the roots.
+  void start_search(std::chrono::steady_clock::time_point now);
+  /// Iterates until a path is certified, certification proves impossible,
+  /// or `termination` fires (the reason returned).
+  StopReason search(const Termination& termination);
+  /// One iteration: a sample, the strategy's extension toward it and, in
+  /// bidirectional mode, the connect step.
+  void grow_once();
+  /// Ends a solve() call: no more interrupts, the background worker paused.
+  void stop_search(std::chrono::steady_clock::time_point solve_start);
+  /// The status a run ends with (a found solution makes `reason` Solution).
+  PlannerStatus run_status(StopReason& reason) const;
+  bool should_stop() const;
+  Progress progress() const;
+  double elapsed() const;
+
+  /// Checks the start and the goal (tree_query_check.cpp).
   bool check_query();
+
+  // Growing the active tree (tree_growth.cpp).
   Tree& active() { return trees_[active_]; }
   std::size_t add_vertex(const geometry::Pose& q, std::size_t parent, VertexTag tag);
-  /// Hands the background certifier its next few edges (CertificationOrder).
-  void feed_background();
-  /// The vertices from the root of `tree` to `vertex`, root first.
-  std::vector<std::size_t> chain_to(int tree, std::size_t vertex) const;
-  enum class JoinOutcome { Solved, Refuted, Interrupted };
-  /// Certifies the joined path edge by edge; a failing edge prunes its child.
-  JoinOutcome try_join(const Join& join);
-  void connect_step(std::size_t new_vertex);
-  void prune(int tree, std::size_t vertex);
-  void rebuild_nearest(Tree& tree);
   Neighbor nearest(const geometry::Pose& q);
+  std::vector<Neighbor> k_nearest(const geometry::Pose& q, std::size_t k);
+  std::vector<Neighbor> within_radius(const geometry::Pose& q, double radius);
   /// Runs a query on the active tree's structure (returning a Neighbor or a
   /// vector of them): ids made vertex ids, its time and effort counted in
   /// the statistics.
   template <class Query>
   auto query_nearest(Query&& query);
-  Progress progress() const;
-  double elapsed() const;
+
+  // Joins (tree_joins.cpp).
+  /// Queues the join a new vertex `id` at `q` makes, if any: the goal in
+  /// single mode (`tag` becomes Goal), the other tree in bidirectional mode.
+  void queue_join(const geometry::Pose& q, std::size_t id, VertexTag& tag);
+  /// Grows the other tree toward the active tree's vertex `new_vertex`.
+  void connect_step(std::size_t new_vertex);
+  /// Certifies the queued joins in turn until one solves or is interrupted.
+  void settle_pending_joins();
+
+  // Certifying a join's path (join_certification.cpp).
+  /// Certifies the joined path edge by edge; a failing edge prunes its child.
+  JoinOutcome try_join(const Join& join);
+  /// The vertices from the root of `tree` to `vertex`, root first.
+  std::vector<std::size_t> chain_to(int tree, std::size_t vertex) const;
+  JoinedPath joined_path(const Join& join) const;
+  /// Says the certification's start to the termination condition once; the
+  /// progress the certification reports.
+  Progress certification_progress() const;
+  /// Answers for the path's uncertified edges, the background certifier's
+  /// first, the rest certified here in path order.
+  EdgeAnswers certify_edges(const std::vector<PathEdge>& edges, const Progress& progress_now);
+  /// Records a failed edge's answer: prunes the child, or (interrupted,
+  /// unsupported) keeps the tree.
+  JoinOutcome reject_join(const Join& join, const JoinedPath& path, std::size_t edge, const Certification& c);
+  /// `path` after shortcut_attempts certified random shortcuts.
+  std::vector<geometry::Pose> shortcut(std::vector<geometry::Pose> path, const Progress& progress_now);
+
+  // The background certifier's feed (background_feed.cpp).
+  /// Hands the background certifier its next few edges (CertificationOrder).
+  void feed_background();
+  /// The background certifier's key of the edge into `child` of tree `tree`.
+  static std::uint64_t edge_key(int tree, std::size_t child);
+
+  // Pruning (tree_pruning.cpp).
+  void prune(int tree, std::size_t vertex);
+  void rebuild_nearest(Tree& tree);
+
+  /// Fills result() (tree_result.cpp).
   void publish(PlannerStatus status, StopReason reason);
 
   std::string name_;
@@ -151,7 +225,7 @@ class TreePlanner : public Planner {
   PlannerStatus query_status_ = PlannerStatus::Timeout;
   std::chrono::steady_clock::time_point run_start_{};
   const Termination* termination_ = nullptr;
-  std::unique_ptr<Context> ctx_;
+  std::unique_ptr<ActiveTreeHost> host_;
   PlannerResult result_;
 };
 

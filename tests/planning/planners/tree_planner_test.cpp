@@ -350,11 +350,11 @@ class ThreeWayExtension : public ExtensionStrategy {
   std::string name() const override { return "three-way"; }
   void declare_parameters(ParameterSet& p) override { p.declare_integer("ways", "", "extensions per sample", 3, 1, 10); }
   void setup(ParameterSet& p, const PlanningContext&) override { ways_ = static_cast<std::size_t>(p.integer("ways")); }
-  void extend(const Pose& q_r, bool, ExtensionContext& ctx) override {
+  void extend(const Pose& q_r, bool, ExtensionHost& host) override {
     ++calls;
-    for (const Neighbor& n : ctx.k_nearest(q_r, ways_)) {
-      if (ctx.should_stop()) return;
-      ctx.extend_from(n.id, q_r, VertexTag::FreeSample);
+    for (const Neighbor& n : host.k_nearest(q_r, ways_)) {
+      if (host.should_stop()) return;
+      host.extend_from(n.id, q_r, VertexTag::FreeSample);
     }
   }
 
