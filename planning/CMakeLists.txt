@@ -33,6 +33,7 @@ add_library(rrrt_planning
   planners/join_certification.cpp
   planners/path_shortcut.cpp
   planners/portfolio_planner.cpp
+  planners/portfolio_race.cpp
   planners/ranged_rrt.cpp
   planners/retraction_extension.cpp
   planners/standard_extension.cpp

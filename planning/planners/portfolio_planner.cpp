@@ -3,19 +3,12 @@
 #include "planning/planner_factory.h"
 #include "planning/planners/standard_extension.h"
 
-#include <atomic>
-#include <chrono>
-#include <condition_variable>
-#include <limits>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 namespace rrrt::planning {
 
 namespace {
 
-constexpr std::uint64_t kUnsolved = std::numeric_limits<std::uint64_t>::max();
 // ranged-rrt solved every open problem within this (20 seeds each of
 // alpha-1.5, cubicles, our alpha and Easy, but alpha-1.5's seed 17 at 18.9M,
 // which birrrt solves at 0.3 s), about 0.3 s of its search on notch, where it
@@ -76,13 +69,6 @@ std::vector<std::string> split_at(const std::string& text, char sep) {
     parts.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
     if (at == std::string::npos) return parts;
     start = at + 1;
-  }
-}
-
-// Lowers `target` to `value` if that is smaller (a lock-free running minimum).
-void lower_to(std::atomic<std::uint64_t>& target, std::uint64_t value) {
-  std::uint64_t now = target.load();
-  while (value < now && !target.compare_exchange_weak(now, value)) {
   }
 }
 
@@ -180,89 +166,6 @@ std::vector<std::uint64_t> PortfolioPlanner::member_work() const {
 
 void PortfolioPlanner::clear() {
   if (!members_.empty()) setup();
-}
-
-PlannerStatus PortfolioPlanner::solve(const Termination& termination) {
-  if (members_.empty()) setup();
-  const auto t0 = std::chrono::steady_clock::now();
-  std::atomic<std::uint64_t> least_work{kUnsolved};
-  for (std::uint64_t w : solved_work_) lower_to(least_work, w);
-  if (least_work.load() == kUnsolved) {
-    // The caller's condition may hold state that is not thread safe (a
-    // progress line): members evaluate it one at a time.
-    std::mutex outer;
-    // While a member certifies a path it found with work W, the others wait
-    // once past W instead of taking the cores its certification needs: if
-    // the path certifies, W is the least work and they stop; if not, they go
-    // on. Waiting changes no member's search, only when it runs.
-    std::vector<std::atomic<std::uint64_t>> certifying_at(lanes_.size());
-    for (auto& w : certifying_at) w = kUnsolved;
-    std::mutex verdict_mutex;
-    std::condition_variable verdict;
-    auto tell = [&](std::size_t lane, std::uint64_t work) {
-      if (certifying_at[lane].exchange(work) == work) return;
-      const std::lock_guard<std::mutex> lock(verdict_mutex);
-      verdict.notify_all();
-    };
-    auto another_certifies_below = [&](std::size_t lane, std::uint64_t work) {
-      for (std::size_t k = 0; k < lanes_.size(); ++k)
-        if (k != lane && certifying_at[k].load() < work) return true;
-      return false;
-    };
-    const auto stage_work = static_cast<std::uint64_t>(parameters_.integer("stage_work"));
-    // A lane's work is its finished stages' plus its current stage's, so a
-    // lane of stages races as one planner would.
-    auto run = [&](std::size_t lane) {
-      std::uint64_t done = 0;
-      const std::vector<std::size_t>& stages = lanes_[lane];
-      for (std::size_t k = 0; k < stages.size(); ++k) {
-        const std::size_t i = stages[k];
-        const bool staged = k + 1 < stages.size();
-        std::atomic<bool> outer_fired{false};  // the caller's condition, not the race, stopped the stage
-        const Termination stop = Termination::watch(
-            [&, lane, done, staged](const Progress& own) {
-              Progress p = own;
-              p.work += done;
-              tell(lane, p.certifying ? p.work : kUnsolved);
-              while (!p.certifying && p.work <= least_work.load() && another_certifies_below(lane, p.work)) {
-                {
-                  const std::lock_guard<std::mutex> lock(outer);
-                  if (termination(p)) return outer_fired = true;  // the time limit holds while waiting
-                }
-                std::unique_lock<std::mutex> lock(verdict_mutex);
-                verdict.wait_for(lock, std::chrono::milliseconds(2));
-              }
-              if (p.work > least_work.load()) return true;
-              if (staged && !own.certifying && own.work > stage_work) return true;
-              const std::lock_guard<std::mutex> lock(outer);
-              if (!termination(p)) return false;
-              return outer_fired = true;
-            },
-            "(" + termination.description() + " || another member solved with less work" +
-                (staged ? " || the stage used up stage_work)" : ")"));
-        const PlannerStatus status = members_[i]->solve(stop);
-        const std::uint64_t work = done + search_work(members_[i]->result().stats);
-        if (status == PlannerStatus::ExactSolution) {
-          solved_work_[i] = work;
-          lower_to(least_work, work);
-          break;
-        }
-        // The next stage starts only where this one used up its work.
-        if (outer_fired || work > least_work.load() || status == PlannerStatus::InvalidStart ||
-            status == PlannerStatus::InvalidGoal)
-          break;
-        done = work;
-      }
-      tell(lane, kUnsolved);
-    };
-    std::vector<std::thread> threads;
-    for (std::size_t i = 1; i < lanes_.size(); ++i) threads.emplace_back(run, i);
-    run(0);
-    for (auto& t : threads) t.join();
-  }
-  elapsed_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  publish(termination);
-  return result_.status;
 }
 
 void PortfolioPlanner::publish(const Termination& termination) {

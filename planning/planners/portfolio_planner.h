@@ -5,6 +5,7 @@
 #include "planning/base/planning_context.h"
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -90,8 +91,17 @@ class PortfolioPlanner : public Planner {
   static std::vector<std::pair<std::string, std::string>> race_values(const std::string& member);
 
  private:
+  /// A member's solved work while it has not solved.
+  static constexpr std::uint64_t kUnsolved = std::numeric_limits<std::uint64_t>::max();
+  /// What the lanes of one race share (portfolio_race.cpp).
+  class Race;
+
   void publish(const Termination& termination);
   std::unique_ptr<Planner> make_member(const std::string& member, bool racing) const;
+  /// Runs every lane, lane 0 on the calling thread, each other on its own.
+  void run_race(Race& race);
+  /// Runs lane `lane`'s stages in turn until one solves or the race stops it.
+  void run_lane(Race& race, std::size_t lane);
 
   std::shared_ptr<const PlanningContext> context_;
   PlanningQuery query_;
