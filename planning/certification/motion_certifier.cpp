@@ -9,9 +9,12 @@
 #include <chrono>
 #include <cmath>
 #include <future>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <thread>
+#include <utility>
 
 namespace rrrt::planning {
 
@@ -29,6 +32,37 @@ std::string at(double s) {
   o.precision(6);
   o << "s = " << s;
   return o.str();
+}
+
+// Ends a certification: `out` with its outcome, where it stopped and why.
+Certification finish(Certification& out, CertificationOutcome outcome, double s, std::string reason) {
+  out.outcome = outcome;
+  out.s = s;
+  out.reason = std::move(reason);
+  return out;
+}
+
+// The clearance request that certifies the window of half-width h about m
+// (the motion moved by u h (t_b - t_a), turned by u h theta, u in [-1, 1]),
+// every requirement inflated for rounding.
+geometry::ClearanceRequest window_request(const geometry::Pose& a, const geometry::Pose& b, const MotionRates& rates,
+                                          double m, double h, double abs_margin, geometry::ClearanceFront& front) {
+  geometry::ClearanceRequest request;
+  request.front = &front;
+  request.translation = abs_margin;
+  request.sweep = h * (b.translation - a.translation) * (1 + kRequirementRel);
+  request.angular = h * rates.angular * (1 + kRequirementRel);
+  request.axis = rates.axis;
+  request.window_centre = m;
+  request.window_half = h;
+  return request;
+}
+
+// Where the span a clear answer certifies ends: its window, or further by
+// its reach k (the window of half-width k h about m).
+double clear_span_end(double end, double m, double h, const geometry::ClearanceResult& result) {
+  const double reach_end = std::max(m + h * result.reach * (1 - 1e-9), result.until);
+  return std::min(1.0, std::max(end, reach_end));
 }
 
 }  // namespace
@@ -57,110 +91,112 @@ MotionCertifier::MotionCertifier(const Se3Space& space, const geometry::Collisio
 Certification MotionCertifier::certify(const geometry::Pose& a, const geometry::Pose& b,
                                        const std::function<bool()>& stop) const {
   Certification out;
-  auto collides = [&](const geometry::Pose& q, bool* undecided) {
-    const auto t0 = Clock::now();
-    geometry::CollisionResult r;
-    backend_->collide(q, geometry::CollisionRequest{}, r);
-    out.collision_time += seconds_since(t0);
-    ++out.collision_queries;
-    out.collision_tests += r.tests;
-    if (undecided != nullptr) *undecided = r.status == geometry::QueryStatus::Undecided;
-    return r.in_collision || r.status == geometry::QueryStatus::Undecided;
-  };
-  auto finish = [&](CertificationOutcome outcome, double s, std::string reason) {
-    out.outcome = outcome;
-    out.s = s;
-    out.reason = std::move(reason);
-    return out;
-  };
+  if (const std::optional<Certification> refused = refuse_before_windows(a, b, out)) return *refused;
+  const double length = motion_length_bound(space_->metric(), a, b) * (1 + 1e-12);
+  if (!(length > 0)) return finish(out, CertificationOutcome::Certified, 1, "");
+  return certify_windows(a, b, length, stop, out);
+}
+
+bool MotionCertifier::collides(const geometry::Pose& q, Certification& out, bool* undecided) const {
+  const auto t0 = Clock::now();
+  geometry::CollisionResult r;
+  backend_->collide(q, geometry::CollisionRequest{}, r);
+  out.collision_time += seconds_since(t0);
+  ++out.collision_queries;
+  out.collision_tests += r.tests;
+  if (undecided != nullptr) *undecided = r.status == geometry::QueryStatus::Undecided;
+  return r.in_collision || r.status == geometry::QueryStatus::Undecided;
+}
+
+std::optional<Certification> MotionCertifier::refuse_before_windows(const geometry::Pose& a, const geometry::Pose& b,
+                                                                    Certification& out) const {
   if (!space_->satisfies_bounds(a) || !space_->satisfies_bounds(b))
-    return finish(CertificationOutcome::Collision, space_->satisfies_bounds(a) ? 1 : 0,
+    return finish(out, CertificationOutcome::Collision, space_->satisfies_bounds(a) ? 1 : 0,
                   "an end of the motion is outside the position bounds");
   const geometry::Capabilities caps = backend_->capabilities();
   if (!caps.clearance || !caps.exact) {
     out.unsupported = true;
-    return finish(CertificationOutcome::NotCertified, 0,
+    return finish(out, CertificationOutcome::NotCertified, 0,
                   "backend '" + backend_->name() + "' has no exact clearance query (certification needs 'cgal')");
   }
   // Containment can only change where the surfaces meet, which the windows
-  // below exclude: one exact query (with containment) at the start decides it.
+  // exclude: one exact query (with containment) at the start decides it.
   bool undecided = false;
-  if (collides(a, &undecided))
-    return finish(undecided ? CertificationOutcome::NotCertified : CertificationOutcome::Collision, 0,
+  if (collides(a, out, &undecided))
+    return finish(out, undecided ? CertificationOutcome::NotCertified : CertificationOutcome::Collision, 0,
                   std::string(undecided ? "containment undecided" : "in collision") + " at " + at(0));
+  return std::nullopt;
+}
 
+Certification MotionCertifier::certify_windows(const geometry::Pose& a, const geometry::Pose& b, double length,
+                                               const std::function<bool()>& stop, Certification& out) const {
   const MotionRates rates = motion_rates(a, b);
-  const double length = motion_length_bound(space_->metric(), a, b) * (1 + 1e-12);
-  if (!(length > 0)) return finish(CertificationOutcome::Certified, 1, "");
   double s = 0;     // [0, s] is certified
   double width = 1; // parameter width of the next window
   geometry::ClearanceFront front;  // consecutive windows start where the last clear one stopped
   for (;;) {
     if (out.steps >= settings_.max_steps)
-      return finish(CertificationOutcome::NotCertified, s,
+      return finish(out, CertificationOutcome::NotCertified, s,
                     "step limit " + std::to_string(settings_.max_steps) + " reached at " + at(s));
     if (stop && out.steps % 64 == 63 && stop()) {
       out.interrupted = true;
-      return finish(CertificationOutcome::NotCertified, s, "interrupted by the termination condition at " + at(s));
+      return finish(out, CertificationOutcome::NotCertified, s,
+                    "interrupted by the termination condition at " + at(s));
     }
     const double end = width >= 1 - s ? 1.0 : s + width;
     const double m = 0.5 * (s + end);
     const double h = std::max(m - s, end - m);
-    geometry::ClearanceRequest request;
-    request.front = &front;
-    request.translation = abs_margin_;
-    request.sweep = h * (b.translation - a.translation) * (1 + kRequirementRel);
-    request.angular = h * rates.angular * (1 + kRequirementRel);
-    request.axis = rates.axis;
-    request.window_centre = m;
-    request.window_half = h;
+    const geometry::ClearanceRequest request = window_request(a, b, rates, m, h, abs_margin_, front);
     geometry::ClearanceResult result;
     const auto t0 = Clock::now();
     try {
       backend_->clearance(interpolate(a, b, m), request, result);
     } catch (const std::logic_error& e) {
       out.unsupported = true;
-      return finish(CertificationOutcome::NotCertified, s, e.what());
+      return finish(out, CertificationOutcome::NotCertified, s, e.what());
     }
     out.clearance_time += seconds_since(t0);
     ++out.steps;
     out.clearance_tests += result.tests;
     if (result.status == geometry::QueryStatus::Undecided)
-      return finish(CertificationOutcome::NotCertified, s, "clearance query undecided at " + at(m));
+      return finish(out, CertificationOutcome::NotCertified, s, "clearance query undecided at " + at(m));
     if (result.clear) {
-      // The reach k certifies the window of half-width k h about m.
-      const double reach_end = std::max(m + h * result.reach * (1 - 1e-9), result.until);
       const double start = s;
-      s = std::min(1.0, std::max(end, reach_end));
-      if (s >= 1) return finish(CertificationOutcome::Certified, 1, "");
+      s = clear_span_end(end, m, h, result);
+      if (s >= 1) return finish(out, CertificationOutcome::Certified, 1, "");
       // The next window as wide as the span this one certified: the reach
       // already grows it where the clearance does (doubling instead made
-      // every other window fall short: 2x the queries on the paper's scenes).
+      // every other window fall short).
       width = s - start;
       continue;
     }
-    if (result.in_collision) return finish(CertificationOutcome::Collision, m, "in collision at " + at(m));
+    if (result.in_collision) return finish(out, CertificationOutcome::Collision, m, "in collision at " + at(m));
     ++out.short_windows;
     out.min_clearance = std::min(out.min_clearance, result.pair_distance);
     // A window about as wide as the short pair's distance allows (in motion
     // length) would satisfy that pair: shrink toward it, at least 2x.
     width = std::clamp(2 * result.pair_distance / length, width / 64, width / 2);
     if (0.5 * width * length >= settings_.min_clearance) continue;
-    // Stalled against an obstacle. Probe just ahead (geometrically growing
-    // steps, exact collision checks) to tell a hit from a graze.
-    for (double ahead = settings_.min_clearance / length; ahead <= 1e6 * settings_.min_clearance / length;
-         ahead *= 4) {
-      const double sp = std::min(1.0, s + ahead);
-      const geometry::Pose q = interpolate(a, b, sp);
-      if (!space_->satisfies_bounds(q) || collides(q, nullptr))
-        return finish(CertificationOutcome::Collision, sp, "in collision at " + at(sp));
-      if (sp >= 1) break;
-    }
-    std::ostringstream o;
-    o << "clearance " << result.pair_distance << " below certify_min_clearance " << settings_.min_clearance << " at "
-      << at(s);
-    return finish(CertificationOutcome::NotCertified, s, o.str());
+    return settle_stall(a, b, s, length, result.pair_distance, out);
   }
+}
+
+Certification MotionCertifier::settle_stall(const geometry::Pose& a, const geometry::Pose& b, double s,
+                                            double length, double pair_distance, Certification& out) const {
+  // Stalled against an obstacle. Probe just ahead (geometrically growing
+  // steps, exact collision checks) to tell a hit from a graze.
+  for (double ahead = settings_.min_clearance / length; ahead <= 1e6 * settings_.min_clearance / length;
+       ahead *= 4) {
+    const double sp = std::min(1.0, s + ahead);
+    const geometry::Pose q = interpolate(a, b, sp);
+    if (!space_->satisfies_bounds(q) || collides(q, out, nullptr))
+      return finish(out, CertificationOutcome::Collision, sp, "in collision at " + at(sp));
+    if (sp >= 1) break;
+  }
+  std::ostringstream o;
+  o << "clearance " << pair_distance << " below certify_min_clearance " << settings_.min_clearance << " at "
+    << at(s);
+  return finish(out, CertificationOutcome::NotCertified, s, o.str());
 }
 
 std::vector<Certification> MotionCertifier::certify_in_order(

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -95,6 +96,22 @@ class MotionCertifier {
   const CertifierSettings& settings() const { return settings_; }
 
  private:
+  /// The exact collision query at `q` (containment included), counted into
+  /// `out`; an undecided answer counts as a collision (and sets *undecided).
+  bool collides(const geometry::Pose& q, Certification& out, bool* undecided) const;
+  /// The answer when a -> b is decided before any window: an end outside
+  /// the bounds, a backend that cannot certify, or a start in collision.
+  std::optional<Certification> refuse_before_windows(const geometry::Pose& a, const geometry::Pose& b,
+                                                     Certification& out) const;
+  /// Certifies a -> b window by window, left to right (the class comment's
+  /// method); `length` bounds the motion's path length.
+  Certification certify_windows(const geometry::Pose& a, const geometry::Pose& b, double length,
+                                const std::function<bool()>& stop, Certification& out) const;
+  /// The windows shrank below min_clearance at s: probes just ahead to tell
+  /// a hit (Collision) from a graze (NotCertified).
+  Certification settle_stall(const geometry::Pose& a, const geometry::Pose& b, double s, double length,
+                             double pair_distance, Certification& out) const;
+
   const Se3Space* space_;
   const geometry::CollisionBackend* backend_;
   CertifierSettings settings_;
