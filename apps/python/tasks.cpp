@@ -310,9 +310,11 @@ s, pose (the (7,) pose at s, ready for Backend.collide) and reason.)doc");
 void bind_planning(py::module_& m) {
   py::class_<PlanResult>(m, "PlanResult", "The outcome of rrrt.plan().")
       .def_property_readonly("status", [](const PlanResult& r) { return planning::to_string(r.result.status); },
-                             "\"exact solution\", \"timeout\", ... (planning/base/planner_status.h).")
+                             "\"exact solution\" (certified), \"discrete solution\" (omplapp:NAME baselines), \"timeout\", ... "
+                             "(planning/base/planner_status.h).")
       .def_property_readonly("solved", [](const PlanResult& r) { return planning::solved(r.result.status); },
-                             "True only for an exact solution (with rrrt's planners: a certified path).")
+                             "True for a certified path (rrrt's planners) or, for the omplapp:NAME baselines, "
+                             "one that OMPL's discrete check passed (see certified).")
       .def_property_readonly("certified", [](const PlanResult& r) { return r.result.path_certified; })
       .def_property_readonly("path", [](const PlanResult& r) { return poses_to_array(r.result.path); },
                              "(N, 7) poses start ... goal; (0, 7) without a path.")

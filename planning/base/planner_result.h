@@ -122,8 +122,8 @@ struct PlannerResult {
   PlannerStatus status = PlannerStatus::Timeout;
   StopReason stop_reason = StopReason::None;  ///< what ended the last solve()
   std::vector<geometry::Pose> path;          ///< start ... goal (empty when none)
-  /// Every segment certified. Implies ExactSolution, except for the
-  /// baseline planners (omplapp:NAME), whose ExactSolution is OMPL's own
+  /// Every segment certified. Implies CertifiedSolution, except for the
+  /// baseline planners (omplapp:NAME), whose DiscreteSolution is OMPL's own
   /// answer and whose path may not certify (see path_check).
   bool path_certified = false;
   /// Baseline planners (and ompl:NAME): the certification's verdict on the

@@ -9,7 +9,8 @@ std::string to_string(PlannerStatus status) {
     case PlannerStatus::Timeout: return "timeout";
     case PlannerStatus::ApproximateSolution: return "approximate solution";
     case PlannerStatus::SolvedNotCertified: return "solved, not certified";
-    case PlannerStatus::ExactSolution: return "exact solution";
+    case PlannerStatus::CertifiedSolution: return "exact solution";
+    case PlannerStatus::DiscreteSolution: return "discrete solution";
     case PlannerStatus::MemoryLimit: return "memory limit";
   }
   return "unknown";

@@ -221,14 +221,14 @@ planning::PlannerStatus OmplPlanner::solve(const planning::Termination& terminat
 
   if (baseline_) {
     // OMPL's answer stands; the certification runs after the clock stopped.
-    result_.status = PlannerStatus::ExactSolution;
+    result_.status = PlannerStatus::DiscreteSolution;
     result_.stop_reason = planning::StopReason::Solution;
     certify_result(nullptr);
     result_.message = "OMPL: exact solution; path " + result_.path_check;
     return result_.status;
   }
   certify_result(&termination);
-  result_.status = result_.path_certified ? PlannerStatus::ExactSolution : PlannerStatus::SolvedNotCertified;
+  result_.status = result_.path_certified ? PlannerStatus::CertifiedSolution : PlannerStatus::SolvedNotCertified;
   result_.stop_reason = planning::StopReason::Solution;
   if (result_.path_certified) result_.message = "path found by OMPL and certified";
   return result_.status;

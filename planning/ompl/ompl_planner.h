@@ -20,7 +20,7 @@ namespace rrrt::ompl_bridge {
 /// validator at `motion_resolution` x the space's largest extent (OMPL's
 /// default 0.01, as OMPL.app), and an optional valid state sampler. The
 /// path OMPL returns is then certified segment by segment by conservative
-/// advancement with the context's certifying (exact) backend: ExactSolution
+/// advancement with the context's certifying (exact) backend: CertifiedSolution
 /// only when every segment is certified, SolvedNotCertified otherwise. The
 /// seed goes to ompl::RNG::setSeed, which OMPL honours only before its first
 /// random generator exists: one OMPL planner per process (as `rrrt plan` and
@@ -35,7 +35,7 @@ namespace rrrt::ompl_bridge {
 /// extent) unless the setup's context says otherwise
 /// (longest_valid_segment_fraction), the setup's planner options, instance
 /// name and sampler applied as OMPL.app's benchmark applies them. The status
-/// is OMPL's own answer (ExactSolution when OMPL says exact, whatever the
+/// is OMPL's own answer (DiscreteSolution when OMPL says exact, whatever the
 /// certification finds); only after the clock has stopped (not in
 /// total_time) is the path certified with the context's certifying backend,
 /// and PlannerResult::path_check says "certified", "collides at segment k,

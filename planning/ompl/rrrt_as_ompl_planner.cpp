@@ -54,7 +54,8 @@ ob::PlannerStatus to_ompl(planning::PlannerStatus status) {
   switch (status) {
     case planning::PlannerStatus::InvalidStart: return ob::PlannerStatus::INVALID_START;
     case planning::PlannerStatus::InvalidGoal: return ob::PlannerStatus::INVALID_GOAL;
-    case planning::PlannerStatus::ExactSolution: return ob::PlannerStatus::EXACT_SOLUTION;
+    case planning::PlannerStatus::CertifiedSolution:
+    case planning::PlannerStatus::DiscreteSolution: return ob::PlannerStatus::EXACT_SOLUTION;
     case planning::PlannerStatus::MemoryLimit: return ob::PlannerStatus::ABORT;
     // No certified path: OMPL gets no path at all (never an uncertified one).
     case planning::PlannerStatus::Timeout:
@@ -220,7 +221,7 @@ ob::PlannerStatus RrrtAsOmplPlanner::solve(const ob::PlannerTerminationCondition
       OMPL_ERROR("%s: %s", getName().c_str(), result.message.c_str());
     // Not certified and not stopped by OMPL: the backend cannot certify.
     if (status == planning::PlannerStatus::SolvedNotCertified && !ptc()) return ob::PlannerStatus::ABORT;
-    if (status != planning::PlannerStatus::ExactSolution) return to_ompl(status);
+    if (status != planning::PlannerStatus::CertifiedSolution) return to_ompl(status);
     auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
     ob::State* state = si_->allocState();
     for (const auto& pose : result.path) {

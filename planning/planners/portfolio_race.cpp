@@ -124,7 +124,7 @@ void PortfolioPlanner::run_lane(Race& race, std::size_t lane) {
     const Termination stop = race.stage_termination(lane, done, staged, outer_fired);
     const PlannerStatus status = members_[i]->solve(stop);
     const std::uint64_t work = done + search_work(members_[i]->result().stats);
-    if (status == PlannerStatus::ExactSolution) {
+    if (status == PlannerStatus::CertifiedSolution) {
       solved_work_[i] = work;
       lower_to(race.least_work(), work);
       break;

@@ -126,7 +126,7 @@ void TreePlanner::stop_search(Clock::time_point solve_start) {
 PlannerStatus TreePlanner::run_status(StopReason& reason) const {
   if (!solution_.empty()) {
     if (reason == StopReason::None) reason = StopReason::Solution;
-    return PlannerStatus::ExactSolution;
+    return PlannerStatus::CertifiedSolution;
   }
   if (!failed_path_.empty()) return PlannerStatus::SolvedNotCertified;
   if (reason == StopReason::Memory) return PlannerStatus::MemoryLimit;

@@ -22,7 +22,7 @@ namespace rrrt::planning {
 /// added, extract the path and certify every edge not certified before
 /// (MotionCertifier, on certify_threads threads, in path order). An edge that fails (a collision, or
 /// a graze certification cannot pass) prunes its child's subtree from the
-/// search and the loop goes on, so a path is reported as ExactSolution only
+/// search and the loop goes on, so a path is reported as CertifiedSolution only
 /// when every segment is certified. When the budget ends with only failed
 /// paths, the status is SolvedNotCertified with the last such path; it ends
 /// at once with that status when the certifying backend cannot certify at

@@ -6,8 +6,8 @@ void TreePlanner::publish(PlannerStatus status, StopReason reason) {
   result_.planner = name_;
   result_.status = status;
   result_.stop_reason = reason;
-  result_.path_certified = status == PlannerStatus::ExactSolution;
-  result_.path = status == PlannerStatus::ExactSolution ? solution_
+  result_.path_certified = status == PlannerStatus::CertifiedSolution;
+  result_.path = status == PlannerStatus::CertifiedSolution ? solution_
                  : status == PlannerStatus::SolvedNotCertified ? failed_path_
                                                                : std::vector<geometry::Pose>{};
   // The start tree, then the goal tree with its parents offset.
@@ -27,7 +27,7 @@ void TreePlanner::publish(PlannerStatus status, StopReason reason) {
   result_.seed = seed_;
   result_.settings = parameters_.snapshot();
   switch (status) {
-    case PlannerStatus::ExactSolution: result_.message = "path found and certified"; break;
+    case PlannerStatus::CertifiedSolution: result_.message = "path found and certified"; break;
     case PlannerStatus::SolvedNotCertified:
     case PlannerStatus::InvalidStart:
     case PlannerStatus::InvalidGoal: result_.message = failure_message_; break;

@@ -25,8 +25,8 @@ TEST(Portfolio, RaceByWorkIsReproducibleAndTheWinnerRepeatsAlone) {
   const PlanningQuery query{at(-3, 2, 1), at(3, -2, -1)};
   const Termination budget = Termination::iterations(100000) || Termination::time_limit(120);
   PortfolioPlanner a(ctx, query, 3), b(ctx, query, 3);
-  ASSERT_EQ(a.solve(budget), PlannerStatus::ExactSolution) << a.result().message;
-  ASSERT_EQ(b.solve(budget), PlannerStatus::ExactSolution) << b.result().message;
+  ASSERT_EQ(a.solve(budget), PlannerStatus::CertifiedSolution) << a.result().message;
+  ASSERT_EQ(b.solve(budget), PlannerStatus::CertifiedSolution) << b.result().message;
   EXPECT_EQ(a.winner(), b.winner());
   EXPECT_EQ(a.result().planner, "portfolio");
   EXPECT_TRUE(a.result().path_certified);
@@ -38,7 +38,7 @@ TEST(Portfolio, RaceByWorkIsReproducibleAndTheWinnerRepeatsAlone) {
   // but for its race values (rrrt's 20 retraction iterations).
   const auto alone = make_planner(a.winner(), ctx, query, 3);
   for (const auto& [name, value] : PortfolioPlanner::race_values(a.winner())) alone->parameters().set(name, value);
-  ASSERT_EQ(alone->solve(budget), PlannerStatus::ExactSolution);
+  ASSERT_EQ(alone->solve(budget), PlannerStatus::CertifiedSolution);
   expect_same_tree(a.result(), alone->result());
   ASSERT_EQ(alone->result().path.size(), a.result().path.size());
   const std::uint64_t winner_work = search_work(alone->result().stats);
@@ -98,7 +98,7 @@ TEST(Portfolio, MembersAndParametersReachEachMember) {
   p.parameters().set("members", "birrrt+rrrt");
   p.parameters().set("goal_bias", "0.2");
   p.parameters().set("candidates", "8");
-  ASSERT_EQ(p.solve(Termination::iterations(3000) || Termination::time_limit(120)), PlannerStatus::ExactSolution)
+  ASSERT_EQ(p.solve(Termination::iterations(3000) || Termination::time_limit(120)), PlannerStatus::CertifiedSolution)
       << p.result().message;
   EXPECT_TRUE(p.winner() == "birrrt" || p.winner() == "rrrt") << p.winner();
   std::map<std::string, std::string> settings;
@@ -132,8 +132,8 @@ TEST(Portfolio, AStageThatUsesUpItsWorkHandsOverToTheNext) {
     return p;
   };
   const auto a = staged(), b = staged();
-  ASSERT_EQ(a->solve(budget), PlannerStatus::ExactSolution) << a->result().message;
-  ASSERT_EQ(b->solve(budget), PlannerStatus::ExactSolution) << b->result().message;
+  ASSERT_EQ(a->solve(budget), PlannerStatus::CertifiedSolution) << a->result().message;
+  ASSERT_EQ(b->solve(budget), PlannerStatus::CertifiedSolution) << b->result().message;
   EXPECT_EQ(a->winner(), "rrrt") << a->result().message;
   expect_same_tree(a->result(), b->result());
   const std::vector<std::uint64_t> work = a->member_work();
@@ -144,7 +144,7 @@ TEST(Portfolio, AStageThatUsesUpItsWorkHandsOverToTheNext) {
 
   const auto alone = make_planner("rrrt", ctx, query, 4);
   for (const auto& [name, value] : PortfolioPlanner::race_values("rrrt")) alone->parameters().set(name, value);
-  ASSERT_EQ(alone->solve(budget), PlannerStatus::ExactSolution);
+  ASSERT_EQ(alone->solve(budget), PlannerStatus::CertifiedSolution);
   expect_same_tree(a->result(), alone->result());
   EXPECT_EQ(work[1], search_work(alone->result().stats));
   EXPECT_NE(a->result().message.find("ranged-rrt " + std::to_string(work[0]) + " > rrrt " + std::to_string(work[1]) +
@@ -156,7 +156,7 @@ TEST(Portfolio, AStageThatUsesUpItsWorkHandsOverToTheNext) {
   PortfolioPlanner roomy(ctx, query, 4);
   roomy.parameters().set("members", "rrrt>ranged-rrt");
   roomy.parameters().set("stage_work", std::to_string(work[1] + 1));
-  ASSERT_EQ(roomy.solve(budget), PlannerStatus::ExactSolution) << roomy.result().message;
+  ASSERT_EQ(roomy.solve(budget), PlannerStatus::CertifiedSolution) << roomy.result().message;
   EXPECT_EQ(roomy.winner(), "rrrt") << roomy.result().message;
   expect_same_tree(roomy.result(), alone->result());
   EXPECT_EQ(roomy.member_work()[1], 0u);

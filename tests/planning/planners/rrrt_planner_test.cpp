@@ -23,8 +23,8 @@ TEST(Rrrt, SolvesANarrowSlotWithCertifiedPathAndSameSeedSameTree) {
   const PlanningQuery query{at(-3, 2, 1), at(3, -2, -1)};
   const Termination budget = Termination::iterations(3000) || Termination::time_limit(120);
   Rrrt a(ctx, query, 5), b(ctx, query, 5);
-  ASSERT_EQ(a.solve(budget), PlannerStatus::ExactSolution) << a.result().message;
-  ASSERT_EQ(b.solve(budget), PlannerStatus::ExactSolution);
+  ASSERT_EQ(a.solve(budget), PlannerStatus::CertifiedSolution) << a.result().message;
+  ASSERT_EQ(b.solve(budget), PlannerStatus::CertifiedSolution);
   const PlannerResult& ra = a.result();
   EXPECT_TRUE(ra.path_certified);
   expect_same_tree(ra, b.result());
@@ -50,8 +50,8 @@ TEST(Bidirectional, TwoTreesJoinThroughTheSlotWithACertifiedPath) {
   for (const std::string name : {"birrrt"}) {
     SCOPED_TRACE(name);
     const auto a = make_planner(name, ctx, query, 3), b = make_planner(name, ctx, query, 3);
-    ASSERT_EQ(a->solve(budget), PlannerStatus::ExactSolution) << a->result().message;
-    ASSERT_EQ(b->solve(budget), PlannerStatus::ExactSolution);
+    ASSERT_EQ(a->solve(budget), PlannerStatus::CertifiedSolution) << a->result().message;
+    ASSERT_EQ(b->solve(budget), PlannerStatus::CertifiedSolution);
     const PlannerResult& r = a->result();
     expect_same_tree(r, b->result());
     int roots = 0, goal_roots = 0;

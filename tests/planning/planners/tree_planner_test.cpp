@@ -73,8 +73,8 @@ TEST(BasicRrt, SolvesATinySceneWithCertifiedPathAndSameSeedSameTree) {
   const auto ctx = context_for(backend);
   BasicRrt a(ctx, query(), 7), b(ctx, query(), 7), c(ctx, query(), 8);
   const Termination budget = Termination::iterations(20000) || Termination::time_limit(60);
-  ASSERT_EQ(a.solve(budget), PlannerStatus::ExactSolution) << a.result().message;
-  ASSERT_EQ(b.solve(budget), PlannerStatus::ExactSolution);
+  ASSERT_EQ(a.solve(budget), PlannerStatus::CertifiedSolution) << a.result().message;
+  ASSERT_EQ(b.solve(budget), PlannerStatus::CertifiedSolution);
   c.solve(budget);
   const PlannerResult& ra = a.result();
   EXPECT_TRUE(ra.path_certified);
@@ -133,8 +133,8 @@ TEST(BidirectionalRrt, JoinsTheTreesThroughTheHole) {
   const auto ctx = context_for(backend);
   const auto a = make_planner("birrt", ctx, query(), 7), b = make_planner("birrt", ctx, query(), 7);
   const Termination budget = Termination::iterations(20000) || Termination::time_limit(60);
-  ASSERT_EQ(a->solve(budget), PlannerStatus::ExactSolution) << a->result().message;
-  ASSERT_EQ(b->solve(budget), PlannerStatus::ExactSolution);
+  ASSERT_EQ(a->solve(budget), PlannerStatus::CertifiedSolution) << a->result().message;
+  ASSERT_EQ(b->solve(budget), PlannerStatus::CertifiedSolution);
   const PlannerResult& r = a->result();
   EXPECT_TRUE(same(r.path.front(), query().start));
   EXPECT_TRUE(same(r.path.back(), query().goal));
@@ -194,7 +194,7 @@ TEST(BasicRrt, CoarseResolutionEdgesThroughThinPlatesAreRepaired) {
   bool pruned = false;
   for (const auto& v : p.result().tree) pruned = pruned || v.pruned;
   EXPECT_TRUE(pruned);
-  ASSERT_EQ(s, PlannerStatus::ExactSolution);
+  ASSERT_EQ(s, PlannerStatus::CertifiedSolution);
   {
     EXPECT_TRUE(p.result().path_certified);
     PlannerStatistics stats;
@@ -219,8 +219,8 @@ TEST(TreePlanner, BackgroundCertificationChangesNothingButTheTime) {
     off->parameters().set("resolution", "2");
     off->parameters().set("certify_background", "false");
     const Termination budget = Termination::iterations(20000);
-    ASSERT_EQ(on->solve(budget), PlannerStatus::ExactSolution) << on->result().message;
-    ASSERT_EQ(off->solve(budget), PlannerStatus::ExactSolution) << off->result().message;
+    ASSERT_EQ(on->solve(budget), PlannerStatus::CertifiedSolution) << on->result().message;
+    ASSERT_EQ(off->solve(budget), PlannerStatus::CertifiedSolution) << off->result().message;
     const PlannerResult &a = on->result(), &b = off->result();
     ASSERT_EQ(a.tree.size(), b.tree.size());
     for (std::size_t i = 0; i < a.tree.size(); ++i) {
@@ -246,7 +246,7 @@ TEST(BidirectionalRrt, ExtendStopLastValidKeepsContactVerticesAResolutionOut) {
   last_valid->parameters().set("extend_stop", "last_valid");
   for (Planner* p : {contact.get(), last_valid.get()}) {
     p->parameters().set("resolution", "0.05");
-    ASSERT_EQ(p->solve(Termination::iterations(20000)), PlannerStatus::ExactSolution) << p->result().message;
+    ASSERT_EQ(p->solve(Termination::iterations(20000)), PlannerStatus::CertifiedSolution) << p->result().message;
     expect_valid(p->result(), *ctx);
   }
   // Contact vertices: within contact_tolerance (1% of the resolution) of an
@@ -287,7 +287,7 @@ TEST(RangedRrt, StepsAreBoundedInTheShrunkMetricAndAllOrNothing) {
   EXPECT_EQ(p->parameters().text("extend_stop"), "reached");
   EXPECT_EQ(make_planner("rrt", ctx, query(), 3)->parameters().text("rotation_weight"), "1");
   for (Planner* q : {p.get(), again.get()})
-    ASSERT_EQ(q->solve(Termination::iterations(200000)), PlannerStatus::ExactSolution) << q->result().message;
+    ASSERT_EQ(q->solve(Termination::iterations(200000)), PlannerStatus::CertifiedSolution) << q->result().message;
   const PlannerResult& r = p->result();
   expect_valid(r, *ctx);
   expect_same_tree(r, again->result());
@@ -325,7 +325,7 @@ TEST(BasicRrt, InvalidStartAndGoalAreNamed) {
 TEST(BasicRrt, StartEqualsGoalIsATrivialSolution) {
   auto backend = std::make_shared<ToyBackend>(0.5, wall_with_hole());
   BasicRrt p(context_for(backend), {at(-3, -2), at(-3, -2)}, 1);
-  EXPECT_EQ(p.solve(Termination::iterations(10)), PlannerStatus::ExactSolution);
+  EXPECT_EQ(p.solve(Termination::iterations(10)), PlannerStatus::CertifiedSolution);
   EXPECT_EQ(p.result().path.size(), 1u);
   EXPECT_EQ(p.result().stats.path_length, 0.0);
 }
@@ -368,7 +368,7 @@ TEST(TreePlanner, ExtensionStrategyIsAPlugIn) {
   ThreeWayExtension* seen = strategy.get();
   TreePlanner p("three-way-rrt", context_for(backend), query(), std::move(strategy), 5);
   EXPECT_TRUE(p.parameters().has("ways"));
-  EXPECT_EQ(p.solve(Termination::iterations(20000)), PlannerStatus::ExactSolution) << p.result().message;
+  EXPECT_EQ(p.solve(Termination::iterations(20000)), PlannerStatus::CertifiedSolution) << p.result().message;
   EXPECT_EQ(static_cast<std::uint64_t>(seen->calls), p.result().stats.iterations);
   EXPECT_EQ(p.name(), "three-way-rrt");
 }
@@ -382,8 +382,8 @@ TEST(BasicRrt, ShortcuttingKeepsThePathCertifiedAndNoLonger) {
   const auto ctx = context_for(backend);
   BasicRrt plain(ctx, query(), 21), shortened(ctx, query(), 21);
   shortened.parameters().set("shortcut_attempts", "50");
-  ASSERT_EQ(plain.solve(Termination::iterations(20000)), PlannerStatus::ExactSolution);
-  ASSERT_EQ(shortened.solve(Termination::iterations(20000)), PlannerStatus::ExactSolution);
+  ASSERT_EQ(plain.solve(Termination::iterations(20000)), PlannerStatus::CertifiedSolution);
+  ASSERT_EQ(shortened.solve(Termination::iterations(20000)), PlannerStatus::CertifiedSolution);
   const PlannerResult& r = shortened.result();
   EXPECT_LE(r.stats.path_length, plain.result().stats.path_length);
   EXPECT_LE(r.path.size(), plain.result().path.size());
