@@ -7,10 +7,15 @@ set(geometry_sources
   contact_constraint.cpp
   disp.cpp
   mesh.cpp
-  mesh_file_checks.cpp
+  mesh_file_text.cpp
   mesh_io.cpp
   mesh_stats.cpp
+  obj_file_check.cpp
+  off_file_check.cpp
+  ply_file_check.cpp
+  ply_header.cpp
   pose.cpp
+  stl_file_check.cpp
   triangle_distance.cpp)
 # The exact backend: a handful of medium-sized CGAL translation units, so
 # two cores build them in parallel.

@@ -9,7 +9,8 @@
 // back as a bare `false`. These checks walk the file's structure (no
 // coordinates are kept) and throw InputError naming the file, the line (or
 // byte offset) and what was expected, so that CGAL only ever reads files it
-// handles correctly. Internal to geometry/mesh_io.cpp.
+// handles correctly. Internal to geometry/mesh_io.cpp. One file per format
+// (off_, ply_, stl_, obj_file_check.cpp), over mesh_file_text.h.
 #include <string>
 
 namespace rrrt::geometry::detail {
