@@ -98,14 +98,20 @@ OffCounts read_off_counts(CommentedLines& lines, std::vector<std::string> counts
   return c;
 }
 
+// The line of record `index` of `count` (`kind`: "vertices" or "faces").
+void next_record(CommentedLines& lines, std::vector<std::string>& t, long long index, long long count,
+                 const char* kind, const std::string& path) {
+  if (!lines.next(t))
+    throw InputError("OFF file ends after " + std::to_string(index) + " of " + std::to_string(count) + " " + kind +
+                         " (truncated file?)",
+                     path);
+}
+
 // nv vertex lines, each starting with three finite numbers.
 void check_off_vertices(CommentedLines& lines, long long nv, const std::string& path) {
   std::vector<std::string> t;
   for (long long v = 0; v < nv; ++v) {
-    if (!lines.next(t))
-      throw InputError("OFF file ends after " + std::to_string(v) + " of " + std::to_string(nv) +
-                           " vertices (truncated file?)",
-                       path);
+    next_record(lines, t, v, nv, "vertices", path);
     double x = 0;
     if (t.size() < 3)
       throw InputError("vertex " + std::to_string(v) + " has " + std::to_string(t.size()) +
@@ -150,10 +156,7 @@ void check_off_face(const std::vector<std::string>& t, long long f, long long nv
 void check_off_faces(CommentedLines& lines, long long nf, long long nv, const std::string& path) {
   std::vector<std::string> t;
   for (long long f = 0; f < nf; ++f) {
-    if (!lines.next(t))
-      throw InputError("OFF file ends after " + std::to_string(f) + " of " + std::to_string(nf) +
-                           " faces (truncated file?)",
-                       path);
+    next_record(lines, t, f, nf, "faces", path);
     check_off_face(t, f, nv, path, lines.line());
   }
 }
