@@ -53,24 +53,22 @@ std::vector<std::int32_t> canonical_vertices(const TriangleMesh& mesh) {
   return canon;
 }
 
-}  // namespace
+std::int32_t point_of(const std::vector<std::int32_t>& canon, int v) { return canon[static_cast<std::size_t>(v)]; }
 
-SoupTopology analyze_soup(const TriangleMesh& mesh) {
-  SoupTopology topo;
-  const std::vector<std::int32_t> canon = canonical_vertices(mesh);
-  auto cv = [&](int v) { return canon[static_cast<std::size_t>(v)]; };
+// Components: triangles sharing a point are united; the components are
+// numbered in order of first appearance, each represented by the first
+// corner of its first triangle.
+void number_components(const TriangleMesh& mesh, const std::vector<std::int32_t>& canon, SoupTopology& topo) {
   const std::size_t nf = mesh.triangles.size();
-
   UnionFind uf(mesh.vertices.size());
   for (const auto& t : mesh.triangles) {
-    uf.unite(cv(t[0]), cv(t[1]));
-    uf.unite(cv(t[0]), cv(t[2]));
+    uf.unite(point_of(canon, t[0]), point_of(canon, t[1]));
+    uf.unite(point_of(canon, t[0]), point_of(canon, t[2]));
   }
-  // Number the components in order of first appearance.
   std::vector<std::int32_t> root_to_component(mesh.vertices.size(), -1);
   topo.component.resize(nf);
   for (std::size_t f = 0; f < nf; ++f) {
-    const std::int32_t root = uf.find(cv(mesh.triangles[f][0]));
+    const std::int32_t root = uf.find(point_of(canon, mesh.triangles[f][0]));
     auto& c = root_to_component[static_cast<std::size_t>(root)];
     if (c < 0) {
       c = static_cast<std::int32_t>(topo.representative.size());
@@ -78,20 +76,30 @@ SoupTopology analyze_soup(const TriangleMesh& mesh) {
     }
     topo.component[f] = c;
   }
-  const std::size_t nc = topo.representative.size();
-  topo.winding_weight.assign(nf, 0);
-  topo.closed.assign(nc, 0);
+}
 
-  // Faces: triangles with three distinct points, grouped by point set. The
-  // key is the sorted triple; parity +1 when the triangle runs k0->k1->k2.
+// A face: the triangles with one set of three distinct points.
+struct Face {
+  std::array<std::int32_t, 3> key;  // the sorted point ids
+  std::int32_t rep;      // first triangle of the group
+  std::int8_t rep_parity;
+  std::int8_t fixed;     // +1 / -1 single-sided orientation, 0 double-sided
+  std::int32_t comp;
+};
+
+// Faces: triangles with three distinct points, grouped by point set. The
+// key is the sorted triple; parity +1 when the triangle runs k0->k1->k2.
+std::vector<Face> group_faces(const TriangleMesh& mesh, const std::vector<std::int32_t>& canon,
+                              const std::vector<std::int32_t>& component) {
   struct Tri {
     std::array<std::int32_t, 3> key;
     std::int8_t parity;
     std::int32_t index;
   };
   std::vector<Tri> tris;
-  for (std::size_t f = 0; f < nf; ++f) {
-    const std::array<std::int32_t, 3> v = {cv(mesh.triangles[f][0]), cv(mesh.triangles[f][1]), cv(mesh.triangles[f][2])};
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const std::array<std::int32_t, 3> v = {point_of(canon, mesh.triangles[f][0]), point_of(canon, mesh.triangles[f][1]),
+                                           point_of(canon, mesh.triangles[f][2])};
     if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) continue;
     std::array<std::int32_t, 3> k = v;
     std::sort(k.begin(), k.end());
@@ -102,13 +110,6 @@ SoupTopology analyze_soup(const TriangleMesh& mesh) {
   std::sort(tris.begin(), tris.end(), [](const Tri& a, const Tri& b) {
     return std::tie(a.key, a.index) < std::tie(b.key, b.index);
   });
-  struct Face {
-    std::array<std::int32_t, 3> key;
-    std::int32_t rep;      // first triangle of the group
-    std::int8_t rep_parity;
-    std::int8_t fixed;     // +1 / -1 single-sided orientation, 0 double-sided
-    std::int32_t comp;
-  };
   std::vector<Face> faces;
   for (std::size_t i = 0; i < tris.size();) {
     std::size_t j = i;
@@ -118,12 +119,27 @@ SoupTopology analyze_soup(const TriangleMesh& mesh) {
       ++j;
     }
     faces.push_back({tris[i].key, tris[i].index, tris[i].parity, static_cast<std::int8_t>(pos && neg ? 0 : (pos ? 1 : -1)),
-                     topo.component[static_cast<std::size_t>(tris[i].index)]});
+                     component[static_cast<std::size_t>(tris[i].index)]});
     i = j;
   }
+  return faces;
+}
 
-  // Edges of faces; with orientation +1 a face runs k0->k1, k1->k2, k2->k0,
-  // so its edge (lo, hi) has base direction +1, +1, -1.
+struct Link {
+  std::int32_t other;
+  std::int8_t sign;  // o_other = sign * o_this keeps the shared edge consistent
+};
+
+// How the faces meet along their edges, per component and per face.
+struct FaceAdjacency {
+  std::vector<std::uint8_t> broken;     // per component: an edge not shared by exactly two faces
+  std::vector<std::uint8_t> has_faces;  // per component
+  std::vector<std::vector<Link>> links;  // per face: its neighbours across manifold edges
+};
+
+// Edges of faces; with orientation +1 a face runs k0->k1, k1->k2, k2->k0,
+// so its edge (lo, hi) has base direction +1, +1, -1.
+FaceAdjacency link_faces(const std::vector<Face>& faces, std::size_t nc) {
   struct Edge {
     std::int32_t lo, hi, face;
     std::int8_t dir;
@@ -139,68 +155,109 @@ SoupTopology analyze_soup(const TriangleMesh& mesh) {
   }
   std::sort(edges.begin(), edges.end(),
             [](const Edge& a, const Edge& b) { return std::tie(a.lo, a.hi, a.face) < std::tie(b.lo, b.hi, b.face); });
-  std::vector<std::uint8_t> broken(nc, 0), has_faces(nc, 0);
-  for (const auto& f : faces) has_faces[static_cast<std::size_t>(f.comp)] = 1;
-  struct Link {
-    std::int32_t other;
-    std::int8_t sign;  // o_other = sign * o_this keeps the shared edge consistent
-  };
-  std::vector<std::vector<Link>> links(faces.size());
+  FaceAdjacency adj;
+  adj.broken.assign(nc, 0);
+  adj.has_faces.assign(nc, 0);
+  for (const auto& f : faces) adj.has_faces[static_cast<std::size_t>(f.comp)] = 1;
+  adj.links.resize(faces.size());
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
     while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
     if (j - i != 2) {
-      for (std::size_t e = i; e < j; ++e) broken[static_cast<std::size_t>(faces[static_cast<std::size_t>(edges[e].face)].comp)] = 1;
+      for (std::size_t e = i; e < j; ++e) adj.broken[static_cast<std::size_t>(faces[static_cast<std::size_t>(edges[e].face)].comp)] = 1;
     } else {
       // Opposite traversal: o_g b_g = -o_h b_h, so o_h = -b_g b_h o_g.
       const auto sign = static_cast<std::int8_t>(-edges[i].dir * edges[i + 1].dir);
-      links[static_cast<std::size_t>(edges[i].face)].push_back({edges[i + 1].face, sign});
-      links[static_cast<std::size_t>(edges[i + 1].face)].push_back({edges[i].face, sign});
+      adj.links[static_cast<std::size_t>(edges[i].face)].push_back({edges[i + 1].face, sign});
+      adj.links[static_cast<std::size_t>(edges[i + 1].face)].push_back({edges[i].face, sign});
     }
     i = j;
   }
+  return adj;
+}
 
-  // Orient each edge-connected shell of the unbroken components.
+// Orients the edge-connected shell of face `start` (orientation +1) across
+// the links, breadth first, into `shell`; false when a link contradicts an
+// orientation already given (the shell is not orientable).
+bool spread_orientation(std::size_t start, const std::vector<std::vector<Link>>& links, std::vector<std::int8_t>& orient,
+                        std::vector<std::int32_t>& shell) {
+  shell.assign(1, static_cast<std::int32_t>(start));
+  orient[start] = 1;
+  bool ok = true;
+  for (std::size_t q = 0; q < shell.size() && ok; ++q) {
+    const auto g = static_cast<std::size_t>(shell[q]);
+    for (const Link& l : links[g]) {
+      const auto want = static_cast<std::int8_t>(l.sign * orient[g]);
+      auto& o = orient[static_cast<std::size_t>(l.other)];
+      if (o == 0) {
+        o = want;
+        shell.push_back(l.other);
+      } else if (o != want) {
+        ok = false;  // not orientable
+        break;
+      }
+    }
+  }
+  return ok;
+}
+
+// How a shell's orientation compares with its single-sided faces', and its
+// signed volume (times 6) in that orientation.
+struct ShellVotes {
+  int agree = 0, disagree = 0;
+  double volume6 = 0;
+};
+
+ShellVotes shell_votes(const TriangleMesh& mesh, const std::vector<Face>& faces, const std::vector<std::int8_t>& orient,
+                       const std::vector<std::int32_t>& shell) {
+  ShellVotes v;
+  for (std::int32_t g : shell) {
+    const Face& f = faces[static_cast<std::size_t>(g)];
+    if (f.fixed != 0) (f.fixed == orient[static_cast<std::size_t>(g)] ? v.agree : v.disagree)++;
+    const auto& a = mesh.vertices[static_cast<std::size_t>(f.key[0])];
+    const auto& b = mesh.vertices[static_cast<std::size_t>(f.key[1])];
+    const auto& c = mesh.vertices[static_cast<std::size_t>(f.key[2])];
+    v.volume6 += orient[static_cast<std::size_t>(g)] * a.dot(b.cross(c));
+  }
+  return v;
+}
+
+// Orient each edge-connected shell of the unbroken components: as its
+// single-sided faces are, else outward (positive volume). A shell that
+// cannot be oriented, or whose single-sided faces disagree, breaks its
+// component.
+std::vector<std::int8_t> orient_shells(const TriangleMesh& mesh, const std::vector<Face>& faces, FaceAdjacency& adj) {
   std::vector<std::int8_t> orient(faces.size(), 0);
   std::vector<std::int32_t> shell;
   for (std::size_t start = 0; start < faces.size(); ++start) {
     const auto comp = static_cast<std::size_t>(faces[start].comp);
-    if (broken[comp] || orient[start] != 0) continue;
-    shell.assign(1, static_cast<std::int32_t>(start));
-    orient[start] = 1;
-    bool ok = true;
-    for (std::size_t q = 0; q < shell.size() && ok; ++q) {
-      const auto g = static_cast<std::size_t>(shell[q]);
-      for (const Link& l : links[g]) {
-        const auto want = static_cast<std::int8_t>(l.sign * orient[g]);
-        auto& o = orient[static_cast<std::size_t>(l.other)];
-        if (o == 0) {
-          o = want;
-          shell.push_back(l.other);
-        } else if (o != want) {
-          ok = false;  // not orientable
-          break;
-        }
-      }
-    }
-    int agree = 0, disagree = 0;
-    double volume6 = 0;
-    for (std::int32_t g : shell) {
-      const Face& f = faces[static_cast<std::size_t>(g)];
-      if (f.fixed != 0) (f.fixed == orient[static_cast<std::size_t>(g)] ? agree : disagree)++;
-      const auto& a = mesh.vertices[static_cast<std::size_t>(f.key[0])];
-      const auto& b = mesh.vertices[static_cast<std::size_t>(f.key[1])];
-      const auto& c = mesh.vertices[static_cast<std::size_t>(f.key[2])];
-      volume6 += orient[static_cast<std::size_t>(g)] * a.dot(b.cross(c));
-    }
-    if (!ok || (agree > 0 && disagree > 0)) {
-      broken[comp] = 1;
+    if (adj.broken[comp] || orient[start] != 0) continue;
+    const bool ok = spread_orientation(start, adj.links, orient, shell);
+    const ShellVotes v = shell_votes(mesh, faces, orient, shell);
+    if (!ok || (v.agree > 0 && v.disagree > 0)) {
+      adj.broken[comp] = 1;
       continue;
     }
-    if (disagree > 0 || (agree == 0 && volume6 < 0))
+    if (v.disagree > 0 || (v.agree == 0 && v.volume6 < 0))
       for (std::int32_t g : shell) orient[static_cast<std::size_t>(g)] = static_cast<std::int8_t>(-orient[static_cast<std::size_t>(g)]);
   }
-  for (std::size_t c = 0; c < nc; ++c) topo.closed[c] = has_faces[c] && !broken[c];
+  return orient;
+}
+
+}  // namespace
+
+SoupTopology analyze_soup(const TriangleMesh& mesh) {
+  SoupTopology topo;
+  const std::vector<std::int32_t> canon = canonical_vertices(mesh);
+  number_components(mesh, canon, topo);
+  const std::size_t nc = topo.representative.size();
+  topo.winding_weight.assign(mesh.triangles.size(), 0);
+  topo.closed.assign(nc, 0);
+
+  const std::vector<Face> faces = group_faces(mesh, canon, topo.component);
+  FaceAdjacency adj = link_faces(faces, nc);
+  const std::vector<std::int8_t> orient = orient_shells(mesh, faces, adj);
+  for (std::size_t c = 0; c < nc; ++c) topo.closed[c] = adj.has_faces[c] && !adj.broken[c];
   for (std::size_t g = 0; g < faces.size(); ++g) {
     const Face& f = faces[g];
     if (!topo.closed[static_cast<std::size_t>(f.comp)]) continue;
