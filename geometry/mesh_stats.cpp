@@ -90,51 +90,47 @@ EdgeCounts count_edges(const std::vector<EdgeUse>& uses, std::size_t triangles, 
   return c;
 }
 
-}  // namespace
+using PointSet = std::tuple<std::array<int, 3>, int>;  // sorted point ids, triangle
 
-MeshStats mesh_stats(const TriangleMesh& mesh) {
-  MeshStats s;
-  s.vertices = mesh.vertices.size();
-  s.triangles = mesh.triangles.size();
-  s.bounds = bounds_of(mesh);
-  const std::vector<int> pid = point_ids(mesh, s.distinct_points);
+bool three_distinct(const std::array<int, 3>& p) { return p[0] != p[1] && p[1] != p[2] && p[0] != p[2]; }
 
-  std::vector<char> used(mesh.vertices.size(), 0);
-  std::vector<std::tuple<std::array<int, 3>, int>> by_point_set;  // sorted points, triangle
-  std::vector<EdgeUse> uses;
-  uses.reserve(3 * mesh.triangles.size());
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const auto& t = mesh.triangles[f];
-    const int tri = static_cast<int>(f);
-    for (int k : t) used[static_cast<std::size_t>(k)] = 1;
-    const std::array<int, 3> p{pid[static_cast<std::size_t>(t[0])], pid[static_cast<std::size_t>(t[1])],
-                               pid[static_cast<std::size_t>(t[2])]};
-    const bool distinct_points = p[0] != p[1] && p[1] != p[2] && p[0] != p[2];
-    bool degenerate = true;
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) ++s.repeated_index;
-    else if (!distinct_points) ++s.repeated_point;
-    else if (cgal::exactly_collinear(mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2))) ++s.collinear;
-    else degenerate = false;
-    if (degenerate && s.degenerate_examples.size() < MeshStats::kExamples) s.degenerate_examples.push_back(tri);
+std::array<int, 3> triangle_points(const TriangleMesh& mesh, const std::vector<int>& pid, std::size_t f) {
+  const auto& t = mesh.triangles[f];
+  return {pid[static_cast<std::size_t>(t[0])], pid[static_cast<std::size_t>(t[1])], pid[static_cast<std::size_t>(t[2])]};
+}
 
-    std::array<int, 3> sorted = p;
-    std::sort(sorted.begin(), sorted.end());
-    by_point_set.emplace_back(sorted, tri);
+// Counts triangle f in the first zero-area class it fits (if any) and keeps
+// it as an example.
+void classify_degenerate(const TriangleMesh& mesh, std::size_t f, const std::array<int, 3>& p, MeshStats& s) {
+  const auto& t = mesh.triangles[f];
+  const bool distinct_points = three_distinct(p);
+  bool degenerate = true;
+  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) ++s.repeated_index;
+  else if (!distinct_points) ++s.repeated_point;
+  else if (cgal::exactly_collinear(mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2))) ++s.collinear;
+  else degenerate = false;
+  if (degenerate && s.degenerate_examples.size() < MeshStats::kExamples) s.degenerate_examples.push_back(static_cast<int>(f));
+}
 
-    // Distinct undirected edges of this triangle.
-    std::array<std::pair<int, int>, 3> edges{{{p[0], p[1]}, {p[1], p[2]}, {p[2], p[0]}}};
-    std::vector<std::pair<int, int>> seen;
-    for (const auto& [a, b] : edges) {
-      if (a == b) continue;
-      const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
-      if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
-      seen.push_back(key);
-      uses.push_back({key.first, key.second, distinct_points ? (a < b ? 1 : -1) : 0, tri});
-    }
+// Distinct undirected edges of the triangle `tri` with points `p`.
+void append_edge_uses(const std::array<int, 3>& p, int tri, std::vector<EdgeUse>& uses) {
+  const bool distinct_points = three_distinct(p);
+  std::array<std::pair<int, int>, 3> edges{{{p[0], p[1]}, {p[1], p[2]}, {p[2], p[0]}}};
+  std::vector<std::pair<int, int>> seen;
+  for (const auto& [a, b] : edges) {
+    if (a == b) continue;
+    const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+    seen.push_back(key);
+    uses.push_back({key.first, key.second, distinct_points ? (a < b ? 1 : -1) : 0, tri});
   }
-  s.unreferenced_vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
+}
 
-  // Duplicates: equal point multisets; orientation from the canonical cycle.
+// Duplicates: equal point multisets; orientation from the canonical cycle.
+// Sorts `by_point_set`; returns the duplicate triangles (every one after the
+// first of its point set).
+std::vector<int> count_duplicates(const TriangleMesh& mesh, const std::vector<int>& pid,
+                                  std::vector<PointSet>& by_point_set, MeshStats& s) {
   std::sort(by_point_set.begin(), by_point_set.end());
   std::vector<int> duplicates;
   for (std::size_t k = 1; k < by_point_set.size(); ++k) {
@@ -148,20 +144,21 @@ MeshStats mesh_stats(const TriangleMesh& mesh) {
     const int original = std::get<1>(by_point_set[first]);
     const bool distinct = points[0] != points[1] && points[1] != points[2];
     if (distinct) {
-      const auto oriented = [&](int f) {
-        const auto& t = mesh.triangles[static_cast<std::size_t>(f)];
-        return canonical_cycle({pid[static_cast<std::size_t>(t[0])], pid[static_cast<std::size_t>(t[1])],
-                                pid[static_cast<std::size_t>(t[2])]});
-      };
+      const auto oriented = [&](int f) { return canonical_cycle(triangle_points(mesh, pid, static_cast<std::size_t>(f))); };
       if (oriented(original) != oriented(tri)) ++s.flipped_duplicates;
     }
   }
   std::sort(s.duplicate_examples.begin(), s.duplicate_examples.end());
+  return duplicates;
+}
 
+// Edge topology from the uses, of the whole soup and of the soup without
+// its `duplicates`.
+void count_topology(std::vector<EdgeUse>& uses, std::size_t triangles, const std::vector<int>& duplicates, MeshStats& s) {
   std::sort(uses.begin(), uses.end(), [](const EdgeUse& a, const EdgeUse& b) {
     return std::tie(a.lo, a.hi, a.triangle) < std::tie(b.lo, b.hi, b.triangle);
   });
-  const EdgeCounts all = count_edges(uses, mesh.triangles.size(), {});
+  const EdgeCounts all = count_edges(uses, triangles, {});
   s.edges = all.edges;
   s.boundary_edges = all.boundary;
   s.non_manifold_edges = all.non_manifold;
@@ -170,12 +167,41 @@ MeshStats mesh_stats(const TriangleMesh& mesh) {
   s.closed = all.closed();
   s.consistently_oriented = s.inconsistent_edges == 0;
   if (s.duplicate_triangles > 0) {
-    std::vector<char> skip(mesh.triangles.size(), 0);
+    std::vector<char> skip(triangles, 0);
     for (int f : duplicates) skip[static_cast<std::size_t>(f)] = 1;
-    s.closed_without_duplicates = count_edges(uses, mesh.triangles.size(), skip).closed();
+    s.closed_without_duplicates = count_edges(uses, triangles, skip).closed();
   } else {
     s.closed_without_duplicates = s.closed;
   }
+}
+
+}  // namespace
+
+MeshStats mesh_stats(const TriangleMesh& mesh) {
+  MeshStats s;
+  s.vertices = mesh.vertices.size();
+  s.triangles = mesh.triangles.size();
+  s.bounds = bounds_of(mesh);
+  const std::vector<int> pid = point_ids(mesh, s.distinct_points);
+
+  std::vector<char> used(mesh.vertices.size(), 0);
+  std::vector<PointSet> by_point_set;
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * mesh.triangles.size());
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const int tri = static_cast<int>(f);
+    for (int k : mesh.triangles[f]) used[static_cast<std::size_t>(k)] = 1;
+    const std::array<int, 3> p = triangle_points(mesh, pid, f);
+    classify_degenerate(mesh, f, p, s);
+    std::array<int, 3> sorted = p;
+    std::sort(sorted.begin(), sorted.end());
+    by_point_set.emplace_back(sorted, tri);
+    append_edge_uses(p, tri, uses);
+  }
+  s.unreferenced_vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
+
+  const std::vector<int> duplicates = count_duplicates(mesh, pid, by_point_set, s);
+  count_topology(uses, mesh.triangles.size(), duplicates, s);
   return s;
 }
 
