@@ -110,6 +110,40 @@ void split_clusters(const std::vector<Eigen::Vector3d>& points, std::vector<std:
   split_clusters(points, order, mid, end, out);
 }
 
+// Mean, covariance and largest squared distance from the mean of the hull
+// vertices, each weighted alike.
+struct UniformSpread {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  double size2 = 0;
+};
+
+UniformSpread uniform_spread(const std::vector<Eigen::Vector3d>& hull) {
+  const std::size_t n = hull.size();
+  UniformSpread s;
+  for (const auto& p : hull) s.mean += p;
+  s.mean /= static_cast<double>(n);
+  for (const auto& p : hull) {
+    s.cov += (p - s.mean) * (p - s.mean).transpose();
+    s.size2 = std::max(s.size2, (p - s.mean).squaredNorm());
+  }
+  s.cov /= static_cast<double>(n);
+  return s;
+}
+
+// Orthonormal basis (columns) of the hull's affine span: the principal axes
+// of the uniform covariance that are not flat.
+Eigen::MatrixXd affine_basis(const UniformSpread& spread, double flat2) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es0(spread.cov);
+  std::vector<int> kept0;
+  for (int k = 0; k < 3; ++k)
+    if (spread.size2 > 0 && es0.eigenvalues()(k) > flat2) kept0.push_back(k);
+  Eigen::MatrixXd basis(3, static_cast<Eigen::Index>(kept0.size()));
+  for (std::size_t j = 0; j < kept0.size(); ++j)
+    basis.col(static_cast<Eigen::Index>(j)) = es0.eigenvectors().col(kept0[j]);
+  return basis;
+}
+
 double sin_half_angle(const Pose& a, const Pose& b) {
   // |vec(q_a^* q_b)| = sin(theta / 2), accurate for small angles (unlike acos).
   const Eigen::Quaterniond r = a.rotation.conjugate() * b.rotation;
@@ -135,6 +169,11 @@ DispMetric DispMetric::scaled(double factor) const {
 DispMetric::DispMetric(std::vector<Eigen::Vector3d> hull, std::vector<double> weights)
     : hull_(std::move(hull)), weights_(std::move(weights)) {
   if (hull_.empty()) throw InputError("DISP metric: the robot has no vertices");
+  build_clusters();
+  fit_embedding();
+}
+
+void DispMetric::build_clusters() {
   const std::size_t n = hull_.size();
   xs_.resize(n);
   ys_.resize(n);
@@ -161,40 +200,28 @@ DispMetric::DispMetric(std::vector<Eigen::Vector3d> hull, std::vector<double> we
     c.radius = c.radius * (1 + 1e-12) + 1e-300;  // rounding of the norms
     clusters_.push_back(c);
   }
+}
 
+void DispMetric::fit_embedding() {
   // Affine span of the hull (uniform covariance), then the D-optimal weights in it.
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : hull_) mean += p;
-  mean /= static_cast<double>(n);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  double size2 = 0;
-  for (const auto& p : hull_) {
-    cov += (p - mean) * (p - mean).transpose();
-    size2 = std::max(size2, (p - mean).squaredNorm());
-  }
-  cov /= static_cast<double>(n);
-  const double flat2 = kFlatRatio * kFlatRatio * size2;
-  if (weights_.size() != n) {  // not given (scaled() gives its source's)
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es0(cov);
-    std::vector<int> kept0;
-    for (int k = 0; k < 3; ++k)
-      if (size2 > 0 && es0.eigenvalues()(k) > flat2) kept0.push_back(k);
-    Eigen::MatrixXd basis(3, static_cast<Eigen::Index>(kept0.size()));
-    for (std::size_t j = 0; j < kept0.size(); ++j)
-      basis.col(static_cast<Eigen::Index>(j)) = es0.eigenvectors().col(kept0[j]);
-    weights_ = d_optimal_weights(hull_, mean, basis);
-  }
-  const std::vector<double>& w = weights_;
+  const UniformSpread spread = uniform_spread(hull_);
+  const double flat2 = kFlatRatio * kFlatRatio * spread.size2;
+  if (weights_.size() != hull_.size())  // not given (scaled() gives its source's)
+    weights_ = d_optimal_weights(hull_, spread.mean, affine_basis(spread, flat2));
+  fit_principal_axes(flat2);
+  distortion_ = distortion_factor(flat2);
+}
 
+void DispMetric::fit_principal_axes(double flat2) {
+  const std::size_t n = hull_.size();
+  const std::vector<double>& w = weights_;
   center_.setZero();
   for (std::size_t i = 0; i < n; ++i) center_ += w[i] * hull_[i];
   Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
   for (std::size_t i = 0; i < n; ++i) c += w[i] * (hull_[i] - center_) * (hull_[i] - center_).transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c);
   axes_ = es.eigenvectors();
-  distortion_ = 1;
   slack_ = 0;
-  double kappa2 = 1;
   for (int k = 0; k < 3; ++k) {
     const double lambda = std::max(0.0, es.eigenvalues()(k));
     scales_(k) = std::sqrt(lambda);
@@ -202,6 +229,10 @@ DispMetric::DispMetric(std::vector<Eigen::Vector3d> hull, std::vector<double> we
     for (const auto& p : hull_) max_abs = std::max(max_abs, std::abs((p - center_).dot(axes_.col(k))));
     if (!(lambda > flat2)) slack_ += 2 * max_abs;  // |R_a a_k - R_b a_k| <= 2
   }
+}
+
+double DispMetric::distortion_factor(double flat2) const {
+  double kappa2 = 1;
   for (const auto& p : hull_) {
     double m2 = 1;
     for (int k = 0; k < 3; ++k) {
@@ -213,7 +244,7 @@ DispMetric::DispMetric(std::vector<Eigen::Vector3d> hull, std::vector<double> we
     }
     kappa2 = std::max(kappa2, m2);
   }
-  distortion_ = std::sqrt(kappa2) * (1 + 1e-9);  // rounding in the Cauchy-Schwarz factor
+  return std::sqrt(kappa2) * (1 + 1e-9);  // rounding in the Cauchy-Schwarz factor
 }
 
 double DispMetric::max_displacement_sq(const Pose& a, const Pose& b, double cap2) const {

@@ -127,6 +127,16 @@ class DispMetric {
  private:
   /// `weights`: the embedding's design weights over `hull`; empty: computed.
   DispMetric(std::vector<Eigen::Vector3d> hull, std::vector<double> weights);
+  /// radius_, the clusters and the arrays below, by cluster.
+  void build_clusters();
+  /// weights_ (unless given), then the embedding: center_, axes_, scales_,
+  /// slack_ and distortion_.
+  void fit_embedding();
+  /// center_, axes_, scales_ and slack_ from weights_; axes of variance at
+  /// most `flat2` count as flat.
+  void fit_principal_axes(double flat2);
+  /// The embedding's distortion kappa (see embedding_distortion()).
+  double distortion_factor(double flat2) const;
   double rms(const Eigen::Matrix3d& m, const Eigen::Vector3d& dt) const;
   /// The largest squared displacement over the hull, or, once one exceeds
   /// `cap2`, that one.
