@@ -3,6 +3,8 @@
 #include "datasets/mesh_builders.h"
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace rrrt::datasets {
 
@@ -41,96 +43,119 @@ Eigen::Vector3d polar(double r, double theta, double z) { return {r * std::cos(t
 // bounded at 2 pi k / 8 -+ pi / 8.
 double boundary_angle(int k) { return -kPi / kBolts + 2 * kPi * k / kBolts; }
 
+constexpr int kHubFacets = kBolts * kArcPerSector;  // around the hub and the bore
+constexpr int kRimFacets = kBolts * kRimPerSector;  // around the plate rim
+
+// n vertices at radius r and height z, from boundary_angle(0) on.
+std::vector<int> ring(MeshBuilder& b, double r, double z, int n) {
+  std::vector<int> ids;
+  for (int j = 0; j < n; ++j) ids.push_back(b.vertex(polar(r, boundary_angle(0) + 2 * kPi * j / n, z)));
+  return ids;
+}
+
+// A cylindrical wall of radius r from z0 to z1 in `layers` bands, facing the
+// axis when `inward`, else out; returns its rings, bottom to top.
+std::vector<std::vector<int>> cylinder_wall(MeshBuilder& b, double r, double z0, double z1, int layers, int n,
+                                            bool inward) {
+  std::vector<std::vector<int>> rings;
+  for (double z : grid_lines(z0, z1, layers)) rings.push_back(ring(b, r, z, n));
+  for (std::size_t l = 0; l + 1 < rings.size(); ++l) {
+    if (inward) b.strip(rings[l + 1], rings[l], true);
+    else b.strip(rings[l], rings[l + 1], true);
+  }
+  return rings;
+}
+
+// An annulus at height z from the bore ring `inner` to the hub ring `outer`,
+// facing +z when `up`, else -z.
+void hub_annulus(MeshBuilder& b, const std::vector<int>& inner, const std::vector<int>& outer, double z, bool up) {
+  std::vector<std::vector<int>> rings = {inner};
+  for (int i = 1; i < kAnnulusRings; ++i)
+    rings.push_back(ring(b, kBore + (kHub - kBore) * i / kAnnulusRings, z, kHubFacets));
+  rings.push_back(outer);
+  for (std::size_t i = 0; i + 1 < rings.size(); ++i) {
+    if (up) b.strip(rings[i + 1], rings[i], true);
+    else b.strip(rings[i], rings[i + 1], true);
+  }
+}
+
+// The plate's top or bottom face between the hub and the rim.
+struct PlateLevel {
+  double z;
+  const std::vector<int>* inner;  // ring at the hub radius
+  const std::vector<int>* outer;  // ring at the plate radius
+  std::vector<std::vector<int>> radial;  // per boundary k: interior points outward
+};
+
+// The interior points of every sector boundary, shared by the sectors on
+// either side of it.
+void add_radial_points(MeshBuilder& b, PlateLevel& level) {
+  for (int k = 0; k < kBolts; ++k) {
+    std::vector<int> ids;
+    for (int i = 1; i < kRadialSegments; ++i)
+      ids.push_back(b.vertex(polar(kHub + (kPlate - kHub) * i / kRadialSegments, boundary_angle(k), level.z)));
+    level.radial.push_back(std::move(ids));
+  }
+}
+
+// Sector k's boundary loop, counter-clockwise around the hole centre: out
+// along the lower radial edge, along the rim, in along the upper radial
+// edge, back along the hub.
+std::vector<int> sector_loop(const PlateLevel& level, int k) {
+  std::vector<int> loop;
+  const int next = (k + 1) % kBolts;
+  loop.push_back((*level.inner)[static_cast<std::size_t>(k * kArcPerSector)]);
+  for (int id : level.radial[static_cast<std::size_t>(k)]) loop.push_back(id);
+  for (int i = 0; i < kRimPerSector; ++i) loop.push_back((*level.outer)[static_cast<std::size_t>(k * kRimPerSector + i)]);
+  loop.push_back((*level.outer)[static_cast<std::size_t>((next * kRimPerSector) % kRimFacets)]);
+  const auto& upper = level.radial[static_cast<std::size_t>(next)];
+  for (auto it = upper.rbegin(); it != upper.rend(); ++it) loop.push_back(*it);
+  for (int j = kArcPerSector; j >= 1; --j)
+    loop.push_back((*level.inner)[static_cast<std::size_t>((k * kArcPerSector + j) % kHubFacets)]);
+  return loop;
+}
+
+// Sector k around bolt hole k: a ring of quads joins the sector's boundary
+// loop to the hole's circle at the top and at the bottom, each boundary
+// point matched with the hole point seen in the same direction from the hole
+// centre (the sector is star-shaped from there); then the hole's wall.
+void plate_sector(MeshBuilder& b, const PlateLevel (&levels)[2], int k) {
+  const double centre_angle = 2 * kPi * k / kBolts;
+  const Eigen::Vector3d centre = polar(kBoltCircle, centre_angle, 0);
+  std::vector<int> hole_top;
+  std::vector<int> hole_bottom;
+  const std::vector<int> loops[2] = {sector_loop(levels[0], k), sector_loop(levels[1], k)};
+  // Hole points: same directions from the centre (the same at both levels).
+  for (int id : loops[0]) {
+    const Eigen::Vector3d d = b.mesh().vertices[static_cast<std::size_t>(id)] - centre;
+    const double a = std::atan2(d.y(), d.x());
+    hole_bottom.push_back(b.vertex(centre + Eigen::Vector3d(kBoltHole * std::cos(a), kBoltHole * std::sin(a), 0)));
+    hole_top.push_back(
+        b.vertex(centre + Eigen::Vector3d(kBoltHole * std::cos(a), kBoltHole * std::sin(a), kPlateThickness)));
+  }
+  b.strip(loops[1], hole_top, true);     // top face, +z
+  b.strip(hole_bottom, loops[0], true);  // bottom face, -z
+  b.strip(hole_top, hole_bottom, true);  // hole wall, facing the hole's axis
+}
+
 geometry::TriangleMesh flange() {
   MeshBuilder b("flange");
-  const int n_hub = kBolts * kArcPerSector, n_rim = kBolts * kRimPerSector;
-  const auto ring = [&](double r, double z, int n) {
-    std::vector<int> ids;
-    for (int j = 0; j < n; ++j) ids.push_back(b.vertex(polar(r, boundary_angle(0) + 2 * kPi * j / n, z)));
-    return ids;
-  };
-  const auto heights = [](double z0, double z1, int layers) { return grid_lines(z0, z1, layers); };
-
-  // Bore wall (faces the axis), z from 0 to the hub top.
-  std::vector<std::vector<int>> bore;
-  for (double z : heights(0, kHubTop, kBoreLayers)) bore.push_back(ring(kBore, z, n_hub));
-  for (std::size_t l = 0; l + 1 < bore.size(); ++l) b.strip(bore[l + 1], bore[l], true);
-  // Hub outer wall (faces out), from the plate top to the hub top.
-  std::vector<std::vector<int>> hub;
-  for (double z : heights(kPlateThickness, kHubTop, kHubLayers)) hub.push_back(ring(kHub, z, n_hub));
-  for (std::size_t l = 0; l + 1 < hub.size(); ++l) b.strip(hub[l], hub[l + 1], true);
+  // Bore wall (faces the axis), z from 0 to the hub top; hub outer wall
+  // (faces out), from the plate top to the hub top.
+  const auto bore = cylinder_wall(b, kBore, 0, kHubTop, kBoreLayers, kHubFacets, true);
+  const auto hub = cylinder_wall(b, kHub, kPlateThickness, kHubTop, kHubLayers, kHubFacets, false);
   // Hub top (faces +z) and the bottom under the hub (faces -z): annuli from
   // the bore to the hub radius.
-  const auto annulus = [&](const std::vector<int>& inner, const std::vector<int>& outer, double z, bool up) {
-    std::vector<std::vector<int>> rings = {inner};
-    for (int i = 1; i < kAnnulusRings; ++i)
-      rings.push_back(ring(kBore + (kHub - kBore) * i / kAnnulusRings, z, n_hub));
-    rings.push_back(outer);
-    for (std::size_t i = 0; i + 1 < rings.size(); ++i) {
-      if (up) b.strip(rings[i + 1], rings[i], true);
-      else b.strip(rings[i], rings[i + 1], true);
-    }
-  };
-  const std::vector<int> hub_bottom = ring(kHub, 0, n_hub);  // under the hub, shared with the plate bottom
-  annulus(bore.back(), hub.back(), kHubTop, true);
-  annulus(bore.front(), hub_bottom, 0, false);
+  const std::vector<int> hub_bottom = ring(b, kHub, 0, kHubFacets);  // under the hub, shared with the plate bottom
+  hub_annulus(b, bore.back(), hub.back(), kHubTop, true);
+  hub_annulus(b, bore.front(), hub_bottom, 0, false);
   // Plate rim (faces out).
-  std::vector<std::vector<int>> rim;
-  for (double z : heights(0, kPlateThickness, kRimLayers)) rim.push_back(ring(kPlate, z, n_rim));
-  for (std::size_t l = 0; l + 1 < rim.size(); ++l) b.strip(rim[l], rim[l + 1], true);
-
-  // The plate's top and bottom faces between the hub and the rim, one
-  // sector per bolt hole: a ring of quads joins the sector's boundary loop
-  // to the hole's circle, each boundary point matched with the hole point
-  // seen in the same direction from the hole centre (the sector is
-  // star-shaped from there). Radial edges are shared by neighbouring sectors.
-  struct Level {
-    double z;
-    const std::vector<int>* inner;  // ring at the hub radius
-    const std::vector<int>* outer;  // ring at the plate radius
-    std::vector<std::vector<int>> radial;  // per boundary k: interior points outward
-  };
-  Level levels[2] = {{0, &hub_bottom, &rim.front(), {}}, {kPlateThickness, &hub.front(), &rim.back(), {}}};
-  for (auto& level : levels)
-    for (int k = 0; k < kBolts; ++k) {
-      std::vector<int> ids;
-      for (int i = 1; i < kRadialSegments; ++i)
-        ids.push_back(b.vertex(polar(kHub + (kPlate - kHub) * i / kRadialSegments, boundary_angle(k), level.z)));
-      level.radial.push_back(std::move(ids));
-    }
-  for (int k = 0; k < kBolts; ++k) {
-    const double centre_angle = 2 * kPi * k / kBolts;
-    const Eigen::Vector3d centre = polar(kBoltCircle, centre_angle, 0);
-    std::vector<int> hole_top;
-    std::vector<int> hole_bottom;
-    std::vector<int> loops[2];
-    for (int l = 0; l < 2; ++l) {
-      const Level& level = levels[l];
-      auto& loop = loops[l];
-      const int next = (k + 1) % kBolts;
-      // Counter-clockwise around the hole centre: out along the lower radial
-      // edge, along the rim, in along the upper radial edge, back along the hub.
-      loop.push_back((*level.inner)[static_cast<std::size_t>(k * kArcPerSector)]);
-      for (int id : level.radial[static_cast<std::size_t>(k)]) loop.push_back(id);
-      for (int i = 0; i < kRimPerSector; ++i) loop.push_back((*level.outer)[static_cast<std::size_t>(k * kRimPerSector + i)]);
-      loop.push_back((*level.outer)[static_cast<std::size_t>((next * kRimPerSector) % n_rim)]);
-      const auto& upper = level.radial[static_cast<std::size_t>(next)];
-      for (auto it = upper.rbegin(); it != upper.rend(); ++it) loop.push_back(*it);
-      for (int j = kArcPerSector; j >= 1; --j)
-        loop.push_back((*level.inner)[static_cast<std::size_t>((k * kArcPerSector + j) % n_hub)]);
-    }
-    // Hole points: same directions from the centre (the same at both levels).
-    for (int id : loops[0]) {
-      const Eigen::Vector3d d = b.mesh().vertices[static_cast<std::size_t>(id)] - centre;
-      const double a = std::atan2(d.y(), d.x());
-      hole_bottom.push_back(b.vertex(centre + Eigen::Vector3d(kBoltHole * std::cos(a), kBoltHole * std::sin(a), 0)));
-      hole_top.push_back(
-          b.vertex(centre + Eigen::Vector3d(kBoltHole * std::cos(a), kBoltHole * std::sin(a), kPlateThickness)));
-    }
-    b.strip(loops[1], hole_top, true);     // top face, +z
-    b.strip(hole_bottom, loops[0], true);  // bottom face, -z
-    b.strip(hole_top, hole_bottom, true);  // hole wall, facing the hole's axis
-  }
+  const auto rim = cylinder_wall(b, kPlate, 0, kPlateThickness, kRimLayers, kRimFacets, false);
+  // The plate's top and bottom faces, one sector per bolt hole; radial edges
+  // are shared by neighbouring sectors.
+  PlateLevel levels[2] = {{0, &hub_bottom, &rim.front(), {}}, {kPlateThickness, &hub.front(), &rim.back(), {}}};
+  for (auto& level : levels) add_radial_points(b, level);
+  for (int k = 0; k < kBolts; ++k) plate_sector(b, levels, k);
   return b.take();
 }
 
