@@ -63,6 +63,90 @@ std::vector<Eigen::Vector3d> alpha_centreline(const Alpha& a) {
   return pts;
 }
 
+// The robot piece hangs in the vertical plane across the rod: its body +x
+// (from its loop centre toward its crossing) points down, its body z (the
+// direction of its strands' offset) along the rod.
+Eigen::Quaterniond hanging_rotation(const Eigen::Vector3d& rod) {
+  Eigen::Matrix3d axes;
+  axes.col(0) = -Eigen::Vector3d::UnitZ();
+  axes.col(2) = rod;
+  axes.col(1) = axes.col(2).cross(axes.col(0));
+  return Eigen::Quaterniond(axes);
+}
+
+// The robot piece hanging across the rod (the obstacle's lower strand).
+struct HangingRobot {
+  const Alpha& a;
+  Eigen::Vector3d centre;  // the robot's body origin in the piece's frame
+  Eigen::Vector3d rod = a.lower_dir;
+  Eigen::Quaterniond hang = hanging_rotation(rod);
+  Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(rod);  // horizontal, across the rod
+  // Pose with the robot's loop centre on the rod's axis, `along` past X.
+  geometry::Pose on_rod(double along) const {
+    const Eigen::Vector3d axis_point = along * rod - Eigen::Vector3d(0, 0, a.offset);
+    return geometry::Pose(axis_point - hang * (a.loop_centre - centre), hang);
+  }
+};
+
+// Start, goal and witness. The goal is behind the obstacle's loop, on the
+// rod's axis line, turned 90 degrees about the rod's direction: the straight
+// motion from the start would drag the robot's loop into the obstacle's
+// loop. The witness goes round instead: off the rod's end, sideways clear of
+// the obstacle, back past it, and in to the goal.
+void set_start_goal_and_witness(GeneratedScene& s, const geometry::TriangleMesh& piece, const HangingRobot& r) {
+  // The robot reaches (offset + tube) along the rod either side of its loop
+  // centre; the obstacle's loop starts `to_tangent` behind X.
+  const double reach = r.a.offset + kTube;
+  const double start_along = -r.a.to_tangent + reach + 0.3;
+  const double free_along = kTail + reach + 0.6;  // wholly past the rod's end
+  s.start = r.on_rod(start_along);
+  const geometry::Pose released = r.on_rod(free_along);
+  // The obstacle lies within `behind` along the rod's direction and within
+  // `aside` of the rod sideways; the robot within `reach` along and
+  // `half_width` sideways of its pose.
+  double behind = 1e300, aside = 0, half_width = 0;
+  for (const auto& p : piece.vertices) {
+    behind = std::min(behind, p.dot(r.rod));
+    aside = std::max(aside, std::abs(p.dot(r.side)));
+  }
+  for (const auto& p : s.robot.vertices) half_width = std::max(half_width, std::abs((r.hang * p).dot(r.side)));
+  const double goal_along = behind - reach - 1.0;
+  const Eigen::Vector3d clear_side = -(aside + half_width + 1.0) * r.side;
+  const geometry::Pose far = r.on_rod(goal_along);
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(kPi / 2, r.rod));
+  const Eigen::Vector3d pivot = goal_along * r.rod - Eigen::Vector3d(0, 0, r.a.offset);
+  s.goal = geometry::Pose(turn * (far.translation - pivot) + pivot, (turn * r.hang).normalized());
+  s.witness = {s.start, released, geometry::Pose(released.translation + clear_side, r.hang),
+               geometry::Pose(far.translation + clear_side, r.hang), s.goal};
+}
+
+// Bounds: the obstacle's box and every witness position, with a margin.
+geometry::Bounds3 scene_bounds(const geometry::TriangleMesh& piece, const std::vector<geometry::Pose>& witness) {
+  geometry::Bounds3 bounds = geometry::bounds_of(piece);
+  for (const auto& w : witness) {
+    bounds.min = bounds.min.cwiseMin(w.translation);
+    bounds.max = bounds.max.cwiseMax(w.translation);
+  }
+  geometry::Bounds3 out;
+  out.min = bounds.min - Eigen::Vector3d::Constant(2.0);
+  out.max = bounds.max + Eigen::Vector3d::Constant(2.0);
+  return out;
+}
+
+NarrowPassage crossing_passage(double clearance, const HangingRobot& r) {
+  const double facet = kTube * (1 - std::cos(kPi / kSides));
+  NarrowPassage crossing;
+  crossing.description = "robot loop top under the upper strand at the crossing, loop round the rod";
+  crossing.pose = r.on_rod(0.0);
+  crossing.clearance = clearance;
+  // Up into the upper strand, down or sideways into the rod; each shift
+  // exceeds the largest possible gap (clearance + two facet depths) twice.
+  const double shift = 2 * (clearance + 2 * facet);
+  crossing.blocked_shifts = {shift * Eigen::Vector3d::UnitZ(), -shift * Eigen::Vector3d::UnitZ(), shift * r.side,
+                             -shift * r.side};
+  return crossing;
+}
+
 GeneratedScene build(const SceneParams& params) {
   const double clearance = params.at("clearance");
   const Alpha a = alpha_shape(clearance);
@@ -81,70 +165,10 @@ GeneratedScene build(const SceneParams& params) {
   s.robot.name = "alpha_robot";
   for (auto& p : s.robot.vertices) p -= centre;
 
-  // The robot piece hangs in the vertical plane across the rod: its body +x
-  // (from its loop centre toward its crossing) points down, its body z (the
-  // direction of its strands' offset) along the rod.
-  const Eigen::Vector3d rod = a.lower_dir;
-  Eigen::Matrix3d axes;
-  axes.col(0) = -Eigen::Vector3d::UnitZ();
-  axes.col(2) = rod;
-  axes.col(1) = axes.col(2).cross(axes.col(0));
-  const Eigen::Quaterniond hang(axes);
-  // Pose with the robot's loop centre on the rod's axis, `along` past X.
-  const auto on_rod = [&](double along) {
-    const Eigen::Vector3d axis_point = along * rod - Eigen::Vector3d(0, 0, a.offset);
-    return geometry::Pose(axis_point - hang * (a.loop_centre - centre), hang);
-  };
-  // The robot reaches (offset + tube) along the rod either side of its loop
-  // centre; the obstacle's loop starts `to_tangent` behind X.
-  const double reach = a.offset + kTube;
-  const double start_along = -a.to_tangent + reach + 0.3;
-  const double free_along = kTail + reach + 0.6;  // wholly past the rod's end
-  s.start = on_rod(start_along);
-  const geometry::Pose released = on_rod(free_along);
-  // The goal is behind the obstacle's loop, on the rod's axis line, turned
-  // 90 degrees about the rod's direction: the straight motion from the start
-  // would drag the robot's loop into the obstacle's loop. The witness goes
-  // round instead: off the rod's end, sideways clear of the obstacle, back
-  // past it, and in to the goal. The obstacle lies within `behind` along the
-  // rod's direction and within `aside` of the rod sideways; the robot within
-  // `reach` along and `half_width` sideways of its pose.
-  double behind = 1e300, aside = 0, half_width = 0;
-  const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(rod);
-  for (const auto& p : piece.vertices) {
-    behind = std::min(behind, p.dot(rod));
-    aside = std::max(aside, std::abs(p.dot(side)));
-  }
-  for (const auto& p : s.robot.vertices) half_width = std::max(half_width, std::abs((hang * p).dot(side)));
-  const double goal_along = behind - reach - 1.0;
-  const Eigen::Vector3d clear_side = -(aside + half_width + 1.0) * side;
-  const geometry::Pose far = on_rod(goal_along);
-  const Eigen::Quaterniond turn(Eigen::AngleAxisd(kPi / 2, rod));
-  const Eigen::Vector3d pivot = goal_along * rod - Eigen::Vector3d(0, 0, a.offset);
-  s.goal = geometry::Pose(turn * (far.translation - pivot) + pivot, (turn * hang).normalized());
-  s.witness = {s.start, released, geometry::Pose(released.translation + clear_side, hang),
-               geometry::Pose(far.translation + clear_side, hang), s.goal};
-
-  // Bounds: the obstacle's box and every witness position, with a margin.
-  geometry::Bounds3 bounds = geometry::bounds_of(piece);
-  for (const auto& w : s.witness) {
-    bounds.min = bounds.min.cwiseMin(w.translation);
-    bounds.max = bounds.max.cwiseMax(w.translation);
-  }
-  s.bounds.min = bounds.min - Eigen::Vector3d::Constant(2.0);
-  s.bounds.max = bounds.max + Eigen::Vector3d::Constant(2.0);
-
-  const double facet = kTube * (1 - std::cos(kPi / kSides));
-  NarrowPassage crossing;
-  crossing.description = "robot loop top under the upper strand at the crossing, loop round the rod";
-  crossing.pose = on_rod(0.0);
-  crossing.clearance = clearance;
-  // Up into the upper strand, down or sideways into the rod; each shift
-  // exceeds the largest possible gap (clearance + two facet depths) twice.
-  const double shift = 2 * (clearance + 2 * facet);
-  crossing.blocked_shifts = {shift * Eigen::Vector3d::UnitZ(), -shift * Eigen::Vector3d::UnitZ(), shift * side,
-                             -shift * side};
-  s.passages.push_back(crossing);
+  const HangingRobot robot{a, centre};
+  set_start_goal_and_witness(s, piece, robot);
+  s.bounds = scene_bounds(piece, s.witness);
+  s.passages.push_back(crossing_passage(clearance, robot));
   return s;
 }
 
