@@ -44,8 +44,8 @@ struct ProximityScene;
 /// Speed: robot vertices, node boxes and triangle shapes are posed lazily,
 /// only where the walk reaches them; triangles with identical corner
 /// coordinates (double-sided soups) share one tree leaf, and a hit on it is
-/// reported for every member. About 2-3x faster than FCL's OBBRSS on the
-/// OMPL.app problems (tests/bench/collision_bench.cpp).
+/// reported for every member. Compared with FCL's OBBRSS on the OMPL.app
+/// problems by tests/bench/collision_bench.cpp and `rrrt validate`.
 ///
 /// Thread safety: queries are const and may run concurrently; per-query
 /// scratch is thread-local. Counters are atomics.

@@ -291,7 +291,7 @@ struct ClearanceTraits : ProximityWalk {
 /// The plain tolerance query (no window, no front): the same tests, each box
 /// pair's when it is taken from the stack rather than when it is pushed, so
 /// a query that stops at its first short pair skips the pairs it never
-/// reaches (measured: 1.2x faster on uniform alpha-1.5 poses).
+/// reaches.
 struct UnorderedClearanceTraits : ClearanceTraits {
   static constexpr bool kOrdered = false;
   bool overlap(std::int32_t r, std::int32_t o) { return visit(r, o, priority(r, o)); }
@@ -405,9 +405,8 @@ void exact_clearance(const ExactScene& scene, const ProximityScene& prox, PosedR
     for (const ClearanceFront::Entry& e : front->pairs) {
       // Carried only when it also covers a next window as wide: a pair that
       // barely covers this one would cap the answer's reach, where testing
-      // it again at this pose shows how far it really holds (measured: this
-      // halves the tests on the torus and flange paths; carrying every
-      // covering pair costs 1.5x the queries).
+      // it again at this pose shows how far it really holds (carrying every
+      // covering pair makes for more, narrower windows).
       if (windowed && e.from <= lo && e.until >= hi + (hi - lo)) {
         cut.push_back(e);
         carried_until = std::min(carried_until, e.until);
@@ -432,8 +431,8 @@ void exact_clearance(const ExactScene& scene, const ProximityScene& prox, PosedR
       // A walk that fails part way still leaves a cut: the pairs it proved
       // apart (each claim holds alone), the failing leaf pair and the pairs
       // it had not reached, these two proving nothing. The next, narrower
-      // window starts there instead of higher up (measured: the first
-      // windows of a motion fall short, and started from the roots again).
+      // window starts there instead of higher up (the first windows of a
+      // motion often fall short, and would start from the roots again).
       const double c = request.window_centre;
       ClearanceFront::Entry& failing = cut[traits.leaf_entry];
       failing.from = failing.until = c;

@@ -110,8 +110,7 @@ void visit_separating_axes(const Obb& a, const Obb& b, double margin, const Eige
 /// the remaining axes. The same axes and gaps as visit_separating_axes, in
 /// groups (ball, centres, faces, edge crosses) without a visitor: this is
 /// the distance query's inner loop, with the best gap kept in a register
-/// (measured: the distance query 10% faster on uniform alpha-1.5 poses
-/// than through a visitor).
+/// (faster than through a visitor; tests/bench/proximity_bench.cpp).
 inline double obb_distance_lower_bound(const Obb& a, const Obb& b, double margin,
                                        double enough = std::numeric_limits<double>::infinity()) {
   const Eigen::Vector3d d = b.center - a.center;

@@ -10,12 +10,10 @@ std::uint64_t query_work(std::uint64_t collision_tests, std::uint64_t proximity_
 }
 
 std::uint64_t search_work(const PlannerStatistics& s) {
-  // A nearest-neighbour query's parts in the same units, fitted to their
-  // times on the shared problems and notch (about 1 us a query, 15 ns a
-  // bound, 250 ns an exact DISP, where a collision-walk test takes 40 ns).
-  // A charge by the log of the tree's size before undercounted the queries
-  // of large trees 2x to 3x (birrt's on notch: 20-60 us each at 20k-50k
-  // vertices).
+  // A nearest-neighbour query's parts in the same units as a collision-walk
+  // test, weighted by their relative cost on the shared problems and notch
+  // (a query, a bound, an exact DISP). Charging a query by the log of the
+  // tree's size instead undercounted the queries of large trees.
   constexpr std::uint64_t kPerNearest = 25, kPerExactDisp = 6;
   const std::uint64_t all =
       query_work(s.collision_tests, s.proximity_tests,

@@ -37,7 +37,7 @@ struct TreeVertex {
   /// uncertifiable graze was found on it): this vertex and its subtree are
   /// out of the search from then on. Kept for figures and statistics.
   bool pruned = false;
-  /// The edge from the parent was certified free (conservative advancement).
+  /// The edge from the parent was certified free (MotionCertifier).
   bool certified = false;
 };
 

@@ -44,7 +44,7 @@ class BackgroundCertifier {
   std::size_t backlog() const;
   /// Work only between resume() and pause(). pause() does not wait: it
   /// interrupts the motion being certified, which stops within 64 clearance
-  /// queries (well under a millisecond on the shared problems) and is
+  /// queries and is
   /// queued again; then no CPU is used until the next resume(). Starts
   /// paused.
   void resume();

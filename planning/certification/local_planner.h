@@ -1,6 +1,6 @@
 #pragma once
 // Local planning on the straight motion between two poses: discrete checks,
-// the contact search (q_c), and certification by conservative advancement.
+// the contact search (q_c), and certification by clearance windows (MotionCertifier).
 #include "geometry/pose.h"
 #include "planning/base/metered_backend.h"
 #include "planning/certification/motion_certifier.h"

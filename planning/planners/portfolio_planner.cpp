@@ -9,10 +9,9 @@ namespace rrrt::planning {
 
 namespace {
 
-// ranged-rrt solved every open problem within this (20 seeds each of
-// alpha-1.5, cubicles, our alpha and Easy, but alpha-1.5's seed 17 at 18.9M,
-// which birrrt solves at 0.3 s), about 0.3 s of its search on notch, where it
-// never solves (README, "The default planner").
+// ranged-rrt's stage: enough work for it to solve the open problems it is
+// raced for, little against what a narrow passage such as notch's needs,
+// where it never solves and hands its thread to rrrt.
 constexpr long long kDefaultStageWork = 8000000;
 const char* const kDefaultMembers = "birrrt+ranged-rrt>rrrt";
 
@@ -27,10 +26,9 @@ struct RaceValue {
 // birrt: a vertex one check short of an obstacle extends further and
 // certifies in fewer windows (it wins open scenes with it). rrrt: 20
 // retraction iterations instead of the paper's 5 let a retraction slide
-// further along the contact space: notch 0.95, seeds 1-60, a median 17.5M
-// units of work against 28.7M (seeds 1-30) and 51.6M (31-60) with 5 (README,
-// "On 347ab58"). birrrt keeps 5: with 20 it loses Easy's and the flange's
-// races it wins now.
+// further along the contact space, into a corridor such as notch's, with
+// less work. birrrt keeps 5: with 20 it loses races on open scenes that it
+// wins with 5 (docs/notes/lab-notebook.md has the sweeps).
 constexpr RaceValue kRaceValues[] = {{"birrt", "extend_stop", "last_valid"},
                                      {"rrrt", "retraction_iterations", "20"}};
 
@@ -101,8 +99,8 @@ PortfolioPlanner::PortfolioPlanner(std::shared_ptr<const PlanningContext> contex
                               "a stage followed by another stops unsolved once its search work exceeds this",
                               kDefaultStageWork, 1, 1000000000000000LL);
   // The standard extension's stop (birrrt has none): "race" keeps each
-  // member's race value, birrt's last_valid (it wins open scenes with it;
-  // README, "The default planner") and the others' own defaults.
+  // member's race value, birrt's last_valid (it wins open scenes with it)
+  // and the others' own defaults.
   std::vector<std::string> stops = StandardExtension::extend_stop_names();
   std::string listed;
   for (const std::string& s : stops) listed += (listed.empty() ? "" : ", ") + s;

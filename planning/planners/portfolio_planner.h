@@ -28,13 +28,11 @@ namespace rrrt::planning {
 /// where retraction costs more than it helps, and never solves notch, where
 /// RRRT (rrrt) is the best of all. The default, birrrt+ranged-rrt>rrrt,
 /// races birrrt against ranged-rrt, which gives its thread to rrrt once it
-/// has used 8M units unsolved (past every open-problem solve measured but
-/// one that birrrt wins; about 0.3 s on notch). Two cores run both lanes
-/// for about the wall time of the faster: the winner
-/// waits until the others have done as much work, which costs up to the
-/// ratio of their time per unit of work (birrrt's is up to 1.5x
-/// ranged-rrt's on the open scenes; README, "The default planner against
-/// OMPL.app's best").
+/// has used `stage_work` unsolved (chosen past the work ranged-rrt needs on
+/// the open problems, and small against what notch needs). Two cores run
+/// both lanes for about the wall time of the faster: the winner waits until
+/// the others have done as much work, which costs up to the ratio of their
+/// time per unit of work (docs/planners.md, "The portfolio").
 ///
 /// The race is reproducible: each member runs its own planner with the
 /// portfolio's seed and its own defaults (so `--planner NAME --seed S`
@@ -58,13 +56,12 @@ namespace rrrt::planning {
 /// short of an obstacle, which extends further and certifies in fewer
 /// windows; the others at their own default, ranged-rrt `reached`) and
 /// `retraction_iterations` (`auto`: rrrt 20, which slides further along the
-/// contact space and solves notch with less than half the paper's 5's work;
-/// birrrt the paper's 5).
+/// contact space into corridors such as notch's; birrrt the paper's 5).
 /// Result: the winner's path, tree, statistics and settings, under the
 /// planner name "portfolio"; total_time is the race's wall time; message
-/// names the winner and each member's work ("birrrt 12326929, ranged-rrt
-/// 8000175 > rrrt 4323967 solved": the second lane's stages; the winner
-/// solved at the lane's 12324142, notch seed 1).
+/// names the winner and each member's work, lane by lane ("birrrt W1,
+/// ranged-rrt W2 > rrrt W3 solved": the second lane's stages, the winner
+/// having solved at the lane's W2 + W3).
 class PortfolioPlanner : public Planner {
  public:
   PortfolioPlanner(std::shared_ptr<const PlanningContext> context, PlanningQuery query, std::uint64_t seed);

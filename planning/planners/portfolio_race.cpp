@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <exception>
 #include <mutex>
 #include <thread>
 
@@ -108,10 +109,24 @@ PlannerStatus PortfolioPlanner::solve(const Termination& termination) {
 }
 
 void PortfolioPlanner::run_race(Race& race) {
+  // A lane that throws (a member's setup refusing its parameters or its
+  // backend) stops the others, and the first error reaches the caller once
+  // every thread has joined.
+  std::vector<std::exception_ptr> failures(lanes_.size());
+  const auto guarded_lane = [this, &race, &failures](std::size_t lane) {
+    try {
+      run_lane(race, lane);
+    } catch (...) {
+      failures[lane] = std::current_exception();
+      race.least_work().store(0);  // every lane's work is above it: they stop at their next check
+    }
+  };
   std::vector<std::thread> threads;
-  for (std::size_t i = 1; i < lanes_.size(); ++i) threads.emplace_back([this, &race, i] { run_lane(race, i); });
-  run_lane(race, 0);
+  for (std::size_t i = 1; i < lanes_.size(); ++i) threads.emplace_back(guarded_lane, i);
+  guarded_lane(0);
   for (auto& t : threads) t.join();
+  for (const auto& failure : failures)
+    if (failure) std::rethrow_exception(failure);
 }
 
 void PortfolioPlanner::run_lane(Race& race, std::size_t lane) {

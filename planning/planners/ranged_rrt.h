@@ -16,8 +16,7 @@ namespace rrrt::planning {
 /// anyway). Where the passage needs the right turn at the right place
 /// (alpha-1.5) this explores the turns at each place that a DISP-bounded
 /// step would not reach. Name
-/// "ranged-rrt"; the default planner races it (README, "The default planner
-/// against OMPL.app's best").
+/// "ranged-rrt"; the default planner races it (docs/planners.md).
 class RangedRrt : public TreePlanner {
  public:
   RangedRrt(std::shared_ptr<const PlanningContext> context, PlanningQuery query, std::uint64_t seed);

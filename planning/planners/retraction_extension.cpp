@@ -23,6 +23,10 @@ void RetractionExtension::declare_parameters(ParameterSet& p) {
 }
 
 void RetractionExtension::setup(ParameterSet& p, const PlanningContext& context) {
+  if (!context.backend->capabilities().contacts)
+    throw InputError("the retraction needs contact queries, which backend '" + context.backend->name() +
+                     "' does not answer: search with the exact backend (cgal), or choose a planner without "
+                     "retraction (rrt, ranged-rrt, birrt)");
   const double radius = context.space->metric().radius();
   const double scale = radius > 0 ? radius : context.space->max_extent();
   if (p.is_auto("contact_eps")) p.resolve_auto("contact_eps", std::max(2 * p.real("contact_tolerance"), 0.02 * scale));

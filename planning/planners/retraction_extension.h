@@ -22,7 +22,7 @@ namespace rrrt::planning {
 ///   retraction_iterations  default 5 (the paper's)
 ///   contact_eps            scene units, auto = max(2 x contact_tolerance, 2% of the robot radius)
 ///   trust_region           DISP, auto = 50% of the robot radius (larger steps
-///                          measured better than 10-25% on a slot test: fewer iterations)
+///                          need fewer iterations than 10-25% did on a slot)
 ///   candidates             per iteration, default 16
 ///   candidate_strategy     random (the paper's) | qp (deterministic projection)
 ///   retract                all (the paper's) | colliding

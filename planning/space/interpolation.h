@@ -19,7 +19,7 @@ geometry::Pose interpolate(const geometry::Pose& a, const geometry::Pose& b, dou
 /// R(s) (theta axis x p) + (t_b - t_a), whose norm is at most the bound; the
 /// maximum of the convex function |axis x p| over the robot is at a hull vertex.
 /// So between parameters s0 < s1 no robot point moves farther than
-/// (s1 - s0) * motion_length_bound (conservative advancement uses this).
+/// (s1 - s0) * motion_length_bound (the certifier's windows rest on this).
 double motion_length_bound(const geometry::DispMetric& metric, const geometry::Pose& a, const geometry::Pose& b);
 
 /// The motion a -> b's speeds per unit of s, point by point: a robot point p

@@ -1,6 +1,6 @@
 #pragma once
 // The seam between rrrt_render and its OSMesa module. OSMesa brings in
-// libLLVM, whose dynamic linking costs about 55 ms at every process start:
+// libLLVM, whose dynamic linking costs tens of milliseconds at every process start:
 // so the GL code is built as a module of its own (rrrt_osmesa), which
 // render() opens with dlopen on the first drawing. A run that draws nothing
 // (planning, benchmarks, most tests) never loads OSMesa.

@@ -161,6 +161,11 @@ TEST_F(PlanCommand, BadInputsExitTwoWithAClearMessage) {
       {"plan " + cfg() + " --param nonsense=1", "unknown parameter 'nonsense'"},
       {"plan " + cfg() + " --param range", "not NAME=VALUE"},
       {"plan " + cfg() + " --backend octree", "octree"},
+      // FCL answers no contact queries: every planner that retracts refuses it
+      // at setup, the portfolio's racing threads included.
+      {"plan " + cfg() + " --backend fcl", "the retraction needs contact queries, which backend 'fcl' does not answer"},
+      {"plan " + cfg() + " --backend fcl --planner rrrt", "the retraction needs contact queries"},
+      {"plan " + cfg() + " --backend fcl --planner birrrt", "the retraction needs contact queries"},
       {"plan " + (dir_ / "missing.cfg").string(), "missing.cfg"},
       {"plan " + cfg() + " --tree-out " + (dir_ / "no" / "such" / "dir.tree").string(), "dir.tree"},
   };

@@ -89,7 +89,7 @@ class Examples(unittest.TestCase):
 
 class Links(unittest.TestCase):
     def test_every_relative_link_resolves(self):
-        checked = 0
+        checked, broken = 0, []
         for page in pages():
             with open(page) as f:
                 text = re.sub(r"(?s)```.*?```", "", f.read())
@@ -99,12 +99,14 @@ class Links(unittest.TestCase):
                 path, _, anchor = target.partition("#")
                 resolved = os.path.normpath(os.path.join(os.path.dirname(page), path)) if path else page
                 where = f"{os.path.relpath(page, ROOT)}: ({target})"
-                self.assertTrue(os.path.exists(resolved), f"{where}: no such file")
-                if anchor and resolved.endswith(".md"):
-                    self.assertIn(anchor, anchors(resolved), f"{where}: no such heading")
+                if not os.path.exists(resolved):
+                    broken.append(f"{where}: no such file")
+                elif anchor and resolved.endswith(".md") and anchor not in anchors(resolved):
+                    broken.append(f"{where}: no such heading")
                 checked += 1
         print(f"checked {checked} links")
         self.assertGreater(checked, 0)
+        self.assertEqual(broken, [], "\n".join(broken))
 
 
 if __name__ == "__main__":
