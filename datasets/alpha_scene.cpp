@@ -17,9 +17,9 @@ constexpr int kStrandSegments = 7;
 constexpr int kArcSegments = 28;  // even: a ring sits exactly at the loop's top
 
 struct Alpha {
-  double loop_radius;  // Rl
-  double offset;       // h: the strands' height above / below the crossing
-  double to_tangent;   // d: from X to where the loop meets each strand
+  double loop_radius;                    // Rl
+  double offset;                         // h: the strands' height above / below the crossing
+  double to_tangent;                     // d: from X to where the loop meets each strand
   Eigen::Vector3d upper_dir, lower_dir;  // the strands' directions (away from the loop)
   Eigen::Vector3d loop_centre;
 };
@@ -154,7 +154,8 @@ GeneratedScene build(const SceneParams& params) {
   s.parameters = params;
   // The upper strand's first normal is +z, so its 12-gon has a vertex
   // straight down, toward the robot's loop top.
-  const geometry::TriangleMesh piece = tube(alpha_centreline(a), kTube, kSides, Eigen::Vector3d::UnitZ(), "alpha_piece");
+  const geometry::TriangleMesh piece =
+      tube(alpha_centreline(a), kTube, kSides, Eigen::Vector3d::UnitZ(), "alpha_piece");
   geometry::TriangleMesh obstacle = piece;
   obstacle.name = "alpha_obstacle";
   s.obstacles.push_back(std::move(obstacle));

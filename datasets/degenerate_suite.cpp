@@ -31,14 +31,21 @@ TriangleMesh square(double z, double x0, double x1, double y0, double y1) {
 /// A closed, outward-oriented axis-aligned box (12 triangles).
 TriangleMesh box(const V& lo, const V& hi) {
   std::vector<V> v;
-  for (int i = 0; i < 8; ++i) v.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
+  for (int i = 0; i < 8; ++i)
+    v.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
   return make_mesh("box", v,
-                   {{0, 2, 1}, {1, 2, 3},    // z = lo
-                    {4, 5, 6}, {5, 7, 6},    // z = hi
-                    {0, 1, 4}, {1, 5, 4},    // y = lo
-                    {2, 6, 3}, {3, 6, 7},    // y = hi
-                    {0, 4, 2}, {2, 4, 6},    // x = lo
-                    {1, 3, 5}, {3, 7, 5}});  // x = hi
+                   {{0, 2, 1},
+                    {1, 2, 3},  // z = lo
+                    {4, 5, 6},
+                    {5, 7, 6},  // z = hi
+                    {0, 1, 4},
+                    {1, 5, 4},  // y = lo
+                    {2, 6, 3},
+                    {3, 6, 7},  // y = hi
+                    {0, 4, 2},
+                    {2, 4, 6},  // x = lo
+                    {1, 3, 5},
+                    {3, 7, 5}});  // x = hi
 }
 
 /// A tetrahedron with its apex at `apex` and its base 0.5 above it.
@@ -89,8 +96,8 @@ struct Builder {
   }
   void add(std::string category, std::string name, std::string what, TriangleMesh robot,
            std::vector<TriangleMesh> obstacles, bool collides, std::optional<double> squared_distance = std::nullopt) {
-    add(std::move(category), std::move(name), std::move(what), std::move(robot), std::move(obstacles), Pose(),
-        collides, squared_distance);
+    add(std::move(category), std::move(name), std::move(what), std::move(robot), std::move(obstacles), Pose(), collides,
+        squared_distance);
   }
 };
 
@@ -113,9 +120,9 @@ void add_zero_area_cases(Builder& b) {
         triangle(V(-0.5, 0, 0), V(0.5, 0, 0), V(0.125, 0, 0)), {plane()}, true);
   b.add("zero-area", "collinear_triangle_parallel_1e-9", "collinear corners parallel to a face, 1e-9 above",
         triangle(V(-0.5, 0, kGap), V(0.5, 0, kGap), V(0.125, 0, kGap)), {plane()}, false, kGap * kGap);
-  b.add("zero-area", "obstacle_segment_triangle_touched", "the obstacle is one collinear triangle (a wire) the robot face touches",
-        triangle(V(0.5, -1, -1), V(0.5, 1, -1), V(0.5, 0, 1)),
-        {triangle(V(0, 0, 0), V(1, 0, 0), V(0.75, 0, 0))}, true);
+  b.add("zero-area", "obstacle_segment_triangle_touched",
+        "the obstacle is one collinear triangle (a wire) the robot face touches",
+        triangle(V(0.5, -1, -1), V(0.5, 1, -1), V(0.5, 0, 1)), {triangle(V(0, 0, 0), V(1, 0, 0), V(0.75, 0, 0))}, true);
   b.add("zero-area", "obstacle_point_triangle_on_face", "the obstacle is one point-triangle on the robot's face",
         triangle(V(-1, -1, 0), V(1, -1, 0), V(0, 1, 0)), {triangle(V(0, 0, 0), V(0, 0, 0), V(0, 0, 0))}, true);
 }
@@ -127,7 +134,8 @@ void add_needle_cases(Builder& b) {
   const TriangleMesh half = square(0, 0, 1, -1, 1);
   b.add("needle", "needle_beside_edge_1e-9", "a needle passing 1e-9 beside a face's edge",
         triangle(V(-kGap, 0, -1), V(-kGap - 1e-13, 0, -1), V(-kGap, 0, 1)), {half}, false, kGap * kGap);
-  b.add("needle", "sliver_corner_on_face", "a sliver (middle corner 1e-14 off the line of the other two) touching a face with one corner",
+  b.add("needle", "sliver_corner_on_face",
+        "a sliver (middle corner 1e-14 off the line of the other two) touching a face with one corner",
         triangle(V(0.2, 0.2, 0), V(0.2, 0.2, 2), V(0.2 + 1e-14, 0.2, 1)), {plane()}, true);
   b.add("needle", "sliver_corner_above_face_1e-9", "the same sliver 1e-9 above the face",
         triangle(V(0.2, 0.2, kGap), V(0.2, 0.2, 2), V(0.2 + 1e-14, 0.2, 1)), {plane()}, false, kGap * kGap);
@@ -158,21 +166,21 @@ void add_t_junction_cases(Builder& b) {
   // T1's long edge from (-1,0,0) to (1,0,0) carries the vertex (0,0,0) of T2 and T3.
   const TriangleMesh tj = make_mesh("t_junction", {V(-1, 0, 0), V(1, 0, 0), V(0, 1, 0), V(0, 0, 0), V(0, -1, 0)},
                                     {{0, 1, 2}, {0, 3, 4}, {3, 1, 4}});
-  b.add("t-junction", "t_junction_vertex", "robot vertex exactly on the T-junction point",
-        tet_apex_down(V(0, 0, 0)), {tj}, true);
+  b.add("t-junction", "t_junction_vertex", "robot vertex exactly on the T-junction point", tet_apex_down(V(0, 0, 0)),
+        {tj}, true);
   b.add("t-junction", "t_junction_on_split_edge", "robot vertex on the split edge, off the junction",
         tet_apex_down(V(0.5, 0, 0)), {tj}, true);
-  b.add("t-junction", "t_junction_gap_1e-9", "robot vertex 1e-9 above the split edge",
-        tet_apex_down(V(0.5, 0, kGap)), {tj}, false, kGap * kGap);
+  b.add("t-junction", "t_junction_gap_1e-9", "robot vertex 1e-9 above the split edge", tet_apex_down(V(0.5, 0, kGap)),
+        {tj}, false, kGap * kGap);
 }
 
 // Non-manifold edge.
 void add_non_manifold_cases(Builder& b) {
   const double c = std::sqrt(3.0) / 2;
-  const TriangleMesh fins = make_mesh(
-      "fins", {V(0, 0, 0), V(1, 0, 0), V(0.5, 0, 1), V(0.5, -c, -0.5), V(0.5, c, -0.5)},
-      {{0, 1, 2}, {0, 1, 3}, {1, 0, 4}});
-  b.add("non-manifold", "non_manifold_edge_touch", "a robot face in z = 0 touching an edge shared by three fins, between them",
+  const TriangleMesh fins = make_mesh("fins", {V(0, 0, 0), V(1, 0, 0), V(0.5, 0, 1), V(0.5, -c, -0.5), V(0.5, c, -0.5)},
+                                      {{0, 1, 2}, {0, 1, 3}, {1, 0, 4}});
+  b.add("non-manifold", "non_manifold_edge_touch",
+        "a robot face in z = 0 touching an edge shared by three fins, between them",
         triangle(V(0.5, -1, 0), V(0.5, 1, 0), V(0.625, 0, 0)), {fins}, true);
   const double x = 1 + kGap;
   b.add("non-manifold", "non_manifold_edge_end_gap_1e-9", "the robot face 1e-9 beyond the shared edge's end",
@@ -185,7 +193,8 @@ void add_non_manifold_cases(Builder& b) {
 void add_coplanar_cases(Builder& b) {
   const TriangleMesh left = square(0, -1, 0, -1, 1);
   const auto flat_tet = [](const V& a, const V& b2, const V& c) {
-    return make_mesh("flat_tet", {a, b2, c, (a + b2 + c) / 3 + V(0, 0, 0.5)}, {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}});
+    return make_mesh("flat_tet", {a, b2, c, (a + b2 + c) / 3 + V(0, 0, 0.5)},
+                     {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}});
   };
   b.add("coplanar", "coplanar_overlap", "robot face coplanar with an obstacle face, overlapping",
         flat_tet(V(-0.5, 0, 0), V(0, -0.5, 0), V(0.25, 0.25, 0)), {left}, true);
@@ -193,14 +202,14 @@ void add_coplanar_cases(Builder& b) {
         flat_tet(V(0, -0.5, 0), V(0.5, 0, 0), V(0, 0.5, 0)), {left}, true);
   b.add("coplanar", "coplanar_vertex_on_edge", "coplanar faces, a robot vertex on the obstacle's edge",
         flat_tet(V(0, 0, 0), V(0.5, -0.5, 0), V(0.5, 0.5, 0)), {left}, true);
-  b.add("coplanar", "coplanar_corner_to_corner", "coplanar squares touching at one corner",
-        square(0, 0, 1, 1, 2), {square(0, -1, 0, 0, 1)}, true);
+  b.add("coplanar", "coplanar_corner_to_corner", "coplanar squares touching at one corner", square(0, 0, 1, 1, 2),
+        {square(0, -1, 0, 0, 1)}, true);
   b.add("coplanar", "coplanar_in_plane_gap_1e-9", "coplanar faces 1e-9 apart within the plane",
         flat_tet(V(kGap, 0, 0), V(0.5, -0.5, 0), V(0.5, 0.5, 0)), {left}, false, kGap * kGap);
   b.add("coplanar", "box_resting_on_plane", "a box's bottom face lying on a plane (face-face touching)",
         box(V(-0.5, -0.5, 0), V(0.5, 0.5, 1)), {plane()}, true);
-  b.add("coplanar", "box_above_plane_1e-12", "the box 1e-12 above the plane",
-        box(V(-0.5, -0.5, 1e-12), V(0.5, 0.5, 1)), {plane()}, false, 1e-12 * 1e-12);
+  b.add("coplanar", "box_above_plane_1e-12", "the box 1e-12 above the plane", box(V(-0.5, -0.5, 1e-12), V(0.5, 0.5, 1)),
+        {plane()}, false, 1e-12 * 1e-12);
 }
 
 // A vertex on and just off a slanted face.
@@ -228,7 +237,8 @@ void add_edge_edge_cases(Builder& b) {
         triangle(V(-1, 0, 1e-15), V(1, 0, 1e-15), V(0, 0, 1)), {down_wedge}, false, 1e-30);
   b.add("edge-edge", "edge_edge_skew_touch", "skew edges (neither axis-aligned) meeting at (1, 1, 1)",
         triangle(V(0, 0, 0), V(2, 2, 2), V(0.5, 0.5, 2)), {triangle(V(2, 0, 1), V(0, 2, 1), V(1.5, 1.5, 0))}, true);
-  b.add("edge-edge", "edge_edge_collinear_overlap", "collinear overlapping edges of coplanar triangles on opposite sides",
+  b.add("edge-edge", "edge_edge_collinear_overlap",
+        "collinear overlapping edges of coplanar triangles on opposite sides",
         triangle(V(0, 0, 0), V(1, 0, 0), V(0.5, 0, 1)), {triangle(V(0.5, 0, 0), V(1.5, 0, 0), V(1, 0, -1))}, true);
 }
 
@@ -265,46 +275,54 @@ void add_offset_cases(Builder& b) {
   b.add("offset-1e6", "offset_coplanar_gap_1e-9", "coplanar faces about 1e-9 apart in the plane at offset 1e6",
         triangle(V(z9, 1e6 - 0.5, 1e6), V(1e6 + 0.5, 1e6 - 0.5, 1e6), V(1e6 + 0.5, 1e6 + 0.5, 1e6)),
         {shifted(square(0, -1, 0, -1, 1), o)}, false, (z9 - 1e6) * (z9 - 1e6));
-  b.add("offset-1e6", "offset_by_pose_vertex_on_face", "robot near its body origin, pose translation (1e6, 1e6, 1e6): vertex on face",
-        tet_apex_down(V(0.25, 0.25, 0)), {oplane}, Pose(o, Eigen::Quaterniond::Identity()), true);
+  b.add("offset-1e6", "offset_by_pose_vertex_on_face",
+        "robot near its body origin, pose translation (1e6, 1e6, 1e6): vertex on face", tet_apex_down(V(0.25, 0.25, 0)),
+        {oplane}, Pose(o, Eigen::Quaterniond::Identity()), true);
 }
 
 // Poses with exact and generic rotations near contact.
 void add_rotated_cases(Builder& b) {
-  const auto apex_up_tet = make_mesh("tet_apex_up", {V(0, 0, 0), V(-0.3, 0.3, -0.5), V(0.3, 0.3, -0.5), V(0, -0.4, -0.5)},
-                                     {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}});
+  const auto apex_up_tet =
+      make_mesh("tet_apex_up", {V(0, 0, 0), V(-0.3, 0.3, -0.5), V(0.3, 0.3, -0.5), V(0, -0.4, -0.5)},
+                {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}});
   // (w, x, y, z) = (0, 1, 0, 0): 180 degrees about x, exact in double.
   b.add("rotated", "rotated_180_vertex_on_face", "pose rotating 180 degrees about x (exact) puts a vertex on the face",
         apex_up_tet, {plane()}, Pose(V(0.25, 0.25, 0), Eigen::Quaterniond(0, 1, 0, 0)), true);
   // (0.5, 0.5, 0.5, 0.5): 120 degrees about (1,1,1), (x, y, z) -> (z, x, y).
-  const auto apex_y_tet = make_mesh("tet_apex_y", {V(0.125, 0, 0.25), V(-0.25, 0.5, 0), V(0.25, 0.5, 0.25), V(0, 0.5, -0.25)},
-                                    {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}});
-  b.add("rotated", "rotated_120_vertex_on_face", "pose rotating 120 degrees about (1,1,1) (exact) puts a vertex on the face",
-        apex_y_tet, {plane()}, Pose(V(0.25, 0.25, 0), Eigen::Quaterniond(0.5, 0.5, 0.5, 0.5)), true);
+  const auto apex_y_tet =
+      make_mesh("tet_apex_y", {V(0.125, 0, 0.25), V(-0.25, 0.5, 0), V(0.25, 0.5, 0.25), V(0, 0.5, -0.25)},
+                {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}});
+  b.add("rotated", "rotated_120_vertex_on_face",
+        "pose rotating 120 degrees about (1,1,1) (exact) puts a vertex on the face", apex_y_tet, {plane()},
+        Pose(V(0.25, 0.25, 0), Eigen::Quaterniond(0.5, 0.5, 0.5, 0.5)), true);
   // A generic rotation: the translation is chosen in double so that the
   // posed apex lands exactly on z = 0 (x + (-x) == 0 in floating point).
   const Eigen::Quaterniond q = Eigen::Quaterniond(0.9, 0.3, -0.2, 0.25).normalized();
   const V apex(0.1, 0.2, 0.3);
-  const auto tet = make_mesh("tet_generic", {apex, apex + q.conjugate() * V(-0.3, -0.3, 0.5),
-                                             apex + q.conjugate() * V(0.3, -0.3, 0.5), apex + q.conjugate() * V(0, 0.4, 0.5)},
+  const auto tet = make_mesh("tet_generic",
+                             {apex, apex + q.conjugate() * V(-0.3, -0.3, 0.5), apex + q.conjugate() * V(0.3, -0.3, 0.5),
+                              apex + q.conjugate() * V(0, 0.4, 0.5)},
                              {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}});
   const V ra = q * apex;
-  b.add("rotated", "rotated_generic_vertex_on_face", "generic rotation; translation set in double so the posed vertex is on the face",
-        tet, {plane()}, Pose(V(0.25, 0.25, -ra.z()), q), true);
+  b.add("rotated", "rotated_generic_vertex_on_face",
+        "generic rotation; translation set in double so the posed vertex is on the face", tet, {plane()},
+        Pose(V(0.25, 0.25, -ra.z()), q), true);
   b.add("rotated", "rotated_generic_gap_1e-12", "the same pose raised by 1e-12 (posed gap about 1e-12 after rounding)",
         tet, {plane()}, Pose(V(0.25, 0.25, -ra.z() + 1e-12), q), false);
   // Generic rotations far from the origin: the robot's apex is its body
   // origin, so it lands exactly on the translation; the rest rounds.
-  const TriangleMesh origin_tet = make_mesh("tet_origin_apex", {V(0, 0, 0), q.conjugate() * V(-0.3, -0.3, 0.5),
-                                                                q.conjugate() * V(0.3, -0.3, 0.5), q.conjugate() * V(0, 0.4, 0.5)},
+  const TriangleMesh origin_tet = make_mesh("tet_origin_apex",
+                                            {V(0, 0, 0), q.conjugate() * V(-0.3, -0.3, 0.5),
+                                             q.conjugate() * V(0.3, -0.3, 0.5), q.conjugate() * V(0, 0.4, 0.5)},
                                             {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}});
   const TriangleMesh far_plane = shifted(plane(), V(1e6, 1e6, 1e6));
   const double up2 = std::nextafter(std::nextafter(1e6, 2e6), 2e6);
   const double down2 = std::nextafter(std::nextafter(1e6, 0.0), 0.0);
   b.add("rotated", "offset_rotated_vertex_on_face", "generic rotation at offset 1e6, vertex exactly on the face",
         origin_tet, {far_plane}, Pose(V(1e6 + 0.25, 1e6 + 0.25, 1e6), q), true);
-  b.add("rotated", "offset_rotated_gap_2ulp", "generic rotation at offset 1e6, vertex two ulps (2.3e-10) above the face",
-        origin_tet, {far_plane}, Pose(V(1e6 + 0.25, 1e6 + 0.25, up2), q), false, (up2 - 1e6) * (up2 - 1e6));
+  b.add("rotated", "offset_rotated_gap_2ulp",
+        "generic rotation at offset 1e6, vertex two ulps (2.3e-10) above the face", origin_tet, {far_plane},
+        Pose(V(1e6 + 0.25, 1e6 + 0.25, up2), q), false, (up2 - 1e6) * (up2 - 1e6));
   b.add("rotated", "offset_rotated_pierce_2ulp", "generic rotation at offset 1e6, vertex two ulps below the face",
         origin_tet, {far_plane}, Pose(V(1e6 + 0.25, 1e6 + 0.25, down2), q), true);
 }
@@ -317,19 +335,20 @@ void add_containment_cases(Builder& b) {
   open.triangles.erase(open.triangles.begin() + 2, open.triangles.begin() + 4);  // no top (z = 1)
   open.name = "open_box";
   const TriangleMesh inner = tet_apex_down(V(0, 0, -0.25));
-  b.add("containment", "robot_inside_closed_box", "robot wholly inside a closed box: no surface contact",
-        inner, {closed}, true);
+  b.add("containment", "robot_inside_closed_box", "robot wholly inside a closed box: no surface contact", inner,
+        {closed}, true);
   TriangleMesh inverted = closed;
   for (auto& t : inverted.triangles) std::swap(t[1], t[2]);
-  b.add("containment", "robot_inside_inward_box", "inside a closed box whose faces all point inward (consistent, inverted)",
-        inner, {inverted}, true);
+  b.add("containment", "robot_inside_inward_box",
+        "inside a closed box whose faces all point inward (consistent, inverted)", inner, {inverted}, true);
   b.add("containment", "robot_inside_mixed_orientation_box",
-        "inside a box with every other face flipped: not a consistently oriented shell, so it bounds nothing (rrrt's rule)",
+        "inside a box with every other face flipped: not a consistently oriented shell, so it bounds nothing (rrrt's "
+        "rule)",
         inner, {flip_alternate(closed)}, false, (1 - 0.4) * (1 - 0.4));
-  b.add("containment", "robot_inside_open_box", "inside a box without its top: open, so free",
-        inner, {open}, false, (1 - 0.4) * (1 - 0.4));
-  b.add("containment", "obstacle_inside_closed_robot", "a small obstacle wholly inside the closed robot",
-        closed, {tet_apex_down(V(0, 0, -0.25))}, true);
+  b.add("containment", "robot_inside_open_box", "inside a box without its top: open, so free", inner, {open}, false,
+        (1 - 0.4) * (1 - 0.4));
+  b.add("containment", "obstacle_inside_closed_robot", "a small obstacle wholly inside the closed robot", closed,
+        {tet_apex_down(V(0, 0, -0.25))}, true);
 }
 
 // A contact with the second of two obstacles.

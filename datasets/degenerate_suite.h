@@ -13,11 +13,11 @@ namespace rrrt::datasets {
 
 /// One case of the suite: a scene, a robot pose and the exact answer.
 struct DegenerateCase {
-  std::string name;      ///< stable identifier, e.g. "vertex_on_face_offset_1e6"
-  std::string category;  ///< zero-area, needle, duplicate, flipped, t-junction, non-manifold,
-                         ///< coplanar, vertex-face, edge-edge, tiny-gap, offset-1e6, rotated,
-                         ///< containment, multi-obstacle
-  std::string what;      ///< one line: what the case is and why it is hard
+  std::string name;       ///< stable identifier, e.g. "vertex_on_face_offset_1e6"
+  std::string category;   ///< zero-area, needle, duplicate, flipped, t-junction, non-manifold,
+                          ///< coplanar, vertex-face, edge-edge, tiny-gap, offset-1e6, rotated,
+                          ///< containment, multi-obstacle
+  std::string what;       ///< one line: what the case is and why it is hard
   geometry::Scene scene;  ///< robot in its body frame, obstacles in the world frame
   geometry::Pose pose;    ///< robot pose (body to world)
   /// The answer the case was designed to have (touching counts as collision).
@@ -43,7 +43,8 @@ struct DegenerateCase {
 /// 1e6 (where one ulp is 1.2e-10) including a gap of one ulp; poses with exact
 /// 180 and 120 degree rotations and a generic rotation near contact; a robot
 /// inside a closed box, inside an open box, an obstacle inside a closed
-/// robot, a robot inside inward-oriented and mixed-orientation boxes. About 50 cases, all with at most a few dozen triangles.
+/// robot, a robot inside inward-oriented and mixed-orientation boxes. About 50 cases, all with at most a few dozen
+/// triangles.
 std::vector<DegenerateCase> degenerate_suite();
 
 /// The names of the cases, in suite order (without computing ground truth).

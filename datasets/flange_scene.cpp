@@ -60,8 +60,10 @@ std::vector<std::vector<int>> cylinder_wall(MeshBuilder& b, double r, double z0,
   std::vector<std::vector<int>> rings;
   for (double z : grid_lines(z0, z1, layers)) rings.push_back(ring(b, r, z, n));
   for (std::size_t l = 0; l + 1 < rings.size(); ++l) {
-    if (inward) b.strip(rings[l + 1], rings[l], true);
-    else b.strip(rings[l], rings[l + 1], true);
+    if (inward)
+      b.strip(rings[l + 1], rings[l], true);
+    else
+      b.strip(rings[l], rings[l + 1], true);
   }
   return rings;
 }
@@ -74,16 +76,18 @@ void hub_annulus(MeshBuilder& b, const std::vector<int>& inner, const std::vecto
     rings.push_back(ring(b, kBore + (kHub - kBore) * i / kAnnulusRings, z, kHubFacets));
   rings.push_back(outer);
   for (std::size_t i = 0; i + 1 < rings.size(); ++i) {
-    if (up) b.strip(rings[i + 1], rings[i], true);
-    else b.strip(rings[i], rings[i + 1], true);
+    if (up)
+      b.strip(rings[i + 1], rings[i], true);
+    else
+      b.strip(rings[i], rings[i + 1], true);
   }
 }
 
 // The plate's top or bottom face between the hub and the rim.
 struct PlateLevel {
   double z;
-  const std::vector<int>* inner;  // ring at the hub radius
-  const std::vector<int>* outer;  // ring at the plate radius
+  const std::vector<int>* inner;         // ring at the hub radius
+  const std::vector<int>* outer;         // ring at the plate radius
   std::vector<std::vector<int>> radial;  // per boundary k: interior points outward
 };
 
@@ -106,7 +110,8 @@ std::vector<int> sector_loop(const PlateLevel& level, int k) {
   const int next = (k + 1) % kBolts;
   loop.push_back((*level.inner)[static_cast<std::size_t>(k * kArcPerSector)]);
   for (int id : level.radial[static_cast<std::size_t>(k)]) loop.push_back(id);
-  for (int i = 0; i < kRimPerSector; ++i) loop.push_back((*level.outer)[static_cast<std::size_t>(k * kRimPerSector + i)]);
+  for (int i = 0; i < kRimPerSector; ++i)
+    loop.push_back((*level.outer)[static_cast<std::size_t>(k * kRimPerSector + i)]);
   loop.push_back((*level.outer)[static_cast<std::size_t>((next * kRimPerSector) % kRimFacets)]);
   const auto& upper = level.radial[static_cast<std::size_t>(next)];
   for (auto it = upper.rbegin(); it != upper.rend(); ++it) loop.push_back(*it);

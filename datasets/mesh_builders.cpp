@@ -135,8 +135,8 @@ TriangleMesh cell_solid(const std::vector<double>& xs, const std::vector<double>
     const std::array<int, 3> key{i, j, k};
     auto it = ids.find(key);
     if (it != ids.end()) return it->second;
-    const int id = b.vertex({xs[static_cast<std::size_t>(i)], ys[static_cast<std::size_t>(j)],
-                             zs[static_cast<std::size_t>(k)]});
+    const int id =
+        b.vertex({xs[static_cast<std::size_t>(i)], ys[static_cast<std::size_t>(j)], zs[static_cast<std::size_t>(k)]});
     ids.emplace(key, id);
     return id;
   };

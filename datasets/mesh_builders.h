@@ -70,8 +70,8 @@ geometry::TriangleMesh extrude_polygon(const std::vector<Eigen::Vector2d>& outli
 /// empty side. The result is closed; it is manifold unless two solid cells
 /// touch only along an edge or at a corner (the generators avoid that).
 geometry::TriangleMesh cell_solid(const std::vector<double>& xs, const std::vector<double>& ys,
-                                  const std::vector<double>& zs,
-                                  const std::function<bool(int, int, int)>& filled, const std::string& name);
+                                  const std::vector<double>& zs, const std::function<bool(int, int, int)>& filled,
+                                  const std::string& name);
 
 /// `n` + 1 grid lines from a to b, evenly spaced (a and b exactly included).
 std::vector<double> grid_lines(double a, double b, int n);
@@ -102,18 +102,17 @@ geometry::TriangleMesh torus(double major_radius, double minor_radius, int n_maj
 /// 4 n_around (m + 1), m = #centreline - 1 segments. The sweep does not
 /// check for self-intersection: keep the bend radius above `radius`.
 geometry::TriangleMesh tube(const std::vector<Eigen::Vector3d>& centreline, double radius, int n_around,
-                            const Eigen::Vector3d& first_normal, const std::string& name,
-                            double inner_radius = 0.0);
+                            const Eigen::Vector3d& first_normal, const std::string& name, double inner_radius = 0.0);
 
 /// Applies `pose` to every vertex (x -> R x + t).
 geometry::TriangleMesh transformed(geometry::TriangleMesh mesh, const geometry::Pose& pose);
 
 /// Mesh-quality facts the tests check on every generated mesh.
 struct MeshCheck {
-  bool finite = true;             ///< every coordinate finite
-  bool closed_oriented = true;    ///< every directed edge appears once, its reverse once
-  int degenerate_triangles = 0;   ///< repeated index or zero area (cross product exactly 0)
-  double signed_volume = 0;       ///< > 0 for outward orientation
+  bool finite = true;            ///< every coordinate finite
+  bool closed_oriented = true;   ///< every directed edge appears once, its reverse once
+  int degenerate_triangles = 0;  ///< repeated index or zero area (cross product exactly 0)
+  double signed_volume = 0;      ///< > 0 for outward orientation
 };
 MeshCheck check_mesh(const geometry::TriangleMesh& mesh);
 

@@ -65,7 +65,8 @@ std::vector<geometry::Pose> read_path(const std::string& path) {
       // ERANGE also flags underflow (0 or a subnormal: a fine value); overflow
       // gives inf, rejected as not finite.
       if (end != begin + t[k].size() || !std::isfinite(values[k]))
-        throw InputError(std::string("column ") + kColumns[k] + ": '" + t[k] + "' is not a finite number", path, number);
+        throw InputError(std::string("column ") + kColumns[k] + ": '" + t[k] + "' is not a finite number", path,
+                         number);
     }
     try {
       poses.push_back(pose_from_values(values));

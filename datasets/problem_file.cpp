@@ -51,7 +51,8 @@ RawSections parse_ini(const std::string& path, RawEntries* list_entries) {
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#' || t[0] == ';') continue;
     if (t.front() == '[') {
-      if (t.back() != ']' || t.size() < 3) throw InputError("malformed section header '" + t + "' (expected [name])", path, number);
+      if (t.back() != ']' || t.size() < 3)
+        throw InputError("malformed section header '" + t + "' (expected [name])", path, number);
       section = trim(t.substr(1, t.size() - 2));
       sections[section];
       continue;
@@ -68,7 +69,9 @@ RawSections parse_ini(const std::string& path, RawEntries* list_entries) {
       continue;
     }
     if (slot.line != 0)
-      throw InputError("key '" + key + "' given twice in [" + section + "] (first on line " + std::to_string(slot.line) + ")", path, number);
+      throw InputError(
+          "key '" + key + "' given twice in [" + section + "] (first on line " + std::to_string(slot.line) + ")", path,
+          number);
     slot = RawValue{trim(t.substr(eq + 1)), number};
   }
   if (in.bad()) throw InputError("read error", path);
@@ -103,13 +106,12 @@ class Reader {
     // +-HUGE_VAL, which must not pass as a number.
     if (errno == ERANGE && std::isinf(x))
       throw InputError("key '" + key + "': '" + v.text + "' is beyond the range of a double", path_, v.line);
-    if (!std::isfinite(x)) throw InputError("key '" + key + "': '" + v.text + "' is not a finite number", path_, v.line);
+    if (!std::isfinite(x))
+      throw InputError("key '" + key + "': '" + v.text + "' is not a finite number", path_, v.line);
     return x;
   }
 
-  double number(const std::string& section, const std::string& key) const {
-    return number(require(section, key), key);
-  }
+  double number(const std::string& section, const std::string& key) const { return number(require(section, key), key); }
 
   Eigen::Vector3d vector(const std::string& section, const std::string& prefix) const {
     return {number(section, prefix + ".x"), number(section, prefix + ".y"), number(section, prefix + ".z")};
@@ -136,7 +138,8 @@ class Reader {
     if (!fs::exists(p, ec))
       throw InputError("key '" + key + "': mesh file '" + p.string() + "' does not exist", path_, v.line);
     if (!fs::is_regular_file(p, ec))
-      throw InputError("key '" + key + "': '" + p.string() + "' is not a regular file (expected a mesh file)", path_, v.line);
+      throw InputError("key '" + key + "': '" + p.string() + "' is not a regular file (expected a mesh file)", path_,
+                       v.line);
     return p.string();
   }
 
@@ -173,7 +176,8 @@ Problem read_problem(const std::string& path) {
   }
   if (const RawValue* t = r.find("benchmark", "time_limit")) {
     const double limit = r.number(*t, "time_limit");
-    if (limit <= 0) throw InputError("key 'time_limit': " + t->text + " (expected a positive number of seconds)", path, t->line);
+    if (limit <= 0)
+      throw InputError("key 'time_limit': " + t->text + " (expected a positive number of seconds)", path, t->line);
     p.time_limit = limit;
   }
   if (const RawValue* o = r.find("rrrt", "robot_origin")) {

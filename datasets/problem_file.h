@@ -34,7 +34,7 @@ struct Problem {
   std::string world_mesh;  ///< resolved path
   geometry::Pose start;
   geometry::Pose goal;
-  geometry::Bounds3 bounds;  ///< robot position bounds (world frame)
+  geometry::Bounds3 bounds;          ///< robot position bounds (world frame)
   std::optional<double> time_limit;  ///< [benchmark] time_limit, seconds
   std::string robot_origin = "mean";
   /// Every key as read, by section then key (for [planner] and our extras);

@@ -8,12 +8,12 @@
 #include "geometry/input_error.h"
 #include "geometry/mesh_io.h"
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <unistd.h>
 
 namespace rrrt::datasets {
 namespace fs = std::filesystem;
@@ -56,7 +56,8 @@ SceneParams SceneGenerator::resolve(const SceneParams& given) const {
   for (const auto& [key, value] : given) {
     // C++17 lambdas cannot capture a structured binding (clang rejects it).
     const std::string& wanted = key;
-    auto spec = std::find_if(parameters.begin(), parameters.end(), [&](const SceneParameter& p) { return p.name == wanted; });
+    auto spec =
+        std::find_if(parameters.begin(), parameters.end(), [&](const SceneParameter& p) { return p.name == wanted; });
     if (spec == parameters.end()) {
       std::string known;
       for (const auto& p : parameters) known += (known.empty() ? "--" : ", --") + p.name;

@@ -33,11 +33,11 @@ using SceneParams = std::map<std::string, double>;
 /// One parameter a generator accepts (the CLI option is "--" + name).
 struct SceneParameter {
   std::string name;
-  double min_value = 0;      ///< inclusive; outside [min, max] the scene is not valid
-  double max_value = 0;      ///< inclusive
+  double min_value = 0;  ///< inclusive; outside [min, max] the scene is not valid
+  double max_value = 0;  ///< inclusive
   double default_value = 0;
-  std::string unit;          ///< e.g. "x corridor width", "scene units"
-  std::string help;          ///< one line: what it changes
+  std::string unit;  ///< e.g. "x corridor width", "scene units"
+  std::string help;  ///< one line: what it changes
 };
 
 /// The paper's Table II row for a benchmark.
@@ -65,7 +65,7 @@ struct NarrowPassage {
 /// (the paper's, e.g. the notch corridor is 1 wide).
 struct GeneratedScene {
   std::string name;
-  SceneParams parameters;                         ///< the values used (defaults filled in)
+  SceneParams parameters;  ///< the values used (defaults filled in)
   /// Body frame = mesh frame, centred on OMPL.app's robot origin (the
   /// assimp vertex mean of the mesh as written, see generate()), so loading
   /// the written files with robot_origin = mean (rrrt, OMPL.app) shifts it
@@ -125,8 +125,8 @@ struct SceneFiles {
 /// The Problem written into NAME.cfg (mesh paths relative to the .cfg).
 ///
 /// [rrrt] gets robot_origin = mean (OMPL.app's rule, which OMPL.app applies
-/// whatever the file says; the robot is written centred on it), generator = NAME, one key per parameter, witness = the path file,
-/// and narrow_clearance = the smallest passage clearance.
+/// whatever the file says; the robot is written centred on it), generator = NAME, one key per parameter, witness = the
+/// path file, and narrow_clearance = the smallest passage clearance.
 Problem scene_problem(const GeneratedScene& scene);
 
 /// Writes the scene's files into `dir` (created if missing).

@@ -84,19 +84,29 @@ Options parse(int argc, char** argv) {
       if (i + 1 >= argc) throw rrrt::InputError(a + " needs a value");
       return argv[++i];
     };
-    if (a == "--time") o.time = positive_number(a, value());
-    else if (a == "--runs") o.runs = static_cast<unsigned>(positive_number(a, value(), true));
-    else if (a == "--log") o.log = value();
-    else if (a == "--checker") o.checker = value();
-    else if (a == "--planners") o.planners = split(value());
-    else if (a == "--seed") o.seed = static_cast<unsigned long>(positive_number(a, value(), true));
-    else if (!a.empty() && a[0] == '-') throw rrrt::InputError("unknown option '" + a + "'");
-    else if (o.problem.empty()) o.problem = a;
-    else throw rrrt::InputError("one problem file expected, got '" + o.problem + "' and '" + a + "'");
+    if (a == "--time")
+      o.time = positive_number(a, value());
+    else if (a == "--runs")
+      o.runs = static_cast<unsigned>(positive_number(a, value(), true));
+    else if (a == "--log")
+      o.log = value();
+    else if (a == "--checker")
+      o.checker = value();
+    else if (a == "--planners")
+      o.planners = split(value());
+    else if (a == "--seed")
+      o.seed = static_cast<unsigned long>(positive_number(a, value(), true));
+    else if (!a.empty() && a[0] == '-')
+      throw rrrt::InputError("unknown option '" + a + "'");
+    else if (o.problem.empty())
+      o.problem = a;
+    else
+      throw rrrt::InputError("one problem file expected, got '" + o.problem + "' and '" + a + "'");
   }
   if (o.problem.empty())
-    throw rrrt::InputError("usage: ompl_rrrt_example PROBLEM.cfg [--time S] [--runs N] [--log FILE] "
-                           "[--checker cgal|fcl] [--seed N] [--planners A,B,...]");
+    throw rrrt::InputError(
+        "usage: ompl_rrrt_example PROBLEM.cfg [--time S] [--runs N] [--log FILE] "
+        "[--checker cgal|fcl] [--seed N] [--planners A,B,...]");
   return o;
 }
 
@@ -129,8 +139,8 @@ int run(const Options& o) {
   for (const auto& name : o.planners) {
     if (name == "RRRT" || name == "BiRRRT") {
       // RRRT needs the meshes (exact contact queries), besides the SI.
-      auto planner = std::make_shared<rrrt::ompl_bridge::RrrtAsOmplPlanner>(si, scene, "cgal",
-                                                                        name == "RRRT" ? "rrrt" : "birrrt");
+      auto planner =
+          std::make_shared<rrrt::ompl_bridge::RrrtAsOmplPlanner>(si, scene, "cgal", name == "RRRT" ? "rrrt" : "birrrt");
       planner->params().setParam("goal_bias", "0.05");  // any rrrt parameter, by OMPL's name
       benchmark.addPlanner(planner);
     } else {

@@ -11,8 +11,8 @@
 #include "geometry/disp.h"
 #include "geometry/input_error.h"
 #include "planning/base/planner.h"
-#include "planning/planner_factory.h"
 #include "planning/base/planning_context.h"
+#include "planning/planner_factory.h"
 #include "planning/space/se3_space.h"
 
 #include <iostream>
@@ -38,8 +38,8 @@ int main(int argc, char** argv) {
     const planning::PlannerStatus status = planner->solve(planning::Termination::time_limit(seconds));
     const planning::PlannerResult& r = planner->result();
     std::cout << r.planner << " on " << problem.name << ": " << planning::to_string(status) << " in "
-              << r.stats.total_time << " s, " << r.stats.tree_size << " nodes, " << r.path.size()
-              << " waypoints" << (r.path_certified ? " (certified)" : "") << "\n";
+              << r.stats.total_time << " s, " << r.stats.tree_size << " nodes, " << r.path.size() << " waypoints"
+              << (r.path_certified ? " (certified)" : "") << "\n";
     return planning::solved(status) ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "rrrt_plan_example: " << e.what() << "\n";

@@ -123,8 +123,8 @@ struct ClearanceFront {
     std::int32_t robot_node = 0, obstacle_node = 0;
     double from = 0, until = 0;
   };
-  std::vector<Entry> pairs;    ///< a cut of the backend's two trees
-  const void* owner = nullptr; ///< the trees it belongs to
+  std::vector<Entry> pairs;     ///< a cut of the backend's two trees
+  const void* owner = nullptr;  ///< the trees it belongs to
 };
 
 struct ClearanceRequest {
@@ -139,9 +139,9 @@ struct ClearanceRequest {
   /// keep one front per motion (the windows of one interpolated motion).
   double window_centre = 0;
   double window_half = 0;
-  double translation = 0;  ///< scene units, >= 0, in every direction (rounding allowances)
+  double translation = 0;                           ///< scene units, >= 0, in every direction (rounding allowances)
   Eigen::Vector3d sweep = Eigen::Vector3d::Zero();  ///< world frame: the translation is u sweep
-  double angular = 0;      ///< radians, >= 0: the rotation is u angular about `axis`
+  double angular = 0;                               ///< radians, >= 0: the rotation is u angular about `axis`
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< body-frame unit axis through the body origin
 };
 
@@ -250,7 +250,7 @@ struct ContactResult {
 
 /// What a backend can answer.
 struct Capabilities {
-  bool exact = false;        ///< collision answers are Guarantee::Exact
+  bool exact = false;  ///< collision answers are Guarantee::Exact
   bool distance = false;
   bool contacts = false;
   bool containment = false;  ///< tests containment for closed meshes
@@ -282,14 +282,10 @@ class CollisionBackend {
   virtual std::string name() const = 0;
   virtual Capabilities capabilities() const = 0;
 
-  virtual void collide(const Pose& robot_pose, const CollisionRequest& request,
-                       CollisionResult& result) const = 0;
-  virtual void distance(const Pose& robot_pose, const DistanceRequest& request,
-                        DistanceResult& result) const;
-  virtual void contacts(const Pose& robot_pose, const ContactRequest& request,
-                        ContactResult& result) const;
-  virtual void clearance(const Pose& robot_pose, const ClearanceRequest& request,
-                         ClearanceResult& result) const;
+  virtual void collide(const Pose& robot_pose, const CollisionRequest& request, CollisionResult& result) const = 0;
+  virtual void distance(const Pose& robot_pose, const DistanceRequest& request, DistanceResult& result) const;
+  virtual void contacts(const Pose& robot_pose, const ContactRequest& request, ContactResult& result) const;
+  virtual void clearance(const Pose& robot_pose, const ClearanceRequest& request, ClearanceResult& result) const;
 
   /// Convenience: first-hit collision test with containment.
   bool in_collision(const Pose& robot_pose) const;

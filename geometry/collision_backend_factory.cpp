@@ -21,7 +21,8 @@ std::unique_ptr<CollisionBackend> make_collision_backend(const std::string& name
 #if RRRT_WITH_FCL
   if (name == "fcl") return make_fcl_backend(scene);
 #else
-  if (name == "fcl") throw InputError("collision backend 'fcl' is not in this build (configured with RRRT_WITH_FCL=OFF)");
+  if (name == "fcl")
+    throw InputError("collision backend 'fcl' is not in this build (configured with RRRT_WITH_FCL=OFF)");
 #endif
   std::string known;
   for (const auto& n : collision_backend_names()) known += (known.empty() ? "" : ", ") + n;

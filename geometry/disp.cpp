@@ -44,7 +44,8 @@ std::vector<double> d_optimal_weights(const std::vector<Eigen::Vector3d>& pts, c
   std::vector<double> g(n);
   for (int it = 0; it < kDesignIterations; ++it) {
     Eigen::MatrixXd mm = Eigen::MatrixXd::Zero(m, m);
-    for (std::size_t i = 0; i < n; ++i) mm += w[i] * x.col(static_cast<Eigen::Index>(i)) * x.col(static_cast<Eigen::Index>(i)).transpose();
+    for (std::size_t i = 0; i < n; ++i)
+      mm += w[i] * x.col(static_cast<Eigen::Index>(i)) * x.col(static_cast<Eigen::Index>(i)).transpose();
     const Eigen::LDLT<Eigen::MatrixXd> ldlt(mm);
     double gmax = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -268,9 +269,7 @@ double DispMetric::max_displacement_sq(const Pose& a, const Pose& b, double cap2
   // the result is the maximum over all vertices, bit for bit.
   const double spin = m.norm() * (1 + 1e-12);
   const double slack = 1e-12 * (spin * radius_ + dt.norm()) + 1e-300;
-  auto bound = [&](const Cluster& c) {
-    return ((m * c.centre + dt).norm() + spin * c.radius) * (1 + 1e-12) + slack;
-  };
+  auto bound = [&](const Cluster& c) { return ((m * c.centre + dt).norm() + spin * c.radius) * (1 + 1e-12) + slack; };
   // Bounds of the first kStored clusters are kept for the second pass (on
   // the stack: no allocation per call); those of any others are recomputed.
   constexpr std::size_t kStored = 128;

@@ -60,9 +60,8 @@ ExactReference exact_reference(const Scene& scene, const Pose& pose, bool contai
 /// Exact squared distance between two triangles given by their corners
 /// (world frame, any degeneracy allowed), rounded to a double; 0 exactly
 /// when they intersect or touch. For tests of the backends' leaf distance.
-double exact_triangle_squared_distance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
-                                       const Eigen::Vector3d& a2, const Eigen::Vector3d& b0,
-                                       const Eigen::Vector3d& b1, const Eigen::Vector3d& b2);
+double exact_triangle_squared_distance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& a2,
+                                       const Eigen::Vector3d& b0, const Eigen::Vector3d& b1, const Eigen::Vector3d& b2);
 
 /// Whether every triangle of `mesh` is in a closed component in the sense
 /// of exact_reference() (cgal::analyze_soup; at least one triangle).

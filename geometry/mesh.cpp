@@ -27,8 +27,7 @@ void append_mesh(TriangleMesh& into, const TriangleMesh& other) {
   const int offset = static_cast<int>(into.vertices.size());
   into.vertices.insert(into.vertices.end(), other.vertices.begin(), other.vertices.end());
   into.triangles.reserve(into.triangles.size() + other.triangles.size());
-  for (const auto& t : other.triangles)
-    into.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  for (const auto& t : other.triangles) into.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
 }
 
 }  // namespace rrrt::geometry

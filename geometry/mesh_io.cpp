@@ -3,8 +3,8 @@
 #if RRRT_WITH_ASSIMP
 #include "geometry/assimp/collada_reader.h"
 #endif
-#include "geometry/cgal/mesh_readers.h"
 #include "geometry/atomic_file.h"
+#include "geometry/cgal/mesh_readers.h"
 #include "geometry/input_error.h"
 #include "geometry/mesh_file_checks.h"
 
@@ -31,7 +31,8 @@ std::string to_string(MeshFormat format) {
 
 MeshFormat mesh_format_of(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".off") return MeshFormat::Off;
   if (ext == ".obj") return MeshFormat::Obj;
   if (ext == ".stl") return MeshFormat::Stl;
@@ -75,9 +76,9 @@ TriangleMesh soup_to_mesh(const std::string& path, MeshFormat format, cgal::Poly
   for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
     const auto& polygon = soup.polygons[f];
     if (polygon.size() < 3)
-      throw InputError("face " + std::to_string(f) + " has " + std::to_string(polygon.size()) +
-                           " corners (expected at least 3)",
-                       path);
+      throw InputError(
+          "face " + std::to_string(f) + " has " + std::to_string(polygon.size()) + " corners (expected at least 3)",
+          path);
     for (std::size_t k = 0; k < polygon.size(); ++k)
       if (polygon[k] >= nv)
         throw InputError("face " + std::to_string(f) + " corner " + std::to_string(k) + " refers to vertex " +
@@ -86,7 +87,8 @@ TriangleMesh soup_to_mesh(const std::string& path, MeshFormat format, cgal::Poly
     if (polygon.size() > 3) ++info.polygons_triangulated;
     // Fan from the first corner: the documented rule, exact for convex polygons.
     for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
-      mesh.triangles.push_back({static_cast<int>(polygon[0]), static_cast<int>(polygon[k]), static_cast<int>(polygon[k + 1])});
+      mesh.triangles.push_back(
+          {static_cast<int>(polygon[0]), static_cast<int>(polygon[k]), static_cast<int>(polygon[k + 1])});
   }
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const auto& p : mesh.vertices) sum += p;
@@ -114,8 +116,7 @@ TriangleMesh read_with_cgal(const std::string& path, MeshFormat format, MeshRead
       info.float_coordinates = detail::check_ply_file(path);
       soup_format = cgal::SoupFormat::Ply;
       break;
-    case MeshFormat::Collada:
-      break;  // not a CGAL format
+    case MeshFormat::Collada: break;  // not a CGAL format
   }
   cgal::PolygonSoup soup;
   const std::string why = cgal::read_polygon_soup(path, soup_format, soup);

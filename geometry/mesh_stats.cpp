@@ -96,7 +96,8 @@ bool three_distinct(const std::array<int, 3>& p) { return p[0] != p[1] && p[1] !
 
 std::array<int, 3> triangle_points(const TriangleMesh& mesh, const std::vector<int>& pid, std::size_t f) {
   const auto& t = mesh.triangles[f];
-  return {pid[static_cast<std::size_t>(t[0])], pid[static_cast<std::size_t>(t[1])], pid[static_cast<std::size_t>(t[2])]};
+  return {pid[static_cast<std::size_t>(t[0])], pid[static_cast<std::size_t>(t[1])],
+          pid[static_cast<std::size_t>(t[2])]};
 }
 
 // Counts triangle f in the first zero-area class it fits (if any) and keeps
@@ -105,11 +106,16 @@ void classify_degenerate(const TriangleMesh& mesh, std::size_t f, const std::arr
   const auto& t = mesh.triangles[f];
   const bool distinct_points = three_distinct(p);
   bool degenerate = true;
-  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) ++s.repeated_index;
-  else if (!distinct_points) ++s.repeated_point;
-  else if (cgal::exactly_collinear(mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2))) ++s.collinear;
-  else degenerate = false;
-  if (degenerate && s.degenerate_examples.size() < MeshStats::kExamples) s.degenerate_examples.push_back(static_cast<int>(f));
+  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+    ++s.repeated_index;
+  else if (!distinct_points)
+    ++s.repeated_point;
+  else if (cgal::exactly_collinear(mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)))
+    ++s.collinear;
+  else
+    degenerate = false;
+  if (degenerate && s.degenerate_examples.size() < MeshStats::kExamples)
+    s.degenerate_examples.push_back(static_cast<int>(f));
 }
 
 // Distinct undirected edges of the triangle `tri` with points `p`.
@@ -144,7 +150,9 @@ std::vector<int> count_duplicates(const TriangleMesh& mesh, const std::vector<in
     const int original = std::get<1>(by_point_set[first]);
     const bool distinct = points[0] != points[1] && points[1] != points[2];
     if (distinct) {
-      const auto oriented = [&](int f) { return canonical_cycle(triangle_points(mesh, pid, static_cast<std::size_t>(f))); };
+      const auto oriented = [&](int f) {
+        return canonical_cycle(triangle_points(mesh, pid, static_cast<std::size_t>(f)));
+      };
       if (oriented(original) != oriented(tri)) ++s.flipped_duplicates;
     }
   }
@@ -154,7 +162,8 @@ std::vector<int> count_duplicates(const TriangleMesh& mesh, const std::vector<in
 
 // Edge topology from the uses, of the whole soup and of the soup without
 // its `duplicates`.
-void count_topology(std::vector<EdgeUse>& uses, std::size_t triangles, const std::vector<int>& duplicates, MeshStats& s) {
+void count_topology(std::vector<EdgeUse>& uses, std::size_t triangles, const std::vector<int>& duplicates,
+                    MeshStats& s) {
   std::sort(uses.begin(), uses.end(), [](const EdgeUse& a, const EdgeUse& b) {
     return std::tie(a.lo, a.hi, a.triangle) < std::tie(b.lo, b.hi, b.triangle);
   });

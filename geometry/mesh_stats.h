@@ -24,7 +24,7 @@ struct MeshStats {
   std::size_t distinct_points = 0;        ///< distinct coordinates among them
   std::size_t unreferenced_vertices = 0;  ///< vertices no triangle uses
   std::size_t triangles = 0;
-  Bounds3 bounds;                         ///< of the referenced vertices (bounds_of)
+  Bounds3 bounds;  ///< of the referenced vertices (bounds_of)
 
   /// Zero-area triangles, each counted once, in the first class it fits:
   std::size_t repeated_index = 0;  ///< two corners have the same vertex index

@@ -13,10 +13,11 @@ namespace rrrt::geometry::detail {
 void check_obj_file(const std::string& path) {
   // The statements CGAL 5.5's OBJ reader accepts and ignores.
   static const char* const kIgnored[] = {
-      "vt", "vn", "vp", "bevel", "lod", "ctech", "c_interp", "usemap", "usemtl", "stech", "d_interp", "mtllib",
-      "shadow_obj", "trace_obj", "o", "g", "s", "p", "cstype", "deg", "step", "bmat", "con", "curv", "curv2", "surf",
-      "parm", "trim", "hole", "scrv", "sp", "end", "surf_1", "q0_1", "q1_1", "curv2d_1", "surf_2", "q0_2", "q1_2",
-      "curv2d_2", "bsp", "bzp", "cdc", "cdp", "res"};
+      "vt",     "vn",       "vp",     "bevel",      "lod",       "ctech",  "c_interp", "usemap", "usemtl",
+      "stech",  "d_interp", "mtllib", "shadow_obj", "trace_obj", "o",      "g",        "s",      "p",
+      "cstype", "deg",      "step",   "bmat",       "con",       "curv",   "curv2",    "surf",   "parm",
+      "trim",   "hole",     "scrv",   "sp",         "end",       "surf_1", "q0_1",     "q1_1",   "curv2d_1",
+      "surf_2", "q0_2",     "q1_2",   "curv2d_2",   "bsp",       "bzp",    "cdc",      "cdp",    "res"};
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot open mesh file", path);
   std::string line;
@@ -36,7 +37,8 @@ void check_obj_file(const std::string& path) {
       double x = 0;
       if (t.size() < 4) throw InputError("vertex line needs x y z", path, number);
       for (std::size_t k = 1; k <= 3; ++k)
-        if (!parse_finite(t[k], x)) throw InputError("vertex coordinate " + quoted(t[k]) + " is not a finite number", path, number);
+        if (!parse_finite(t[k], x))
+          throw InputError("vertex coordinate " + quoted(t[k]) + " is not a finite number", path, number);
       ++vertices;
     } else if (t[0] == "f") {
       ++faces;
@@ -54,7 +56,8 @@ void check_obj_file(const std::string& path) {
         }
         if (index == 0) throw InputError("face index 0 (OBJ indices start at 1)", path, number);
         if (index < 0 && vertices + index < 0)
-          throw InputError("relative face index " + std::to_string(index) + " refers before the first vertex", path, number);
+          throw InputError("relative face index " + std::to_string(index) + " refers before the first vertex", path,
+                           number);
         if (index > 0) positive.push_back({index, number});
       }
     } else {

@@ -73,7 +73,8 @@ void reject_comments_after_data(const std::string& path) {
 // "vertices faces edges", on the header line or the next one, in the
 // ranges CGAL's reader handles.
 OffCounts read_off_counts(CommentedLines& lines, std::vector<std::string> counts, const std::string& path) {
-  if (counts.empty() && !lines.next(counts)) throw InputError("OFF file ends after its header (expected 'vertices faces edges')", path);
+  if (counts.empty() && !lines.next(counts))
+    throw InputError("OFF file ends after its header (expected 'vertices faces edges')", path);
   if (counts[0] == "BINARY")
     throw InputError("unsupported OFF variant 'OFF BINARY' (rrrt reads plain ASCII OFF)", path, lines.line());
   long long nv = -1, nf = -1, ne = -1;
@@ -85,9 +86,9 @@ OffCounts read_off_counts(CommentedLines& lines, std::vector<std::string> counts
   // CGAL reads the edge count as an int and doubles it (signed overflow for
   // counts above INT_MAX / 2; found by the off fuzzer).
   if (ne > int_max / 2)
-    throw InputError("OFF header declares " + std::to_string(ne) + " edges (expected at most " +
-                         std::to_string(int_max / 2) + ")",
-                     path, lines.line());
+    throw InputError(
+        "OFF header declares " + std::to_string(ne) + " edges (expected at most " + std::to_string(int_max / 2) + ")",
+        path, lines.line());
   if (nv > int_max || nf > int_max)
     throw InputError("OFF header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
                          " faces (more than rrrt can index)",
@@ -99,8 +100,8 @@ OffCounts read_off_counts(CommentedLines& lines, std::vector<std::string> counts
 }
 
 // The line of record `index` of `count` (`kind`: "vertices" or "faces").
-void next_record(CommentedLines& lines, std::vector<std::string>& t, long long index, long long count,
-                 const char* kind, const std::string& path) {
+void next_record(CommentedLines& lines, std::vector<std::string>& t, long long index, long long count, const char* kind,
+                 const std::string& path) {
   if (!lines.next(t))
     throw InputError("OFF file ends after " + std::to_string(index) + " of " + std::to_string(count) + " " + kind +
                          " (truncated file?)",
@@ -114,8 +115,7 @@ void check_off_vertices(CommentedLines& lines, long long nv, const std::string& 
     next_record(lines, t, v, nv, "vertices", path);
     double x = 0;
     if (t.size() < 3)
-      throw InputError("vertex " + std::to_string(v) + " has " + std::to_string(t.size()) +
-                           " values (expected x y z)",
+      throw InputError("vertex " + std::to_string(v) + " has " + std::to_string(t.size()) + " values (expected x y z)",
                        path, lines.line());
     for (int k = 0; k < 3; ++k)
       if (!parse_finite(t[static_cast<std::size_t>(k)], x))
@@ -126,16 +126,15 @@ void check_off_vertices(CommentedLines& lines, long long nv, const std::string& 
 }
 
 // Face f's line "k i1 .. ik": k >= 3 and k indices in [0, nv).
-void check_off_face(const std::vector<std::string>& t, long long f, long long nv, const std::string& path,
-                    int line) {
+void check_off_face(const std::vector<std::string>& t, long long f, long long nv, const std::string& path, int line) {
   long long k = 0;
   if (!parse_integer(t[0], k) || k < 0)
     throw InputError("face " + std::to_string(f) + ": corner count " + quoted(t[0]) +
                          " is not a whole number (expected 'k i1 ... ik')",
                      path, line);
   if (k < 3)
-    throw InputError("face " + std::to_string(f) + " has " + std::to_string(k) + " corners (expected at least 3)",
-                     path, line);
+    throw InputError("face " + std::to_string(f) + " has " + std::to_string(k) + " corners (expected at least 3)", path,
+                     line);
   if (static_cast<long long>(t.size()) - 1 < k)
     throw InputError("face " + std::to_string(f) + " declares " + std::to_string(k) + " corners but lists " +
                          std::to_string(t.size() - 1) + " indices",
@@ -144,8 +143,8 @@ void check_off_face(const std::vector<std::string>& t, long long f, long long nv
     long long index = 0;
     const std::string& token = t[static_cast<std::size_t>(j)];
     if (!parse_integer(token, index))
-      throw InputError("face " + std::to_string(f) + ": vertex index " + quoted(token) + " is not a whole number",
-                       path, line);
+      throw InputError("face " + std::to_string(f) + ": vertex index " + quoted(token) + " is not a whole number", path,
+                       line);
     if (index < 0 || index >= nv)
       throw InputError("face " + std::to_string(f) + ": vertex index " + std::to_string(index) +
                            " is out of range (the file has " + std::to_string(nv) + " vertices, numbered from 0)",

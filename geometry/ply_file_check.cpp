@@ -68,7 +68,8 @@ class PlyBodyWalker {
     if (header_.encoding == PlyEncoding::Ascii) {
       const std::string token = next_token(e, item, name);
       long long v = 0;
-      if (!parse_integer(token, v)) fail(e, item, "property '" + name + "': " + quoted(token) + " is not a whole number");
+      if (!parse_integer(token, v))
+        fail(e, item, "property '" + name + "': " + quoted(token) + " is not a whole number");
       return v;
     }
     need_bytes(type.size, e, item, name);
@@ -80,7 +81,8 @@ class PlyBodyWalker {
     pos_ += static_cast<std::size_t>(type.size);
     std::uint64_t u = 0;
     for (int k = type.size - 1; k >= 0; --k) u = (u << 8) | bytes[k];
-    if (type.is_signed && type.size < 8 && (u >> (8 * type.size - 1)) != 0) return static_cast<long long>(u) - (1LL << (8 * type.size));
+    if (type.is_signed && type.size < 8 && (u >> (8 * type.size - 1)) != 0)
+      return static_cast<long long>(u) - (1LL << (8 * type.size));
     return static_cast<long long>(u);
   }
 
@@ -101,8 +103,7 @@ class PlyBodyWalker {
     if (!parse_integer(token, v)) fail(e, item, "property '" + name + "': " + quoted(token) + " is not a whole number");
     const long long lo = type.is_signed ? -(1LL << (8 * type.size - 1)) : 0;
     const long long hi = type.is_signed ? (1LL << (8 * type.size - 1)) - 1 : (1LL << (8 * type.size)) - 1;
-    if (v < lo || v > hi)
-      fail(e, item, "property '" + name + "': " + token + " is out of range for " + type.name);
+    if (v < lo || v > hi) fail(e, item, "property '" + name + "': " + token + " is out of range for " + type.name);
   }
 
   const std::string& path_;
@@ -133,9 +134,9 @@ bool check_ply_file(const std::string& path) {
       const PlyProperty* p = e.find("vertex_indices");
       if (!p) p = e.find("vertex_index");
       if (!p || !p->count || p->type->is_float || p->type->size != 4)
-        throw InputError("PLY element '" + e.name +
-                             "' needs a list property vertex_indices (or vertex_index) of int or uint",
-                         path, e.line);
+        throw InputError(
+            "PLY element '" + e.name + "' needs a list property vertex_indices (or vertex_index) of int or uint", path,
+            e.line);
     }
   }
   PlyBodyWalker(path, data, header).walk();

@@ -8,9 +8,9 @@ namespace rrrt::geometry::detail {
 namespace {
 
 constexpr PlyType kPlyTypes[] = {
-    {"char", "int8", 1, false, true},     {"uchar", "uint8", 1, false, false}, {"short", "int16", 2, false, true},
-    {"ushort", "uint16", 2, false, false}, {"int", "int32", 4, false, true},   {"uint", "uint32", 4, false, false},
-    {"float", "float32", 4, true, true},  {"double", "float64", 8, true, true},
+    {"char", "int8", 1, false, true},      {"uchar", "uint8", 1, false, false},  {"short", "int16", 2, false, true},
+    {"ushort", "uint16", 2, false, false}, {"int", "int32", 4, false, true},     {"uint", "uint32", 4, false, false},
+    {"float", "float32", 4, true, true},   {"double", "float64", 8, true, true},
 };
 
 const PlyType* ply_type(const std::string& name) {
@@ -25,7 +25,8 @@ PlyProperty parse_ply_property(const std::vector<std::string>& t, const std::str
                                int number) {
   PlyProperty p;
   if (t.size() >= 2 && t[1] == "list") {
-    if (t.size() != 5) throw InputError("malformed PLY list property (expected 'property list COUNT_TYPE TYPE NAME')", path, number);
+    if (t.size() != 5)
+      throw InputError("malformed PLY list property (expected 'property list COUNT_TYPE TYPE NAME')", path, number);
     p.count = ply_type(t[2]);
     p.type = ply_type(t[3]);
     p.name = t[4];
@@ -62,12 +63,16 @@ PlyHeader parse_ply_header(const std::string& path, const std::string& data) {
     }
     if (number == 2) {
       if (t.size() < 3 || t[0] != "format")
-        throw InputError("malformed PLY format line (expected 'format ascii|binary_little_endian|binary_big_endian 1.0')",
-                         path, 2);
-      if (t[1] == "ascii") header.encoding = PlyEncoding::Ascii;
-      else if (t[1] == "binary_little_endian") header.encoding = PlyEncoding::LittleEndian;
-      else if (t[1] == "binary_big_endian") header.encoding = PlyEncoding::BigEndian;
-      else throw InputError("unknown PLY format " + quoted(t[1]), path, 2);
+        throw InputError(
+            "malformed PLY format line (expected 'format ascii|binary_little_endian|binary_big_endian 1.0')", path, 2);
+      if (t[1] == "ascii")
+        header.encoding = PlyEncoding::Ascii;
+      else if (t[1] == "binary_little_endian")
+        header.encoding = PlyEncoding::LittleEndian;
+      else if (t[1] == "binary_big_endian")
+        header.encoding = PlyEncoding::BigEndian;
+      else
+        throw InputError("unknown PLY format " + quoted(t[1]), path, 2);
       continue;
     }
     if (t.empty()) throw InputError("empty line in PLY header", path, number);

@@ -48,8 +48,7 @@ void check_ascii_stl(const std::string& path) {
       } else if (t[k] == "endfacet") {
         if (!in_facet) throw InputError("'endfacet' without 'facet'", path, number);
         if (vertices != 3)
-          throw InputError("facet has " + std::to_string(vertices) +
-                               " vertices (expected 3: STL holds triangles only)",
+          throw InputError("facet has " + std::to_string(vertices) + " vertices (expected 3: STL holds triangles only)",
                            path, facet_line);
         in_facet = false;
       } else if (t[k] == "endsolid") {
@@ -94,8 +93,8 @@ bool check_stl_file(const std::string& path) {
     return false;
   }
   if (data.size() < 84)
-    throw InputError("not an STL file: it does not start with 'solid' and is too short (" + std::to_string(data.size()) +
-                         " bytes) for binary STL's 84-byte header",
+    throw InputError("not an STL file: it does not start with 'solid' and is too short (" +
+                         std::to_string(data.size()) + " bytes) for binary STL's 84-byte header",
                      path);
   throw InputError("binary STL header says " + std::to_string(n) + " triangles, which take " +
                        std::to_string(84 + 50 * static_cast<std::uint64_t>(n)) + " bytes, but the file has " +

@@ -7,8 +7,8 @@
 
 namespace rrrt::geometry {
 
-Eigen::Vector3d closest_point_on_segment(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
-                                         const Eigen::Vector3d& b, double* t_out) {
+Eigen::Vector3d closest_point_on_segment(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                         double* t_out) {
   const Eigen::Vector3d d = b - a;
   const double dd = d.squaredNorm();
   double t = 0;
@@ -62,9 +62,8 @@ Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& x, const Triang
   return best;
 }
 
-ClosestPoints closest_points_segments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                                      const Eigen::Vector3d& q0, const Eigen::Vector3d& q1, double* s_out,
-                                      double* t_out) {
+ClosestPoints closest_points_segments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
+                                      const Eigen::Vector3d& q1, double* s_out, double* t_out) {
   // Ericson, Real-Time Collision Detection, 5.1.9, with exact zero tests for
   // degenerate segments and a clamp-then-recompute for the parallel case.
   const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
@@ -114,8 +113,9 @@ ClosestPoints closest_points_disjoint_triangles(const TriangleCorners& a, const 
   };
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      const ClosestPoints c = closest_points_segments(a[static_cast<std::size_t>(i)], a[static_cast<std::size_t>((i + 1) % 3)],
-                                                      b[static_cast<std::size_t>(j)], b[static_cast<std::size_t>((j + 1) % 3)]);
+      const ClosestPoints c =
+          closest_points_segments(a[static_cast<std::size_t>(i)], a[static_cast<std::size_t>((i + 1) % 3)],
+                                  b[static_cast<std::size_t>(j)], b[static_cast<std::size_t>((j + 1) % 3)]);
       consider(c.p, c.q);
     }
   // Vertex against face interior; vertex against the other's edges is

@@ -2,8 +2,8 @@
 
 #include "geometry/input_error.h"
 #include "planning/planners/basic_rrt.h"
-#include "planning/planners/ranged_rrt.h"
 #include "planning/planners/portfolio_planner.h"
+#include "planning/planners/ranged_rrt.h"
 #include "planning/planners/rrrt_planner.h"
 
 namespace rrrt::planning {

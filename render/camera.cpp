@@ -60,7 +60,8 @@ ContentPoints content_points(const Camera& camera, const RenderScene& scene) {
   std::vector<Eigen::Vector3d> fit;
   if (camera.fit) {
     for (int i = 0; i < 8; ++i)
-      fit.emplace_back((i & 1) ? camera.fit->max.x() : camera.fit->min.x(), (i & 2) ? camera.fit->max.y() : camera.fit->min.y(),
+      fit.emplace_back((i & 1) ? camera.fit->max.x() : camera.fit->min.x(),
+                       (i & 2) ? camera.fit->max.y() : camera.fit->min.y(),
                        (i & 4) ? camera.fit->max.z() : camera.fit->min.z());
   } else {
     fit = all;
@@ -160,8 +161,8 @@ Projection perspective_projection(const Camera& camera, const std::vector<Eigen:
   const double tv = t * frame.keep, th = t * frame.keep * frame.aspect;
   for (const auto& p : fit) {
     const Eigen::Vector3d q = p - frame.target;
-    distance = std::max(distance,
-                        q.dot(axes.d) + std::max(std::abs(q.dot(axes.up)) / tv, std::abs(q.dot(axes.right)) / th));
+    distance =
+        std::max(distance, q.dot(axes.d) + std::max(std::abs(q.dot(axes.up)) / tv, std::abs(q.dot(axes.right)) / th));
   }
   if (!(distance > 0)) distance = 0.5 * frame.scale / tv;
   double n = distance - frame.zmax_all - frame.pad;

@@ -33,13 +33,13 @@ struct Camera {
   int height = 600;  ///< output pixels, 1..max_image_size
   double azimuth_deg = 35.0;
   double elevation_deg = 25.0;
-  double zoom = 1.0;  ///< > 0
-  std::optional<Eigen::Vector3d> look_at;  ///< world; default: centre of the fitted content
-  std::optional<geometry::Bounds3> fit;    ///< world box to fit; default: the scene's content
+  double zoom = 1.0;                              ///< > 0
+  std::optional<Eigen::Vector3d> look_at;         ///< world; default: centre of the fitted content
+  std::optional<geometry::Bounds3> fit;           ///< world box to fit; default: the scene's content
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  ///< world up axis (any non-zero vector)
   bool orthographic = false;
-  double fov_deg = 30.0;   ///< vertical field of view (perspective), degrees, in (0, 170)
-  double margin = 0.04;    ///< fraction of the half-size kept free around the fit
+  double fov_deg = 30.0;  ///< vertical field of view (perspective), degrees, in (0, 170)
+  double margin = 0.04;   ///< fraction of the half-size kept free around the fit
   /// Antialiasing: render k x k samples per output pixel and average them
   /// in linear light (box filter). 1 = off; 1..max_supersample.
   int supersample = 3;
@@ -60,7 +60,7 @@ inline constexpr int max_supersample = 8;
 /// The resolved camera: matrices for OpenGL's conventions (column vectors;
 /// eye space looks down -z), and the projection of world points to pixels.
 struct CameraView {
-  int width = 0;   ///< output image, pixels
+  int width = 0;  ///< output image, pixels
   int height = 0;
   Eigen::Matrix4d view = Eigen::Matrix4d::Identity();        ///< world -> eye
   Eigen::Matrix4d projection = Eigen::Matrix4d::Identity();  ///< eye -> clip

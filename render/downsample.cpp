@@ -16,7 +16,8 @@ struct Tables {
   static constexpr int kSteps = 4096;
   std::array<std::uint8_t, kSteps + 1> to_srgb{};
   Tables() {
-    for (int i = 0; i < 256; ++i) to_linear[static_cast<std::size_t>(i)] = static_cast<float>(srgb_to_linear(i / 255.0));
+    for (int i = 0; i < 256; ++i)
+      to_linear[static_cast<std::size_t>(i)] = static_cast<float>(srgb_to_linear(i / 255.0));
     for (int i = 0; i <= kSteps; ++i)
       to_srgb[static_cast<std::size_t>(i)] =
           static_cast<std::uint8_t>(std::lround(255.0 * linear_to_srgb(static_cast<double>(i) / kSteps)));
@@ -46,7 +47,8 @@ void downsample_box(const std::uint8_t* src, int src_stride, int k, int out_w, i
     for (int x = 0; x < out_w; ++x, out += 4) {
       float r = 0, g = 0, b = 0, a = 0;
       for (int sy = 0; sy < k; ++sy) {
-        const std::uint8_t* s = src + static_cast<std::ptrdiff_t>(y * k + sy) * src_stride + static_cast<std::ptrdiff_t>(x) * k * 4;
+        const std::uint8_t* s =
+            src + static_cast<std::ptrdiff_t>(y * k + sy) * src_stride + static_cast<std::ptrdiff_t>(x) * k * 4;
         for (int sx = 0; sx < k; ++sx, s += 4) {
           if (s[3] == 0) continue;
           // Premultiplied sRGB -> straight -> linear, weighted by alpha.

@@ -48,7 +48,8 @@ void add_tree(RenderScene& scene, const TreeDrawing& tree, const std::vector<dou
   const auto& nodes = tree.nodes;
   if (style.tree_coloring == TreeColoring::kValue && values.size() != nodes.size())
     throw std::invalid_argument("planning_figure: colouring by value needs one value per tree node (" +
-                                std::to_string(values.size()) + " values for " + std::to_string(nodes.size()) + " nodes)");
+                                std::to_string(values.size()) + " values for " + std::to_string(nodes.size()) +
+                                " nodes)");
   Range times, range;
   for (const auto& n : nodes) times.add(n.time);
   for (double v : values) range.add(v);
@@ -84,7 +85,8 @@ void add_tree(RenderScene& scene, const TreeDrawing& tree, const std::vector<dou
       const bool graded = style.tree_coloring == TreeColoring::kTime || style.tree_coloring == TreeColoring::kValue;
       edges.colors.push_back(graded ? c.mix(palette::white, 0.25f) : palette::tree_edge);
     }
-    if (style.node_frames) frames.frames.push_back({n.pose.translation, n.pose.rotation.toRotationMatrix(), frame_size});
+    if (style.node_frames)
+      frames.frames.push_back({n.pose.translation, n.pose.rotation.toRotationMatrix(), frame_size});
   }
   // Order: edges under frames under dots (later sets draw over earlier at equal depth).
   scene.segments.push_back(std::move(edges));
@@ -119,7 +121,8 @@ std::vector<geometry::Pose> poses_along_path(const std::vector<geometry::Pose>& 
       out.push_back(path.front());
       continue;
     }
-    std::size_t seg = static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), s) - cumulative.begin());
+    std::size_t seg =
+        static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), s) - cumulative.begin());
     seg = std::clamp<std::size_t>(seg, 1, path.size() - 1);
     const double len = cumulative[seg] - cumulative[seg - 1];
     const double t = len > 0 ? (s - cumulative[seg - 1]) / len : 0.0;
@@ -133,7 +136,8 @@ std::vector<geometry::Pose> poses_along_path(const std::vector<geometry::Pose>& 
 RenderScene planning_figure(const geometry::TriangleMesh& robot, const std::vector<geometry::TriangleMesh>& obstacles,
                             const PlanningFigureData& data, const FigureStyle& style) {
   RenderScene scene;
-  const Color obstacle_color = style.translucent_obstacles ? style.obstacle.with_alpha(style.obstacle_alpha) : style.obstacle;
+  const Color obstacle_color =
+      style.translucent_obstacles ? style.obstacle.with_alpha(style.obstacle_alpha) : style.obstacle;
   for (const auto& o : obstacles)
     scene.meshes.push_back(instance(std::make_shared<const geometry::TriangleMesh>(o), Eigen::Matrix4d::Identity(),
                                     obstacle_color, style.outline));

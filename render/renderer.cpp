@@ -52,8 +52,9 @@ LoadedModule load_module() {
 #if RRRT_WITH_OSMESA
   m.error = "render: cannot load the OSMesa renderer module (set RRRT_OSMESA_MODULE to its path);";
 #else
-  m.error = "render: this build leaves out the OSMesa renderer (RRRT_WITH_OSMESA=OFF); set RRRT_OSMESA_MODULE to a "
-            "module built elsewhere;";
+  m.error =
+      "render: this build leaves out the OSMesa renderer (RRRT_WITH_OSMESA=OFF); set RRRT_OSMESA_MODULE to a "
+      "module built elsewhere;";
 #endif
   for (const auto& path : module_candidates()) {
     // Never closed: Mesa and LLVM do not support being unloaded.

@@ -10,10 +10,10 @@ namespace rrrt::render {
 /// Node tags: how a planner made a node (DESIGN.md, "The planner"). Other
 /// values are allowed and drawn as "other".
 enum : int {
-  kTagFreeSample = 0,  ///< a free sample q_r added as is (and the root)
-  kTagContact = 1,     ///< q_c, the last free configuration before contact
-  kTagRetracted = 2,   ///< q_d, produced by the retraction (Optimize)
-  kTagEnhancement = 3, ///< added by vertex enhancement
+  kTagFreeSample = 0,   ///< a free sample q_r added as is (and the root)
+  kTagContact = 1,      ///< q_c, the last free configuration before contact
+  kTagRetracted = 2,    ///< q_d, produced by the retraction (Optimize)
+  kTagEnhancement = 3,  ///< added by vertex enhancement
 };
 
 /// "free", "contact", "retracted", "enhancement", or "tag N".
@@ -29,7 +29,7 @@ struct TreeDrawing {
     geometry::Pose pose;  ///< robot pose, world frame
     int parent = -1;      ///< index of the parent node, -1 for a root
     int tag = kTagFreeSample;
-    double time = 0.0;    ///< seconds since the planner started when the node was added
+    double time = 0.0;  ///< seconds since the planner started when the node was added
   };
   std::vector<Node> nodes;
 };

@@ -69,7 +69,8 @@ void check_tree(const TreeDrawing& tree) {
     if (n.parent < -1 || n.parent >= static_cast<int>(i))
       throw std::invalid_argument("write_tree: node " + std::to_string(i) + " has parent " + std::to_string(n.parent) +
                                   " (expected -1 or an earlier node)");
-    if (!std::isfinite(n.time) || n.time < 0 || !n.pose.translation.allFinite() || !n.pose.rotation.coeffs().allFinite())
+    if (!std::isfinite(n.time) || n.time < 0 || !n.pose.translation.allFinite() ||
+        !n.pose.rotation.coeffs().allFinite())
       throw std::invalid_argument("write_tree: node " + std::to_string(i) + " has a non-finite value or negative time");
   }
 }
@@ -106,8 +107,9 @@ TreeDrawing read_tree(std::istream& in, const std::string& name) {
       continue;
     }
     if (fields.size() != kNumColumns)
-      throw InputError("expected 11 fields (id,parent,tag,time,x,y,z,qx,qy,qz,qw), found " + std::to_string(fields.size()),
-                       name, line_no);
+      throw InputError(
+          "expected 11 fields (id,parent,tag,time,x,y,z,qx,qy,qz,qw), found " + std::to_string(fields.size()), name,
+          line_no);
     const long long id = parse_integer(fields[0], "id", name, line_no);
     const long long parent = parse_integer(fields[1], "parent", name, line_no);
     const long long tag = parse_integer(fields[2], "tag", name, line_no);
@@ -116,16 +118,18 @@ TreeDrawing read_tree(std::istream& in, const std::string& name) {
       throw InputError("node id " + std::to_string(id) + " out of sequence (expected " + std::to_string(expected) + ")",
                        name, line_no);
     if (parent < -1 || parent >= id)
-      throw InputError("node " + std::to_string(id) + ": parent " + std::to_string(parent) +
-                           " is not -1 or an earlier node id",
-                       name, line_no);
+      throw InputError(
+          "node " + std::to_string(id) + ": parent " + std::to_string(parent) + " is not -1 or an earlier node id",
+          name, line_no);
     TreeDrawing::Node node;
     node.parent = static_cast<int>(parent);
     node.tag = static_cast<int>(tag);
     node.time = parse_number(fields[3], "time", name, line_no);
-    if (node.time < 0) throw InputError("column time: " + fields[3] + " is negative (expected seconds >= 0)", name, line_no);
+    if (node.time < 0)
+      throw InputError("column time: " + fields[3] + " is negative (expected seconds >= 0)", name, line_no);
     double v[7];
-    for (int k = 0; k < 7; ++k) v[k] = parse_number(fields[static_cast<std::size_t>(4 + k)], kColumns[4 + k], name, line_no);
+    for (int k = 0; k < 7; ++k)
+      v[k] = parse_number(fields[static_cast<std::size_t>(4 + k)], kColumns[4 + k], name, line_no);
     node.pose.translation = Eigen::Vector3d(v[0], v[1], v[2]);
     node.pose.rotation = Eigen::Quaterniond(v[6], v[3], v[4], v[5]);
     const double norm = node.pose.rotation.norm();
@@ -136,7 +140,8 @@ TreeDrawing read_tree(std::istream& in, const std::string& name) {
     node.pose.rotation.normalize();
     tree.nodes.push_back(node);
   }
-  if (!have_header) throw InputError("empty tree file (expected the header 'id,parent,tag,time,x,y,z,qx,qy,qz,qw')", name);
+  if (!have_header)
+    throw InputError("empty tree file (expected the header 'id,parent,tag,time,x,y,z,qx,qy,qz,qw')", name);
   return tree;
 }
 

@@ -30,8 +30,7 @@ double parse_finite(const std::string& token, const std::string& what) {
   return value;
 }
 
-Args::Args(const std::string& command, const std::vector<OptionSpec>& specs,
-           const std::vector<std::string>& tokens)
+Args::Args(const std::string& command, const std::vector<OptionSpec>& specs, const std::vector<std::string>& tokens)
     : command_(command) {
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const std::string& token = tokens[i];
@@ -82,8 +81,8 @@ double Args::number(const std::string& option, double fallback) const {
 double Args::number_in(const std::string& option, double fallback, double lo, double hi) const {
   const double value = number(option, fallback);
   if (value < lo || value > hi)
-    throw InputError(option + ": " + text(option, "") + " is out of range (expected " +
-                     format_number(lo) + " to " + format_number(hi) + ")");
+    throw InputError(option + ": " + text(option, "") + " is out of range (expected " + format_number(lo) + " to " +
+                     format_number(hi) + ")");
   return value;
 }
 
@@ -97,8 +96,8 @@ long long Args::integer(const std::string& option, long long fallback, long long
   if (token.empty() || end != token.c_str() + token.size() || errno == ERANGE)
     throw InputError(option + ": '" + token + "' is not a whole number");
   if (value < lo || value > hi)
-    throw InputError(option + ": " + token + " is out of range (expected " +
-                     format_number(lo) + " to " + format_number(hi) + ")");
+    throw InputError(option + ": " + token + " is out of range (expected " + format_number(lo) + " to " +
+                     format_number(hi) + ")");
   return value;
 }
 

@@ -13,17 +13,16 @@ namespace rrrt::app {
 struct OptionSpec {
   std::string name;
   int arity = 1;
-  std::string value_hint;  ///< e.g. "N", "FILE", "x y z qx qy qz qw"
-  std::string help;        ///< includes the default and unit
-  bool repeatable = false; ///< may be given several times; raw() holds every value in order
+  std::string value_hint;   ///< e.g. "N", "FILE", "x y z qx qy qz qw"
+  std::string help;         ///< includes the default and unit
+  bool repeatable = false;  ///< may be given several times; raw() holds every value in order
 };
 
 /// Parsed command line of one sub-command. Unknown options, missing values
 /// and malformed numbers throw InputError naming the option and the value.
 class Args {
  public:
-  Args(const std::string& command, const std::vector<OptionSpec>& specs,
-       const std::vector<std::string>& tokens);
+  Args(const std::string& command, const std::vector<OptionSpec>& specs, const std::vector<std::string>& tokens);
 
   bool has(const std::string& option) const { return values_.count(option) > 0; }
   const std::vector<std::string>& positional() const { return positional_; }

@@ -13,9 +13,9 @@ namespace {
 
 using geometry::CollisionBackend;
 using geometry::Pose;
+using planning::counts_as_collision;
 using planning::Rng;
 using planning::sample_uniform_pose;
-using planning::counts_as_collision;
 using planning::slerp_interpolate;
 using Clock = std::chrono::steady_clock;
 

@@ -22,11 +22,11 @@ struct ValidationCounts {
 
 /// A pose where the two backends answer the collision query differently.
 struct Disagreement {
-  std::string set;          ///< "uniform" or "near-contact"
-  std::size_t index = 0;    ///< in BackendValidation::poses
+  std::string set;        ///< "uniform" or "near-contact"
+  std::size_t index = 0;  ///< in BackendValidation::poses
   geometry::Pose pose;
-  bool exact = false;       ///< the exact backend's answer (undecided counts as collision)
-  bool approximate = false; ///< the approximate backend's
+  bool exact = false;               ///< the exact backend's answer (undecided counts as collision)
+  bool approximate = false;         ///< the approximate backend's
   double exact_distance = 0;        ///< NaN when the backend has no distance query
   double approximate_distance = 0;  ///< NaN when the backend has no distance query
 };
@@ -61,9 +61,10 @@ using ValidationProgress = std::function<void(const std::string&, std::size_t, s
 /// query (timed); disagreements get both distances; distance and clearance
 /// are timed on up to 1000 poses of each set. Same seed, same poses and
 /// counts (times differ).
-BackendValidation validate_backends(const geometry::CollisionBackend& exact, const geometry::CollisionBackend& approximate,
-                                    const geometry::Bounds3& bounds, const geometry::Pose& start, std::size_t samples,
-                                    std::uint64_t seed, const ValidationProgress& progress = {});
+BackendValidation validate_backends(const geometry::CollisionBackend& exact,
+                                    const geometry::CollisionBackend& approximate, const geometry::Bounds3& bounds,
+                                    const geometry::Pose& start, std::size_t samples, std::uint64_t seed,
+                                    const ValidationProgress& progress = {});
 
 /// One case of the degenerate suite with both backends' answers.
 struct SuiteRow {

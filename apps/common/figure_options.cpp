@@ -5,8 +5,8 @@
 #include "render/renderer.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cctype>
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -27,12 +27,13 @@ std::vector<OptionSpec> figure_option_specs() {
        "problem); or the problem's volume (default content)"},
       {"--ortho", 0, "", "orthographic projection (default perspective)"},
       {"--fov", 1, "DEG", "vertical field of view for perspective, 1 to 120 degrees (default 30)"},
-      {"--supersample", 1, "K", "antialiasing: K x K samples per pixel, 1 to " + std::to_string(render::max_supersample) +
-                                    " (default 3)"},
+      {"--supersample", 1, "K",
+       "antialiasing: K x K samples per pixel, 1 to " + std::to_string(render::max_supersample) + " (default 3)"},
       {"--transparent", 0, "", "transparent background (default white)"},
       {"--translucent", 0, "", "translucent obstacles, so the passage shows (default opaque)"},
       {"--ghosts", 1, "N", "robot copies along the path, 0 to 1000 (default 6)"},
-      {"--color-by", 1, "tag|time|none", "tree node colours: by tag, by insertion time (viridis), or none (default tag)"},
+      {"--color-by", 1, "tag|time|none",
+       "tree node colours: by tag, by insertion time (viridis), or none (default tag)"},
       {"--frame-size", 1, "S", "length of the tree nodes' frame axes, world units (default 0.2 x robot radius)"},
       {"--no-frames", 0, "", "no orientation frames at tree nodes"},
       {"--no-outline", 0, "", "no feature-edge outlines on meshes"},
@@ -75,10 +76,14 @@ render::Camera camera_from_args(const Args& args) {
     c.look_at = Eigen::Vector3d(v[0], v[1], v[2]);
   }
   const std::string up = args.text("--up", "z");
-  if (up == "x") c.up = Eigen::Vector3d::UnitX();
-  else if (up == "y") c.up = Eigen::Vector3d::UnitY();
-  else if (up == "z") c.up = Eigen::Vector3d::UnitZ();
-  else throw InputError("--up: '" + up + "' is not an axis (expected x, y or z)");
+  if (up == "x")
+    c.up = Eigen::Vector3d::UnitX();
+  else if (up == "y")
+    c.up = Eigen::Vector3d::UnitY();
+  else if (up == "z")
+    c.up = Eigen::Vector3d::UnitZ();
+  else
+    throw InputError("--up: '" + up + "' is not an axis (expected x, y or z)");
   c.orthographic = args.has("--ortho");
   c.fov_deg = args.number_in("--fov", c.fov_deg, 1, 120);
   c.supersample = static_cast<int>(args.integer("--supersample", 3, 1, render::max_supersample));
@@ -93,10 +98,14 @@ render::FigureStyle style_from_args(const Args& args) {
   s.translucent_obstacles = args.has("--translucent");
   s.ghosts = static_cast<int>(args.integer("--ghosts", s.ghosts, 0, 1000));
   const std::string by = args.text("--color-by", "tag");
-  if (by == "tag") s.tree_coloring = render::TreeColoring::kTag;
-  else if (by == "time") s.tree_coloring = render::TreeColoring::kTime;
-  else if (by == "none") s.tree_coloring = render::TreeColoring::kUniform;
-  else throw InputError("--color-by: '" + by + "' is not a colouring (expected tag, time or none)");
+  if (by == "tag")
+    s.tree_coloring = render::TreeColoring::kTag;
+  else if (by == "time")
+    s.tree_coloring = render::TreeColoring::kTime;
+  else if (by == "none")
+    s.tree_coloring = render::TreeColoring::kUniform;
+  else
+    throw InputError("--color-by: '" + by + "' is not a colouring (expected tag, time or none)");
   if (args.has("--frame-size")) s.frame_size = args.number_in("--frame-size", 1, 1e-9, 1e9);
   s.node_frames = !args.has("--no-frames");
   s.outline = !args.has("--no-outline");
@@ -120,7 +129,8 @@ void check_figure_options(const Args& args) {
 
 void check_png_output(const std::string& out, const std::string& option) {
   std::string ext = std::filesystem::path(out).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext != ".png") throw InputError(option + ": '" + out + "' must name a .png file");
   check_output_file(out, option);
 }

@@ -3,10 +3,10 @@
 #include "geometry/collision_backend.h"
 #include "geometry/disp.h"
 #include "geometry/input_error.h"
+#include "planning/base/planning_context.h"
 #include "planning/ompl/ompl_planner.h"
 #include "planning/ompl/omplapp_setup.h"
 #include "planning/planner_factory.h"
-#include "planning/base/planning_context.h"
 
 #include <nlohmann/json.hpp>
 
@@ -51,7 +51,8 @@ ompl_bridge::OmplAppCfg omplapp_cfg(const datasets::Problem& problem) {
   return cfg;
 }
 
-std::shared_ptr<const planning::Se3Space> problem_space(const datasets::Problem& problem, const geometry::Scene& scene) {
+std::shared_ptr<const planning::Se3Space> problem_space(const datasets::Problem& problem,
+                                                        const geometry::Scene& scene) {
   try {
     return std::make_shared<const planning::Se3Space>(problem.bounds,
                                                       std::make_shared<const geometry::DispMetric>(scene.robot));
@@ -78,8 +79,8 @@ PlanRun::PlanRun(const datasets::Problem& problem, const geometry::Scene& scene,
 
   auto context = std::make_shared<planning::PlanningContext>();
   context->space = problem_space(problem, scene);
-  context->backend = std::shared_ptr<const geometry::CollisionBackend>(
-      geometry::make_collision_backend(backend_name_, scene));
+  context->backend =
+      std::shared_ptr<const geometry::CollisionBackend>(geometry::make_collision_backend(backend_name_, scene));
   // Certification always uses the exact backend.
   certifier_name_ = backend_name_;
   if (!context->backend->capabilities().exact) {
@@ -107,7 +108,8 @@ PlannerStatus PlanRun::solve(const Termination* extra) {
   planner_->setup();
   Termination termination = Termination::time_limit(time_limit_);
   if (request_.memory_limit_mb)
-    termination = termination || Termination::memory_limit(static_cast<std::size_t>(*request_.memory_limit_mb * 1048576.0));
+    termination =
+        termination || Termination::memory_limit(static_cast<std::size_t>(*request_.memory_limit_mb * 1048576.0));
   if (request_.max_iterations) termination = termination || Termination::iterations(*request_.max_iterations);
   if (extra) termination = termination || *extra;
   const PlannerStatus status = planner_->solve(termination);

@@ -5,14 +5,14 @@
 // termination, the result and its statistics. Plain types only: no OMPL,
 // CGAL or FCL header.
 #include "datasets/problem_file.h"
-#include "geometry/scene.h"
 #include "geometry/collision_backend.h"
-#include "planning/certification/path_certification.h"
+#include "geometry/scene.h"
 #include "planning/base/planner.h"
 #include "planning/base/planner_result.h"
-#include "planning/space/se3_space.h"
 #include "planning/base/termination.h"
+#include "planning/certification/path_certification.h"
 #include "planning/ompl/omplapp_setup.h"
+#include "planning/space/se3_space.h"
 #include "render/tree_drawing.h"
 
 #include <cstdint>
@@ -21,7 +21,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
 
 namespace rrrt::app {
 
@@ -53,8 +52,8 @@ struct PlanRequest {
   /// Search backend: cgal or fcl; omplapp:NAME always uses fcl, as OMPL.app.
   /// Certification is always exact (cgal).
   std::string backend = "cgal";
-  std::optional<double> time_limit;       ///< seconds, > 0 (default: the cfg's, else kDefaultTimeLimit)
-  std::optional<double> memory_limit_mb;  ///< > 0 (default: none)
+  std::optional<double> time_limit;             ///< seconds, > 0 (default: the cfg's, else kDefaultTimeLimit)
+  std::optional<double> memory_limit_mb;        ///< > 0 (default: none)
   std::optional<std::uint64_t> max_iterations;  ///< >= 1 (default: none); with it runs repeat bit for bit
   /// Planner parameters NAME=VALUE, applied in order after the defaults
   /// (planning::ParameterSet::set: InputError for an unknown name or a bad value).

@@ -124,9 +124,9 @@ geometry::TriangleMesh mesh_from_arrays(const py::handle& vertices, const py::ha
   }
   py::array f = py::array::ensure(faces);
   if (!f || f.ndim() != 2 || f.shape(1) != 3 || (f.size() > 0 && f.dtype().kind() != 'i' && f.dtype().kind() != 'u')) {
-    throw InputError("faces: expected an (F, 3) array of integer vertex indices" +
-                     (f ? ", got shape " + shape_text(f) + " of dtype " + py::str(f.dtype()).cast<std::string>()
-                        : std::string()));
+    throw InputError(
+        "faces: expected an (F, 3) array of integer vertex indices" +
+        (f ? ", got shape " + shape_text(f) + " of dtype " + py::str(f.dtype()).cast<std::string>() : std::string()));
   }
   const auto fi = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(f);
   geometry::TriangleMesh mesh;
@@ -167,7 +167,8 @@ py::array_t<std::int32_t> faces_array(const geometry::TriangleMesh& mesh) {
   py::array_t<std::int32_t> out({static_cast<py::ssize_t>(mesh.triangles.size()), static_cast<py::ssize_t>(3)});
   auto r = out.mutable_unchecked<2>();
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
-    for (py::ssize_t k = 0; k < 3; ++k) r(static_cast<py::ssize_t>(i), k) = mesh.triangles[i][static_cast<std::size_t>(k)];
+    for (py::ssize_t k = 0; k < 3; ++k)
+      r(static_cast<py::ssize_t>(i), k) = mesh.triangles[i][static_cast<std::size_t>(k)];
   return out;
 }
 
@@ -182,8 +183,9 @@ py::dict stats_dict(const geometry::TriangleMesh& mesh) {
   d["degenerate_triangles"] = py::dict(py::arg("total") = s.degenerate(), py::arg("repeated_index") = s.repeated_index,
                                        py::arg("repeated_point") = s.repeated_point, py::arg("collinear") = s.collinear,
                                        py::arg("first") = s.degenerate_examples);
-  d["duplicate_triangles"] = py::dict(py::arg("total") = s.duplicate_triangles, py::arg("flipped") = s.flipped_duplicates,
-                                      py::arg("first") = s.duplicate_examples);
+  d["duplicate_triangles"] =
+      py::dict(py::arg("total") = s.duplicate_triangles, py::arg("flipped") = s.flipped_duplicates,
+               py::arg("first") = s.duplicate_examples);
   d["edges"] = py::dict(py::arg("total") = s.edges, py::arg("boundary") = s.boundary_edges,
                         py::arg("non_manifold") = s.non_manifold_edges,
                         py::arg("inconsistently_oriented") = s.inconsistent_edges);
@@ -215,7 +217,8 @@ of range.)doc")
            py::arg("vertices"), py::arg("faces"), py::arg("name") = "")
       .def_property_readonly("vertices", &vertices_array, "(V, 3) float64 copy of the vertices.")
       .def_property_readonly("faces", &faces_array, "(F, 3) int32 copy of the vertex index triples.")
-      .def_readonly("name", &geometry::TriangleMesh::name, "Where the mesh came from (file or generator), or the given name.")
+      .def_readonly("name", &geometry::TriangleMesh::name,
+                    "Where the mesh came from (file or generator), or the given name.")
       .def_property_readonly("num_triangles", &geometry::TriangleMesh::num_triangles)
       .def("stats", &stats_dict, R"doc(The statistics `rrrt mesh-info` reports, as a dict: vertices,
 distinct_points, unreferenced_vertices, triangles, bounds (min, max),
@@ -229,8 +232,9 @@ equality; collinearity is CGAL's exact predicate.)doc")
                std::to_string(mesh.triangles.size()) + " triangles>";
       });
 
-  m.def("load_mesh", [](const std::string& file) { return geometry::read_mesh(file); }, py::arg("file"),
-        R"doc(Reads a mesh file (.off .obj .stl .ply through CGAL's readers in double,
+  m.def(
+      "load_mesh", [](const std::string& file) { return geometry::read_mesh(file); }, py::arg("file"),
+      R"doc(Reads a mesh file (.off .obj .stl .ply through CGAL's readers in double,
 .dae through assimp in float) as `rrrt mesh-info` does. Raises InputError
 (a ValueError) naming the file, the line and what was expected for a
 missing, empty, truncated or malformed file.)doc");
@@ -238,7 +242,8 @@ missing, empty, truncated or malformed file.)doc");
 
 /// rrrt.Scene.
 void bind_scene_class(py::module_& m) {
-  py::class_<SceneHolder, std::shared_ptr<SceneHolder>>(m, "Scene", R"doc(One robot (body frame) and obstacles (world frame),
+  py::class_<SceneHolder, std::shared_ptr<SceneHolder>>(m, "Scene",
+                                                        R"doc(One robot (body frame) and obstacles (world frame),
 the input of a collision backend. Scene(robot, obstacles): robot a Mesh,
 obstacles a list of Meshes. Backends are built on first use, one per name,
 and shared.)doc")
@@ -266,58 +271,66 @@ x y z qx qy qz qw.)doc")
       .def_property_readonly("world_mesh", [](const Problem& p) { return p.problem.world_mesh; })
       .def_property_readonly("start", [](const Problem& p) { return pose_to_array(p.problem.start); })
       .def_property_readonly("goal", [](const Problem& p) { return pose_to_array(p.problem.goal); })
-      .def_property_readonly("bounds",
-                             [](const Problem& p) {
-                               return py::make_tuple(vec3(p.problem.bounds.min), vec3(p.problem.bounds.max));
-                             },
-                             "(min, max) of the robot origin's position, world frame.")
-      .def_property_readonly("time_limit", [](const Problem& p) { return p.problem.time_limit; },
-                             "[benchmark] time_limit in seconds, or None.")
+      .def_property_readonly(
+          "bounds",
+          [](const Problem& p) { return py::make_tuple(vec3(p.problem.bounds.min), vec3(p.problem.bounds.max)); },
+          "(min, max) of the robot origin's position, world frame.")
+      .def_property_readonly(
+          "time_limit", [](const Problem& p) { return p.problem.time_limit; },
+          "[benchmark] time_limit in seconds, or None.")
       .def_property_readonly("scene", [](const Problem& p) { return p.scene; })
-      .def_property_readonly("robot", [](const Problem& p) { return p.scene->scene().robot; },
-                             "The robot mesh in its body frame.")
-      .def_property_readonly("world", [](const Problem& p) { return p.scene->scene().obstacles.front(); },
-                             "The world mesh (one obstacle), world frame.")
-      .def("backend", [](Problem& p, const std::string& name) { return p.scene->backend(name); },
-           py::arg("name") = "cgal", "The scene's collision backend `name` (\"cgal\" or \"fcl\"), built once.")
-      .def("__repr__", [](const Problem& p) { return "<rrrt.Problem '" + p.problem.name + "' from " + p.problem.file + ">"; });
+      .def_property_readonly(
+          "robot", [](const Problem& p) { return p.scene->scene().robot; }, "The robot mesh in its body frame.")
+      .def_property_readonly(
+          "world", [](const Problem& p) { return p.scene->scene().obstacles.front(); },
+          "The world mesh (one obstacle), world frame.")
+      .def(
+          "backend", [](Problem& p, const std::string& name) { return p.scene->backend(name); },
+          py::arg("name") = "cgal", "The scene's collision backend `name` (\"cgal\" or \"fcl\"), built once.")
+      .def("__repr__",
+           [](const Problem& p) { return "<rrrt.Problem '" + p.problem.name + "' from " + p.problem.file + ">"; });
 
-  m.def("load_problem",
-        [](const std::string& file) {
-          Problem p;
-          p.problem = datasets::read_problem(file);
-          p.scene = std::make_shared<SceneHolder>(datasets::load_scene(p.problem));
-          return p;
-        },
-        py::arg("file"), R"doc(Reads a problem file (.cfg) and its meshes, as `rrrt plan` does.
+  m.def(
+      "load_problem",
+      [](const std::string& file) {
+        Problem p;
+        p.problem = datasets::read_problem(file);
+        p.scene = std::make_shared<SceneHolder>(datasets::load_scene(p.problem));
+        return p;
+      },
+      py::arg("file"), R"doc(Reads a problem file (.cfg) and its meshes, as `rrrt plan` does.
 Raises InputError (a ValueError) with the CLI's message, naming the file,
 the line or key and what was expected.)doc");
 }
 
 /// .path files and random poses.
 void bind_path_functions(py::module_& m) {
-  m.def("load_path", [](const std::string& file) { return poses_to_array(datasets::read_path(file)); }, py::arg("file"),
-        "Reads an OMPL.app .path file as an (N, 7) array x y z qx qy qz qw. InputError names the file and line.");
-  m.def("save_path",
-        [](const py::handle& poses, const std::string& file) {
-          datasets::write_path(path_from_object(poses, "poses"), file);
-        },
-        py::arg("poses"), py::arg("file"), "Writes (N, 7) poses as a .path file (17 digits, atomically).");
+  m.def(
+      "load_path", [](const std::string& file) { return poses_to_array(datasets::read_path(file)); }, py::arg("file"),
+      "Reads an OMPL.app .path file as an (N, 7) array x y z qx qy qz qw. InputError names the file and line.");
+  m.def(
+      "save_path",
+      [](const py::handle& poses, const std::string& file) {
+        datasets::write_path(path_from_object(poses, "poses"), file);
+      },
+      py::arg("poses"), py::arg("file"), "Writes (N, 7) poses as a .path file (17 digits, atomically).");
 
-  m.def("random_poses",
-        [](const Problem& p, std::size_t count, std::uint64_t seed) {
-          return poses_to_array(planning::sample_uniform_poses(p.problem.bounds, count, seed));
-        },
-        py::arg("problem"), py::arg("count"), py::arg("seed"),
-        R"doc(count poses uniform in the problem's bounds with rotations uniform on
+  m.def(
+      "random_poses",
+      [](const Problem& p, std::size_t count, std::uint64_t seed) {
+        return poses_to_array(planning::sample_uniform_poses(p.problem.bounds, count, seed));
+      },
+      py::arg("problem"), py::arg("count"), py::arg("seed"),
+      R"doc(count poses uniform in the problem's bounds with rotations uniform on
 SO(3), from one generator seeded with `seed` (the poses `rrrt validate`
 and the batch micro-benchmark draw): same seed, same poses.)doc");
-  m.def("random_poses",
-        [](const py::handle& lo, const py::handle& hi, std::size_t count, std::uint64_t seed) {
-          return poses_to_array(planning::sample_uniform_poses(bounds_from(lo, hi), count, seed));
-        },
-        py::arg("min"), py::arg("max"), py::arg("count"), py::arg("seed"),
-        "The same within the box [min, max] (3 numbers each).");
+  m.def(
+      "random_poses",
+      [](const py::handle& lo, const py::handle& hi, std::size_t count, std::uint64_t seed) {
+        return poses_to_array(planning::sample_uniform_poses(bounds_from(lo, hi), count, seed));
+      },
+      py::arg("min"), py::arg("max"), py::arg("count"), py::arg("seed"),
+      "The same within the box [min, max] (3 numbers each).");
 }
 
 }  // namespace

@@ -82,7 +82,8 @@ py::object collide(const Backend& b, const py::handle& pose_arg, bool witness) {
     contained_out[i] = r.by_containment;
     put_pair(pair_out + 3 * i, r.pairs.empty() ? geometry::TrianglePair{} : r.pairs.front());
   });
-  return answer(single, {{"in_collision", hit}, {"by_containment", contained}, {"undecided", undecided}, {"pair", pair}});
+  return answer(single,
+                {{"in_collision", hit}, {"by_containment", contained}, {"undecided", undecided}, {"pair", pair}});
 }
 
 py::object distance(const Backend& b, const py::handle& pose_arg, double upper_bound, bool witnesses) {
@@ -111,8 +112,8 @@ py::object distance(const Backend& b, const py::handle& pose_arg, double upper_b
     put_pair(pp + 3 * i, r.pair);
   });
   if (!witnesses) return single ? py::object(py::float_(d_out[0])) : py::object(dist);
-  return answer(single, {{"distance", dist}, {"robot_point", robot_point}, {"obstacle_point", obstacle_point},
-                         {"pair", pair}});
+  return answer(single,
+                {{"distance", dist}, {"robot_point", robot_point}, {"obstacle_point", obstacle_point}, {"pair", pair}});
 }
 
 py::dict contacts(const Backend& b, const py::handle& pose_arg, double eps, std::size_t max_pairs) {
@@ -187,8 +188,9 @@ numpy arrays for a batch. A batch is answered in C++ with the GIL released
 (other Python threads run meanwhile), with the same answers as the same
 poses one by one. Queries are thread safe.)doc")
       .def_property_readonly("name", [](const Backend& b) { return b.backend->name(); })
-      .def_property_readonly("exact", [](const Backend& b) { return b.backend->capabilities().exact; },
-                             "True when collision answers are decided by exact predicates.")
+      .def_property_readonly(
+          "exact", [](const Backend& b) { return b.backend->capabilities().exact; },
+          "True when collision answers are decided by exact predicates.")
       .def_property_readonly("capabilities",
                              [](const Backend& b) {
                                const auto c = b.backend->capabilities();

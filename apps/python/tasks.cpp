@@ -3,11 +3,11 @@
 // runs (planning/, apps/common/).
 #include "apps/python/bindings.h"
 
+#include "common/backend_validation.h"
 #include "common/figure_options.h"
 #include "common/plan_run.h"
 #include "datasets/degenerate_suite.h"
 #include "geometry/input_error.h"
-#include "common/backend_validation.h"
 #include "planning/certification/path_check.h"
 #include "render/image.h"
 #include "render/tree_file.h"
@@ -36,7 +36,8 @@ py::dict check_path(Problem& p, const py::handle& path_arg, const std::string& b
   }
   py::list poses, segments;
   for (const auto& hit : c.colliding_poses)
-    poses.append(py::dict(py::arg("index") = hit.index, py::arg("description") = planning::describe_collision(hit.result)));
+    poses.append(
+        py::dict(py::arg("index") = hit.index, py::arg("description") = planning::describe_collision(hit.result)));
   for (const auto& hit : c.colliding_segments)
     segments.append(py::dict(py::arg("segment") = hit.segment, py::arg("t") = hit.t,
                              py::arg("description") = planning::describe_collision(hit.result)));
@@ -69,7 +70,7 @@ py::dict certify(Problem& p, const py::handle& path_arg) {
   d["certified_segments"] = c.certified_segments;
   d["clearance_queries"] = stats.clearance_count;
   const bool failed = !c.certified && c.segments > 0;
-  d["outcome"] = c.certified ? "certified"
+  d["outcome"] = c.certified                                                                  ? "certified"
                  : (failed && c.failure.outcome == planning::CertificationOutcome::Collision) ? "collision"
                                                                                               : "not certified";
   d["segment"] = failed ? py::object(py::int_(c.first_failure)) : py::none();
@@ -207,8 +208,8 @@ py::array_t<std::uint8_t> render_figure(const Problem& p, const py::handle& path
     image = app::draw_figure(args, p.problem, p.scene->scene(), data);
     if (out) render::write_png(image, *out);
   }
-  py::array_t<std::uint8_t> pixels({static_cast<py::ssize_t>(image.height), static_cast<py::ssize_t>(image.width),
-                                    static_cast<py::ssize_t>(4)});
+  py::array_t<std::uint8_t> pixels(
+      {static_cast<py::ssize_t>(image.height), static_cast<py::ssize_t>(image.width), static_cast<py::ssize_t>(4)});
   std::copy(image.rgba.begin(), image.rgba.end(), pixels.mutable_data());
   return pixels;
 }
@@ -251,17 +252,18 @@ py::dict validate(Problem& p, std::size_t samples, std::uint64_t seed) {
   disagreements["fcl_distance"] = np.attr("array")(fcl_distances, "float64");
   py::dict times;
   for (const auto& [set, t] : v.times)
-    times[py::str(set)] = py::dict(py::arg("poses") = t.n, py::arg("cgal_distance_s") = t.exact_distance,
-                                   py::arg("fcl_distance_s") = t.approximate_distance,
-                                   py::arg("cgal_clearance_s") = t.exact_clearance,
-                                   py::arg("fcl_collision_s") = t.approximate_collision);
+    times[py::str(set)] =
+        py::dict(py::arg("poses") = t.n, py::arg("cgal_distance_s") = t.exact_distance,
+                 py::arg("fcl_distance_s") = t.approximate_distance, py::arg("cgal_clearance_s") = t.exact_clearance,
+                 py::arg("fcl_collision_s") = t.approximate_collision);
   py::dict d;
   d["seed"] = seed;
   d["uniform"] = counts_dict(v.uniform);
   d["near_contact"] = counts_dict(v.near_contact);
   d["all"] = counts_dict(v.all);
   d["disagreements"] = disagreements;
-  d["collision_time_s"] = py::dict(py::arg("cgal") = v.exact_collision_time, py::arg("fcl") = v.approximate_collision_time);
+  d["collision_time_s"] =
+      py::dict(py::arg("cgal") = v.exact_collision_time, py::arg("fcl") = v.approximate_collision_time);
   d["times"] = times;
   d["clearance_tolerance"] = v.tolerance;
   return d;
@@ -276,11 +278,10 @@ py::list validate_suite() {
   }
   py::list out;
   for (const auto& r : rows)
-    out.append(py::dict(py::arg("case") = r.c->name, py::arg("category") = r.c->category,
-                        py::arg("truth") = r.c->truth.in_collision,
-                        py::arg("truth_distance") = std::sqrt(r.c->truth.squared_distance), py::arg("cgal") = r.exact,
-                        py::arg("cgal_distance") = r.exact_distance, py::arg("fcl") = r.fcl,
-                        py::arg("fcl_distance") = r.fcl_distance));
+    out.append(py::dict(
+        py::arg("case") = r.c->name, py::arg("category") = r.c->category, py::arg("truth") = r.c->truth.in_collision,
+        py::arg("truth_distance") = std::sqrt(r.c->truth.squared_distance), py::arg("cgal") = r.exact,
+        py::arg("cgal_distance") = r.exact_distance, py::arg("fcl") = r.fcl, py::arg("fcl_distance") = r.fcl_distance));
   return out;
 }
 
@@ -309,25 +310,29 @@ s, pose (the (7,) pose at s, ready for Backend.collide) and reason.)doc");
 /// rrrt.PlanResult and plan.
 void bind_planning(py::module_& m) {
   py::class_<PlanResult>(m, "PlanResult", "The outcome of rrrt.plan().")
-      .def_property_readonly("status", [](const PlanResult& r) { return planning::to_string(r.result.status); },
-                             "\"exact solution\" (certified), \"discrete solution\" (omplapp:NAME baselines), \"timeout\", ... "
-                             "(planning/base/planner_status.h).")
-      .def_property_readonly("solved", [](const PlanResult& r) { return planning::solved(r.result.status); },
-                             "True for a certified path (rrrt's planners) or, for the omplapp:NAME baselines, "
-                             "one that OMPL's discrete check passed (see certified).")
+      .def_property_readonly(
+          "status", [](const PlanResult& r) { return planning::to_string(r.result.status); },
+          "\"exact solution\" (certified), \"discrete solution\" (omplapp:NAME baselines), \"timeout\", ... "
+          "(planning/base/planner_status.h).")
+      .def_property_readonly(
+          "solved", [](const PlanResult& r) { return planning::solved(r.result.status); },
+          "True for a certified path (rrrt's planners) or, for the omplapp:NAME baselines, "
+          "one that OMPL's discrete check passed (see certified).")
       .def_property_readonly("certified", [](const PlanResult& r) { return r.result.path_certified; })
-      .def_property_readonly("path", [](const PlanResult& r) { return poses_to_array(r.result.path); },
-                             "(N, 7) poses start ... goal; (0, 7) without a path.")
-      .def_property_readonly("tree", [](const PlanResult& r) { return tree_dict(r.result); },
-                             R"doc(The search tree: poses (M, 7), parent (M,) (-1 for a root), tag
+      .def_property_readonly(
+          "path", [](const PlanResult& r) { return poses_to_array(r.result.path); },
+          "(N, 7) poses start ... goal; (0, 7) without a path.")
+      .def_property_readonly(
+          "tree", [](const PlanResult& r) { return tree_dict(r.result); },
+          R"doc(The search tree: poses (M, 7), parent (M,) (-1 for a root), tag
 (M,) ("start", "free", "contact", "retracted", "enhancement", "goal"), time
 (M,) seconds since the run began, pruned (M,).)doc")
-      .def_property_readonly("statistics",
-                             [](const PlanResult& r) { return py::module_::import("json").attr("loads")(r.stats_json); },
-                             "The statistics and settings `rrrt plan --stats-json` writes, as a dict.")
+      .def_property_readonly(
+          "statistics", [](const PlanResult& r) { return py::module_::import("json").attr("loads")(r.stats_json); },
+          "The statistics and settings `rrrt plan --stats-json` writes, as a dict.")
       .def_property_readonly("message", [](const PlanResult& r) { return r.result.message; })
-      .def_property_readonly("summary", [](const PlanResult& r) { return r.summary; },
-                             "The line `rrrt plan` prints.")
+      .def_property_readonly(
+          "summary", [](const PlanResult& r) { return r.summary; }, "The line `rrrt plan` prints.")
       .def("__repr__", [](const PlanResult& r) { return "<rrrt.PlanResult: " + r.summary + ">"; });
 
   m.def("plan", &plan, py::arg("problem"), py::arg("planner") = "portfolio", py::arg("seed") = 1,

@@ -13,8 +13,8 @@ namespace rrrt::app {
 
 struct Command {
   std::string name;
-  std::string summary;   ///< one line for `rrrt help`
-  std::string usage;     ///< e.g. "PROBLEM.cfg [options]"
+  std::string summary;  ///< one line for `rrrt help`
+  std::string usage;    ///< e.g. "PROBLEM.cfg [options]"
   std::vector<OptionSpec> options;
   /// Returns the exit status: 0 success, 1 a negative outcome the command
   /// defines (e.g. not solved in time), 2 bad input (InputError).

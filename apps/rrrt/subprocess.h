@@ -6,11 +6,11 @@
 namespace rrrt::app {
 
 struct ProcessOutcome {
-  int exit_code = -1;       ///< when the child exited normally
-  int signal = 0;           ///< when it was killed by a signal (crash or our kill)
-  bool timed_out = false;   ///< we killed it at the wall-clock limit
+  int exit_code = -1;      ///< when the child exited normally
+  int signal = 0;          ///< when it was killed by a signal (crash or our kill)
+  bool timed_out = false;  ///< we killed it at the wall-clock limit
   double wall_seconds = 0;
-  long max_rss_kb = 0;      ///< peak resident memory of the child (getrusage)
+  long max_rss_kb = 0;  ///< peak resident memory of the child (getrusage)
 };
 
 /// Runs argv[0] with argv (no shell), stdout and stderr redirected to

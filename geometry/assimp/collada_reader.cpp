@@ -3,20 +3,20 @@
 
 #include "geometry/input_error.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
-#include <string_view>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <limits>
 #include <optional>
+#include <sstream>
+#include <string_view>
 
 namespace rrrt::geometry::assimp {
 
@@ -45,13 +45,14 @@ class Flattener {
   // transforms from the root down to its node, in double (the matrices are
   // assimp's floats, converted exactly).
   void flatten(const aiNode& node, const Eigen::Matrix4d& parent, int depth) {
-    if (depth > kMaxDepth) throw InputError("COLLADA scene graph deeper than " + std::to_string(kMaxDepth) + " nodes", path_);
+    if (depth > kMaxDepth)
+      throw InputError("COLLADA scene graph deeper than " + std::to_string(kMaxDepth) + " nodes", path_);
     const Eigen::Matrix4d transform = parent * to_eigen(node.mTransformation);
     for (unsigned k = 0; k < node.mNumMeshes; ++k) {
       const unsigned index = node.mMeshes[k];
       if (index >= scene_.mNumMeshes)
-        throw InputError("COLLADA node '" + std::string(node.mName.C_Str()) + "' refers to mesh " + std::to_string(index) +
-                             " of " + std::to_string(scene_.mNumMeshes),
+        throw InputError("COLLADA node '" + std::string(node.mName.C_Str()) + "' refers to mesh " +
+                             std::to_string(index) + " of " + std::to_string(scene_.mNumMeshes),
                          path_);
       add_mesh(*scene_.mMeshes[index], index, transform);
     }
@@ -67,8 +68,10 @@ class Flattener {
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       ++out_.faces;
-      if (face.mNumIndices == 3) has_triangles = true;
-      else ++out_.skipped_primitives;
+      if (face.mNumIndices == 3)
+        has_triangles = true;
+      else
+        ++out_.skipped_primitives;
     }
     if (!has_triangles) return;
     auto& vertices = out_.mesh.vertices;
@@ -293,7 +296,8 @@ OmplAppCenter center_of(const aiScene& scene) {
 OmplAppCenter checked_center(const aiScene* scene, const Assimp::Importer& importer, const std::string& what) {
   if (!scene) {
     std::string why = importer.GetErrorString();
-    throw InputError("assimp cannot import it as OMPL.app does: " + (why.empty() ? std::string("unknown error") : why), what);
+    throw InputError("assimp cannot import it as OMPL.app does: " + (why.empty() ? std::string("unknown error") : why),
+                     what);
   }
   if (!scene->HasMeshes()) throw InputError("assimp finds no mesh in it (OMPL.app would refuse it)", what);
   const OmplAppCenter c = center_of(*scene);
@@ -332,9 +336,9 @@ ColladaSoup read_collada(const std::string& path) {
   out.mesh.name = path;
   Flattener(path, *scene, out).flatten(*scene->mRootNode, Eigen::Matrix4d::Identity(), 0);
   if (out.mesh.triangles.empty())
-    throw InputError("COLLADA file has no triangles (" + std::to_string(out.skipped_primitives) +
-                         " line/point primitives only)",
-                     path);
+    throw InputError(
+        "COLLADA file has no triangles (" + std::to_string(out.skipped_primitives) + " line/point primitives only)",
+        path);
 
   const OmplAppCenter center = center_of(*scene);
   if (center.vertices > 0) {

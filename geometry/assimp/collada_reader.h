@@ -12,9 +12,9 @@ namespace rrrt::geometry::assimp {
 
 /// A flattened COLLADA scene.
 struct ColladaSoup {
-  TriangleMesh mesh;                  ///< world-frame triangles, every node's transform applied
-  std::size_t faces = 0;              ///< faces after assimp's triangulation (all primitive types)
-  std::size_t skipped_primitives = 0; ///< line and point faces, not in the soup
+  TriangleMesh mesh;                   ///< world-frame triangles, every node's transform applied
+  std::size_t faces = 0;               ///< faces after assimp's triangulation (all primitive types)
+  std::size_t skipped_primitives = 0;  ///< line and point faces, not in the soup
   /// OMPL.app's robot origin: mean of all vertices of all meshes (float sum).
   Eigen::Vector3d ompl_vertex_mean = Eigen::Vector3d::Zero();
   std::size_t ompl_vertex_count = 0;

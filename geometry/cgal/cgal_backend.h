@@ -11,7 +11,7 @@ namespace rrrt::geometry {
 namespace cgal {
 struct ExactScene;
 struct ProximityScene;
-}
+}  // namespace cgal
 
 /// Exact collision queries on triangle soups.
 ///

@@ -50,8 +50,9 @@ Nearest nearest_feature(const FeatureSet& f, const Eigen::Vector3d& x, bool skip
   }
   for (int k = 0; k < f.num_edges; ++k) {
     double t = 0;
-    const Eigen::Vector3d p = closest_point_on_segment(x, vec(f.corner[static_cast<std::size_t>(f.edge[static_cast<std::size_t>(k)][0])]),
-                                                       vec(f.corner[static_cast<std::size_t>(f.edge[static_cast<std::size_t>(k)][1])]), &t);
+    const Eigen::Vector3d p =
+        closest_point_on_segment(x, vec(f.corner[static_cast<std::size_t>(f.edge[static_cast<std::size_t>(k)][0])]),
+                                 vec(f.corner[static_cast<std::size_t>(f.edge[static_cast<std::size_t>(k)][1])]), &t);
     const double d = (x - p).norm();
     if (best.distance < 0 || d < best.distance) {
       best.distance = d;
@@ -181,13 +182,14 @@ void vertex_against(const FeatureSet& vertex_side, int v, const FeatureSet& othe
       c.exact_side = on ? 0 : 1;
     } else {
       const Point& q = other.corner[static_cast<std::size_t>(other.vertex[static_cast<std::size_t>(near.index)])];
-      other_feature = {other.id[static_cast<std::size_t>(other.vertex[static_cast<std::size_t>(near.index)])], kNone, kNone};
+      other_feature = {other.id[static_cast<std::size_t>(other.vertex[static_cast<std::size_t>(near.index)])], kNone,
+                       kNone};
       c.kind = FeatureKind::VertexVertex;
       c.exact_side = q == P ? 0 : 1;
     }
     c.separation = c.exact_side == 0 ? 0.0 : (robot_pt - obstacle_pt).norm();
-    c.normal = unit_or(robot_pt - obstacle_pt, robot_is_vertex ? fallback_normal(other, vertex_side)
-                                                               : fallback_normal(vertex_side, other));
+    c.normal = unit_or(robot_pt - obstacle_pt,
+                       robot_is_vertex ? fallback_normal(other, vertex_side) : fallback_normal(vertex_side, other));
   }
   c.robot_feature = robot_is_vertex ? vertex_feature : other_feature;
   c.obstacle_feature = robot_is_vertex ? other_feature : vertex_feature;
@@ -240,7 +242,8 @@ void collect_contacts(const FeatureSet& robot, const FeatureSet& obstacle, const
   const double margin = prefilter_margin(robot, obstacle, eps);
   const GrownBounds robot_bounds(robot, margin), obstacle_bounds(obstacle, margin);
   for (int v = 0; v < robot.num_vertices; ++v) vertex_against(robot, v, obstacle, obstacle_bounds, true, ids, eps, out);
-  for (int v = 0; v < obstacle.num_vertices; ++v) vertex_against(obstacle, v, robot, robot_bounds, false, ids, eps, out);
+  for (int v = 0; v < obstacle.num_vertices; ++v)
+    vertex_against(obstacle, v, robot, robot_bounds, false, ids, eps, out);
 
   for (int i = 0; i < robot.num_edges; ++i) {
     const auto& er = robot.edge[static_cast<std::size_t>(i)];
@@ -266,7 +269,8 @@ void collect_contacts(const FeatureSet& robot, const FeatureSet& obstacle, const
       c.kind = FeatureKind::EdgeEdge;
       c.triangles = ids;
       c.robot_feature = {robot.id[static_cast<std::size_t>(er[0])], robot.id[static_cast<std::size_t>(er[1])], kNone};
-      c.obstacle_feature = {obstacle.id[static_cast<std::size_t>(eo[0])], obstacle.id[static_cast<std::size_t>(eo[1])], kNone};
+      c.obstacle_feature = {obstacle.id[static_cast<std::size_t>(eo[0])], obstacle.id[static_cast<std::size_t>(eo[1])],
+                            kNone};
       c.robot_point = cp.p;
       c.obstacle_point = cp.q;
       const int side = sign_of(CGAL::orientation(Q0, Q1, P0, P1));

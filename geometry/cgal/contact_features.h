@@ -20,9 +20,9 @@ struct FeatureSet {
   std::array<int, 3> id{};      ///< mesh vertex index of each corner
   int num_vertices = 0;         ///< vertices: corner[vertex[k]], k < num_vertices
   std::array<int, 3> vertex{};
-  int num_edges = 0;            ///< edges: (edge[k][0], edge[k][1]) corner slots
+  int num_edges = 0;  ///< edges: (edge[k][0], edge[k][1]) corner slots
   std::array<std::array<int, 2>, 3> edge{};
-  bool face = false;            ///< the corners span a face (not collinear)
+  bool face = false;  ///< the corners span a face (not collinear)
 };
 
 /// Classifies the corners exactly (CGAL::collinear, ordering along the line).

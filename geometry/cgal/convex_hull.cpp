@@ -47,8 +47,7 @@ std::vector<Eigen::Vector3d> convex_hull_vertices(const std::vector<Eigen::Vecto
   // lexicographic order is the order along the line, so its ends are the
   // first and the last point.
   bool collinear = true;
-  for (std::size_t i = 2; i < cp.size() && collinear; ++i)
-    collinear = CGAL::collinear(cp[0], cp[1], cp[i]);
+  for (std::size_t i = 2; i < cp.size() && collinear; ++i) collinear = CGAL::collinear(cp[0], cp[1], cp[i]);
   if (collinear) return {unique.front(), unique.back()};
 
   // General and coplanar cases: CGAL's extreme points (coplanar input goes
@@ -61,9 +60,9 @@ std::vector<Eigen::Vector3d> convex_hull_vertices(const std::vector<Eigen::Vecto
   // The points come back as copies of input points: convert and sort.
   for (const auto& p : extreme) out.emplace_back(p.x(), p.y(), p.z());
   std::sort(out.begin(), out.end(), lexicographic_less);
-  out.erase(std::unique(out.begin(), out.end(),
-                        [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a == b; }),
-            out.end());
+  out.erase(
+      std::unique(out.begin(), out.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a == b; }),
+      out.end());
   return out;
 }
 

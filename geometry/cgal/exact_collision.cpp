@@ -46,13 +46,20 @@ struct CollideTraits {
 const std::array<Eigen::Vector3d, 14>& ray_directions() {
   static const std::array<Eigen::Vector3d, 14> dirs = [] {
     const double a = 0.0131357, b = 0.0217843;
-    std::array<Eigen::Vector3d, 14> d = {
-        Eigen::Vector3d(1, a, b),          Eigen::Vector3d(-1, b, -a),        Eigen::Vector3d(-b, 1, a),
-        Eigen::Vector3d(a, -1, -b),        Eigen::Vector3d(b, -a, 1),         Eigen::Vector3d(-a, b, -1),
-        Eigen::Vector3d(0.577, 0.5791, 0.5759),  Eigen::Vector3d(-0.5803, 0.5762, 0.5749),
-        Eigen::Vector3d(0.5747, -0.5788, 0.5771), Eigen::Vector3d(0.5768, 0.5741, -0.5806),
-        Eigen::Vector3d(-0.5752, -0.5779, 0.5793), Eigen::Vector3d(-0.5786, 0.5757, -0.5761),
-        Eigen::Vector3d(0.5795, -0.5744, -0.5778), Eigen::Vector3d(-0.5764, -0.5798, -0.5745)};
+    std::array<Eigen::Vector3d, 14> d = {Eigen::Vector3d(1, a, b),
+                                         Eigen::Vector3d(-1, b, -a),
+                                         Eigen::Vector3d(-b, 1, a),
+                                         Eigen::Vector3d(a, -1, -b),
+                                         Eigen::Vector3d(b, -a, 1),
+                                         Eigen::Vector3d(-a, b, -1),
+                                         Eigen::Vector3d(0.577, 0.5791, 0.5759),
+                                         Eigen::Vector3d(-0.5803, 0.5762, 0.5749),
+                                         Eigen::Vector3d(0.5747, -0.5788, 0.5771),
+                                         Eigen::Vector3d(0.5768, 0.5741, -0.5806),
+                                         Eigen::Vector3d(-0.5752, -0.5779, 0.5793),
+                                         Eigen::Vector3d(-0.5786, 0.5757, -0.5761),
+                                         Eigen::Vector3d(0.5795, -0.5744, -0.5778),
+                                         Eigen::Vector3d(-0.5764, -0.5798, -0.5745)};
     for (auto& v : d) v.normalize();
     return d;
   }();
@@ -84,7 +91,8 @@ Inside winding_inside(const Point& p, const Obb& bounds, double margin, Walk&& w
   if (point_outside_obb(pe, bounds, margin)) return Inside::No;
   const auto& dirs = ray_directions();
   std::array<std::pair<double, int>, 14> order;
-  for (int i = 0; i < 14; ++i) order[static_cast<std::size_t>(i)] = {exit_length(bounds, pe, dirs[static_cast<std::size_t>(i)]), i};
+  for (int i = 0; i < 14; ++i)
+    order[static_cast<std::size_t>(i)] = {exit_length(bounds, pe, dirs[static_cast<std::size_t>(i)]), i};
   std::sort(order.begin(), order.end());
   for (const auto& [len, i] : order) {
     const Eigen::Vector3d& dir = dirs[static_cast<std::size_t>(i)];
@@ -102,17 +110,10 @@ Inside winding_inside(const Point& p, const Obb& bounds, double margin, Walk&& w
     walk(pe, qe, [&](const Shape& s, int weight) {
       const Crossing c = segment_crossing(p, q, s);
       switch (c.kind) {
-        case CrossingKind::None:
-          return false;
-        case CrossingKind::Proper:
-          winding += weight * c.sign;
-          return false;
-        case CrossingKind::Degenerate:
-          degenerate = true;
-          return true;
-        case CrossingKind::OnSurface:
-          on_surface = true;
-          return true;
+        case CrossingKind::None: return false;
+        case CrossingKind::Proper: winding += weight * c.sign; return false;
+        case CrossingKind::Degenerate: degenerate = true; return true;
+        case CrossingKind::OnSurface: on_surface = true; return true;
       }
       return false;
     });

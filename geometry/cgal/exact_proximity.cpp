@@ -46,7 +46,7 @@ struct SeparatingPlane {
   bool valid = false;
   Eigen::Vector3d n = Eigen::Vector3d::Zero();  ///< unit, from the obstacle toward the robot
   std::array<double, 3> gap{};
-  double distance = 0;                          ///< of the closest points
+  double distance = 0;  ///< of the closest points
   bool separates() const { return valid && gap[0] > 0 && gap[1] > 0 && gap[2] > 0; }
 };
 
@@ -132,10 +132,10 @@ struct ContactTraits : ProximityWalk {
     const FeatureSet rf = make_feature_set({robot.vertex(t[0]), robot.vertex(t[1]), robot.vertex(t[2])}, t);
     const auto& ids = scene.obstacles.corners[ot];
     const auto& v = scene.obstacles.vertices[static_cast<std::size_t>(scene.obstacles.obstacle[ot])];
-    const FeatureSet of = make_feature_set({to_point(v[static_cast<std::size_t>(ids[0])]),
-                                            to_point(v[static_cast<std::size_t>(ids[1])]),
-                                            to_point(v[static_cast<std::size_t>(ids[2])])},
-                                           ids);
+    const FeatureSet of =
+        make_feature_set({to_point(v[static_cast<std::size_t>(ids[0])]), to_point(v[static_cast<std::size_t>(ids[1])]),
+                          to_point(v[static_cast<std::size_t>(ids[2])])},
+                         ids);
     collect_contacts(rf, of, pair_of(scene, rt, static_cast<std::int32_t>(ot)), eps, out);
     return false;
   }
@@ -304,16 +304,20 @@ void exact_distance(const ExactScene& scene, const ProximityScene& prox, PosedRo
   result = DistanceResult{};
   const double cap = request.upper_bound;
   PosedProximityBoxes boxes(prox.robot_tree, robot.map());
-  DistanceTraits traits{{scene, prox, robot, boxes, margin},
-                        cap < std::numeric_limits<double>::infinity() ? cap * cap : std::numeric_limits<double>::infinity(),
-                        false, ClosestPoints{}, -1, -1};
+  DistanceTraits traits{
+      {scene, prox, robot, boxes, margin},
+      cap < std::numeric_limits<double>::infinity() ? cap * cap : std::numeric_limits<double>::infinity(),
+      false,
+      ClosestPoints{},
+      -1,
+      -1};
   two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits);
   if (traits.touching) {
     result.distance = 0;
     result.pair = pair_of(scene, traits.best_r, traits.best_o);
-    const ClosestPoints c = closest_points_disjoint_triangles(
-        corners_of(robot.shape(traits.best_r)),
-        corners_of(scene.obstacles.shapes[static_cast<std::size_t>(traits.best_o)]));
+    const ClosestPoints c =
+        closest_points_disjoint_triangles(corners_of(robot.shape(traits.best_r)),
+                                          corners_of(scene.obstacles.shapes[static_cast<std::size_t>(traits.best_o)]));
     result.robot_point = c.p;
     result.obstacle_point = c.q;
     return;
@@ -410,8 +414,9 @@ void exact_clearance(const ExactScene& scene, const ProximityScene& prox, PosedR
       if (windowed && e.from <= lo && e.until >= hi + (hi - lo)) {
         cut.push_back(e);
         carried_until = std::min(carried_until, e.until);
-        carried_reach = std::min(carried_reach, std::min(e.until - request.window_centre,
-                                                          request.window_centre - e.from) / request.window_half);
+        carried_reach =
+            std::min(carried_reach,
+                     std::min(e.until - request.window_centre, request.window_centre - e.from) / request.window_half);
       } else {
         start.emplace_back(e.robot_node, e.obstacle_node);
       }

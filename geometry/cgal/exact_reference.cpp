@@ -11,8 +11,8 @@
 #include "geometry/cgal/soup_topology.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/squared_distance_3.h>
 #include <CGAL/intersections.h>
+#include <CGAL/squared_distance_3.h>
 
 #include <algorithm>
 #include <array>
@@ -87,8 +87,7 @@ bool intersect(const Prim& x, const Prim& y) {
     case Prim::kSegment:
       if (y.kind == Prim::kSegment) return CGAL::do_intersect(x.segment(), y.segment());
       return CGAL::do_intersect(x.segment(), y.triangle());
-    case Prim::kTriangle:
-      return CGAL::do_intersect(x.triangle(), y.triangle());
+    case Prim::kTriangle: return CGAL::do_intersect(x.triangle(), y.triangle());
   }
   return false;
 }
@@ -122,8 +121,7 @@ FT disjoint_squared_distance(const Prim& x, const Prim& y) {
       for (int k = 0; k < 3; ++k) best = (std::min)(best, CGAL::squared_distance(y.p[k], tx));
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
-          best = (std::min)(best, CGAL::squared_distance(ES(x.p[i], x.p[(i + 1) % 3]),
-                                                         ES(y.p[j], y.p[(j + 1) % 3])));
+          best = (std::min)(best, CGAL::squared_distance(ES(x.p[i], x.p[(i + 1) % 3]), ES(y.p[j], y.p[(j + 1) % 3])));
       return best;
     }
   }
@@ -168,7 +166,6 @@ std::vector<Eigen::Vector3d> used_vertices(const TriangleMesh& mesh, const Pose*
     if (used[i]) out.push_back(pose ? pose_point(*pose, mesh.vertices[i]) : mesh.vertices[i]);
   return out;
 }
-
 
 /// A closed triangle with its winding weight.
 struct Weighted {
@@ -277,7 +274,8 @@ ExactReference exact_reference(const Scene& scene, const Pose& pose, bool contai
       bool inside = false;
       const std::vector<Weighted> solid = closed_part(scene.obstacles[oi], nullptr);
       for (const auto& p : robot_points) inside = inside || inside_closed(solid, p);
-      for (const auto& p : used_vertices(scene.obstacles[oi], nullptr)) inside = inside || inside_closed(robot_solid, p);
+      for (const auto& p : used_vertices(scene.obstacles[oi], nullptr))
+        inside = inside || inside_closed(robot_solid, p);
       if (inside) {
         out.in_collision = true;
         out.by_containment = true;
@@ -290,9 +288,9 @@ ExactReference exact_reference(const Scene& scene, const Pose& pose, bool contai
   return out;
 }
 
-double exact_triangle_squared_distance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
-                                       const Eigen::Vector3d& a2, const Eigen::Vector3d& b0,
-                                       const Eigen::Vector3d& b1, const Eigen::Vector3d& b2) {
+double exact_triangle_squared_distance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& a2,
+                                       const Eigen::Vector3d& b0, const Eigen::Vector3d& b1,
+                                       const Eigen::Vector3d& b2) {
   const Prim x = classify(a0, a1, a2), y = classify(b0, b1, b2);
   if (intersect(x, y)) return 0;
   return to_double_exact(disjoint_squared_distance(x, y));

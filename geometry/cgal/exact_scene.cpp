@@ -6,9 +6,9 @@
 
 #include <algorithm>
 #include <array>
-#include <tuple>
 #include <cmath>
 #include <string>
+#include <tuple>
 
 namespace rrrt::geometry::cgal {
 namespace {
@@ -30,7 +30,8 @@ void validate(const TriangleMesh& mesh, const std::string& label) {
                          ", expected an index in [0, " + std::to_string(nv) + ")");
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
     if (!mesh.vertices[v].allFinite())
-      throw InputError(label + ": vertex " + std::to_string(v) + " has a non-finite coordinate, expected finite numbers");
+      throw InputError(label + ": vertex " + std::to_string(v) +
+                       " has a non-finite coordinate, expected finite numbers");
 }
 
 double max_abs(const TriangleMesh& mesh) {
@@ -60,8 +61,8 @@ DuplicateGroups group_duplicates(const std::vector<ObbTree::Corners>& corners, c
     keys[f] = raw;
     std::sort(keys[f].begin(), keys[f].end());
     const Key& k = keys[f];
-    const bool even = (raw[0] == k[0] && raw[1] == k[1]) || (raw[0] == k[1] && raw[1] == k[2]) ||
-                      (raw[0] == k[2] && raw[1] == k[0]);
+    const bool even =
+        (raw[0] == k[0] && raw[1] == k[1]) || (raw[0] == k[1] && raw[1] == k[2]) || (raw[0] == k[2] && raw[1] == k[0]);
     parity[f] = even ? 1 : -1;
   }
   std::vector<std::int32_t> idx(n);
@@ -155,8 +156,8 @@ std::shared_ptr<const ExactScene> ExactScene::build(const Scene& scene) {
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
       const bool closed = topo.closed[static_cast<std::size_t>(topo.component[f])] != 0;
       const std::int8_t weight = topo.winding_weight[f];
-      obs.shapes.push_back(classify_triangle(to_point(mesh.corner(f, 0)), to_point(mesh.corner(f, 1)),
-                                             to_point(mesh.corner(f, 2))));
+      obs.shapes.push_back(
+          classify_triangle(to_point(mesh.corner(f, 0)), to_point(mesh.corner(f, 1)), to_point(mesh.corner(f, 2))));
       obs.obstacle.push_back(static_cast<std::int32_t>(k));
       obs.local.push_back(static_cast<std::int32_t>(f));
       obs.corners.push_back(mesh.triangles[f]);
@@ -177,9 +178,7 @@ std::shared_ptr<const ExactScene> ExactScene::build(const Scene& scene) {
   return out;
 }
 
-double ExactScene::margin(const Eigen::Vector3d& t) const {
-  return rounding_margin(obstacles.scale, robot.scale, t);
-}
+double ExactScene::margin(const Eigen::Vector3d& t) const { return rounding_margin(obstacles.scale, robot.scale, t); }
 
 PosedRobot::PosedRobot(const RobotModel& robot, const RigidMap& map) : robot_(robot), map_(map) {
   thread_local PoseScratch thread_scratch;

@@ -42,30 +42,30 @@ struct DuplicateGroups {
 
 /// The robot in its body frame.
 struct RobotModel {
-  std::vector<Eigen::Vector3d> vertices;            ///< body frame, as in the Scene
-  std::vector<std::array<int, 3>> triangles;        ///< as in the Scene
+  std::vector<Eigen::Vector3d> vertices;      ///< body frame, as in the Scene
+  std::vector<std::array<int, 3>> triangles;  ///< as in the Scene
   /// Per triangle, see SoupTopology, summed onto each group's
   /// representative (the only triangle the winding walk sees).
   std::vector<std::int8_t> winding_weight;
   DuplicateGroups duplicates;
-  std::vector<std::int32_t> component_vertex;       ///< one vertex index per connected component
+  std::vector<std::int32_t> component_vertex;  ///< one vertex index per connected component
   bool any_closed = false;
-  ObbTree tree;         ///< primitives are the representative triangles' indices
-  double scale = 0;     ///< largest absolute body coordinate
+  ObbTree tree;      ///< primitives are the representative triangles' indices
+  double scale = 0;  ///< largest absolute body coordinate
 };
 
 /// All obstacles, world frame, as one soup with back-references.
 struct ObstacleModel {
-  std::vector<Shape> shapes;                 ///< per combined triangle, classified once
-  std::vector<std::int32_t> obstacle;        ///< per combined triangle: index into Scene::obstacles
-  std::vector<std::int32_t> local;           ///< per combined triangle: index in that obstacle mesh
-  std::vector<std::array<int, 3>> corners;   ///< per combined triangle: vertex indices in that obstacle mesh
+  std::vector<Shape> shapes;                           ///< per combined triangle, classified once
+  std::vector<std::int32_t> obstacle;                  ///< per combined triangle: index into Scene::obstacles
+  std::vector<std::int32_t> local;                     ///< per combined triangle: index in that obstacle mesh
+  std::vector<std::array<int, 3>> corners;             ///< per combined triangle: vertex indices in that obstacle mesh
   std::vector<std::vector<Eigen::Vector3d>> vertices;  ///< per obstacle: its vertex list (world frame)
   /// Per combined triangle, see SoupTopology (per obstacle), summed onto
   /// each group's representative.
   std::vector<std::int8_t> winding_weight;
   DuplicateGroups duplicates;  ///< over combined triangles, never across obstacles
-  ObbTree tree;  ///< primitives are the representative combined triangles' indices
+  ObbTree tree;                ///< primitives are the representative combined triangles' indices
   double scale = 0;
 
   /// Per obstacle: whether it has closed components, and their exact

@@ -50,19 +50,15 @@ bool shapes_intersect(const Shape& s, const Shape& t) {
   switch (s.kind) {
     case ShapeKind::Triangle:
       switch (t.kind) {
-        case ShapeKind::Triangle:
-          return CGAL::do_intersect(triangle_of(s), triangle_of(t));
-        case ShapeKind::Segment:
-          return CGAL::do_intersect(triangle_of(s), segment_of(t));
-        case ShapeKind::Point:
-          return CGAL::do_intersect(triangle_of(s), t.p[0]);
+        case ShapeKind::Triangle: return CGAL::do_intersect(triangle_of(s), triangle_of(t));
+        case ShapeKind::Segment: return CGAL::do_intersect(triangle_of(s), segment_of(t));
+        case ShapeKind::Point: return CGAL::do_intersect(triangle_of(s), t.p[0]);
       }
       break;
     case ShapeKind::Segment:
       if (t.kind == ShapeKind::Segment) return CGAL::do_intersect(segment_of(s), segment_of(t));
       return point_on_segment(t.p[0], s);
-    case ShapeKind::Point:
-      return s.p[0] == t.p[0];
+    case ShapeKind::Point: return s.p[0] == t.p[0];
   }
   return true;  // unreachable; "intersecting" is the safe answer
 }

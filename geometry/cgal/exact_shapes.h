@@ -37,7 +37,8 @@ bool shapes_intersect(const Shape& s, const Shape& t);
 enum class CrossingKind : std::uint8_t {
   None,        ///< no contact
   Proper,      ///< crosses the triangle's relative interior transversally
-  Degenerate,  ///< touches an edge or vertex, lies in the plane, or meets a degenerate shape away from p: pick another ray
+  Degenerate,  ///< touches an edge or vertex, lies in the plane, or meets a degenerate shape away from p: pick another
+               ///< ray
   OnSurface,   ///< p itself lies on the shape
 };
 

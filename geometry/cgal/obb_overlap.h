@@ -88,8 +88,7 @@ inline bool obb_disjoint(const Obb& a, const Obb& b, double margin) {
 /// True when the segment [p, q] is certainly disjoint from box `a`.
 /// Axes: the box's three, and each box axis crossed with the segment; the
 /// cross-axis projections scale with |q - p|, so their margin does too.
-inline bool segment_obb_disjoint(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Obb& a,
-                                 double margin) {
+inline bool segment_obb_disjoint(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Obb& a, double margin) {
   const Eigen::Vector3d mid = 0.5 * (p + q);
   const Eigen::Vector3d hw = 0.5 * (q - p);
   const Eigen::Vector3d tt = a.axes.transpose() * (mid - a.center);

@@ -88,8 +88,7 @@ void ObbTree::build(const std::vector<Corners>& triangles, int leaf_size, double
   order_.resize(n);
   std::iota(order_.begin(), order_.end(), 0);
   std::vector<Eigen::Vector3d> centroid(n);
-  for (std::size_t i = 0; i < n; ++i)
-    centroid[i] = (triangles[i][0] + triangles[i][1] + triangles[i][2]) / 3.0;
+  for (std::size_t i = 0; i < n; ++i) centroid[i] = (triangles[i][0] + triangles[i][1] + triangles[i][2]) / 3.0;
 
   nodes_.reserve(2 * n);
   nodes_.emplace_back();
@@ -105,8 +104,7 @@ void ObbTree::build(const std::vector<Corners>& triangles, int leaf_size, double
     tasks.pop_back();
     pts.clear();
     for (std::int32_t s = task.begin; s < task.end; ++s)
-      for (const auto& p : triangles[static_cast<std::size_t>(order_[static_cast<std::size_t>(s)])])
-        pts.push_back(p);
+      for (const auto& p : triangles[static_cast<std::size_t>(order_[static_cast<std::size_t>(s)])]) pts.push_back(p);
     ObbNode node;
     node.box = fit_obb(pts, scale_, margin);
     const std::int32_t count = task.end - task.begin;

@@ -19,8 +19,8 @@ namespace rrrt::geometry::cgal {
 struct Obb {
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  ///< columns are the box axes
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
-  Eigen::Vector3d half = Eigen::Vector3d::Zero();      ///< half extents along the axes
-  double radius = 0;  ///< |half|: radius of the circumscribed ball, also the descent size
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();  ///< half extents along the axes
+  double radius = 0;                               ///< |half|: radius of the circumscribed ball, also the descent size
 };
 
 /// One node. Internal nodes have two children at `child` and `child + 1`;

@@ -17,7 +17,8 @@ Key key_of(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vect
   std::sort(p.begin(), p.end());
   Key k;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) k[static_cast<std::size_t>(3 * i + j)] = p[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+    for (int j = 0; j < 3; ++j)
+      k[static_cast<std::size_t>(3 * i + j)] = p[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
   return k;
 }
 
@@ -46,7 +47,8 @@ std::shared_ptr<const ProximityScene> ProximityScene::build(const ExactScene& sc
     for (std::size_t f = 0; f < o.corners.size(); ++f) {
       const auto& v = o.vertices[static_cast<std::size_t>(o.obstacle[f])];
       const auto& t = o.corners[f];
-      const ObbTree::Corners c{v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])], v[static_cast<std::size_t>(t[2])]};
+      const ObbTree::Corners c{v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])],
+                               v[static_cast<std::size_t>(t[2])]};
       if (!seen.insert(key_of(c[0], c[1], c[2])).second) continue;
       out->obstacle_triangle.push_back(static_cast<std::int32_t>(f));
       corners.push_back(c);

@@ -22,7 +22,7 @@ namespace rrrt::geometry::cgal {
 struct ProximityScene {
   ObbTree robot_tree;                        ///< body frame; primitive p is robot triangle robot_triangle[p]
   std::vector<std::int32_t> robot_triangle;  ///< the first copy of each distinct robot point set
-  ObbTree obstacle_tree;                     ///< world frame; primitive p is combined obstacle triangle obstacle_triangle[p]
+  ObbTree obstacle_tree;  ///< world frame; primitive p is combined obstacle triangle obstacle_triangle[p]
   std::vector<std::int32_t> obstacle_triangle;
 
   /// Builds both trees from `scene` (and the meshes it was built from, for

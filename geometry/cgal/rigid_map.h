@@ -27,8 +27,7 @@ struct RigidMap {
     if (!q.allFinite() || !pose.translation.allFinite())
       throw InputError("robot pose has a non-finite coordinate (expected finite x y z qx qy qz qw)");
     const double norm = q.norm();
-    if (!(norm > 0))
-      throw InputError("robot pose has a zero quaternion (expected a unit quaternion)");
+    if (!(norm > 0)) throw InputError("robot pose has a zero quaternion (expected a unit quaternion)");
     RigidMap map;
     map.m = Eigen::Quaterniond(q / norm).toRotationMatrix();
     map.t = pose.translation;

@@ -81,9 +81,9 @@ void number_components(const TriangleMesh& mesh, const std::vector<std::int32_t>
 // A face: the triangles with one set of three distinct points.
 struct Face {
   std::array<std::int32_t, 3> key;  // the sorted point ids
-  std::int32_t rep;      // first triangle of the group
+  std::int32_t rep;                 // first triangle of the group
   std::int8_t rep_parity;
-  std::int8_t fixed;     // +1 / -1 single-sided orientation, 0 double-sided
+  std::int8_t fixed;  // +1 / -1 single-sided orientation, 0 double-sided
   std::int32_t comp;
 };
 
@@ -104,12 +104,12 @@ std::vector<Face> group_faces(const TriangleMesh& mesh, const std::vector<std::i
     std::array<std::int32_t, 3> k = v;
     std::sort(k.begin(), k.end());
     // (v0, v1, v2) is a rotation of (k0, k1, k2) exactly when it is even.
-    const bool even = (v[0] == k[0] && v[1] == k[1]) || (v[0] == k[1] && v[1] == k[2]) || (v[0] == k[2] && v[1] == k[0]);
+    const bool even =
+        (v[0] == k[0] && v[1] == k[1]) || (v[0] == k[1] && v[1] == k[2]) || (v[0] == k[2] && v[1] == k[0]);
     tris.push_back({k, static_cast<std::int8_t>(even ? 1 : -1), static_cast<std::int32_t>(f)});
   }
-  std::sort(tris.begin(), tris.end(), [](const Tri& a, const Tri& b) {
-    return std::tie(a.key, a.index) < std::tie(b.key, b.index);
-  });
+  std::sort(tris.begin(), tris.end(),
+            [](const Tri& a, const Tri& b) { return std::tie(a.key, a.index) < std::tie(b.key, b.index); });
   std::vector<Face> faces;
   for (std::size_t i = 0; i < tris.size();) {
     std::size_t j = i;
@@ -118,7 +118,8 @@ std::vector<Face> group_faces(const TriangleMesh& mesh, const std::vector<std::i
       (tris[j].parity > 0 ? pos : neg) = true;
       ++j;
     }
-    faces.push_back({tris[i].key, tris[i].index, tris[i].parity, static_cast<std::int8_t>(pos && neg ? 0 : (pos ? 1 : -1)),
+    faces.push_back({tris[i].key, tris[i].index, tris[i].parity,
+                     static_cast<std::int8_t>(pos && neg ? 0 : (pos ? 1 : -1)),
                      component[static_cast<std::size_t>(tris[i].index)]});
     i = j;
   }
@@ -132,8 +133,8 @@ struct Link {
 
 // How the faces meet along their edges, per component and per face.
 struct FaceAdjacency {
-  std::vector<std::uint8_t> broken;     // per component: an edge not shared by exactly two faces
-  std::vector<std::uint8_t> has_faces;  // per component
+  std::vector<std::uint8_t> broken;      // per component: an edge not shared by exactly two faces
+  std::vector<std::uint8_t> has_faces;   // per component
   std::vector<std::vector<Link>> links;  // per face: its neighbours across manifold edges
 };
 
@@ -164,7 +165,8 @@ FaceAdjacency link_faces(const std::vector<Face>& faces, std::size_t nc) {
     std::size_t j = i;
     while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
     if (j - i != 2) {
-      for (std::size_t e = i; e < j; ++e) adj.broken[static_cast<std::size_t>(faces[static_cast<std::size_t>(edges[e].face)].comp)] = 1;
+      for (std::size_t e = i; e < j; ++e)
+        adj.broken[static_cast<std::size_t>(faces[static_cast<std::size_t>(edges[e].face)].comp)] = 1;
     } else {
       // Opposite traversal: o_g b_g = -o_h b_h, so o_h = -b_g b_h o_g.
       const auto sign = static_cast<std::int8_t>(-edges[i].dir * edges[i + 1].dir);
@@ -179,8 +181,8 @@ FaceAdjacency link_faces(const std::vector<Face>& faces, std::size_t nc) {
 // Orients the edge-connected shell of face `start` (orientation +1) across
 // the links, breadth first, into `shell`; false when a link contradicts an
 // orientation already given (the shell is not orientable).
-bool spread_orientation(std::size_t start, const std::vector<std::vector<Link>>& links, std::vector<std::int8_t>& orient,
-                        std::vector<std::int32_t>& shell) {
+bool spread_orientation(std::size_t start, const std::vector<std::vector<Link>>& links,
+                        std::vector<std::int8_t>& orient, std::vector<std::int32_t>& shell) {
   shell.assign(1, static_cast<std::int32_t>(start));
   orient[start] = 1;
   bool ok = true;
@@ -239,7 +241,8 @@ std::vector<std::int8_t> orient_shells(const TriangleMesh& mesh, const std::vect
       continue;
     }
     if (v.disagree > 0 || (v.agree == 0 && v.volume6 < 0))
-      for (std::int32_t g : shell) orient[static_cast<std::size_t>(g)] = static_cast<std::int8_t>(-orient[static_cast<std::size_t>(g)]);
+      for (std::int32_t g : shell)
+        orient[static_cast<std::size_t>(g)] = static_cast<std::int8_t>(-orient[static_cast<std::size_t>(g)]);
   }
   return orient;
 }

@@ -41,10 +41,10 @@ namespace rrrt::geometry::cgal {
 /// winding number of a point is the sum, over proper ray crossings of
 /// weighted triangles, of weight times crossing sign.
 struct SoupTopology {
-  std::vector<std::int32_t> component;        ///< per triangle: its component
-  std::vector<std::int32_t> representative;   ///< per component: a vertex index of one of its triangles
-  std::vector<std::uint8_t> closed;           ///< per component: 1 when closed (see above)
-  std::vector<std::int8_t> winding_weight;    ///< per triangle (see above)
+  std::vector<std::int32_t> component;       ///< per triangle: its component
+  std::vector<std::int32_t> representative;  ///< per component: a vertex index of one of its triangles
+  std::vector<std::uint8_t> closed;          ///< per component: 1 when closed (see above)
+  std::vector<std::int8_t> winding_weight;   ///< per triangle (see above)
   std::size_t num_components() const { return representative.size(); }
   bool any_closed() const;
 };

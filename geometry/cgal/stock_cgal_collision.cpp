@@ -7,8 +7,8 @@
 #pragma GCC diagnostic ignored "-Wuse-after-free"
 #endif
 
-#include "geometry/cgal/cgal_types.h"
 #include "geometry/cgal/stock_cgal_collision.h"
+#include "geometry/cgal/cgal_types.h"
 #include "geometry/cgal/rigid_map.h"
 #include "geometry/input_error.h"
 
@@ -35,7 +35,8 @@ SurfaceMesh repaired_surface_mesh(const TriangleMesh& mesh) {
   for (const auto& p : mesh.vertices) points.emplace_back(p[0], p[1], p[2]);
   std::vector<std::vector<std::size_t>> polygons;
   for (const auto& t : mesh.triangles)
-    polygons.push_back({static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2])});
+    polygons.push_back(
+        {static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2])});
   namespace PMP = CGAL::Polygon_mesh_processing;
   PMP::repair_polygon_soup(points, polygons);
   PMP::orient_polygon_soup(points, polygons);
@@ -87,9 +88,8 @@ bool StockCgalCollision::collides(const Pose& pose) {
   const RigidMap map = RigidMap::from_pose(pose);
   const auto& m = map.m;
   const auto& t = map.t;
-  impl_->detector.set_transformation(
-      0, Kernel::Aff_transformation_3(m(0, 0), m(0, 1), m(0, 2), t[0], m(1, 0), m(1, 1), m(1, 2), t[1], m(2, 0),
-                                      m(2, 1), m(2, 2), t[2]));
+  impl_->detector.set_transformation(0, Kernel::Aff_transformation_3(m(0, 0), m(0, 1), m(0, 2), t[0], m(1, 0), m(1, 1),
+                                                                     m(1, 2), t[1], m(2, 0), m(2, 1), m(2, 2), t[2]));
   return !impl_->detector.get_all_intersections_and_inclusions(0).empty();
 }
 

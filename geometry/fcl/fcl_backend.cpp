@@ -29,7 +29,8 @@ void validate(const TriangleMesh& mesh, const std::string& what) {
                          ", expected an index in [0, " + std::to_string(nv) + ")");
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
     if (!mesh.vertices[v].allFinite())
-      throw InputError(what + ": vertex " + std::to_string(v) + " has a non-finite coordinate, expected finite numbers");
+      throw InputError(what + ": vertex " + std::to_string(v) +
+                       " has a non-finite coordinate, expected finite numbers");
 }
 
 void add_mesh(Model& model, const TriangleMesh& mesh) {

@@ -23,11 +23,9 @@ class MeteredBackend {
   void collide(const geometry::Pose& pose, const geometry::CollisionRequest& request,
                geometry::CollisionResult& result);
   /// Throws std::logic_error when the backend has no distance query.
-  void distance(const geometry::Pose& pose, const geometry::DistanceRequest& request,
-                geometry::DistanceResult& result);
+  void distance(const geometry::Pose& pose, const geometry::DistanceRequest& request, geometry::DistanceResult& result);
   /// Throws std::logic_error when the backend has no contact query.
-  void contacts(const geometry::Pose& pose, const geometry::ContactRequest& request,
-                geometry::ContactResult& result);
+  void contacts(const geometry::Pose& pose, const geometry::ContactRequest& request, geometry::ContactResult& result);
 
  private:
   const geometry::CollisionBackend* backend_;

@@ -154,7 +154,8 @@ void ParameterSet::set(const std::string& name, const std::string& text) {
   const ParameterSpec& s = specs_[i];
   Value& v = values_[i];
   if (text == "auto" && (s.type == ParameterType::Real || s.type == ParameterType::Integer)) {
-    if (!s.allows_auto) throw InputError("parameter " + name + ": 'auto' is not accepted (expected a number in " + range_text(s) + ")");
+    if (!s.allows_auto)
+      throw InputError("parameter " + name + ": 'auto' is not accepted (expected a number in " + range_text(s) + ")");
     v.is_auto = true;
     v.resolved = false;
     return;
@@ -164,17 +165,22 @@ void ParameterSet::set(const std::string& name, const std::string& text) {
     case ParameterType::Integer: {
       const double x = parse_number(s, text);
       if (x != std::floor(x))
-        throw InputError("parameter " + name + ": '" + text + "' is not an integer (expected an integer in " + range_text(s) + ")");
+        throw InputError("parameter " + name + ": '" + text + "' is not an integer (expected an integer in " +
+                         range_text(s) + ")");
       if (x < s.min || x > s.max)
-        throw InputError("parameter " + name + ": " + text + " is out of range (expected an integer in " + range_text(s) + ")");
+        throw InputError("parameter " + name + ": " + text + " is out of range (expected an integer in " +
+                         range_text(s) + ")");
       v.number = x;
       v.is_auto = false;
       return;
     }
     case ParameterType::Bool: {
-      if (text == "true" || text == "1" || text == "on" || text == "yes") v.number = 1;
-      else if (text == "false" || text == "0" || text == "off" || text == "no") v.number = 0;
-      else throw InputError("parameter " + name + ": '" + text + "' is not a boolean (expected true or false)");
+      if (text == "true" || text == "1" || text == "on" || text == "yes")
+        v.number = 1;
+      else if (text == "false" || text == "0" || text == "off" || text == "no")
+        v.number = 0;
+      else
+        throw InputError("parameter " + name + ": '" + text + "' is not a boolean (expected true or false)");
       return;
     }
     case ParameterType::Choice: {

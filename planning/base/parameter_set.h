@@ -10,12 +10,12 @@ enum class ParameterType { Real, Integer, Bool, Choice };
 
 /// One declared parameter.
 struct ParameterSpec {
-  std::string name;           ///< snake_case, e.g. "goal_bias"
+  std::string name;  ///< snake_case, e.g. "goal_bias"
   ParameterType type = ParameterType::Real;
-  std::string unit;           ///< e.g. "DISP (scene units)", "probability", "" for none
-  std::string help;           ///< one line
-  std::string default_text;   ///< as printed: "0.05", "inf", "true", "auto", "standard"
-  double min = 0;             ///< Real/Integer: inclusive range
+  std::string unit;          ///< e.g. "DISP (scene units)", "probability", "" for none
+  std::string help;          ///< one line
+  std::string default_text;  ///< as printed: "0.05", "inf", "true", "auto", "standard"
+  double min = 0;            ///< Real/Integer: inclusive range
   double max = 0;
   std::vector<std::string> choices;  ///< Choice: the accepted values
   /// Real (or Integer after allow_auto): "auto" is accepted and means "the planner chooses in setup()";
@@ -29,7 +29,7 @@ struct Setting {
   std::string name;
   std::string value;  ///< parseable: a number ("inf" allowed), true/false, or a choice
   std::string unit;
-  std::string note;   ///< e.g. "auto: 1% of the position bounds' largest extent"
+  std::string note;  ///< e.g. "auto: 1% of the position bounds' largest extent"
 };
 
 /// Declared parameters and their current values.
@@ -39,8 +39,8 @@ struct Setting {
 /// throws InputError naming the parameter, the value and what was expected.
 class ParameterSet {
  public:
-  void declare_real(const std::string& name, const std::string& unit, const std::string& help, double value,
-                    double min, double max);
+  void declare_real(const std::string& name, const std::string& unit, const std::string& help, double value, double min,
+                    double max);
   /// A Real whose default is "auto" (resolved by the planner in setup()).
   void declare_auto_real(const std::string& name, const std::string& unit, const std::string& help,
                          const std::string& auto_rule, double min, double max);
@@ -71,7 +71,7 @@ class ParameterSet {
   /// value with the note "auto: RULE").
   void resolve_auto(const std::string& name, double value);
 
-  double real(const std::string& name) const;  ///< throws std::logic_error for an unresolved auto
+  double real(const std::string& name) const;        ///< throws std::logic_error for an unresolved auto
   long long integer(const std::string& name) const;  ///< throws std::logic_error for an unresolved auto
   bool flag(const std::string& name) const;
   const std::string& choice(const std::string& name) const;

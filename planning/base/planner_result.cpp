@@ -15,10 +15,10 @@ std::uint64_t search_work(const PlannerStatistics& s) {
   // (a query, a bound, an exact DISP). Charging a query by the log of the
   // tree's size instead undercounted the queries of large trees.
   constexpr std::uint64_t kPerNearest = 25, kPerExactDisp = 6;
-  const std::uint64_t all =
-      query_work(s.collision_tests, s.proximity_tests,
-                 s.collision_count + s.clearance_count + s.distance_count + s.contact_count) +
-      kPerNearest * s.nearest_count + s.nearest_bounds * 2 / 5 + kPerExactDisp * s.nearest_distances;
+  const std::uint64_t all = query_work(s.collision_tests, s.proximity_tests,
+                                       s.collision_count + s.clearance_count + s.distance_count + s.contact_count) +
+                            kPerNearest * s.nearest_count + s.nearest_bounds * 2 / 5 +
+                            kPerExactDisp * s.nearest_distances;
   return all - std::min(all, s.certification_work);
 }
 

@@ -29,10 +29,10 @@ bool parse_vertex_tag(const std::string& word, VertexTag& tag);
 
 /// One vertex of a search tree.
 struct TreeVertex {
-  geometry::Pose pose;          ///< world frame
-  std::int64_t parent = -1;     ///< index of the parent vertex; -1 for a root
+  geometry::Pose pose;       ///< world frame
+  std::int64_t parent = -1;  ///< index of the parent vertex; -1 for a root
   VertexTag tag = VertexTag::FreeSample;
-  double time = 0;              ///< seconds since the run's first solve() began, at insertion
+  double time = 0;  ///< seconds since the run's first solve() began, at insertion
   /// The edge from the parent failed certification (a collision or an
   /// uncertifiable graze was found on it): this vertex and its subtree are
   /// out of the search from then on. Kept for figures and statistics.
@@ -45,21 +45,21 @@ struct TreeVertex {
 /// wall-clock seconds of this run; counts are of this run's own calls (not a
 /// backend's global counters), so runs that share a backend stay separate.
 struct PlannerStatistics {
-  double total_time = 0;           ///< inside solve()
-  std::uint64_t iterations = 0;    ///< main-loop iterations (samples drawn)
+  double total_time = 0;         ///< inside solve()
+  std::uint64_t iterations = 0;  ///< main-loop iterations (samples drawn)
 
-  double retraction_time = 0;      ///< in the retraction step (RRRT's Optimize)
+  double retraction_time = 0;  ///< in the retraction step (RRRT's Optimize)
   std::uint64_t retraction_count = 0;
-  double linking_time = 0;         ///< in local-planner calls (motion checks, contact searches)
+  double linking_time = 0;  ///< in local-planner calls (motion checks, contact searches)
   std::uint64_t linking_count = 0;
 
-  double collision_time = 0;       ///< in the backend's collision queries
+  double collision_time = 0;  ///< in the backend's collision queries
   std::uint64_t collision_count = 0;
-  double contact_time = 0;         ///< in contact queries (RRRT)
+  double contact_time = 0;  ///< in contact queries (RRRT)
   std::uint64_t contact_count = 0;
-  double distance_time = 0;        ///< in distance queries
+  double distance_time = 0;  ///< in distance queries
   std::uint64_t distance_count = 0;
-  double clearance_time = 0;       ///< in clearance queries (certification), summed over its threads
+  double clearance_time = 0;  ///< in clearance queries (certification), summed over its threads
   std::uint64_t clearance_count = 0;
 
   /// Tree-walk tests (bounding-volume and primitive pairs) of the run's
@@ -68,14 +68,14 @@ struct PlannerStatistics {
   std::uint64_t collision_tests = 0;
   std::uint64_t proximity_tests = 0;
 
-  double nearest_time = 0;         ///< in nearest-neighbour queries
+  double nearest_time = 0;  ///< in nearest-neighbour queries
   std::uint64_t nearest_count = 0;
   /// Their effort: cheap bounds (embedded distances, index boxes) and exact
   /// DISP evaluations (NearestNeighborCounters).
   std::uint64_t nearest_bounds = 0;
   std::uint64_t nearest_distances = 0;
 
-  double certification_time = 0;   ///< certifying returned paths (wall time)
+  double certification_time = 0;  ///< certifying returned paths (wall time)
   std::uint64_t certified_segments = 0;
   std::uint64_t refuted_segments = 0;      ///< certification found a collision on the edge
   std::uint64_t uncertified_segments = 0;  ///< certification could not decide (grazing, step limit, no clearance query)
@@ -89,13 +89,13 @@ struct PlannerStatistics {
   /// units (query_work of its tests and queries): search_work leaves it out.
   std::uint64_t certification_work = 0;
 
-  double shortcut_time = 0;        ///< certified path shortcutting after the solution
+  double shortcut_time = 0;  ///< certified path shortcutting after the solution
   std::uint64_t shortcut_attempts = 0;
   std::uint64_t shortcuts_accepted = 0;
 
-  std::size_t tree_size = 0;       ///< vertices, pruned ones included
-  double path_length = 0;          ///< sum of DISP over the path's segments (0 without a path)
-  std::size_t memory_bytes = 0;    ///< estimate of the planner's data at the end
+  std::size_t tree_size = 0;     ///< vertices, pruned ones included
+  double path_length = 0;        ///< sum of DISP over the path's segments (0 without a path)
+  std::size_t memory_bytes = 0;  ///< estimate of the planner's data at the end
 };
 
 /// Queries' effort in units of about one collision-walk test: their
@@ -118,10 +118,10 @@ std::uint64_t search_work(const PlannerStatistics& stats);
 
 /// The result of a run.
 struct PlannerResult {
-  std::string planner;                       ///< e.g. "rrt"
+  std::string planner;  ///< e.g. "rrt"
   PlannerStatus status = PlannerStatus::Timeout;
   StopReason stop_reason = StopReason::None;  ///< what ended the last solve()
-  std::vector<geometry::Pose> path;          ///< start ... goal (empty when none)
+  std::vector<geometry::Pose> path;           ///< start ... goal (empty when none)
   /// Every segment certified. Implies CertifiedSolution, except for the
   /// baseline planners (omplapp:NAME), whose DiscreteSolution is OMPL's own
   /// answer and whose path may not certify (see path_check).
@@ -133,8 +133,8 @@ struct PlannerResult {
   std::vector<TreeVertex> tree;
   PlannerStatistics stats;
   std::uint64_t seed = 0;
-  std::vector<Setting> settings;             ///< every parameter, with the value actually used
-  std::string message;                       ///< detail, e.g. why a path is not certified
+  std::vector<Setting> settings;  ///< every parameter, with the value actually used
+  std::string message;            ///< detail, e.g. why a path is not certified
 };
 
 }  // namespace rrrt::planning

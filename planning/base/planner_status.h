@@ -5,12 +5,12 @@
 namespace rrrt::planning {
 
 enum class PlannerStatus {
-  InvalidStart,        ///< start in collision or outside the bounds
-  InvalidGoal,         ///< goal in collision or outside the bounds
-  Timeout,             ///< termination condition reached, no solution
-  ApproximateSolution, ///< a path to the node nearest the goal (not reaching it)
-  SolvedNotCertified,  ///< reaches the goal, passes the discrete check, certification failed
-  CertifiedSolution,   ///< reaches the goal, every segment certified free ("exact solution", OMPL's word)
+  InvalidStart,         ///< start in collision or outside the bounds
+  InvalidGoal,          ///< goal in collision or outside the bounds
+  Timeout,              ///< termination condition reached, no solution
+  ApproximateSolution,  ///< a path to the node nearest the goal (not reaching it)
+  SolvedNotCertified,   ///< reaches the goal, passes the discrete check, certification failed
+  CertifiedSolution,    ///< reaches the goal, every segment certified free ("exact solution", OMPL's word)
   /// Reaches the goal as OMPL's discrete motion check says: the omplapp:NAME
   /// baselines' answer, not certified by the search (PlannerResult::path_check
   /// tells what certification after the clock found).

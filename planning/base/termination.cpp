@@ -58,8 +58,7 @@ StopReason why(const Termination::Node& n, const Progress& p) {
       const StopReason l = why(*n.left, p);
       return l != StopReason::None ? l : why(*n.right, p);
     }
-    case Termination::Node::Op::And:
-      return eval(*n.left, p) ? why(*n.right, p) : StopReason::None;
+    case Termination::Node::Op::And: return eval(*n.left, p) ? why(*n.right, p) : StopReason::None;
   }
   return StopReason::None;
 }
@@ -83,7 +82,8 @@ Termination::Termination() : node_(leaf(StopReason::None, "never", [](const Prog
 Termination Termination::time_limit(double seconds) {
   std::ostringstream s;
   s << "time " << seconds << " s";
-  const auto duration = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(0.0, seconds)));
+  const auto duration =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(0.0, seconds)));
   const Clock::time_point deadline = Clock::now() + duration;
   auto n = leaf(StopReason::Time, s.str(), [deadline](const Progress&) { return Clock::now() >= deadline; });
   n->timed = true;
@@ -111,7 +111,8 @@ Termination Termination::memory_limit(std::size_t bytes) {
 }
 
 Termination Termination::custom(std::function<bool()> fn, std::string description) {
-  return Termination(leaf(StopReason::Custom, std::move(description), [fn = std::move(fn)](const Progress&) { return fn(); }));
+  return Termination(
+      leaf(StopReason::Custom, std::move(description), [fn = std::move(fn)](const Progress&) { return fn(); }));
 }
 
 Termination Termination::watch(std::function<bool(const Progress&)> fn, std::string description) {

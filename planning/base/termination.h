@@ -11,10 +11,10 @@ namespace rrrt::planning {
 
 /// What a planner reports each time it asks whether to stop.
 struct Progress {
-  std::uint64_t iterations = 0;   ///< iterations of the planner's main loop so far (all solve() calls)
-  std::size_t tree_size = 0;      ///< vertices in the search tree(s)
-  bool solution_found = false;    ///< a certified solution exists
-  std::size_t memory_bytes = 0;   ///< estimate of the planner's data (tree, nearest-neighbour index)
+  std::uint64_t iterations = 0;  ///< iterations of the planner's main loop so far (all solve() calls)
+  std::size_t tree_size = 0;     ///< vertices in the search tree(s)
+  bool solution_found = false;   ///< a certified solution exists
+  std::size_t memory_bytes = 0;  ///< estimate of the planner's data (tree, nearest-neighbour index)
   /// Effort so far in a unit that does not depend on the machine's speed:
   /// backend queries weighted by their typical cost (search_work()). Same
   /// seed, same work at the same point of the search.

@@ -70,7 +70,7 @@ class BackgroundCertifier {
   std::unordered_set<std::uint64_t> claimed_;  // taken over by the caller: drop
   std::unordered_map<std::uint64_t, Certification> done_;
   bool paused_ = true, quit_ = false;  // the worker's stop check reads both
-  std::uint64_t generation_ = 0;  // counts clear() calls
+  std::uint64_t generation_ = 0;       // counts clear() calls
   double busy_seconds_ = 0;
   std::thread worker_;
 };

@@ -29,8 +29,8 @@ class CertificationOrder {
   void clear();
 
  private:
-  std::vector<double> depth_;   // motion length from the root
-  std::vector<char> handed_;    // roots count as handed over
+  std::vector<double> depth_;  // motion length from the root
+  std::vector<char> handed_;   // roots count as handed over
   std::size_t deepest_ = 0;
   // The deepest vertex's unhanded chain, below its first handed ancestor:
   // back() the edge nearest the root. Built for chain_of_.

@@ -1,8 +1,8 @@
 #include "planning/certification/local_planner.h"
 
 #include "geometry/input_error.h"
-#include "planning/space/interpolation.h"
 #include "planning/base/parameter_set.h"
+#include "planning/space/interpolation.h"
 
 #include <algorithm>
 #include <chrono>
@@ -41,10 +41,12 @@ LocalPlanner::LocalPlanner(const Se3Space& space, MeteredBackend& checker, Meter
       checker_(&checker),
       settings_(settings),
       stats_(&stats),
-      certifier_(space, certifier.backend(), CertifierSettings{settings.certify_min_clearance, settings.certify_max_steps}) {
+      certifier_(space, certifier.backend(),
+                 CertifierSettings{settings.certify_min_clearance, settings.certify_max_steps}) {
   auto positive = [](double v, const char* name) {
     if (!(v > 0) || !std::isfinite(v))
-      throw InputError(std::string("local planner: ") + name + " must be a positive finite number, got " + format_number(v));
+      throw InputError(std::string("local planner: ") + name + " must be a positive finite number, got " +
+                       format_number(v));
   };
   positive(settings_.resolution, "resolution");
   positive(settings_.contact_tolerance, "contact_tolerance");
@@ -124,8 +126,10 @@ ContactSearch LocalPlanner::find_contact(const geometry::Pose& a, const geometry
     const double mid = 0.5 * (lo + hi);
     if (!(mid > lo && mid < hi)) break;  // parameter resolution exhausted
     ++out.checks;
-    if (valid_at(a, b, mid)) lo = mid;
-    else hi = mid;
+    if (valid_at(a, b, mid))
+      lo = mid;
+    else
+      hi = mid;
   }
   out.collided = true;
   out.s_free = lo;

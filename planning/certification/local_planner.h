@@ -3,9 +3,9 @@
 // the contact search (q_c), and certification by clearance windows (MotionCertifier).
 #include "geometry/pose.h"
 #include "planning/base/metered_backend.h"
+#include "planning/base/termination.h"
 #include "planning/certification/motion_certifier.h"
 #include "planning/space/se3_space.h"
-#include "planning/base/termination.h"
 
 #include <cstdint>
 #include <functional>
@@ -40,11 +40,11 @@ struct LocalPlannerSettings {
 
 /// Outcome of a contact search.
 struct ContactSearch {
-  bool collided = false;  ///< a checked configuration collided (or left the bounds)
-  double s_free = 1;      ///< parameter of the last free configuration (1: the whole motion passed)
-  geometry::Pose last_free;   ///< q_c = interpolate(a, b, s_free); b itself when !collided
-  double s_collision = 1;     ///< parameter of the first colliding configuration found (bracket end)
-  std::size_t checks = 0;     ///< configurations checked
+  bool collided = false;     ///< a checked configuration collided (or left the bounds)
+  double s_free = 1;         ///< parameter of the last free configuration (1: the whole motion passed)
+  geometry::Pose last_free;  ///< q_c = interpolate(a, b, s_free); b itself when !collided
+  double s_collision = 1;    ///< parameter of the first colliding configuration found (bracket end)
+  std::size_t checks = 0;    ///< configurations checked
 };
 
 /// The local planner of one run. Validity of a configuration = position in

@@ -1,8 +1,8 @@
 #include "planning/certification/motion_certifier.h"
 
 #include "geometry/input_error.h"
-#include "planning/space/interpolation.h"
 #include "planning/base/parameter_set.h"
+#include "planning/space/interpolation.h"
 
 #include <algorithm>
 #include <atomic>
@@ -131,8 +131,8 @@ std::optional<Certification> MotionCertifier::refuse_before_windows(const geomet
 Certification MotionCertifier::certify_windows(const geometry::Pose& a, const geometry::Pose& b, double length,
                                                const std::function<bool()>& stop, Certification& out) const {
   const MotionRates rates = motion_rates(a, b);
-  double s = 0;     // [0, s] is certified
-  double width = 1; // parameter width of the next window
+  double s = 0;                    // [0, s] is certified
+  double width = 1;                // parameter width of the next window
   geometry::ClearanceFront front;  // consecutive windows start where the last clear one stopped
   for (;;) {
     if (out.steps >= settings_.max_steps)
@@ -140,8 +140,7 @@ Certification MotionCertifier::certify_windows(const geometry::Pose& a, const ge
                     "step limit " + std::to_string(settings_.max_steps) + " reached at " + at(s));
     if (stop && out.steps % 64 == 63 && stop()) {
       out.interrupted = true;
-      return finish(out, CertificationOutcome::NotCertified, s,
-                    "interrupted by the termination condition at " + at(s));
+      return finish(out, CertificationOutcome::NotCertified, s, "interrupted by the termination condition at " + at(s));
     }
     const double end = width >= 1 - s ? 1.0 : s + width;
     const double m = 0.5 * (s + end);
@@ -181,12 +180,11 @@ Certification MotionCertifier::certify_windows(const geometry::Pose& a, const ge
   }
 }
 
-Certification MotionCertifier::settle_stall(const geometry::Pose& a, const geometry::Pose& b, double s,
-                                            double length, double pair_distance, Certification& out) const {
+Certification MotionCertifier::settle_stall(const geometry::Pose& a, const geometry::Pose& b, double s, double length,
+                                            double pair_distance, Certification& out) const {
   // Stalled against an obstacle. Probe just ahead (geometrically growing
   // steps, exact collision checks) to tell a hit from a graze.
-  for (double ahead = settings_.min_clearance / length; ahead <= 1e6 * settings_.min_clearance / length;
-       ahead *= 4) {
+  for (double ahead = settings_.min_clearance / length; ahead <= 1e6 * settings_.min_clearance / length; ahead *= 4) {
     const double sp = std::min(1.0, s + ahead);
     const geometry::Pose q = interpolate(a, b, sp);
     if (!space_->satisfies_bounds(q) || collides(q, out, nullptr))
@@ -194,8 +192,7 @@ Certification MotionCertifier::settle_stall(const geometry::Pose& a, const geome
     if (sp >= 1) break;
   }
   std::ostringstream o;
-  o << "clearance " << pair_distance << " below certify_min_clearance " << settings_.min_clearance << " at "
-    << at(s);
+  o << "clearance " << pair_distance << " below certify_min_clearance " << settings_.min_clearance << " at " << at(s);
   return finish(out, CertificationOutcome::NotCertified, s, o.str());
 }
 

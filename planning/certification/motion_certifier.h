@@ -24,13 +24,13 @@ std::string to_string(CertificationOutcome outcome);
 
 struct Certification {
   CertificationOutcome outcome = CertificationOutcome::NotCertified;
-  double s = 0;            ///< 1 when certified; else the parameter where it stopped
-  std::uint64_t steps = 0; ///< clearance queries made
+  double s = 0;                     ///< 1 when certified; else the parameter where it stopped
+  std::uint64_t steps = 0;          ///< clearance queries made
   std::uint64_t short_windows = 0;  ///< of them, windows that fell short (and shrank)
   /// Smallest distance of a triangle pair that fell short of its required
   /// clearance (scene units; infinity when none did).
   double min_clearance = std::numeric_limits<double>::infinity();
-  std::string reason;      ///< why not certified / where the collision is
+  std::string reason;        ///< why not certified / where the collision is
   bool interrupted = false;  ///< NotCertified because the stop condition fired
   /// NotCertified because the backend cannot certify anything (no clearance
   /// query, or only an approximate one): no motion would pass.
@@ -39,8 +39,8 @@ struct Certification {
   std::uint64_t collision_queries = 0;
   std::uint64_t collision_tests = 0;  ///< tree-walk tests of the collision queries (CollisionResult::tests)
   std::uint64_t clearance_tests = 0;  ///< and of the clearance queries
-  double collision_time = 0;   ///< seconds
-  double clearance_time = 0;   ///< seconds, over `steps` queries
+  double collision_time = 0;          ///< seconds
+  double clearance_time = 0;          ///< seconds, over `steps` queries
 };
 
 struct CertifierSettings {
@@ -81,17 +81,15 @@ class MotionCertifier {
 
   /// Certifies a -> b. `stop` (may be empty) is asked every 64 queries; when
   /// it returns true the answer is NotCertified, interrupted.
-  Certification certify(const geometry::Pose& a, const geometry::Pose& b,
-                        const std::function<bool()>& stop = {}) const;
+  Certification certify(const geometry::Pose& a, const geometry::Pose& b, const std::function<bool()>& stop = {}) const;
 
   /// Certifies motions[0..n) on `threads` threads (>= 1), in path order:
   /// the answer for every motion up to and including the first that is not
   /// certified, the same as certify() would give one by one; motions after
   /// it are not reported (the vector ends there). `stop` is asked on the
   /// calling thread only.
-  std::vector<Certification> certify_in_order(
-      const std::vector<std::pair<geometry::Pose, geometry::Pose>>& motions, unsigned threads,
-      const std::function<bool()>& stop = {}) const;
+  std::vector<Certification> certify_in_order(const std::vector<std::pair<geometry::Pose, geometry::Pose>>& motions,
+                                              unsigned threads, const std::function<bool()>& stop = {}) const;
 
   const CertifierSettings& settings() const { return settings_; }
 

@@ -5,10 +5,10 @@
 // OMPL.app's .path files, hand-written ones).
 #include "geometry/collision_backend.h"
 #include "geometry/pose.h"
-#include "planning/certification/local_planner.h"
 #include "planning/base/planner_result.h"
-#include "planning/space/se3_space.h"
 #include "planning/base/termination.h"
+#include "planning/certification/local_planner.h"
+#include "planning/space/se3_space.h"
 
 #include <cstddef>
 #include <string>
@@ -18,8 +18,8 @@ namespace rrrt::planning {
 
 /// The verdict on a path.
 struct PathCertification {
-  bool certified = false;           ///< every segment certified free (false for a path of fewer than 2 poses)
-  std::size_t segments = 0;         ///< path.size() - 1
+  bool certified = false;    ///< every segment certified free (false for a path of fewer than 2 poses)
+  std::size_t segments = 0;  ///< path.size() - 1
   std::size_t certified_segments = 0;
   std::size_t colliding_segments = 0;    ///< certification proved a collision on them
   std::size_t uncertified_segments = 0;  ///< certification could not decide

@@ -6,7 +6,8 @@
 namespace rrrt::planning {
 
 geometry::Pose slerp_interpolate(const geometry::Pose& a, const geometry::Pose& b, double t) {
-  return geometry::Pose(a.translation + t * (b.translation - a.translation), a.rotation.slerp(t, b.rotation).normalized());
+  return geometry::Pose(a.translation + t * (b.translation - a.translation),
+                        a.rotation.slerp(t, b.rotation).normalized());
 }
 
 bool counts_as_collision(const geometry::CollisionResult& r) {
@@ -21,8 +22,8 @@ std::string describe_collision(const geometry::CollisionResult& r) {
            " are one inside the other, no surface contact)";
   if (r.pairs.empty()) return "in collision";
   const auto& p = r.pairs.front();
-  return "in collision (robot triangle " + std::to_string(p.robot_triangle) + ", obstacle " + std::to_string(p.obstacle) +
-         " triangle " + std::to_string(p.obstacle_triangle) + ")";
+  return "in collision (robot triangle " + std::to_string(p.robot_triangle) + ", obstacle " +
+         std::to_string(p.obstacle) + " triangle " + std::to_string(p.obstacle_triangle) + ")";
 }
 
 double robot_radius(const geometry::TriangleMesh& robot) {

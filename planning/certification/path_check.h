@@ -43,18 +43,18 @@ long long check_steps(const geometry::Pose& a, const geometry::Pose& b, double r
 /// What the discrete check found.
 struct DiscretePathCheck {
   struct PoseHit {
-    std::size_t index = 0;              ///< the path pose
-    geometry::CollisionResult result;   ///< its (colliding or undecided) answer
+    std::size_t index = 0;             ///< the path pose
+    geometry::CollisionResult result;  ///< its (colliding or undecided) answer
   };
   struct SegmentHit {
-    std::size_t segment = 0;            ///< path[segment] -> path[segment + 1]
-    double t = 0;                       ///< the first colliding step's parameter
+    std::size_t segment = 0;  ///< path[segment] -> path[segment + 1]
+    double t = 0;             ///< the first colliding step's parameter
     geometry::CollisionResult result;
   };
   std::size_t poses = 0;
-  std::size_t segments = 0;             ///< poses - 1
-  double resolution = 0;                ///< scene units, as used
-  long long interpolated = 0;           ///< interpolated poses checked (each segment stops at its first hit)
+  std::size_t segments = 0;    ///< poses - 1
+  double resolution = 0;       ///< scene units, as used
+  long long interpolated = 0;  ///< interpolated poses checked (each segment stops at its first hit)
   std::vector<PoseHit> colliding_poses;
   std::vector<SegmentHit> colliding_segments;  ///< at most one hit per segment
   std::vector<std::size_t> out_of_bounds;      ///< path poses whose position lies outside `bounds`

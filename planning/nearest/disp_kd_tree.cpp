@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <queue>
-#include <vector>
 #include <stdexcept>
+#include <vector>
 
 namespace rrrt::planning {
 
@@ -133,8 +133,7 @@ void DispKdTree::build(Tree& tree, std::vector<std::uint32_t> ids) const {
   tree.boxes.reserve(expected * 2 * dim_);
   build_node(tree, 0, static_cast<std::uint32_t>(tree.ids.size()));
   tree.coords.resize(tree.ids.size() * dim_);
-  for (std::size_t i = 0; i < tree.ids.size(); ++i)
-    std::copy_n(coords(tree.ids[i]), dim_, &tree.coords[i * dim_]);
+  for (std::size_t i = 0; i < tree.ids.size(); ++i) std::copy_n(coords(tree.ids[i]), dim_, &tree.coords[i * dim_]);
 }
 
 std::int32_t DispKdTree::build_node(Tree& tree, std::uint32_t begin, std::uint32_t end) const {

@@ -60,14 +60,14 @@ class DispKdTree : public NearestNeighbors {
 
  private:
   struct Node {
-    std::uint32_t begin = 0, end = 0;   // range in Tree::ids
+    std::uint32_t begin = 0, end = 0;    // range in Tree::ids
     std::int32_t left = -1, right = -1;  // children (-1: leaf)
   };
   struct Tree {
     std::vector<std::uint32_t> ids;
-    std::vector<Node> nodes;    // nodes[0] is the root
-    std::vector<double> boxes;  // per node: dim lows, then dim highs
-    std::vector<double> coords; // dim per entry of ids, in ids order (leaves scan memory in order)
+    std::vector<Node> nodes;     // nodes[0] is the root
+    std::vector<double> boxes;   // per node: dim lows, then dim highs
+    std::vector<double> coords;  // dim per entry of ids, in ids order (leaves scan memory in order)
     bool empty() const { return ids.empty(); }
   };
   class Search;  // one query's state: anchor positions and the discard rule

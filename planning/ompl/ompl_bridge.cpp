@@ -52,16 +52,13 @@ void to_state(const geometry::Pose& pose, ob::State* state) {
 BackendValidityChecker::BackendValidityChecker(const ob::SpaceInformationPtr& si,
                                                const geometry::CollisionBackend& backend)
     : ob::StateValidityChecker(si), backend_(backend) {
-  specs_.clearanceComputationType =
-      backend.capabilities().distance
-          ? (backend.capabilities().exact ? ob::StateValidityCheckerSpecs::EXACT
-                                          : ob::StateValidityCheckerSpecs::APPROXIMATE)
-          : ob::StateValidityCheckerSpecs::NONE;
+  specs_.clearanceComputationType = backend.capabilities().distance
+                                        ? (backend.capabilities().exact ? ob::StateValidityCheckerSpecs::EXACT
+                                                                        : ob::StateValidityCheckerSpecs::APPROXIMATE)
+                                        : ob::StateValidityCheckerSpecs::NONE;
 }
 
-bool BackendValidityChecker::isValid(const ob::State* state) const {
-  return !backend_.in_collision(to_pose(state));
-}
+bool BackendValidityChecker::isValid(const ob::State* state) const { return !backend_.in_collision(to_pose(state)); }
 
 double BackendValidityChecker::clearance(const ob::State* state) const {
   if (!backend_.capabilities().distance) return 0.0;

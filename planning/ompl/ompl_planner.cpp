@@ -1,8 +1,8 @@
 #include "planning/ompl/ompl_planner.h"
 
 #include "geometry/input_error.h"
-#include "planning/ompl/ompl_bridge.h"
 #include "planning/certification/path_certification.h"
+#include "planning/ompl/ompl_bridge.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -93,8 +93,8 @@ void OmplPlanner::setup() {
     seeded = true;
   }
   impl_ = std::make_unique<Impl>();
-  impl_->si = make_space_information(context_->space->bounds(), *context_->backend,
-                                     parameters_.real("motion_resolution"));
+  impl_->si =
+      make_space_information(context_->space->bounds(), *context_->backend, parameters_.real("motion_resolution"));
   set_valid_state_sampler(impl_->si, parameters_.choice("valid_state_sampler"));
   if (baseline_ && !setup_.context.empty()) {
     // OMPL.app's CFGBenchmark::preSwitchEvent: the sampler (taken in
@@ -108,9 +108,9 @@ void OmplPlanner::setup() {
     if (!applied) {
       std::string keys;
       for (const auto& [key, value] : setup_.context) keys += (keys.empty() ? "" : ", ") + key + " = " + value;
-      throw InputError("OMPL's SpaceInformation refuses a value among the planner context " + keys + " (" +
-                           setup_.origin + ")",
-                       setup_.file);
+      throw InputError(
+          "OMPL's SpaceInformation refuses a value among the planner context " + keys + " (" + setup_.origin + ")",
+          setup_.file);
     }
     impl_->si->setup();  // the motion validator's resolution may have changed
   }
@@ -147,8 +147,8 @@ ob::PlannerPtr OmplPlanner::make_instance() const {
         std::string list;
         for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
         throw InputError("option '" + omplapp_key(ompl_name_) + "." + key + "=" + value + "' (" + setup_.origin +
-                         ") is unknown to OMPL's " + ompl_name_ + " or not a valid value (its parameters: " +
-                         list + ")");
+                         ") is unknown to OMPL's " + ompl_name_ + " or not a valid value (its parameters: " + list +
+                         ")");
       }
     }
   }
@@ -210,14 +210,15 @@ planning::PlannerStatus OmplPlanner::solve(const planning::Termination& terminat
   result_.path.clear();
   result_.path_certified = false;
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    result_.status = status == ob::PlannerStatus::APPROXIMATE_SOLUTION ? PlannerStatus::ApproximateSolution
-                                                                        : PlannerStatus::Timeout;
+    result_.status =
+        status == ob::PlannerStatus::APPROXIMATE_SOLUTION ? PlannerStatus::ApproximateSolution : PlannerStatus::Timeout;
     result_.stop_reason = termination.reason(planning::Progress{});
     result_.message = std::string("OMPL: ") + status.asString();
     return result_.status;
   }
   const auto* path = impl_->pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-  for (std::size_t i = 0; i < path->getStateCount(); ++i) result_.path.push_back(to_pose(path->getState(static_cast<unsigned>(i))));
+  for (std::size_t i = 0; i < path->getStateCount(); ++i)
+    result_.path.push_back(to_pose(path->getState(static_cast<unsigned>(i))));
 
   if (baseline_) {
     // OMPL's answer stands; the certification runs after the clock stopped.
@@ -234,8 +235,8 @@ planning::PlannerStatus OmplPlanner::solve(const planning::Termination& terminat
   return result_.status;
 }
 
-// Every segment certified by the exact backend's clearance windows (planning::certify_path); its queries are counted apart, so the
-// search's collision count stays the search's.
+// Every segment certified by the exact backend's clearance windows (planning::certify_path); its queries are counted
+// apart, so the search's collision count stays the search's.
 void OmplPlanner::certify_result(const planning::Termination* stop) {
   const auto& space = *context_->space;
   planning::PlannerStatistics cert_stats;
@@ -253,7 +254,8 @@ void OmplPlanner::certify_result(const planning::Termination* stop) {
   stats.refuted_segments += cert_stats.refuted_segments;
   stats.uncertified_segments += cert_stats.uncertified_segments;
   stats.path_length = 0;
-  for (std::size_t i = 1; i < result_.path.size(); ++i) stats.path_length += space.distance(result_.path[i - 1], result_.path[i]);
+  for (std::size_t i = 1; i < result_.path.size(); ++i)
+    stats.path_length += space.distance(result_.path[i - 1], result_.path[i]);
   result_.path_certified = c.certified;
   result_.path_check = c.verdict();
   if (!c.certified) result_.message = c.verdict();

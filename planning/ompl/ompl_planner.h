@@ -1,8 +1,8 @@
 #pragma once
 // OMPL's geometric planners as rrrt Planners (`--planner ompl:RRTConnect`).
-#include "planning/ompl/omplapp_setup.h"
 #include "planning/base/planner.h"
 #include "planning/base/planning_context.h"
+#include "planning/ompl/omplapp_setup.h"
 
 #include <cstdint>
 #include <memory>
@@ -50,8 +50,7 @@ class OmplPlanner : public planning::Planner {
   /// the others (no hybridization), as an OMPL user would use two cores.
   static std::unique_ptr<OmplPlanner> baseline(const OmplAppPlannerSetup& setup,
                                                std::shared_ptr<const planning::PlanningContext> context,
-                                               planning::PlanningQuery query, std::uint64_t seed,
-                                               unsigned threads = 1);
+                                               planning::PlanningQuery query, std::uint64_t seed, unsigned threads = 1);
   ~OmplPlanner() override;
 
   std::string name() const override {
@@ -79,7 +78,7 @@ class OmplPlanner : public planning::Planner {
 
 /// A baseline planner's name after "omplapp:": "RRT" or "RRT@2" (2 threads).
 struct BaselineName {
-  std::string planner;   ///< OMPL's name or a cfg [planner] instance's .name
+  std::string planner;  ///< OMPL's name or a cfg [planner] instance's .name
   unsigned threads = 1;
 };
 /// Splits "NAME@T"; throws InputError for a thread count that is not 1 to 64.

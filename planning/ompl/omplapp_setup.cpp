@@ -14,10 +14,15 @@ namespace {
 // OMPL.app's benchmark planner keys and the OMPL planners they allocate
 // (those rrrt's bridge builds; OMPL.app also knows lazyrrt and pdst).
 const std::vector<std::pair<std::string, std::string>>& key_table() {
-  static const std::vector<std::pair<std::string, std::string>> table = {
-      {"rrt", "RRT"},         {"rrtconnect", "RRTConnect"}, {"kpiece", "KPIECE1"}, {"bkpiece", "BKPIECE1"},
-      {"lbkpiece", "LBKPIECE1"}, {"est", "EST"},             {"sbl", "SBL"},         {"prm", "PRM"},
-      {"stride", "STRIDE"}};
+  static const std::vector<std::pair<std::string, std::string>> table = {{"rrt", "RRT"},
+                                                                         {"rrtconnect", "RRTConnect"},
+                                                                         {"kpiece", "KPIECE1"},
+                                                                         {"bkpiece", "BKPIECE1"},
+                                                                         {"lbkpiece", "LBKPIECE1"},
+                                                                         {"est", "EST"},
+                                                                         {"sbl", "SBL"},
+                                                                         {"prm", "PRM"},
+                                                                         {"stride", "STRIDE"}};
   return table;
 }
 
@@ -120,8 +125,8 @@ OmplAppPlannerSetup omplapp_planner_setup(const OmplAppCfg& problem, const std::
     for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
     for (const auto& instance : instances)
       if (!instance.name.empty()) known += ", " + instance.name;
-    throw InputError("unknown planner 'omplapp:" + name + "' (expected an OMPL planner or a [planner] instance's .name: " +
-                     known + ")");
+    throw InputError("unknown planner 'omplapp:" + name +
+                     "' (expected an OMPL planner or a [planner] instance's .name: " + known + ")");
   }
   for (const auto& instance : instances)
     if (instance.ompl_name == name) return instance;

@@ -20,8 +20,8 @@ struct OmplAppCfg {
 
 /// One planner instance of a cfg, as OMPL.app's BenchmarkOptions reads it.
 struct OmplAppPlannerSetup {
-  std::string ompl_name;   ///< OMPL's class name ("RRT", "KPIECE1", ...)
-  std::string name;        ///< the instance's "NAME.name" option, else empty
+  std::string ompl_name;  ///< OMPL's class name ("RRT", "KPIECE1", ...)
+  std::string name;       ///< the instance's "NAME.name" option, else empty
   /// OMPL planner parameters ("range" for "rrt.range"), applied with
   /// Planner::params().setParams as OMPL.app does; "name" excluded.
   std::map<std::string, std::string> planner_params;
@@ -31,8 +31,8 @@ struct OmplAppPlannerSetup {
   /// the others go to SpaceInformation::params() (unknown ones ignored, as
   /// OMPL.app ignores them).
   std::map<std::string, std::string> context;
-  std::string file;        ///< the problem file, for messages
-  std::string origin;      ///< where it came from, for messages ("FILE [planner] entry N" or "OMPL's defaults ...")
+  std::string file;    ///< the problem file, for messages
+  std::string origin;  ///< where it came from, for messages ("FILE [planner] entry N" or "OMPL's defaults ...")
 };
 
 /// The cfg planner key OMPL.app uses for an OMPL planner ("rrt" for "RRT",

@@ -93,7 +93,8 @@ std::shared_ptr<const planning::PlanningContext> make_planning_context(const geo
 }
 
 RrrtAsOmplPlanner::RrrtAsOmplPlanner(const ob::SpaceInformationPtr& si,
-                             std::shared_ptr<const planning::PlanningContext> context, const std::string& planner)
+                                     std::shared_ptr<const planning::PlanningContext> context,
+                                     const std::string& planner)
     : ob::Planner(si, ompl_name(planner)), planner_(planner), context_(std::move(context)) {
   if (!context_ || !context_->space || !context_->backend)
     throw InputError("RrrtAsOmplPlanner: the PlanningContext needs a space (for its DISP metric) and a backend");
@@ -112,7 +113,7 @@ RrrtAsOmplPlanner::RrrtAsOmplPlanner(const ob::SpaceInformationPtr& si,
 }
 
 RrrtAsOmplPlanner::RrrtAsOmplPlanner(const ob::SpaceInformationPtr& si, const geometry::Scene& scene,
-                             const std::string& backend, const std::string& planner)
+                                     const std::string& backend, const std::string& planner)
     : RrrtAsOmplPlanner(si, make_planning_context(se3_bounds(*si), scene, backend), planner) {}
 
 RrrtAsOmplPlanner::~RrrtAsOmplPlanner() { free_tree_states(); }
@@ -204,14 +205,15 @@ ob::PlannerStatus RrrtAsOmplPlanner::solve(const ob::PlannerTerminationCondition
       search_->setup();
     }
     // The watch (never fires) publishes progress; then OMPL's condition.
-    const auto termination = planning::Termination::watch(
-                                 [this](const planning::Progress& p) {
-                                   progress_iterations_ = p.iterations;
-                                   progress_tree_size_ = p.tree_size;
-                                   return false;
-                                 },
-                                 "progress") ||
-                             planning::Termination::custom([&ptc] { return ptc(); }, "OMPL PlannerTerminationCondition");
+    const auto termination =
+        planning::Termination::watch(
+            [this](const planning::Progress& p) {
+              progress_iterations_ = p.iterations;
+              progress_tree_size_ = p.tree_size;
+              return false;
+            },
+            "progress") ||
+        planning::Termination::custom([&ptc] { return ptc(); }, "OMPL PlannerTerminationCondition");
     const planning::PlannerStatus status = search_->solve(termination);
     const planning::PlannerResult& result = search_->result();
     if (status == planning::PlannerStatus::SolvedNotCertified)

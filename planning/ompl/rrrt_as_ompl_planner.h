@@ -94,10 +94,10 @@ class RrrtAsOmplPlanner : public ompl::base::Planner {
   /// "RRRTPortfolio", "RRRT", "BiRRRT", else "rrrt_NAME" (so rrrt's basic RRT
   /// is not taken for OMPL's RRT).
   RrrtAsOmplPlanner(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const planning::PlanningContext> context,
-                const std::string& planner = "portfolio");
+                    const std::string& planner = "portfolio");
   /// From meshes: make_planning_context(se3_bounds(*si), scene, backend).
   RrrtAsOmplPlanner(const ompl::base::SpaceInformationPtr& si, const geometry::Scene& scene,
-                const std::string& backend = "cgal", const std::string& planner = "portfolio");
+                    const std::string& backend = "cgal", const std::string& planner = "portfolio");
   ~RrrtAsOmplPlanner() override;
 
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
@@ -120,16 +120,16 @@ class RrrtAsOmplPlanner : public ompl::base::Planner {
   const ompl::base::State* tree_state(std::size_t vertex) const;
   void free_tree_states();
 
-  std::string planner_;                                      // rrrt name
+  std::string planner_;  // rrrt name
   std::shared_ptr<const planning::PlanningContext> context_;
-  planning::ParameterSet settings_;                          // declared by the rrrt planner
-  std::uint64_t seed_ = 0;                                   // 0: draw from rng_
+  planning::ParameterSet settings_;  // declared by the rrrt planner
+  std::uint64_t seed_ = 0;           // 0: draw from rng_
   ompl::RNG rng_;
-  std::unique_ptr<planning::Planner> search_;                // the current search (null: none)
-  planning::PlanningQuery query_;                            // the search's query
+  std::unique_ptr<planning::Planner> search_;  // the current search (null: none)
+  planning::PlanningQuery query_;              // the search's query
   std::uint64_t run_seed_ = 0;
   planning::PlannerResult empty_result_;
-  mutable std::vector<ompl::base::State*> tree_states_;      // PlannerData's states, by tree vertex
+  mutable std::vector<ompl::base::State*> tree_states_;  // PlannerData's states, by tree vertex
   // Progress of the running search, for OMPL's progress properties.
   std::atomic<std::uint64_t> progress_iterations_{0};
   std::atomic<std::size_t> progress_tree_size_{0};

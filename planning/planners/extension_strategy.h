@@ -3,15 +3,15 @@
 // Basic RRT and RRRT share one loop (TreePlanner) and differ only here
 // (the paper's Algorithm 1 against the standard RRT extension).
 #include "geometry/pose.h"
-#include "planning/certification/local_planner.h"
 #include "planning/base/metered_backend.h"
-#include "planning/nearest/nearest_neighbors.h"
 #include "planning/base/parameter_set.h"
 #include "planning/base/planner_result.h"
 #include "planning/base/planning_context.h"
+#include "planning/base/termination.h"
+#include "planning/certification/local_planner.h"
+#include "planning/nearest/nearest_neighbors.h"
 #include "planning/space/random.h"
 #include "planning/space/se3_space.h"
-#include "planning/base/termination.h"
 
 #include <cstddef>
 #include <limits>

@@ -116,8 +116,8 @@ TreePlanner::JoinOutcome TreePlanner::reject_join(const Join& join, const Joined
   const PathEdge& e = path.edges[edge];
   failed_path_ = path.poses;
   std::ostringstream o;
-  o << "segment " << edge + 1 << " of " << path.edges.size() << " (" << (e.tree == 1 ? "goal-tree " : "")
-    << "vertex " << e.parent << " -> " << e.child << ") "
+  o << "segment " << edge + 1 << " of " << path.edges.size() << " (" << (e.tree == 1 ? "goal-tree " : "") << "vertex "
+    << e.parent << " -> " << e.child << ") "
     << (c.outcome == CertificationOutcome::Collision ? "collides" : "is not certified") << ": " << c.reason;
   failure_message_ = o.str();
   if (c.unsupported) {
@@ -131,8 +131,10 @@ TreePlanner::JoinOutcome TreePlanner::reject_join(const Join& join, const Joined
     pending_joins_.insert(pending_joins_.begin(), join);
     return JoinOutcome::Interrupted;
   }
-  if (c.outcome == CertificationOutcome::Collision) ++stats_.refuted_segments;
-  else ++stats_.uncertified_segments;
+  if (c.outcome == CertificationOutcome::Collision)
+    ++stats_.refuted_segments;
+  else
+    ++stats_.uncertified_segments;
   prune(e.tree, e.child);
   return JoinOutcome::Refuted;
 }

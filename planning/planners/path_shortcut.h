@@ -1,9 +1,9 @@
 #pragma once
 // Path shortcutting whose every accepted shortcut is certified.
 #include "geometry/pose.h"
+#include "planning/base/termination.h"
 #include "planning/certification/local_planner.h"
 #include "planning/space/random.h"
-#include "planning/base/termination.h"
 
 #include <cstddef>
 #include <vector>

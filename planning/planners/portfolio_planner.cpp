@@ -29,8 +29,7 @@ struct RaceValue {
 // further along the contact space, into a corridor such as notch's, with
 // less work. birrrt keeps 5: with 20 it loses races on open scenes that it
 // wins with 5 (docs/notes/lab-notebook.md has the sweeps).
-constexpr RaceValue kRaceValues[] = {{"birrt", "extend_stop", "last_valid"},
-                                     {"rrrt", "retraction_iterations", "20"}};
+constexpr RaceValue kRaceValues[] = {{"birrt", "extend_stop", "last_valid"}, {"rrrt", "retraction_iterations", "20"}};
 
 // "birrt last_valid, the other members their own default": what the race
 // gives `parameter`, for its help text.

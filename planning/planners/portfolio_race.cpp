@@ -49,12 +49,10 @@ class PortfolioPlanner::Race {
   /// stage's work past stage_work. `done` is the lane's finished stages'
   /// work; `outer_fired` says that the caller's condition stopped it.
   Termination stage_termination(std::size_t lane, std::uint64_t done, bool staged, std::atomic<bool>& outer_fired) {
-    return Termination::watch(
-        [this, lane, done, staged, &outer_fired](const Progress& own) {
-          return stage_stops(lane, done, staged, own, outer_fired);
-        },
-        "(" + termination_.description() + " || another member solved with less work" +
-            (staged ? " || the stage used up stage_work)" : ")"));
+    return Termination::watch([this, lane, done, staged, &outer_fired](
+                                  const Progress& own) { return stage_stops(lane, done, staged, own, outer_fired); },
+                              "(" + termination_.description() + " || another member solved with less work" +
+                                  (staged ? " || the stage used up stage_work)" : ")"));
   }
 
  private:

@@ -44,7 +44,8 @@ void RetractionExtension::setup(ParameterSet& p, const PlanningContext& context)
   if (!(s.contact_eps > s.margin))
     throw InputError("parameter contact_eps: must exceed contact_tolerance (" + p.text("contact_tolerance") +
                      "), got " + p.text("contact_eps"));
-  if (!(s.trust_region > 0)) throw InputError("parameter trust_region: must be positive, got " + p.text("trust_region"));
+  if (!(s.trust_region > 0))
+    throw InputError("parameter trust_region: must be positive, got " + p.text("trust_region"));
   retraction_ = std::make_unique<Retraction>(s);
   retract_free_samples_ = p.choice("retract") == "all";
   enhancement_samples_ = static_cast<int>(p.integer("enhancement_samples"));
@@ -69,8 +70,9 @@ void RetractionExtension::extend(const geometry::Pose& q_r, bool goal_sample, Ex
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  const RetractionOutcome s = retraction_->optimize(q_r, q_n, local, host.backend(), host.space().metric(), host.rng(),
-                                                    [&host] { return host.should_stop(); }, &contact);
+  const RetractionOutcome s = retraction_->optimize(
+      q_r, q_n, local, host.backend(), host.space().metric(), host.rng(), [&host] { return host.should_stop(); },
+      &contact);
   PlannerStatistics& stats = host.statistics();
   stats.retraction_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++stats.retraction_count;
@@ -86,7 +88,7 @@ void RetractionExtension::extend(const geometry::Pose& q_r, bool goal_sample, Ex
         linked_from = host.add_vertex(q_i.pose, linked_from, VertexTag::Contact);
       continue;
     }
-    const VertexTag tag = q_i.from_contact_search ? VertexTag::Contact
+    const VertexTag tag = q_i.from_contact_search   ? VertexTag::Contact
                           : q_i.disp_to_target == 0 ? VertexTag::FreeSample
                                                     : VertexTag::Retracted;
     const Extension e = host.extend(q_i.pose, tag);

@@ -20,8 +20,10 @@ void TreePlanner::queue_join(const geometry::Pose& q, std::size_t id, VertexTag&
   // goal-biased sample).
   const Tree& other = trees_[1 - active_];
   std::size_t peer = kNoVertex;
-  if (connect_target_ != nullptr && same_pose(q, *connect_target_)) peer = connect_peer_;
-  else if (!other.vertices.empty() && same_pose(q, other.vertices[0].pose)) peer = 0;
+  if (connect_target_ != nullptr && same_pose(q, *connect_target_))
+    peer = connect_peer_;
+  else if (!other.vertices.empty() && same_pose(q, other.vertices[0].pose))
+    peer = 0;
   if (peer != kNoVertex) pending_joins_.push_back(active_ == 0 ? Join{id, peer} : Join{peer, id});
 }
 

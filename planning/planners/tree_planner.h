@@ -1,9 +1,9 @@
 #pragma once
 // The RRT loop shared by every tree planner; the extension is a plug-in.
+#include "planning/base/planner.h"
 #include "planning/certification/background_certifier.h"
 #include "planning/certification/certification_order.h"
 #include "planning/planners/extension_strategy.h"
-#include "planning/base/planner.h"
 
 #include <chrono>
 #include <memory>
@@ -86,7 +86,7 @@ class TreePlanner : public Planner {
     std::vector<TreeVertex> vertices;
     std::unique_ptr<NearestNeighbors> nn;
     std::vector<std::size_t> nn_to_vertex;  // nn id -> vertex id
-    CertificationOrder order;                // of its edges, for the background certifier
+    CertificationOrder order;               // of its edges, for the background certifier
   };
   /// A found join: a start-tree vertex and the goal-tree vertex at the same
   /// pose (kNoVertex in single mode, where the start-tree vertex is the goal).
@@ -108,8 +108,8 @@ class TreePlanner : public Planner {
   /// certifier's (by path edge), and those certified on the path's threads.
   struct EdgeAnswers {
     std::vector<std::optional<Certification>> from_background;  // one per path edge
-    std::vector<std::size_t> certified_now;  // the path edges certified here, in path order
-    std::vector<Certification> found;        // their answers, up to the first that fails
+    std::vector<std::size_t> certified_now;                     // the path edges certified here, in path order
+    std::vector<Certification> found;                           // their answers, up to the first that fails
   };
   enum class JoinOutcome { Solved, Refuted, Interrupted };
 
@@ -209,8 +209,8 @@ class TreePlanner : public Planner {
   std::unique_ptr<MeteredBackend> checker_, certifier_;
   std::unique_ptr<LocalPlanner> local_;
   std::unique_ptr<BackgroundCertifier> background_;  // after local_: uses its certifier
-  Tree trees_[2];  // [0] rooted at the start; [1] at the goal (bidirectional mode only)
-  int active_ = 0;  // the tree the strategy grows now
+  Tree trees_[2];      // [0] rooted at the start; [1] at the goal (bidirectional mode only)
+  int active_ = 0;     // the tree the strategy grows now
   int feed_turn_ = 0;  // the tree feed_background() takes an edge from first
   // The connect step's target: a vertex added to the active tree at exactly
   // this pose joins the trees (with connect_peer_ of the other tree).

@@ -9,9 +9,7 @@ namespace rrrt::planning::tree_planner_helpers {
 
 using Clock = std::chrono::steady_clock;
 
-inline double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+inline double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 /// Bit for bit the same pose (how a vertex is recognised as the goal or as
 /// the other tree's).

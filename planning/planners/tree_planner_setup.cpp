@@ -34,7 +34,8 @@ void TreePlanner::declare_parameters() {
   p.declare_integer("certify_threads", "threads", "threads certifying the segments of a found path", 2, 1, 64);
   p.declare_bool("certify_background",
                  "certify tree edges on an idle core (lowest priority) while searching; same tree and path", true);
-  p.declare_choice("nearest_neighbors", "nearest-neighbour structure (both exact under the metric: DISP, see rotation_weight)", "kdtree",
+  p.declare_choice("nearest_neighbors",
+                   "nearest-neighbour structure (both exact under the metric: DISP, see rotation_weight)", "kdtree",
                    nearest_neighbor_names());
   p.declare_integer("shortcut_attempts", "shortcuts",
                     "certified random shortcuts applied to a found path (0: the path as the tree gives it)", 0, 0,

@@ -38,8 +38,10 @@ bool TreePlanner::check_query() {
       query_status_ = e.status;
       std::ostringstream o;
       o << e.name << " is in collision";
-      if (hit.status == geometry::QueryStatus::Undecided) o << " (backend could not decide)";
-      else if (hit.by_containment) o << " (contained in obstacle " << hit.containing_obstacle << ")";
+      if (hit.status == geometry::QueryStatus::Undecided)
+        o << " (backend could not decide)";
+      else if (hit.by_containment)
+        o << " (contained in obstacle " << hit.containing_obstacle << ")";
       else if (!hit.pairs.empty())
         o << " (robot triangle " << hit.pairs[0].robot_triangle << ", obstacle " << hit.pairs[0].obstacle
           << " triangle " << hit.pairs[0].obstacle_triangle << ")";

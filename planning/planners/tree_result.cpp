@@ -7,7 +7,7 @@ void TreePlanner::publish(PlannerStatus status, StopReason reason) {
   result_.status = status;
   result_.stop_reason = reason;
   result_.path_certified = status == PlannerStatus::CertifiedSolution;
-  result_.path = status == PlannerStatus::CertifiedSolution ? solution_
+  result_.path = status == PlannerStatus::CertifiedSolution    ? solution_
                  : status == PlannerStatus::SolvedNotCertified ? failed_path_
                                                                : std::vector<geometry::Pose>{};
   // The start tree, then the goal tree with its parents offset.

@@ -60,8 +60,7 @@ std::vector<Twist> contact_space_candidates(const ContactSpaceQuery& q, const Co
     // At most 200 active-set changes; a candidate the solver could not
     // place in the region (infeasible rows) is dropped.
     const ProjectionResult p = region.project(z, 200, 1e-9);
-    if (p.x.allFinite() && (p.converged || p.max_violation <= 1e-9 * std::max(1.0, s.trust_region)))
-      out.push_back(p.x);
+    if (p.x.allFinite() && (p.converged || p.max_violation <= 1e-9 * std::max(1.0, s.trust_region))) out.push_back(p.x);
   };
 
   if (strategy == CandidateStrategy::QuadraticProjection) {

@@ -44,10 +44,10 @@ struct ContactSpaceQuery {
 };
 
 struct ContactSpaceSearchSettings {
-  int candidates = 16;        ///< random candidates per call (RandomProjection)
-  double trust_region = 1;    ///< max |v| + r |w| of a candidate (DISP bound, scene units)
-  double margin = 0;          ///< required linearized separation of candidates (scene units)
-  double spread = 0.5;        ///< random part's size, as a fraction of trust_region
+  int candidates = 16;      ///< random candidates per call (RandomProjection)
+  double trust_region = 1;  ///< max |v| + r |w| of a candidate (DISP bound, scene units)
+  double margin = 0;        ///< required linearized separation of candidates (scene units)
+  double spread = 0.5;      ///< random part's size, as a fraction of trust_region
 };
 
 /// Candidate twists at q.contact_pose for `strategy`. `normal` draws standard

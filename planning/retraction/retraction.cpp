@@ -82,8 +82,8 @@ RetractionOutcome Retraction::optimize(const geometry::Pose& q_r, const geometry
       break;
     }
     // 1. Project into the contact space along the motion toward q_r.
-    const ContactSearch contact = out.iterations == 0 && initial_contact ? *initial_contact
-                                                                         : local.find_contact(current, q_r);
+    const ContactSearch contact =
+        out.iterations == 0 && initial_contact ? *initial_contact : local.find_contact(current, q_r);
     if (!contact.collided) {
       out.sequence.push_back({q_r, false, 0.0});
       out.reached_target = true;

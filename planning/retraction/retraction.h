@@ -2,9 +2,9 @@
 // The optimization-based retraction step (the paper's Sec. III, Optimize).
 #include "geometry/disp.h"
 #include "geometry/pose.h"
-#include "planning/retraction/contact_space_search.h"
-#include "planning/certification/local_planner.h"
 #include "planning/base/metered_backend.h"
+#include "planning/certification/local_planner.h"
+#include "planning/retraction/contact_space_search.h"
 #include "planning/space/random.h"
 
 #include <functional>
@@ -16,13 +16,13 @@ namespace rrrt::planning {
 /// Settings of the retraction (planners declare them as parameters; every
 /// length is in scene units, DISP where it measures a motion).
 struct RetractionSettings {
-  int max_iterations = 5;          ///< the paper's value
-  double contact_eps = 0.01;       ///< contact query: feature pairs closer than this
-  std::size_t max_contacts = 64;   ///< at most this many pairs, closest first
-  int candidates = 16;             ///< candidates per iteration (RandomProjection)
-  double trust_region = 0.1;       ///< max DISP bound |v| + r|w| of a candidate step
-  int shrink_attempts = 3;         ///< halve the trust region this often when all candidates collide
-  double margin = 0;               ///< linearized separation required of candidates
+  int max_iterations = 5;         ///< the paper's value
+  double contact_eps = 0.01;      ///< contact query: feature pairs closer than this
+  std::size_t max_contacts = 64;  ///< at most this many pairs, closest first
+  int candidates = 16;            ///< candidates per iteration (RandomProjection)
+  double trust_region = 0.1;      ///< max DISP bound |v| + r|w| of a candidate step
+  int shrink_attempts = 3;        ///< halve the trust region this often when all candidates collide
+  double margin = 0;              ///< linearized separation required of candidates
   CandidateStrategy strategy = CandidateStrategy::RandomProjection;
 };
 
@@ -42,10 +42,10 @@ struct RetractionOutcome {
   /// q_r strictly decreasing; excludes the initial guess and duplicates.
   std::vector<RetractedConfiguration> sequence;
   int iterations = 0;
-  bool reached_target = false;   ///< q_r itself was reached by a free motion (q_r is free)
-  bool converged = false;        ///< stopped because DISP to q_r no longer decreased
-  bool interrupted = false;      ///< the termination condition fired
-  std::size_t contact_pairs = 0; ///< contact pairs used, summed over iterations
+  bool reached_target = false;    ///< q_r itself was reached by a free motion (q_r is free)
+  bool converged = false;         ///< stopped because DISP to q_r no longer decreased
+  bool interrupted = false;       ///< the termination condition fired
+  std::size_t contact_pairs = 0;  ///< contact pairs used, summed over iterations
 };
 
 /// Optimize(q_r, q_n): starting from the free configuration q_n, repeat at

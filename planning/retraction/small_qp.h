@@ -24,8 +24,8 @@ struct ProjectionResult {
 /// `tol` x max(1, |A z - b|_inf). Floating point throughout: callers that
 /// need a guarantee (the retraction) verify the result exactly afterwards.
 ProjectionResult project_onto_polyhedron(const Eigen::MatrixXd& metric, const Eigen::VectorXd& z,
-                                         const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
-                                         int max_steps = 500, double tol = 1e-10);
+                                         const Eigen::MatrixXd& a, const Eigen::VectorXd& b, int max_steps = 500,
+                                         double tol = 1e-10);
 
 /// The same projection for many points z onto one polyhedron: M^-1 A^T and
 /// P = A M^-1 A^T are factored once (the retraction projects every candidate

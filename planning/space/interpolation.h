@@ -27,9 +27,9 @@ double motion_length_bound(const geometry::DispMetric& metric, const geometry::P
 /// (the proof above, before the maximum over the hull). Certification asks
 /// each part of the robot for the clearance its own points need.
 struct MotionRates {
-  double translation = 0;                            ///< |t_b - t_a|, scene units
-  double angular = 0;                                ///< theta, the relative rotation angle (radians)
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();   ///< its unit body-frame axis
+  double translation = 0;                           ///< |t_b - t_a|, scene units
+  double angular = 0;                               ///< theta, the relative rotation angle (radians)
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< its unit body-frame axis
 };
 MotionRates motion_rates(const geometry::Pose& a, const geometry::Pose& b);
 

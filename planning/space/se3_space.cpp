@@ -21,8 +21,8 @@ Se3Space::Se3Space(const geometry::Bounds3& bounds, std::shared_ptr<const geomet
     if (!(bounds_.min(k) < bounds_.max(k))) {
       std::ostringstream s;
       s.precision(17);
-      s << "degenerate position bounds: volume.min." << axes[k] << " = " << bounds_.min(k) << " is not below volume.max."
-        << axes[k] << " = " << bounds_.max(k) << " (expected min < max on every axis)";
+      s << "degenerate position bounds: volume.min." << axes[k] << " = " << bounds_.min(k)
+        << " is not below volume.max." << axes[k] << " = " << bounds_.max(k) << " (expected min < max on every axis)";
       throw InputError(s.str());
     }
   }

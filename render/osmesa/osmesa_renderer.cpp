@@ -10,8 +10,8 @@
 #include "render/feature_edges.h"
 
 #define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/osmesa.h>
 
 #include <Eigen/Geometry>
 
@@ -35,7 +35,9 @@ constexpr int kTileSamples = 2048;
 class OsmesaContext {
  public:
   OsmesaContext(int width, int height)
-      : width_(width), height_(height), buffer_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4) {
+      : width_(width),
+        height_(height),
+        buffer_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4) {
     context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
     if (!context_) throw std::runtime_error("render: OSMesaCreateContextExt failed");
     if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
@@ -66,7 +68,8 @@ class OsmesaContext {
 
 void check_gl(const char* where) {
   const GLenum error = glGetError();
-  if (error != GL_NO_ERROR) throw std::runtime_error(std::string("render: OpenGL error ") + std::to_string(error) + " in " + where);
+  if (error != GL_NO_ERROR)
+    throw std::runtime_error(std::string("render: OpenGL error ") + std::to_string(error) + " in " + where);
 }
 
 void set_color(const Color& c) { glColor4f(c.r, c.g, c.b, c.a); }
@@ -378,8 +381,9 @@ Image render_with_osmesa(const RenderScene& scene, const Camera& camera, CameraV
 
       const int out_x = static_cast<int>(x0 / k), out_y = static_cast<int>(y0 / k);
       const int out_w = std::min(tile_w / k, camera.width - out_x), out_h = std::min(tile_h / k, camera.height - out_y);
-      const std::uint8_t* src = context.pixels() + (static_cast<std::size_t>(margin) * static_cast<std::size_t>(buf_w) +
-                                                    static_cast<std::size_t>(margin)) * 4;
+      const std::uint8_t* src =
+          context.pixels() +
+          (static_cast<std::size_t>(margin) * static_cast<std::size_t>(buf_w) + static_cast<std::size_t>(margin)) * 4;
       downsample_box(src, buf_w * 4, k, out_w, out_h, image.pixel(out_x, out_y), image.width * 4);
     }
   }
@@ -391,9 +395,9 @@ Image render_with_osmesa(const RenderScene& scene, const Camera& camera, CameraV
 }  // namespace rrrt::render
 
 extern "C" __attribute__((visibility("default"))) void rrrt_osmesa_render(const rrrt::render::RenderScene* scene,
-                                                      const rrrt::render::Camera* camera,
-                                                      rrrt::render::CameraView* view_out,
-                                                      rrrt::render::Image* image_out) {
+                                                                          const rrrt::render::Camera* camera,
+                                                                          rrrt::render::CameraView* view_out,
+                                                                          rrrt::render::Image* image_out) {
   *image_out = rrrt::render::render_with_osmesa(*scene, *camera, *view_out);
 }
 

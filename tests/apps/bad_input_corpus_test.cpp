@@ -67,7 +67,9 @@ std::vector<Case> read_manifest() {
 }
 
 // Printed by gtest instead of the struct's bytes.
-void PrintTo(const Case& c, std::ostream* os) { *os << "manifest line " << c.line << ": " << c.kind << " | " << c.input; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << "manifest line " << c.line << ": " << c.kind << " | " << c.input;
+}
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
   std::string name = info.param.kind + "_" + std::to_string(info.param.line) + "_";
@@ -84,7 +86,8 @@ std::vector<std::string> split_args(const std::string& text) {
 }
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
   return s;
 }
 
@@ -132,8 +135,9 @@ class BadInput : public ::testing::TestWithParam<Case> {
   // Every output option of `rrrt plan`, into the output folder.
   std::vector<std::string> plan_outputs() const {
     const std::string o = out_dir().string();
-    return {"--path-out", o + "/p.path", "--tree-out", o + "/p.tree", "--stats-json", o + "/p.json",
-            "--render",   o + "/p.png",  "--size",     "64x48",        "--time-limit", "5", "--quiet"};
+    return {"--path-out",   o + "/p.path", "--tree-out", o + "/p.tree", "--stats-json",
+            o + "/p.json",  "--render",    o + "/p.png", "--size",      "64x48",
+            "--time-limit", "5",           "--quiet"};
   }
 
   // A problem with `robot` as its robot mesh and the corpus's good world.
@@ -213,11 +217,11 @@ TEST(BadInputCorpus, ManifestCoversEveryFile) {
 
 TEST(BadInputCorpus, GoodProblemIsAccepted) {
   const std::string good = (kCorpus / "good" / "good.cfg").string();
-  const auto check = rrrt::test::run_bounded({RRRT_EXE, "check", good, "--start", "--goal",
-                                              "--path", (kCorpus / "good" / "good.path").string()},
-                                             kRunBound);
+  const auto check = rrrt::test::run_bounded(
+      {RRRT_EXE, "check", good, "--start", "--goal", "--path", (kCorpus / "good" / "good.path").string()}, kRunBound);
   EXPECT_EQ(check.status, 0) << check.out << check.err;
-  const auto info = rrrt::test::run_bounded({RRRT_EXE, "mesh-info", (kCorpus / "good" / "triangle.dae").string()}, kRunBound);
+  const auto info =
+      rrrt::test::run_bounded({RRRT_EXE, "mesh-info", (kCorpus / "good" / "triangle.dae").string()}, kRunBound);
   EXPECT_EQ(info.status, 0) << info.out << info.err;
 }
 

@@ -87,17 +87,18 @@ TEST_F(BenchCommand, OmplLogLoadsInOmplBenchmarkStatistics) {
   const std::string script = "/usr/bin/ompl_benchmark_statistics";
   ASSERT_TRUE(fs::exists(script)) << "Debian package ompl-demos provides it (.ci/install-deps.sh)";
   const std::string out = (dir_ / "statistics.out").string();
-  const int loaded = std::system(("python3 " + script + " '" + log.string() + "' -d '" + db.string() + "' > '" + out +
-                                  "' 2>&1").c_str());
+  const int loaded = std::system(
+      ("python3 " + script + " '" + log.string() + "' -d '" + db.string() + "' > '" + out + "' 2>&1").c_str());
   const std::string text = read_file(out);
   ASSERT_EQ(loaded, 0) << text;
   EXPECT_EQ(text.find("Traceback"), std::string::npos) << text;
   // The database holds both planners' runs; RRRT solved both.
-  const std::string query = "python3 -c \"import sqlite3,sys; d=sqlite3.connect(sys.argv[1]); "
-                            "print(*d.execute('SELECT plannerConfigs.name, COUNT(*), SUM(runs.solved) FROM runs JOIN "
-                            "plannerConfigs ON runs.plannerid = plannerConfigs.id GROUP BY plannerConfigs.name "
-                            "ORDER BY plannerConfigs.name').fetchall())\" '" +
-                            db.string() + "' > '" + out + "' 2>&1";
+  const std::string query =
+      "python3 -c \"import sqlite3,sys; d=sqlite3.connect(sys.argv[1]); "
+      "print(*d.execute('SELECT plannerConfigs.name, COUNT(*), SUM(runs.solved) FROM runs JOIN "
+      "plannerConfigs ON runs.plannerid = plannerConfigs.id GROUP BY plannerConfigs.name "
+      "ORDER BY plannerConfigs.name').fetchall())\" '" +
+      db.string() + "' > '" + out + "' 2>&1";
   ASSERT_EQ(std::system(query.c_str()), 0) << read_file(out);
   const std::string rows = read_file(out);
   EXPECT_NE(rows.find("'rrrt', 2, 2"), std::string::npos) << rows;
@@ -131,14 +132,17 @@ TEST(BenchBaseline, CountsTheSolvedBaselinePathsThatCollide) {
                                              "3 2 6 7\n3 2 7 3\n3 0 4 6\n3 0 6 2\n3 1 3 7\n3 1 7 5\n";
   std::ofstream(dir.path() / "plate.cfg")
       << "[problem]\nname = plate\nrobot = cube.off\nworld = plate.off\n"
-         "start.x = -3\nstart.y = 0\nstart.z = 0\nstart.theta = 0\nstart.axis.x = 1\nstart.axis.y = 0\nstart.axis.z = 0\n"
+         "start.x = -3\nstart.y = 0\nstart.z = 0\nstart.theta = 0\nstart.axis.x = 1\nstart.axis.y = 0\nstart.axis.z = "
+         "0\n"
          "goal.x = 3\ngoal.y = 0\ngoal.z = 0\ngoal.theta = 0\ngoal.axis.x = 1\ngoal.axis.y = 0\ngoal.axis.z = 0\n"
-         "volume.min.x = -4\nvolume.min.y = -4\nvolume.min.z = -4\nvolume.max.x = 4\nvolume.max.y = 4\nvolume.max.z = 4\n"
+         "volume.min.x = -4\nvolume.min.y = -4\nvolume.min.z = -4\nvolume.max.x = 4\nvolume.max.y = 4\nvolume.max.z = "
+         "4\n"
          "longest_valid_segment_fraction = 0.5\n";
   const auto out = dir.path() / "out";
-  const auto r = run_rrrt("bench '" + (dir.path() / "plate.cfg").string() +
-                          "' --planners omplapp:RRTConnect --runs 2 --time-limit 10 --jobs 1 --no-plots --quiet --out '" +
-                          out.string() + "'");
+  const auto r =
+      run_rrrt("bench '" + (dir.path() / "plate.cfg").string() +
+               "' --planners omplapp:RRTConnect --runs 2 --time-limit 10 --jobs 1 --no-plots --quiet --out '" +
+               out.string() + "'");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto json = nlohmann::json::parse(read_file(out / "results.json"));
   ASSERT_EQ(json.at("runs").size(), 2u);

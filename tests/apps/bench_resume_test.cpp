@@ -44,7 +44,7 @@ std::vector<std::string> rows_without_timings(const fs::path& results_json) {
 TEST_F(BenchResume, CollectsAMissingCellAndResumesItAlone) {
   const fs::path out = dir_ / "b";
   const auto first = run({"bench", kGood, "--planners", "rrt,rrrt", "--runs", "2", "--jobs", "2", "--plan-args",
-                           "--max-iterations 200", "--no-plots", "--quiet", "--out", out.string()});
+                          "--max-iterations 200", "--no-plots", "--quiet", "--out", out.string()});
   ASSERT_EQ(first.status, 0) << first.out << first.err;
   const auto complete = rows_without_timings(out / "results.json");
   ASSERT_EQ(complete.size(), 4u);
@@ -75,8 +75,8 @@ TEST_F(BenchResume, CollectsAMissingCellAndResumesItAlone) {
 
 TEST_F(BenchResume, RefusesAFolderWithAGridAlready) {
   const fs::path out = dir_ / "b";
-  ASSERT_EQ(run({"bench", kGood, "--planners", "rrt", "--runs", "1", "--plan-args", "--max-iterations 50",
-                  "--no-plots", "--quiet", "--out", out.string()})
+  ASSERT_EQ(run({"bench", kGood, "--planners", "rrt", "--runs", "1", "--plan-args", "--max-iterations 50", "--no-plots",
+                 "--quiet", "--out", out.string()})
                 .status,
             0);
   fs::remove(out / "results.csv");  // an interrupted run: the grid is there, the results not
@@ -88,10 +88,9 @@ TEST_F(BenchResume, RefusesAFolderWithAGridAlready) {
 
 TEST_F(BenchResume, SlurmEngineWithoutSbatchSubmitsNothing) {
   const fs::path out = dir_ / "s";
-  const auto r = rrrt::test::run_bounded(
-      {"/usr/bin/env", "PATH=/nonexistent", RRRT_EXE, "bench", kGood, "--runs", "1", "--engine", "slurm", "--out",
-       out.string()},
-      60);
+  const auto r = rrrt::test::run_bounded({"/usr/bin/env", "PATH=/nonexistent", RRRT_EXE, "bench", kGood, "--runs", "1",
+                                          "--engine", "slurm", "--out", out.string()},
+                                         60);
   EXPECT_EQ(r.status, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("no 'sbatch' on the PATH"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out)) << "nothing is written when nothing can be submitted";

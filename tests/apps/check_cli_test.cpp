@@ -21,7 +21,9 @@ namespace {
 using rrrt::test::CliRun;
 CliRun run(const std::string& args) { return rrrt::test::run_rrrt(args); }
 
-bool matches(const std::string& text, const std::string& pattern) { return std::regex_search(text, std::regex(pattern)); }
+bool matches(const std::string& text, const std::string& pattern) {
+  return std::regex_search(text, std::regex(pattern));
+}
 
 // Runs `rrrt ARGS`; expects exit `status` and output matching `pattern`.
 CliRun expect_run(const std::string& args, int status, const std::string& pattern) {
@@ -41,12 +43,13 @@ class CheckCliTest : public ::testing::Test {
     fs::create_directories(dir_);
     std::ofstream(dir_ / "robot.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
     std::ofstream(dir_ / "world.off") << "OFF\n3 1 0\n5 -10 -10\n5 10 -10\n5 0 10\n3 0 1 2\n";
-    cfg_ = write("p.cfg",
-                 "[problem]\nname = tiny\nrobot = robot.obj\nworld = world.off\n"
-                 "start.x = 0\nstart.y = 0\nstart.z = 0\nstart.theta = 0\nstart.axis.x = 1\nstart.axis.y = 0\nstart.axis.z = 0\n"
-                 "goal.x = 5\ngoal.y = 0\ngoal.z = 0\ngoal.theta = 0\ngoal.axis.x = 1\ngoal.axis.y = 0\ngoal.axis.z = 0\n"
-                 "volume.min.x = -10\nvolume.min.y = -10\nvolume.min.z = -10\n"
-                 "volume.max.x = 10\nvolume.max.y = 10\nvolume.max.z = 10\n");
+    cfg_ = write(
+        "p.cfg",
+        "[problem]\nname = tiny\nrobot = robot.obj\nworld = world.off\n"
+        "start.x = 0\nstart.y = 0\nstart.z = 0\nstart.theta = 0\nstart.axis.x = 1\nstart.axis.y = 0\nstart.axis.z = 0\n"
+        "goal.x = 5\ngoal.y = 0\ngoal.z = 0\ngoal.theta = 0\ngoal.axis.x = 1\ngoal.axis.y = 0\ngoal.axis.z = 0\n"
+        "volume.min.x = -10\nvolume.min.y = -10\nvolume.min.z = -10\n"
+        "volume.max.x = 10\nvolume.max.y = 10\nvolume.max.z = 10\n");
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -85,9 +88,11 @@ TEST_F(CheckCliTest, PathThroughTheWallCollidesBetweenFreePoses) {
   const std::string path = write("through.path", "0 0 0 0 0 0 1\n8 0 0 0 0 0 1\n");
   CliRun r = run("check " + cfg_ + " --path " + path + " --resolution 0.1");
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_TRUE(matches(r.output, "path segment 0-1: in collision \\(robot triangle 0, obstacle 0 triangle 0\\) at t = ")) << r.output;
+  EXPECT_TRUE(matches(r.output, "path segment 0-1: in collision \\(robot triangle 0, obstacle 0 triangle 0\\) at t = "))
+      << r.output;
   EXPECT_TRUE(matches(r.output, "path: in collision \\(0 of 2 poses, 1 of 1 segments")) << r.output;
-  const std::string free_path = write("free.path", "0 0 0 0 0 0 1\n-3 2 1 0 0 0.70710678118654757 0.70710678118654757\n");
+  const std::string free_path =
+      write("free.path", "0 0 0 0 0 0 1\n-3 2 1 0 0 0.70710678118654757 0.70710678118654757\n");
   r = run("check " + cfg_ + " --path " + free_path);
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(matches(r.output, "path: free \\(2 poses and \\d+ interpolated poses checked\\)")) << r.output;
@@ -186,16 +191,18 @@ TEST_F(CheckCliTest, CertifyRefusesAThinCollisionTheDiscreteCheckMisses) {
   const std::string cfg = write("thin.cfg", body);
   const std::string path = write("thin.path", "-1 0 0 0 0 0 1\n1 0 0 0 0 0 1\n");
 
-  expect_run("check " + cfg + " --path " + path + " --resolution 0.01", 0, "path: free");  // the discrete check passes it
-  const CliRun r = expect_run("check " + cfg + " --path " + path + " --certify", 1,
-                              "path: collides at segment 0-1, s = 0\\.6500");
+  expect_run("check " + cfg + " --path " + path + " --resolution 0.01", 0,
+             "path: free");  // the discrete check passes it
+  const CliRun r =
+      expect_run("check " + cfg + " --path " + path + " --certify", 1, "path: collides at segment 0-1, s = 0\\.6500");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.output, m, std::regex("--pose ([^)]+)\\)"))) << r.output;
   // The pose it names collides (or touches: touching is collision).
   expect_run("check " + cfg + " --pose " + m[1].str(), 0, "pose: in collision");
   // Moved off the wall, the same motion certifies.
   const std::string clear = write("clear.path", "-1 0 0 0 0 0 1\n0.2 0 0 0 0 0 1\n");
-  expect_run("check " + cfg + " --path " + clear + " --certify", 0, "path: certified \\(every segment proven collision-free");
+  expect_run("check " + cfg + " --path " + clear + " --certify", 0,
+             "path: certified \\(every segment proven collision-free");
 }
 
 TEST_F(CheckCliTest, CertifyBadPathFilesExitTwo) {
@@ -204,7 +211,8 @@ TEST_F(CheckCliTest, CertifyBadPathFilesExitTwo) {
   expect_run(check + write("none.path", "# nothing\n") + " --certify", 2, "none\\.path");
   expect_run("check " + cfg_ + " --certify --start", 2, "--certify applies to --path only");
   // One pose: nothing to certify, a defined negative outcome.
-  expect_run(check + write("one.path", "0 0 0 0 0 0 1\n") + " --certify", 1, "not certified: a path needs at least 2 poses");
+  expect_run(check + write("one.path", "0 0 0 0 0 0 1\n") + " --certify", 1,
+             "not certified: a path needs at least 2 poses");
 }
 
 TEST(CheckCliShared, SharedSamplePathsCertify) {

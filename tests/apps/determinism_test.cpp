@@ -59,15 +59,14 @@ nlohmann::json stats_without_times(const fs::path& p) {
 
 class Determinism : public ::testing::Test {
  protected:
-
   // One `rrrt plan` run writing path, tree and statistics under dir_/tag.*.
   rrrt::test::BoundedRun plan(const std::string& cfg, const std::string& planner, const std::string& seed,
                               const std::string& iterations, const std::string& tag) {
     const std::string stem = (dir_ / tag).string();
-    return rrrt::test::run_bounded({RRRT_EXE, "plan", cfg, "--planner", planner, "--seed", seed, "--max-iterations",
-                                    iterations, "--time-limit", "600", "--path-out", stem + ".path", "--tree-out",
-                                    stem + ".tree", "--stats-json", stem + ".json", "--quiet"},
-                                   300);
+    return rrrt::test::run_bounded(
+        {RRRT_EXE, "plan", cfg, "--planner", planner, "--seed", seed, "--max-iterations", iterations, "--time-limit",
+         "600", "--path-out", stem + ".path", "--tree-out", stem + ".tree", "--stats-json", stem + ".json", "--quiet"},
+        300);
   }
 
   void expect_same_runs(const std::string& a, const std::string& b) {
@@ -118,10 +117,11 @@ TEST_F(Determinism, SameSeedSameTreeAndPath) {
 
 TEST_F(Determinism, BenchJobsOneAndTwoGiveTheSameRuns) {
   auto bench = [&](const std::string& jobs) {
-    return rrrt::test::run_bounded({RRRT_EXE, "bench", kEasy, kNotch, "--planners", "rrt,rrrt", "--runs", "2",
-                                    "--seed", "3", "--jobs", jobs, "--time-limit", "600", "--plan-args",
-                                    "--max-iterations 400", "--no-plots", "--quiet", "--out",
-                                    (dir_ / ("jobs" + jobs)).string()},
+    return rrrt::test::run_bounded({RRRT_EXE,       "bench",    kEasy,         kNotch,
+                                    "--planners",   "rrt,rrrt", "--runs",      "2",
+                                    "--seed",       "3",        "--jobs",      jobs,
+                                    "--time-limit", "600",      "--plan-args", "--max-iterations 400",
+                                    "--no-plots",   "--quiet",  "--out",       (dir_ / ("jobs" + jobs)).string()},
                                    600);
   };
   const auto one = bench("1");

@@ -51,8 +51,8 @@ double pd_value(const std::string& output) {
 
 TEST_F(PdCommand, CubeInSlabGivesTheTranslationalDepth) {
   for (const char* strategy : {"qp", "random"}) {
-    const auto r = run_rrrt("pd " + cfg() + " --pose 0.3 0.1 0.3 0 0 0 1 --guess 0.3 0.1 1.5 0 0 0 1 --strategy " +
-                            strategy);
+    const auto r =
+        run_rrrt("pd " + cfg() + " --pose 0.3 0.1 0.3 0 0 0 1 --guess 0.3 0.1 1.5 0 0 0 1 --strategy " + strategy);
     ASSERT_EQ(r.status, 0) << r.output;
     const double pd = pd_value(r.output);
     EXPECT_GE(pd, 0.2 - 1e-12) << r.output;

@@ -40,9 +40,8 @@ void add_box(std::ostringstream& obj, int& base, double x0, double y0, double z0
 class PlanCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("rrrt_plan_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("rrrt_plan_test_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     std::ostringstream robot, world;
     int rb = 0, wb = 0;
@@ -103,7 +102,7 @@ TEST_F(PlanCommand, SolvesWritesOutputsAndIsDeterministic) {
     const fs::path tree = dir_ / ("t" + std::to_string(k) + ".tree");
     const fs::path stats = dir_ / ("s" + std::to_string(k) + ".json");
     const CliRun r = run_rrrt("plan " + c + " --planner rrt --seed 5 --path-out " + path.string() + " --tree-out " +
-                      tree.string() + " --stats-json " + stats.string());
+                              tree.string() + " --stats-json " + stats.string());
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("rrt on tiny (seed 5): solved in"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("certified"), std::string::npos) << r.output;
@@ -189,8 +188,8 @@ namespace {
 
 TEST_F(PlanCommand, RunsOmplPlannersWithExactCertification) {
   const fs::path path = dir_ / "ompl.path";
-  const CliRun r = run_rrrt("plan " + cfg() + " --planner ompl:RRTConnect --seed 3 --time-limit 30 --path-out " +
-                            path.string());
+  const CliRun r =
+      run_rrrt("plan " + cfg() + " --planner ompl:RRTConnect --seed 3 --time-limit 30 --path-out " + path.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("ompl:RRTConnect on tiny (seed 3): solved in"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("certified"), std::string::npos) << r.output;
@@ -269,7 +268,8 @@ TEST_F(PlanCommand, OmplAppBaselineRefusesWhatOmplAppCannotApply) {
 // that name, the path certified after the clock as for one thread.
 TEST_F(PlanCommand, OmplAppBaselineOnTwoThreadsRunsParallelPlan) {
   const fs::path stats = dir_ / "parallel.json";
-  const CliRun r = run_rrrt("plan " + cfg() + " --planner omplapp:RRTConnect@2 --seed 2 --stats-json " + stats.string());
+  const CliRun r =
+      run_rrrt("plan " + cfg() + " --planner omplapp:RRTConnect@2 --seed 2 --stats-json " + stats.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("omplapp:RRTConnect@2 on tiny (seed 2): solved in"), std::string::npos) << r.output;
   const std::string json = read_file(stats);

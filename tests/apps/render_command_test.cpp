@@ -34,12 +34,14 @@ class RenderCommand : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     write("robot.off", box_off(-0.3, -0.3, -0.3, 0.3, 0.3, 0.3));
-    write("world.off", box_off(-0.5, -3, -3, 0.5, 3, -1.5) );
+    write("world.off", box_off(-0.5, -3, -3, 0.5, 3, -1.5));
     write("problem.cfg",
           "[problem]\nrobot = robot.off\nworld = world.off\n"
-          "start.x = -2\nstart.y = 0\nstart.z = 0\nstart.theta = 0\nstart.axis.x = 1\nstart.axis.y = 0\nstart.axis.z = 0\n"
+          "start.x = -2\nstart.y = 0\nstart.z = 0\nstart.theta = 0\nstart.axis.x = 1\nstart.axis.y = 0\nstart.axis.z = "
+          "0\n"
           "goal.x = 2\ngoal.y = 1\ngoal.z = 0\ngoal.theta = 1.2\ngoal.axis.x = 0\ngoal.axis.y = 0\ngoal.axis.z = 1\n"
-          "volume.min.x = -4\nvolume.min.y = -4\nvolume.min.z = -4\nvolume.max.x = 4\nvolume.max.y = 4\nvolume.max.z = 4\n"
+          "volume.min.x = -4\nvolume.min.y = -4\nvolume.min.z = -4\nvolume.max.x = 4\nvolume.max.y = 4\nvolume.max.z = "
+          "4\n"
           "[rrrt]\nrobot_origin = mesh\n");
     write("good.path", "-2 0 0 0 0 0 1\n0 0 1.5 0 0 0 1\n2 1 0 0 0 0.5646424733950354 0.8253356149096783\n");
     write("tree.csv",
@@ -51,7 +53,8 @@ class RenderCommand : public ::testing::Test {
   static std::string box_off(double x0, double y0, double z0, double x1, double y1, double z1) {
     std::ostringstream s;
     s << "OFF\n8 12 0\n";
-    for (int i = 0; i < 8; ++i) s << ((i & 1) ? x1 : x0) << " " << ((i & 2) ? y1 : y0) << " " << ((i & 4) ? z1 : z0) << "\n";
+    for (int i = 0; i < 8; ++i)
+      s << ((i & 1) ? x1 : x0) << " " << ((i & 2) ? y1 : y0) << " " << ((i & 4) ? z1 : z0) << "\n";
     s << "3 0 2 3\n3 0 3 1\n3 4 5 7\n3 4 7 6\n3 0 1 5\n3 0 5 4\n3 2 6 7\n3 2 7 3\n3 0 4 6\n3 0 6 2\n3 1 3 7\n3 1 7 5\n";
     return s.str();
   }
@@ -59,8 +62,8 @@ class RenderCommand : public ::testing::Test {
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
   CommandRun rrrt(const std::string& args, const std::string& environment = "") const {
-    const std::string cmd = environment + " '" + RRRT_EXE + "' render " + args + " >'" + path("stdout") + "' 2>'" +
-                            path("stderr") + "'";
+    const std::string cmd =
+        environment + " '" + RRRT_EXE + "' render " + args + " >'" + path("stdout") + "' 2>'" + path("stderr") + "'";
     CommandRun r;
     const int raw = std::system(cmd.c_str());
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
@@ -81,8 +84,8 @@ class RenderCommand : public ::testing::Test {
 };
 
 TEST_F(RenderCommand, DrawsProblemPathAndTree) {
-  const CommandRun r = rrrt(path("problem.cfg") + " --path " + path("good.path") + " --tree " + path("tree.csv") + " --out " +
-                     path("out.png") + " --size 320x240 --ghosts 2");
+  const CommandRun r = rrrt(path("problem.cfg") + " --path " + path("good.path") + " --tree " + path("tree.csv") +
+                            " --out " + path("out.png") + " --size 320x240 --ghosts 2");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(std::regex_search(r.out, std::regex("wrote .*out.png \\(320x240, robot 12 triangles, obstacles 12 "
                                                   "triangles, path 3 poses, tree 4 nodes\\)")))
@@ -123,10 +126,12 @@ TEST_F(RenderCommand, CameraOptionsChangeTheImage) {
 
 TEST_F(RenderCommand, PosesOutsideTheBoundsAreDrawnWithAWarning) {
   write("far.path", "-2 0 0 0 0 0 1\n9 0 0 0 0 0 1\n2 1 0 0 0 0 1\n");
-  const CommandRun r = rrrt(path("problem.cfg") + " --path " + path("far.path") + " --out " + path("out.png") + " --size 120x90");
+  const CommandRun r =
+      rrrt(path("problem.cfg") + " --path " + path("far.path") + " --out " + path("out.png") + " --size 120x90");
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(std::regex_search(r.err, std::regex("warning: .*far.path: 1 of 3 path poses lie outside the problem's bounds "
-                                                  "\\(first: path poses 1 at 9 0 0\\)")))
+  EXPECT_TRUE(
+      std::regex_search(r.err, std::regex("warning: .*far.path: 1 of 3 path poses lie outside the problem's bounds "
+                                          "\\(first: path poses 1 at 9 0 0\\)")))
       << r.err;
   EXPECT_TRUE(fs::exists(path("out.png")));
 }
@@ -145,7 +150,8 @@ TEST_F(RenderCommand, BadInput) {
   expect_bad_input(cfg + out + " --tree " + path("missing.tree"), "missing.tree: cannot open tree file");
   write("bad.tree", "id,parent,tag,time,x,y,z,qx,qy,qz,qw\n0,3,0,0,0,0,0,0,0,0,1\n");
   expect_bad_input(cfg + out + " --tree " + path("bad.tree"), "bad.tree:2: node 0: parent 3");
-  write("nomesh.cfg", read_file(dir_ / "problem.cfg").replace(read_file(dir_ / "problem.cfg").find("world.off"), 9, "nothere.off"));
+  write("nomesh.cfg",
+        read_file(dir_ / "problem.cfg").replace(read_file(dir_ / "problem.cfg").find("world.off"), 9, "nothere.off"));
   expect_bad_input(path("nomesh.cfg") + out, "nothere.off");
   expect_bad_input(cfg + " --out " + path("no/such/dir/out.png"), "no/such/dir.*does not exist");
   expect_bad_input(cfg + " --out " + path("out.jpg"), "must name a .png file");
@@ -154,8 +160,8 @@ TEST_F(RenderCommand, BadInput) {
 }
 
 TEST_F(RenderCommand, AMissingRendererModuleIsAClearError) {
-  const CommandRun r = rrrt(path("problem.cfg") + " --out " + path("out.png"),
-                            "RRRT_OSMESA_MODULE='" + path("nothere.so") + "'");
+  const CommandRun r =
+      rrrt(path("problem.cfg") + " --out " + path("out.png"), "RRRT_OSMESA_MODULE='" + path("nothere.so") + "'");
   EXPECT_NE(r.status, 0);
   EXPECT_TRUE(std::regex_search(r.err, std::regex("cannot load the OSMesa renderer module.*nothere\\.so"))) << r.err;
   EXPECT_FALSE(fs::exists(path("out.png")));

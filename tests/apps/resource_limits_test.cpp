@@ -49,15 +49,16 @@ TEST_F(ResourceLimits, PlanStopsCleanlyAtTheMemoryLimit) {
   EXPECT_LT(bytes, 3 * limit);
   // The tree is written whole: a comment and a header line, then one line per node.
   const std::string tree = read_file(dir_ / "t.tree");
-  EXPECT_EQ(static_cast<long long>(std::count(tree.begin(), tree.end(), '\n')), stats["tree_size"].get<long long>() + 2);
+  EXPECT_EQ(static_cast<long long>(std::count(tree.begin(), tree.end(), '\n')),
+            stats["tree_size"].get<long long>() + 2);
 }
 
 TEST_F(ResourceLimits, BenchReportsPeakMemoryAndTheMemoryStop) {
-  const auto r = rrrt::test::run_bounded(
-      {RRRT_EXE, "bench", kNotch, "--planners", "rrt", "--runs", "2", "--jobs", "2", "--time-limit", "300",
-       "--plan-args", "--memory-limit " + std::to_string(kLimitMb), "--no-plots", "--quiet", "--out",
-       (dir_ / "b").string()},
-      600);
+  const auto r =
+      rrrt::test::run_bounded({RRRT_EXE, "bench", kNotch, "--planners", "rrt", "--runs", "2", "--jobs", "2",
+                               "--time-limit", "300", "--plan-args", "--memory-limit " + std::to_string(kLimitMb),
+                               "--no-plots", "--quiet", "--out", (dir_ / "b").string()},
+                              600);
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   const auto results = nlohmann::json::parse(read_file(dir_ / "b" / "results.json"));
   ASSERT_TRUE(results.contains("runs")) << results.dump(1);

@@ -23,7 +23,9 @@ namespace {
 using rrrt::test::CliRun;
 CliRun run(const std::string& args) { return rrrt::test::run_rrrt(args); }
 
-bool matches(const std::string& text, const std::string& pattern) { return std::regex_search(text, std::regex(pattern)); }
+bool matches(const std::string& text, const std::string& pattern) {
+  return std::regex_search(text, std::regex(pattern));
+}
 
 fs::path temp_dir(const std::string& tag) {
   const fs::path dir = fs::temp_directory_path() / ("rrrt_validate_" + tag + "_" + std::to_string(::getpid()));
@@ -40,7 +42,8 @@ TEST(ValidateCommand, DegenerateSuiteTableAndCsv) {
   EXPECT_TRUE(matches(r.output, "\\nrobot_inside_closed_box +collide +0 +collide")) << r.output;
   // The exact backend agrees with the ground truth in every case.
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("(\\d+) cases: cgal agrees with the exact ground truth in (\\d+)")));
+  ASSERT_TRUE(
+      std::regex_search(r.output, m, std::regex("(\\d+) cases: cgal agrees with the exact ground truth in (\\d+)")));
   EXPECT_EQ(m[1], m[2]);
   std::ifstream in(csv);
   std::string header;
@@ -57,7 +60,8 @@ TEST(ValidateCommand, AlphaNearContactPosesAndReplayFile) {
   RRRT_REQUIRE_SHARED_FILE(cfg);
   const fs::path dir = temp_dir("alpha");
   const std::string csv = (dir / "d.csv").string(), path = (dir / "d.path").string();
-  const CliRun r = run("validate '" + cfg + "' --samples 30 --seed 3 --quiet --csv '" + csv + "' --path-out '" + path + "'");
+  const CliRun r =
+      run("validate '" + cfg + "' --samples 30 --seed 3 --quiet --csv '" + csv + "' --path-out '" + path + "'");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(matches(r.output, "\\nuniform +30 ")) << r.output;
   EXPECT_TRUE(matches(r.output, "\\nnear-contact +30 ")) << r.output;
@@ -89,7 +93,8 @@ TEST(ValidateCommand, BadInput) {
   EXPECT_EQ(run("validate /nonexistent/problem.cfg --samples 3").status, 2);
   EXPECT_EQ(run("validate --samples 0 x.cfg").status, 2);
   const fs::path dir = temp_dir("bad");
-  const CliRun r = run("validate --suite degenerate --quiet --csv '" + (dir / "no" / "such" / "dir.csv").string() + "'");
+  const CliRun r =
+      run("validate --suite degenerate --quiet --csv '" + (dir / "no" / "such" / "dir.csv").string() + "'");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_FALSE(fs::exists(dir / "no"));
   fs::remove_all(dir);

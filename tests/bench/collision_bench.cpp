@@ -265,7 +265,8 @@ void BM_CollisionBatch(benchmark::State& state, const std::string& name) {
   }
   std::size_t hits = 0;
   for (char h : hit) hits += h != 0;
-  state.counters["us"] = 1e6 * seconds / (static_cast<double>(p.poses.size()) * static_cast<double>(state.iterations()));
+  state.counters["us"] =
+      1e6 * seconds / (static_cast<double>(p.poses.size()) * static_cast<double>(state.iterations()));
   state.counters["hits"] = static_cast<double>(hits);
 }
 

@@ -54,8 +54,8 @@ void BM_Nearest(benchmark::State& state) {
   Rng rng(99);
   s->reset_counters();
   for (auto _ : state) benchmark::DoNotOptimize(s->nearest(sample(rng)));
-  state.counters["exact_disp_per_query"] =
-      benchmark::Counter(static_cast<double>(s->counters().exact_distances) / static_cast<double>(s->counters().queries));
+  state.counters["exact_disp_per_query"] = benchmark::Counter(static_cast<double>(s->counters().exact_distances) /
+                                                              static_cast<double>(s->counters().queries));
 }
 BENCHMARK_TEMPLATE(BM_Nearest, DispKdTree)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(BM_Nearest, BruteForceNearest)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);

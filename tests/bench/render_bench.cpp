@@ -5,8 +5,8 @@
 // Set RRRT_BENCH_PNG=DIR to also write the rendered figures there.
 #include "render/image.h"
 #include "render/planning_figure.h"
-#include "render/renderer.h"
 #include "render/render_meshes.h"
+#include "render/renderer.h"
 
 #include <benchmark/benchmark.h>
 
@@ -20,13 +20,14 @@ using namespace rrrt;
 using Eigen::Vector3d;
 
 struct FlangeLike {
-  geometry::TriangleMesh robot = render::test::elbow(0.45, 1.6, 1.5707963, 40, 44);  // 3,520 triangles
+  geometry::TriangleMesh robot = render::test::elbow(0.45, 1.6, 1.5707963, 40, 44);           // 3,520 triangles
   std::vector<geometry::TriangleMesh> obstacles{render::test::annulus(0.62, 3.0, 0.8, 664)};  // 5,312
   render::PlanningFigureData data;
 
   FlangeLike() {
     data.start = geometry::Pose(Vector3d(0, 0, 0.3), Eigen::Quaterniond::Identity());
-    data.goal = geometry::Pose(Vector3d(2.5, 1.0, 4.0), Eigen::Quaterniond(Eigen::AngleAxisd(1.2, Vector3d(1, 1, 0).normalized())));
+    data.goal = geometry::Pose(Vector3d(2.5, 1.0, 4.0),
+                               Eigen::Quaterniond(Eigen::AngleAxisd(1.2, Vector3d(1, 1, 0).normalized())));
     for (int i = 0; i <= 20; ++i) {
       const double t = i / 20.0;
       data.path.emplace_back(data.start->translation + t * (data.goal->translation - data.start->translation) +
@@ -92,7 +93,8 @@ void BM_Render1600x1200_FlangeLikeSceneTree2000(benchmark::State& state) {
 void BM_FigureBuildAndRenderAndPng_Tree2000(benchmark::State& state) {
   // What `rrrt render` does after loading: build the scene, render, write.
   FlangeLike f;
-  const std::string out = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/rrrt_render_bench.png";
+  const std::string out =
+      std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/rrrt_render_bench.png";
   for (auto _ : state) {
     const auto scene = render::planning_figure(f.robot, f.obstacles, f.data);
     render::write_png(render::render(scene, big_camera()), out);

@@ -56,4 +56,3 @@ TEST(ProblemSceneShared, EveryPoseOfTheSamplePathsIsFree) {
     EXPECT_EQ(colliding, 0) << name << ": " << colliding << " of " << poses.size() << " poses collide";
   }
 }
-

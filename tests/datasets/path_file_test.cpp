@@ -67,7 +67,8 @@ TEST_F(PathFileTest, RoundTripsBitExactly) {
 }
 
 TEST_F(PathFileTest, ReadsOmplOrderWithWLastSkippingBlankAndCommentLines) {
-  const auto poses = read_path(write("# x y z qx qy qz qw\n\n1 2 3 0 0 0.70710678118654757 0.70710678118654757\n  \n4 5 6 0 0 0 1"));
+  const auto poses =
+      read_path(write("# x y z qx qy qz qw\n\n1 2 3 0 0 0.70710678118654757 0.70710678118654757\n  \n4 5 6 0 0 0 1"));
   ASSERT_EQ(poses.size(), 2u);
   EXPECT_EQ(poses[0].translation, Eigen::Vector3d(1, 2, 3));
   // 90 degrees about z: x goes to y.

@@ -106,7 +106,8 @@ TEST_F(ProblemFileTest, RejectsInvertedBounds) {
 }
 
 TEST_F(ProblemFileTest, RejectsMissingMeshAndFile) {
-  expect_error(replace(valid_body(), "robot = robot.obj", "robot = nothere.obj"), "mesh file '.*nothere.obj' does not exist");
+  expect_error(replace(valid_body(), "robot = robot.obj", "robot = nothere.obj"),
+               "mesh file '.*nothere.obj' does not exist");
   EXPECT_THROW(read_problem((dir_ / "absent.cfg").string()), rrrt::InputError);
 }
 
@@ -157,9 +158,13 @@ TEST_F(ProblemFileTest, AcceptsRepeatedPlannerKeysInOrder) {
                            "[planner]\nrrtconnect.range=50\nrrtconnect=\nrrtconnect.range=100\n"
                            "rrtconnect=\nrrtconnect.name=wide\nrrtconnect.range=200\nkpiece=\n";
   const auto p = read_problem(write(body));
-  const std::vector<std::pair<std::string, std::string>> expected = {
-      {"rrtconnect.range", "50"}, {"rrtconnect", ""},           {"rrtconnect.range", "100"}, {"rrtconnect", ""},
-      {"rrtconnect.name", "wide"}, {"rrtconnect.range", "200"}, {"kpiece", ""}};
+  const std::vector<std::pair<std::string, std::string>> expected = {{"rrtconnect.range", "50"},
+                                                                     {"rrtconnect", ""},
+                                                                     {"rrtconnect.range", "100"},
+                                                                     {"rrtconnect", ""},
+                                                                     {"rrtconnect.name", "wide"},
+                                                                     {"rrtconnect.range", "200"},
+                                                                     {"kpiece", ""}};
   EXPECT_EQ(p.planner_entries, expected);
   EXPECT_EQ(p.sections.at("planner").at("rrtconnect.range"), "200");  // the map keeps the last value
 
@@ -169,6 +174,7 @@ TEST_F(ProblemFileTest, AcceptsRepeatedPlannerKeysInOrder) {
 }
 
 TEST_F(ProblemFileTest, StillRefusesRepeatedKeysOutsidePlanner) {
-  expect_error(valid_body() + "[planner]\nrrt=\nrrt=\n[problem]\nstart.x = 2\n", "p.cfg:31: key 'start.x' given twice in \\[problem\\] \\(first on line 5\\)");
+  expect_error(valid_body() + "[planner]\nrrt=\nrrt=\n[problem]\nstart.x = 2\n",
+               "p.cfg:31: key 'start.x' given twice in \\[problem\\] \\(first on line 5\\)");
   expect_error(valid_body() + "time_limit = 3\n", "key 'time_limit' given twice in \\[benchmark\\]");
 }

@@ -4,8 +4,8 @@
 #include "support/shared_data.h"
 
 #include <gtest/gtest.h>
-#include <vector>
 #include <tuple>
+#include <vector>
 
 #include <unistd.h>
 
@@ -34,12 +34,14 @@ class ProblemSceneTest : public ::testing::Test {
 
   std::string cfg(const std::string& extra) {
     const auto path = (dir_ / "p.cfg").string();
-    std::ofstream(path) << "[problem]\nrobot = robot.obj\nworld = world.off\n"
-                           "start.x = 0\nstart.y = 0\nstart.z = 0\nstart.theta = 0\nstart.axis.x = 1\nstart.axis.y = 0\nstart.axis.z = 0\n"
-                           "goal.x = 1\ngoal.y = 0\ngoal.z = 0\ngoal.theta = 0\ngoal.axis.x = 1\ngoal.axis.y = 0\ngoal.axis.z = 0\n"
-                           "volume.min.x = -10\nvolume.min.y = -10\nvolume.min.z = -10\n"
-                           "volume.max.x = 10\nvolume.max.y = 10\nvolume.max.z = 10\n"
-                        << extra;
+    std::ofstream(path)
+        << "[problem]\nrobot = robot.obj\nworld = world.off\n"
+           "start.x = 0\nstart.y = 0\nstart.z = 0\nstart.theta = 0\nstart.axis.x = 1\nstart.axis.y = 0\nstart.axis.z = "
+           "0\n"
+           "goal.x = 1\ngoal.y = 0\ngoal.z = 0\ngoal.theta = 0\ngoal.axis.x = 1\ngoal.axis.y = 0\ngoal.axis.z = 0\n"
+           "volume.min.x = -10\nvolume.min.y = -10\nvolume.min.z = -10\n"
+           "volume.max.x = 10\nvolume.max.y = 10\nvolume.max.z = 10\n"
+        << extra;
     return path;
   }
 
@@ -53,7 +55,7 @@ TEST_F(ProblemSceneTest, MeanOriginShiftsTheRobotByOmplAppsVertexMean) {
   SceneLoadInfo info;
   const auto scene = load_scene(read_problem(cfg("")), &info);
   EXPECT_EQ(info.robot.vertex_mean, Eigen::Vector3d(2, 1.5, 0.75));  // the file's 4 vertices
-  EXPECT_EQ(info.robot_origin, Eigen::Vector3d(2, 1, 0));             // OMPL.app's rule
+  EXPECT_EQ(info.robot_origin, Eigen::Vector3d(2, 1, 0));            // OMPL.app's rule
   EXPECT_EQ(scene.robot.vertices[0], Eigen::Vector3d(-1, -1, 0));
   ASSERT_EQ(scene.obstacles.size(), 1u);
   EXPECT_EQ(scene.obstacles[0].vertices[0], Eigen::Vector3d(0, 0, 5));  // the world stays as read
@@ -87,7 +89,8 @@ TEST_F(ProblemSceneTest, MeanOriginWithoutAssimpIsAClearError) {
     load_scene(read_problem(cfg("")));
     FAIL() << "expected InputError";
   } catch (const rrrt::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("robot_origin = mean (OMPL.app's vertex mean) needs assimp"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("robot_origin = mean (OMPL.app's vertex mean) needs assimp"),
+              std::string::npos)
         << e.what();
   }
   const auto scene = load_scene(read_problem(cfg("[rrrt]\nrobot_origin = mesh\n")));

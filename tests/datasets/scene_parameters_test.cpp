@@ -103,8 +103,8 @@ TEST(SceneParameters, SmallerClearanceGivesANarrowerPassage) {
       const Eigen::Vector3d toward = (closest.obstacle_point - closest.robot_point).normalized();
       Pose moved = passage.pose;
       moved.translation += 1.5 * c * toward;
-      EXPECT_TRUE(backend->in_collision(moved)) << name << " --clearance " << c << ", shift 1.5 c toward "
-                                                << toward.transpose();
+      EXPECT_TRUE(backend->in_collision(moved))
+          << name << " --clearance " << c << ", shift 1.5 c toward " << toward.transpose();
       moved = passage.pose;
       moved.translation += 0.9 * c * toward;
       EXPECT_FALSE(backend->in_collision(moved)) << name << " --clearance " << c << ", shift 0.9 c";
@@ -122,8 +122,8 @@ TEST(SceneParameters, BadClearanceIsRefusedNamingTheOptionAndValue) {
         generate(name, value);
         ADD_FAILURE() << name << ": --clearance " << text << " was accepted";
       } catch (const rrrt::InputError& e) {
-        EXPECT_TRUE(std::regex_search(e.what(), std::regex("scene '" + name + "': --clearance " + text +
-                                                           " is out of range \\(expected ")))
+        EXPECT_TRUE(std::regex_search(
+            e.what(), std::regex("scene '" + name + "': --clearance " + text + " is out of range \\(expected ")))
             << e.what();
       }
     }

@@ -16,13 +16,13 @@
 
 #include "support/scratch_dir.h"
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <regex>
 #include <sstream>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 using rrrt::datasets::GeneratedScene;
@@ -97,9 +97,8 @@ bool on_witness(const GeneratedScene& s, const Pose& pose) {
 class TempDir {
  public:
   TempDir() {
-    path_ = fs::temp_directory_path() /
-            ("rrrt_scenes_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    path_ = fs::temp_directory_path() / ("rrrt_scenes_" + std::to_string(::getpid()) + "_" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -226,8 +225,8 @@ TEST(Scenes, EveryNarrowPassageIsOnTheWitnessAndReallyNarrow) {
 // the clearance, and at most the blocked shift).
 TEST(Scenes, PassagesAreFreeWithinTheirStatedClearance) {
   for (const auto& name : kScenes) {
-    for (const SceneParams& params : {SceneParams{}, SceneParams{{name == "notch" ? "scale" : "clearance",
-                                                                  name == "notch" ? 0.80 : 0.01}}}) {
+    for (const SceneParams& params :
+         {SceneParams{}, SceneParams{{name == "notch" ? "scale" : "clearance", name == "notch" ? 0.80 : 0.01}}}) {
       const GeneratedScene s = generate(name, params);
       const auto backend = exact(s);
       for (const auto& passage : s.passages)
@@ -375,14 +374,24 @@ void expect_input_error(const std::function<void()>& f, const std::string& patte
 TEST(Scenes, RejectsUnknownScenesAndParametersOutOfRange) {
   expect_input_error([] { rrrt::datasets::scene_generator("bugtrap"); },
                      "unknown scene 'bugtrap' \\(expected one of: notch, torus, flange, alpha\\)");
-  expect_input_error([] { generate("notch", {{"scale", 0.79}}); },
-                     "scene 'notch': --scale 0.79 is out of range \\(expected 0.8 to 0.95\\)");
+  expect_input_error(
+      [] {
+        generate("notch", {{"scale", 0.79}});
+      },
+      "scene 'notch': --scale 0.79 is out of range \\(expected 0.8 to 0.95\\)");
   expect_input_error([] { generate("notch", {{"scale", 0.96}}); }, "--scale 0.96 is out of range");
   expect_input_error([] { generate("notch", {{"scale", std::nan("")}}); }, "--scale nan is out of range");
-  expect_input_error([] { generate("alpha", {{"clearance", 0}}); }, "--clearance 0 is out of range \\(expected 0.01 to 0.3\\)");
+  expect_input_error(
+      [] {
+        generate("alpha", {{"clearance", 0}});
+      },
+      "--clearance 0 is out of range \\(expected 0.01 to 0.3\\)");
   expect_input_error([] { generate("flange", {{"clearance", 1}}); }, "--clearance 1 is out of range");
-  expect_input_error([] { generate("torus", {{"scale", 0.9}}); },
-                     "scene 'torus' has no parameter --scale \\(expected --clearance\\)");
+  expect_input_error(
+      [] {
+        generate("torus", {{"scale", 0.9}});
+      },
+      "scene 'torus' has no parameter --scale \\(expected --clearance\\)");
   expect_input_error([] { generate("notch", {{"clearance", 0.1}}); }, "scene 'notch' has no parameter --clearance");
 }
 
@@ -395,7 +404,8 @@ TEST(Scenes, UnwritableOutputFolderLeavesNothingBehind) {
   expect_input_error([&] { rrrt::datasets::write_scene(s, (file / "out").string()); }, "cannot create output folder");
   expect_input_error([&] { rrrt::datasets::write_scene(s, file.string()); }, "exists and is not a folder");
   // /proc refuses new entries even to root.
-  expect_input_error([&] { rrrt::datasets::write_scene(s, "/proc/rrrt_scenes_test/out"); }, "cannot create output folder");
+  expect_input_error([&] { rrrt::datasets::write_scene(s, "/proc/rrrt_scenes_test/out"); },
+                     "cannot create output folder");
   EXPECT_FALSE(fs::exists("/proc/rrrt_scenes_test"));
   std::size_t entries = 0;
   for (const auto& e : fs::directory_iterator(dir.path())) entries += e.path() == file ? 0 : 1;
@@ -422,7 +432,8 @@ TEST(MeshBuilders, ExtrudedPolygonHasFourNMinusFourTriangles) {
 TEST(MeshBuilders, CellSolidTorusAndTubeVolumes) {
   using rrrt::datasets::check_mesh;
   // A 2 x 1 x 1 slab of two cells: shared face dropped, 2 x 5 faces kept.
-  const auto slab = rrrt::datasets::cell_solid({0, 1, 2}, {0, 1}, {0, 1}, [](int, int, int) { return true; }, "slab");
+  const auto slab = rrrt::datasets::cell_solid(
+      {0, 1, 2}, {0, 1}, {0, 1}, [](int, int, int) { return true; }, "slab");
   EXPECT_EQ(slab.num_triangles(), 20u);
   EXPECT_NEAR(check_mesh(slab).signed_volume, 2.0, 1e-15);
   const double pi = std::acos(-1.0);

@@ -14,7 +14,8 @@ namespace rrrt::fuzz {
 /// A folder private to this fuzzing process (removed at exit).
 inline const std::filesystem::path& scratch_dir() {
   static const std::filesystem::path dir = [] {
-    const std::filesystem::path base = std::filesystem::exists("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
+    const std::filesystem::path base =
+        std::filesystem::exists("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
     std::filesystem::path d = base / ("rrrt-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     static const std::string remove_at_exit = d.string();

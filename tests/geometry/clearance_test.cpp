@@ -129,20 +129,21 @@ TEST(Clearance, ClearAnswersKeepTheWholeWindowFreeUpToTheirReach) {
   std::mt19937 rng(9);
   int clear_cases = 0, colliding_windows = 0;
   std::uniform_real_distribution<double> unit(-1, 1);
-  for_free_random_poses(rng, 6, 20, [&](const CollisionBackend& exact, const Pose& pose, const V& axis, int trial, int k) {
-      const CollisionBackend* backend = &exact;
-      const V sweep = 0.3 * V(unit(rng), unit(rng), unit(rng));
-      const double angular = 0.3;
-      const ClearanceResult r = window_clearance(*backend, pose, angular, axis, sweep);
-      if (r.clear) {
-        ++clear_cases;
-        EXPECT_GE(r.reach, 1.0);
-        EXPECT_FALSE(window_collides(*backend, pose, std::min(r.reach, 4.0), angular, axis, sweep, 60))
-            << trial << "/" << k << " reach " << r.reach;
-      } else if (window_collides(*backend, pose, 1.0, angular, axis, sweep, 60)) {
-        ++colliding_windows;
-      }
-  });
+  for_free_random_poses(
+      rng, 6, 20, [&](const CollisionBackend& exact, const Pose& pose, const V& axis, int trial, int k) {
+        const CollisionBackend* backend = &exact;
+        const V sweep = 0.3 * V(unit(rng), unit(rng), unit(rng));
+        const double angular = 0.3;
+        const ClearanceResult r = window_clearance(*backend, pose, angular, axis, sweep);
+        if (r.clear) {
+          ++clear_cases;
+          EXPECT_GE(r.reach, 1.0);
+          EXPECT_FALSE(window_collides(*backend, pose, std::min(r.reach, 4.0), angular, axis, sweep, 60))
+              << trial << "/" << k << " reach " << r.reach;
+        } else if (window_collides(*backend, pose, 1.0, angular, axis, sweep, 60)) {
+          ++colliding_windows;
+        }
+      });
   EXPECT_GT(clear_cases, 10);
   EXPECT_GT(colliding_windows, 5);
 }
@@ -156,60 +157,61 @@ TEST(Clearance, WindowsOfOneMotionCarryTheirFrontSoundly) {
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> unit(-1, 1);
   int motions = 0, carried_windows = 0;
-  for_free_random_poses(rng, 8, 15, [&](const CollisionBackend& exact, const Pose& start, const V& axis, int trial, int k) {
-      const CollisionBackend* backend = &exact;
-      const V travel = 2.0 * V(unit(rng), unit(rng), unit(rng));
-      const double theta = 1.0;
-      auto at = [&](double s) { return window_pose(start, s, theta, axis, travel); };
-      ClearanceFront front;
-      double s = 0, width = 0.02;
-      int windows = 0;
-      bool stalled = false;
-      while (s < 1 && windows < 400) {
-        const double h = 0.5 * width, m = s + h;
-        ClearanceRequest request;
-        request.front = &front;
-        request.translation = 1e-12;
-        request.sweep = h * travel;
-        request.angular = h * theta;
-        request.axis = axis;
-        request.window_centre = m;
-        request.window_half = h;
-        ClearanceResult r;
-        backend->clearance(at(m), request, r);
-        ++windows;
-        if (!r.clear) {
-          width *= 0.5;
-          if (width < 1e-5) {
-            stalled = true;
-            break;
+  for_free_random_poses(
+      rng, 8, 15, [&](const CollisionBackend& exact, const Pose& start, const V& axis, int trial, int k) {
+        const CollisionBackend* backend = &exact;
+        const V travel = 2.0 * V(unit(rng), unit(rng), unit(rng));
+        const double theta = 1.0;
+        auto at = [&](double s) { return window_pose(start, s, theta, axis, travel); };
+        ClearanceFront front;
+        double s = 0, width = 0.02;
+        int windows = 0;
+        bool stalled = false;
+        while (s < 1 && windows < 400) {
+          const double h = 0.5 * width, m = s + h;
+          ClearanceRequest request;
+          request.front = &front;
+          request.translation = 1e-12;
+          request.sweep = h * travel;
+          request.angular = h * theta;
+          request.axis = axis;
+          request.window_centre = m;
+          request.window_half = h;
+          ClearanceResult r;
+          backend->clearance(at(m), request, r);
+          ++windows;
+          if (!r.clear) {
+            width *= 0.5;
+            if (width < 1e-5) {
+              stalled = true;
+              break;
+            }
+            continue;
           }
-          continue;
+          ASSERT_GE(r.until, m + h);
+          const double until = std::min(r.until, 1.0);
+          for (int i = 0; i <= 40; ++i) {
+            const double si = s + (until - s) * i / 40;
+            CollisionResult c;
+            backend->collide(at(si), CollisionRequest{}, c);
+            ASSERT_FALSE(c.in_collision) << trial << "/" << k << " s " << si << " in [" << s << ", " << until << "]";
+          }
+          if (until > m + h) ++carried_windows;
+          width = until - s;
+          s = until;
         }
-        ASSERT_GE(r.until, m + h);
-        const double until = std::min(r.until, 1.0);
-        for (int i = 0; i <= 40; ++i) {
-          const double si = s + (until - s) * i / 40;
-          CollisionResult c;
-          backend->collide(at(si), CollisionRequest{}, c);
-          ASSERT_FALSE(c.in_collision) << trial << "/" << k << " s " << si << " in [" << s << ", " << until << "]";
+        if (stalled) {
+          // Stopped against an obstacle: the motion does meet one shortly after.
+          bool hit = false;
+          for (int i = 1; i <= 200 && !hit; ++i) {
+            CollisionResult c;
+            backend->collide(at(std::min(1.0, s + 0.05 * i / 200)), CollisionRequest{}, c);
+            hit = c.in_collision;
+          }
+          EXPECT_TRUE(hit) << trial << "/" << k << " stalled at " << s;
         }
-        if (until > m + h) ++carried_windows;
-        width = until - s;
-        s = until;
-      }
-      if (stalled) {
-        // Stopped against an obstacle: the motion does meet one shortly after.
-        bool hit = false;
-        for (int i = 1; i <= 200 && !hit; ++i) {
-          CollisionResult c;
-          backend->collide(at(std::min(1.0, s + 0.05 * i / 200)), CollisionRequest{}, c);
-          hit = c.in_collision;
-        }
-        EXPECT_TRUE(hit) << trial << "/" << k << " stalled at " << s;
-      }
-      ++motions;
-  });
+        ++motions;
+      });
   EXPECT_GT(motions, 20);
   EXPECT_GT(carried_windows, 20);
 }

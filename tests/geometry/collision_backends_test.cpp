@@ -40,7 +40,9 @@ const std::vector<std::string> kBackends = {"cgal"
 template <class Name>
 class CollisionBackendTest : public ::testing::Test {
  protected:
-  static std::unique_ptr<CollisionBackend> make(const Scene& scene) { return make_collision_backend(Name::name, scene); }
+  static std::unique_ptr<CollisionBackend> make(const Scene& scene) {
+    return make_collision_backend(Name::name, scene);
+  }
   static Scene box_scene() {
     Scene s;
     s.robot = box_mesh(V(-0.5, -0.5, -0.5), V(0.5, 0.5, 0.5));
@@ -91,7 +93,8 @@ TYPED_TEST(CollisionBackendTest, PenetratingBoxesCollideWithAWitness) {
   EXPECT_FALSE(r.by_containment);
   EXPECT_EQ(r.guarantee, b->capabilities().exact ? Guarantee::Exact : Guarantee::Approximate);
   // Rotated, still overlapping a corner.
-  EXPECT_TRUE(b->in_collision(Pose(V(1.3, 1.3, 0.5), Eigen::Quaterniond(Eigen::AngleAxisd(0.6, V(1, 2, 3).normalized())))));
+  EXPECT_TRUE(
+      b->in_collision(Pose(V(1.3, 1.3, 0.5), Eigen::Quaterniond(Eigen::AngleAxisd(0.6, V(1, 2, 3).normalized())))));
 }
 
 TYPED_TEST(CollisionBackendTest, WitnessNamesTheRightObstacle) {
@@ -208,7 +211,8 @@ TEST(CollisionBackendFactory, UnknownNameListsTheKnownOnes) {
     make_collision_backend("bullet", scene);
     FAIL() << "expected InputError";
   } catch (const rrrt::InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex(RRRT_WITH_FCL ? "unknown collision backend 'bullet'.*cgal, fcl" : "unknown collision backend 'bullet'.*cgal")))
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex(RRRT_WITH_FCL ? "unknown collision backend 'bullet'.*cgal, fcl"
+                                                                     : "unknown collision backend 'bullet'.*cgal")))
         << e.what();
   }
 }

@@ -1,7 +1,7 @@
 // Hand-built cases with known exact answers for the exact backend: touching,
 // coplanar, tiny gaps, degenerate triangles, containment, far-off coordinates.
-#include "geometry/cgal/cgal_backend.h"
 #include "geometry/cgal/brute_force_collision.h"
+#include "geometry/cgal/cgal_backend.h"
 #include "geometry/cgal/stock_cgal_collision.h"
 #include "support/test_meshes.h"
 
@@ -76,20 +76,21 @@ TEST(ExactCollision, FaceTouchingAFace) {
   EXPECT_TRUE(collides(s, at(1.5, 1.5, 0.5)));  // edge on edge, side by side
   EXPECT_FALSE(collides(s, at(1.5 + 1e-12, 1.5, 0.5)));
   // A large box: 1e-9 gap on size 1000.
-  const Scene big = scene_of(box_mesh(V(-500, -500, -500), V(500, 500, 500)), {box_mesh(V(0, 0, 0), V(1000, 1000, 1000))});
+  const Scene big =
+      scene_of(box_mesh(V(-500, -500, -500), V(500, 500, 500)), {box_mesh(V(0, 0, 0), V(1000, 1000, 1000))});
   EXPECT_TRUE(collides(big, at(500, 500, 1500)));
   EXPECT_FALSE(collides(big, at(500, 500, 1500 + 1e-9)));
 }
 
 TEST(ExactCollision, CoplanarTriangles) {
-  const Scene s = scene_of(triangle_mesh(V(0, 0, 0), V(1, 0, 0), V(0, 1, 0)),
-                           {triangle_mesh(V(0, 0, 0), V(2, 0, 0), V(0, 2, 0))});
-  EXPECT_TRUE(collides(s, at(0.5, 0.5, 0)));   // overlapping in the plane
-  EXPECT_FALSE(collides(s, at(2, 2, 0)));      // apart in the plane
-  EXPECT_TRUE(collides(s, at(2, 0, 0)));       // vertex on vertex
+  const Scene s =
+      scene_of(triangle_mesh(V(0, 0, 0), V(1, 0, 0), V(0, 1, 0)), {triangle_mesh(V(0, 0, 0), V(2, 0, 0), V(0, 2, 0))});
+  EXPECT_TRUE(collides(s, at(0.5, 0.5, 0)));  // overlapping in the plane
+  EXPECT_FALSE(collides(s, at(2, 2, 0)));     // apart in the plane
+  EXPECT_TRUE(collides(s, at(2, 0, 0)));      // vertex on vertex
   EXPECT_FALSE(collides(s, at(2 + 1e-12, 0, 0)));
   EXPECT_FALSE(collides(s, at(0.5, 0.5, 1e-12)));  // parallel planes
-  EXPECT_TRUE(collides(s, at(1, 1, 0)));  // vertex on the obstacle's long edge
+  EXPECT_TRUE(collides(s, at(1, 1, 0)));           // vertex on the obstacle's long edge
   EXPECT_FALSE(collides(s, at(1 + 1e-12, 1, 0)));
   // Half turn about z (exact): the robot's long edge lies on the obstacle's.
   EXPECT_TRUE(collides(s, Pose(V(1.5, 1.5, 0), Q(0, 0, 0, 1))));
@@ -102,7 +103,7 @@ TEST(ExactCollision, ZeroAreaCollinearRobotTriangle) {
   const Scene s = scene_of(triangle_mesh(V(0, 0, -1), V(0, 0, 1), V(0, 0, 0.5)),
                            {triangle_mesh(V(0, 0, 0), V(1, 0, 0), V(0, 1, 0))});
   EXPECT_TRUE(collides(s, at(0.25, 0.25, 0)));
-  EXPECT_TRUE(collides(s, at(0.25, 0.25, 1)));   // its end touches
+  EXPECT_TRUE(collides(s, at(0.25, 0.25, 1)));  // its end touches
   EXPECT_FALSE(collides(s, at(0.25, 0.25, 1 + 1e-12)));
   EXPECT_FALSE(collides(s, at(2, 2, 0)));
 }
@@ -114,8 +115,8 @@ TEST(ExactCollision, RepeatedVertexTriangles) {
   EXPECT_TRUE(collides(s, at(0.25, 0.25, 0)));
   EXPECT_FALSE(collides(s, at(0.25, 0.25, 1 + 1e-12)));
   // (p, p, p) is the point p.
-  const Scene point = scene_of(triangle_mesh(V(0, 0, 0), V(0, 0, 0), V(0, 0, 0)),
-                               {triangle_mesh(V(0, 0, 0), V(1, 0, 0), V(0, 1, 0))});
+  const Scene point =
+      scene_of(triangle_mesh(V(0, 0, 0), V(0, 0, 0), V(0, 0, 0)), {triangle_mesh(V(0, 0, 0), V(1, 0, 0), V(0, 1, 0))});
   EXPECT_TRUE(collides(point, at(0.25, 0.25, 0)));
   EXPECT_TRUE(collides(point, at(0.5, 0.5, 0)));  // on the long edge
   EXPECT_FALSE(collides(point, at(0.25, 0.25, 1e-12)));
@@ -155,8 +156,8 @@ TEST(ExactCollision, RobotInsideClosedBoxCollides) {
   const Scene tri = scene_of(triangle_mesh(V(0, 0, 0), V(0.1, 0, 0), V(0, 0.1, 0)), {unit_box()});
   EXPECT_TRUE(collide(tri, at(0.5, 0.5, 0.5)).by_containment);
   // Inward-oriented (still consistent) box: still solid.
-  const Scene inward = scene_of(box_mesh(V(-0.1, -0.1, -0.1), V(0.1, 0.1, 0.1)),
-                                {box_mesh(V(0, 0, 0), V(1, 1, 1), /*inward=*/true)});
+  const Scene inward =
+      scene_of(box_mesh(V(-0.1, -0.1, -0.1), V(0.1, 0.1, 0.1)), {box_mesh(V(0, 0, 0), V(1, 1, 1), /*inward=*/true)});
   EXPECT_TRUE(collide(inward, at(0.5, 0.5, 0.5)).by_containment);
 }
 
@@ -192,7 +193,8 @@ TEST(ExactCollision, DoubleSidedClosedMeshesAreSolid) {
   // OMPL.app's meshes write every triangle twice, flipped: still closed.
   auto two_sided = [](TriangleMesh m) {
     const std::size_t n = m.triangles.size();
-    for (std::size_t f = 0; f < n; ++f) m.triangles.push_back({m.triangles[f][0], m.triangles[f][2], m.triangles[f][1]});
+    for (std::size_t f = 0; f < n; ++f)
+      m.triangles.push_back({m.triangles[f][0], m.triangles[f][2], m.triangles[f][1]});
     return m;
   };
   const Scene s = scene_of(two_sided(box_mesh(V(-0.1, -0.1, -0.1), V(0.1, 0.1, 0.1))), {two_sided(unit_box())});
@@ -236,7 +238,7 @@ TEST(ExactCollision, OverlappingClosedBoxesInOneMesh) {
 
 TEST(ExactCollision, EveryRobotComponentIsChecked) {
   TriangleMesh robot = box_mesh(V(10, 10, 10), V(10.1, 10.1, 10.1));  // far away part
-  append_mesh(robot, box_mesh(V(0.4, 0.4, 0.4), V(0.6, 0.6, 0.6)));  // inside the box
+  append_mesh(robot, box_mesh(V(0.4, 0.4, 0.4), V(0.6, 0.6, 0.6)));   // inside the box
   EXPECT_TRUE(collide(scene_of(robot, {unit_box()}), at(0, 0, 0)).by_containment);
 }
 

@@ -1,8 +1,8 @@
 // Randomized checks of the exact backend: tree traversal against brute force
 // over all pairs (CGAL's naive_vs_tree style), against CGAL's stock
 // Rigid_triangle_mesh_collision_detection, and FCL against it on clear cases.
-#include "geometry/cgal/cgal_backend.h"
 #include "geometry/cgal/brute_force_collision.h"
+#include "geometry/cgal/cgal_backend.h"
 #include "geometry/cgal/stock_cgal_collision.h"
 #include "geometry/fcl/fcl_backend.h"
 #include "support/test_meshes.h"

@@ -14,9 +14,7 @@ namespace {
 using rrrt::geometry::convex_hull_vertices;
 using V = Eigen::Vector3d;
 
-bool contains(const std::vector<V>& set, const V& p) {
-  return std::find(set.begin(), set.end(), p) != set.end();
-}
+bool contains(const std::vector<V>& set, const V& p) { return std::find(set.begin(), set.end(), p) != set.end(); }
 
 double support(const std::vector<V>& pts, const V& dir) {
   double best = -std::numeric_limits<double>::infinity();
@@ -53,7 +51,7 @@ TEST(ConvexHull, TwoPoints) {
 }
 
 TEST(ConvexHull, CoplanarSquareDropsEdgeAndInteriorPoints) {
-  std::vector<V> pts = {V(0, 0, 5), V(2, 0, 5), V(2, 2, 5), V(0, 2, 5),   // corners
+  std::vector<V> pts = {V(0, 0, 5), V(2, 0, 5), V(2, 2, 5), V(0, 2, 5),       // corners
                         V(1, 0, 5), V(2, 1, 5), V(1, 1, 5), V(0.5, 1.5, 5)};  // edge midpoints, interior
   const auto h = convex_hull_vertices(pts);
   ASSERT_EQ(h.size(), 4u);
@@ -62,12 +60,14 @@ TEST(ConvexHull, CoplanarSquareDropsEdgeAndInteriorPoints) {
 
 TEST(ConvexHull, TiltedCoplanarPolygons) {
   // Exactly coplanar (representable) points in tilted planes.
-  const auto tri = convex_hull_vertices({V(3, 0, 0), V(0, 3, 0), V(0, 0, 3), V(1.5, 1.5, 0), V(1, 1, 1), V(0.5, 0.5, 2)});
+  const auto tri =
+      convex_hull_vertices({V(3, 0, 0), V(0, 3, 0), V(0, 0, 3), V(1.5, 1.5, 0), V(1, 1, 1), V(0.5, 0.5, 2)});
   ASSERT_EQ(tri.size(), 3u);
   EXPECT_TRUE(contains(tri, V(3, 0, 0)));
   EXPECT_TRUE(contains(tri, V(0, 3, 0)));
   EXPECT_TRUE(contains(tri, V(0, 0, 3)));
-  const auto sq = convex_hull_vertices({V(0.5, 0.5, 0.5), V(0, 0, 0), V(1, 0, 1), V(1, 1, 1), V(0, 1, 0), V(0.5, 0, 0.5)});
+  const auto sq =
+      convex_hull_vertices({V(0.5, 0.5, 0.5), V(0, 0, 0), V(1, 0, 1), V(1, 1, 1), V(0, 1, 0), V(0.5, 0, 0.5)});
   ASSERT_EQ(sq.size(), 4u);
   EXPECT_FALSE(contains(sq, V(0.5, 0, 0.5)));
 }

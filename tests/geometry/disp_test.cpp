@@ -136,7 +136,7 @@ TEST(Disp, ClusterSkippingKeepsTheExactMaximum) {
   for (int i = 0; i < 3000; ++i) {
     Pose a = random_pose(rng, 4), b = random_pose(rng, 4);
     if (i % 3 == 1) b.translation = a.translation;  // a pure turn
-    if (i % 3 == 2) {  // a tiny motion far from the origin
+    if (i % 3 == 2) {                               // a tiny motion far from the origin
       a.translation += V(1e4, -1e4, 1e4);
       b = Pose(a.translation + V(1e-9, 2e-9, 0),
                (a.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(1e-9, V::UnitZ()))).normalized());
@@ -183,10 +183,13 @@ TEST(Disp, BoundsBracketTheExactValue) {
     switch (i % 4) {
       case 0: b = random_pose(rng, 10); break;
       case 1: b = Pose(a.translation + 1e-7 * V(g(rng), g(rng), g(rng)), a.rotation); break;
-      case 2: b = Pose(a.translation, (a.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(1e-8, V::UnitX()))).normalized()); break;
+      case 2:
+        b = Pose(a.translation, (a.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(1e-8, V::UnitX()))).normalized());
+        break;
       default: {  // far from the origin, small move
         a.translation += V(1e6, -1e6, 1e6);
-        b = Pose(a.translation + V(1e-3, 0, 0), (a.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(1e-4, V::UnitY()))).normalized());
+        b = Pose(a.translation + V(1e-3, 0, 0),
+                 (a.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(1e-4, V::UnitY()))).normalized());
       }
     }
     const double exact = d.distance(a, b);
@@ -270,9 +273,7 @@ TEST(Disp, DegenerateRobots) {
   }
 }
 
-TEST(Disp, EmptyRobotThrows) {
-  EXPECT_THROW(DispMetric{TriangleMesh{}}, rrrt::InputError);
-}
+TEST(Disp, EmptyRobotThrows) { EXPECT_THROW(DispMetric{TriangleMesh{}}, rrrt::InputError); }
 
 TEST(Disp, OnlyReferencedVerticesCount) {
   TriangleMesh m = box_mesh(V(0, 0, 0), V(1, 1, 1));

@@ -82,7 +82,9 @@ std::string binary_stl(const std::vector<std::array<float, 9>>& triangles) {
 TriangleMesh awkward_mesh() {
   TriangleMesh m;
   // Values that do not survive a short decimal print: exactness of the round trip.
-  m.vertices = {{0.1, 0.2, 0.3}, {1.0 / 3.0, -2.0 / 7.0, 1e-300}, {1e6 + 0.1, std::nextafter(1.0, 2.0), -5e-324},
+  m.vertices = {{0.1, 0.2, 0.3},
+                {1.0 / 3.0, -2.0 / 7.0, 1e-300},
+                {1e6 + 0.1, std::nextafter(1.0, 2.0), -5e-324},
                 {-123456.789012345678, 3.0, 4.0}};
   m.triangles = {{0, 1, 2}, {0, 2, 3}, {3, 2, 1}};
   return m;
@@ -161,8 +163,8 @@ TEST_F(MeshIoTest, ReadsAsciiAndBinaryPly) {
   const std::string header =
       "element vertex 4\nproperty double x\nproperty double y\nproperty double z\n"
       "element face 2\nproperty list uchar int vertex_indices\nend_header\n";
-  const std::string ascii = "ply\nformat ascii 1.0\ncomment hand-written\n" + header +
-                            "0 0 0\n1 0 0\n0 1 0\n0.1 0.2 0.3\n3 0 1 2\n3 0 2 3\n";
+  const std::string ascii =
+      "ply\nformat ascii 1.0\ncomment hand-written\n" + header + "0 0 0\n1 0 0\n0 1 0\n0.1 0.2 0.3\n3 0 1 2\n3 0 2 3\n";
   MeshReadInfo info;
   TriangleMesh m = read_mesh(write("a.ply", ascii), &info);
   EXPECT_FALSE(info.float_coordinates);
@@ -196,22 +198,25 @@ TEST_F(MeshIoTest, FanTriangulatesPolygons) {
   const std::vector<TriangleMesh::Triangle> off_expected{{0, 1, 2}, {0, 2, 3}, {0, 1, 4}, {0, 4, 5}, {0, 5, 2}};
   EXPECT_EQ(m.triangles, off_expected);
 
-  m = read_mesh(write("p.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\ng quad\n"
-                               "f 1/1/1 2/1/1 3/1/1 4/1/1\n"),
+  m = read_mesh(write("p.obj",
+                      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\ng quad\n"
+                      "f 1/1/1 2/1/1 3/1/1 4/1/1\n"),
                 &info);
   const std::vector<TriangleMesh::Triangle> quad{{0, 1, 2}, {0, 2, 3}};
   EXPECT_EQ(m.triangles, quad);
   EXPECT_EQ(info.polygons_triangulated, 1u);
 
-  m = read_mesh(write("p.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
-                               "property float z\nelement face 1\nproperty list uchar int vertex_index\nend_header\n"
-                               "0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"));
+  m = read_mesh(write("p.ply",
+                      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                      "property float z\nelement face 1\nproperty list uchar int vertex_index\nend_header\n"
+                      "0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"));
   EXPECT_EQ(m.triangles, quad);
 }
 
 TEST_F(MeshIoTest, KeepsDegenerateAndDuplicateTrianglesAndUnusedVertices) {
-  const TriangleMesh m = read_mesh(write("d.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n2 0 0\n0 0 0\n"
-                                                  "3 0 1 2\n3 0 0 1\n3 0 1 3\n3 2 1 0\n"));
+  const TriangleMesh m = read_mesh(write("d.off",
+                                         "OFF\n4 4 0\n0 0 0\n1 0 0\n2 0 0\n0 0 0\n"
+                                         "3 0 1 2\n3 0 0 1\n3 0 1 3\n3 2 1 0\n"));
   EXPECT_EQ(m.vertices.size(), 4u);
   EXPECT_EQ(m.triangles.size(), 4u);
   EXPECT_EQ(m.triangles[1], (TriangleMesh::Triangle{0, 0, 1}));
@@ -306,7 +311,7 @@ TEST_F(MeshIoTest, ColladaAppliesNodeTransformsAndZUpRotation) {
   const TriangleMesh m = read_mesh(write("s.dae", small_collada("Z_UP")), &info);
   EXPECT_EQ(info.format, MeshFormat::Collada);
   EXPECT_TRUE(info.float_coordinates);
-  EXPECT_EQ(m.triangles.size(), 3u);  // the triangle and the quad in two
+  EXPECT_EQ(m.triangles.size(), 3u);       // the triangle and the quad in two
   EXPECT_EQ(info.skipped_primitives, 1u);  // the line
   // outer maps (1,0,0) to (11,20,30); Z_UP's root rotation (x,y,z) -> (x,z,-y).
   EXPECT_TRUE(contains_point(m, {11, 30, -20}));
@@ -339,7 +344,8 @@ TEST(MeshIoShared, ReadsOmplAppMeshes) {
 
 #else
 TEST_F(MeshIoTest, ColladaWithoutAssimpIsAClearError) {
-  expect_error("s.dae", "<?xml version=\"1.0\"?><COLLADA/>", "COLLADA \\(.dae\\) files need assimp.*RRRT_WITH_ASSIMP=OFF");
+  expect_error("s.dae", "<?xml version=\"1.0\"?><COLLADA/>",
+               "COLLADA \\(.dae\\) files need assimp.*RRRT_WITH_ASSIMP=OFF");
 }
 #endif
 
@@ -370,7 +376,8 @@ TEST_F(MeshIoTest, RejectsMalformedOff) {
   expect_error("big.off", "OFF\n3 1 0\n0 0 0\n1 1e999 0\n0 1 0\n3 0 1 2\n", "'1e999' is not a finite");
   expect_error("k.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", ":6: face 0 has 2 corners");
   expect_error("km.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n", "corner count '-1'");
-  expect_error("kk.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1000000000 0 1 2\n", "declares 1000000000 corners but lists 3");
+  expect_error("kk.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1000000000 0 1 2\n",
+               "declares 1000000000 corners but lists 3");
   expect_error("r.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", ":6: face 0: vertex index 3 is out of range");
   expect_error("rn.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", "vertex index -1 is out of range");
   expect_error("rf.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1.5 2\n", "'1.5' is not a whole number");
@@ -378,7 +385,8 @@ TEST_F(MeshIoTest, RejectsMalformedOff) {
 }
 
 TEST_F(MeshIoTest, RejectsMalformedObj) {
-  expect_error("r.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", ":4: face index 4 is out of range \\(the file has 3 vertices, numbered from 1\\)");
+  expect_error("r.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n",
+               ":4: face index 4 is out of range \\(the file has 3 vertices, numbered from 1\\)");
   expect_error("r2.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 5\n", ":4: face index 5 is out of range");
   expect_error("z.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", ":4: face index 0");
   expect_error("rel.obj", "v 0 0 0\nf -2 1 1\n", ":2: relative face index -2");
@@ -394,17 +402,21 @@ TEST_F(MeshIoTest, RejectsMalformedStl) {
   expect_error("short.stl", "not an stl", "too short");
   expect_error("garbage.stl", std::string(100, 'x'), "binary STL header says \\d+ triangles.*file has 100 bytes");
   std::string body = binary_stl({{{0, 0, 0, 1, 0, 0, 0, 1, 0}}, {{1, 0, 0, 1, 1, 0, 0, 1, 0}}});
-  expect_error("trunc.stl", body.substr(0, body.size() - 10), "says 2 triangles, which take 184 bytes, but the file has 174");
+  expect_error("trunc.stl", body.substr(0, body.size() - 10),
+               "says 2 triangles, which take 184 bytes, but the file has 174");
   expect_error("trail.stl", body + "xx", "the file has 186 bytes");
   expect_error("nan.stl", binary_stl({{{0, 0, 0, 1, std::numeric_limits<float>::quiet_NaN(), 0, 0, 1, 0}}}),
                "triangle 0 has a non-finite vertex coordinate");
   expect_error("inf.stl", binary_stl({{{0, 0, 0, 1, 0, 0, 0, std::numeric_limits<float>::infinity(), 0}}}),
                "non-finite");
   expect_error("empty.stl", binary_stl({}), "no faces");
-  const std::string facet = "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
-  expect_error("at.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n", ":2: ASCII STL ends inside a facet");
+  const std::string facet =
+      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
+  expect_error("at.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n",
+               ":2: ASCII STL ends inside a facet");
   expect_error("noend.stl", "solid x\n" + facet, "no 'endsolid'");
-  expect_error("anan.stl", "solid x\n" + facet + "facet normal 0 0 1\nouter loop\nvertex 0 0 nan\n", ":11: vertex coordinate 'nan'");
+  expect_error("anan.stl", "solid x\n" + facet + "facet normal 0 0 1\nouter loop\nvertex 0 0 nan\n",
+               ":11: vertex coordinate 'nan'");
   expect_error("quad.stl",
                "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\n"
                "endloop\nendfacet\nendsolid x\n",
@@ -419,22 +431,25 @@ TEST_F(MeshIoTest, RejectsMalformedPly) {
   expect_error("sig.ply", "plx\n", ":1: not a PLY file");
   expect_error("fmt.ply", "ply\nformat text 1.0\n", ":2: unknown PLY format 'text'");
   expect_error("hdr.ply", "ply\nformat ascii 1.0\n" + vertex3, "no 'end_header'");
-  expect_error("prop.ply", "ply\nformat ascii 1.0\nproperty float x\nelement vertex 3\nend_header\n", ":3: PLY property declared before any element");
-  expect_error("type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty int64 x\nend_header\n", ":4: unknown PLY property type");
+  expect_error("prop.ply", "ply\nformat ascii 1.0\nproperty float x\nelement vertex 3\nend_header\n",
+               ":3: PLY property declared before any element");
+  expect_error("type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty int64 x\nend_header\n",
+               ":4: unknown PLY property type");
   expect_error("int.ply",
                "ply\nformat ascii 1.0\nelement vertex 3\nproperty int x\nproperty int y\nproperty int z\n" + face1 +
                    "end_header\n" + ok_data,
                ":3: PLY element 'vertex' needs a float or double property 'x'");
   expect_error("noidx.ply",
-               "ply\nformat ascii 1.0\n" + vertex3 + "element face 1\nproperty list uchar uchar vertex_indices\nend_header\n" +
-                   ok_data,
+               "ply\nformat ascii 1.0\n" + vertex3 +
+                   "element face 1\nproperty list uchar uchar vertex_indices\nend_header\n" + ok_data,
                "needs a list property vertex_indices");
   expect_error("trunc.ply", "ply\nformat ascii 1.0\n" + vertex3 + face1 + "end_header\n0 0 0\n1 0 0\n",
                "element 'vertex' item 2: file ends before property 'x'");
   expect_error("nan.ply", "ply\nformat ascii 1.0\n" + vertex3 + face1 + "end_header\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n",
                ":11: PLY element 'vertex' item 1: property 'y': 'nan' is not a finite float");
   expect_error("huge.ply",
-               "ply\nformat ascii 1.0\n" + vertex3 + "element face 1\nproperty list int int vertex_indices\nend_header\n" +
+               "ply\nformat ascii 1.0\n" + vertex3 +
+                   "element face 1\nproperty list int int vertex_indices\nend_header\n" +
                    "0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n",
                "list 'vertex_indices' has length 2000000000, more than the file holds");
   expect_error("range.ply", "ply\nformat ascii 1.0\n" + vertex3 + face1 + "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n",
@@ -445,7 +460,8 @@ TEST_F(MeshIoTest, RejectsMalformedPly) {
 
   std::string binary = "ply\nformat binary_little_endian 1.0\n" + vertex3 +
                        "element face 1\nproperty list int uint vertex_indices\nend_header\n";
-  for (float v : {0.f, 0.f, 0.f, 1.f, std::numeric_limits<float>::infinity(), 0.f, 0.f, 1.f, 0.f}) put<float>(binary, v);
+  for (float v : {0.f, 0.f, 0.f, 1.f, std::numeric_limits<float>::infinity(), 0.f, 0.f, 1.f, 0.f})
+    put<float>(binary, v);
   std::string with_face = binary;
   put<std::int32_t>(with_face, 3);
   for (std::uint32_t i : {0u, 1u, 2u}) put<std::uint32_t>(with_face, i);

@@ -155,7 +155,8 @@ TEST(MeshStats, CollinearityIsExactNotRounded) {
   // A sliver 1e-300 off the line is not collinear either; a true line is.
   EXPECT_EQ(mesh_stats(triangle({0, 0, 0}, {1, 1, 1}, {2, 2, 2 + 4e-16})).collinear, 0u);
   EXPECT_EQ(mesh_stats(triangle({0, 0, 0}, {1, 1, 1}, {1e-300, 1e-300, 0})).collinear, 0u);
-  EXPECT_EQ(mesh_stats(triangle({1e6, 1e6, 1e6}, {1e6 + 1, 1e6 + 1, 1e6 + 1}, {1e6 + 3, 1e6 + 3, 1e6 + 3})).collinear, 1u);
+  EXPECT_EQ(mesh_stats(triangle({1e6, 1e6, 1e6}, {1e6 + 1, 1e6 + 1, 1e6 + 1}, {1e6 + 3, 1e6 + 3, 1e6 + 3})).collinear,
+            1u);
 }
 
 TEST(MeshStats, TwoComponentsAndUnreferencedVertices) {

@@ -4,8 +4,8 @@
 #include "geometry/exact_reference.h"
 #include "geometry/triangle_distance.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <random>
@@ -26,9 +26,20 @@ TriangleMesh make_mesh(std::vector<V> v, std::vector<TriangleMesh::Triangle> t) 
 
 TriangleMesh box(const V& lo, const V& hi) {
   std::vector<V> v;
-  for (int i = 0; i < 8; ++i) v.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
-  return make_mesh(v, {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                       {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}});
+  for (int i = 0; i < 8; ++i)
+    v.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
+  return make_mesh(v, {{0, 2, 1},
+                       {1, 2, 3},
+                       {4, 5, 6},
+                       {5, 7, 6},
+                       {0, 1, 4},
+                       {1, 5, 4},
+                       {2, 6, 3},
+                       {3, 6, 7},
+                       {0, 4, 2},
+                       {2, 4, 6},
+                       {1, 3, 5},
+                       {3, 7, 5}});
 }
 
 /// A soup of random triangles in a ball of `radius` around `center`, some degenerate.
@@ -39,8 +50,8 @@ TriangleMesh random_soup(std::mt19937_64& rng, int n, const V& center, double ra
     const V c = center + radius * V(u(rng), u(rng), u(rng));
     V a = c + size * V(u(rng), u(rng), u(rng)), b = c + size * V(u(rng), u(rng), u(rng)),
       d = c + size * V(u(rng), u(rng), u(rng));
-    if (i % 11 == 5) d = b;                      // a segment
-    if (i % 13 == 7) d = 0.5 * (a + b);          // collinear
+    if (i % 11 == 5) d = b;              // a segment
+    if (i % 13 == 7) d = 0.5 * (a + b);  // collinear
     const int k = static_cast<int>(m.vertices.size());
     m.vertices.insert(m.vertices.end(), {a, b, d});
     m.triangles.push_back({k, k + 1, k + 2});
@@ -237,8 +248,8 @@ TEST(Contacts, RobotFaceAboveObstacleApexIsFaceVertex) {
   ASSERT_EQ(r.pairs.size(), 1u);
   const ContactPair& c = r.pairs[0];
   EXPECT_EQ(c.kind, FeatureKind::FaceVertex);
-  EXPECT_EQ(c.exact_side, -1);                  // the apex is on the face's negative side
-  EXPECT_TRUE(c.normal.isApprox(V::UnitZ()));   // from the obstacle apex up to the robot face
+  EXPECT_EQ(c.exact_side, -1);                 // the apex is on the face's negative side
+  EXPECT_TRUE(c.normal.isApprox(V::UnitZ()));  // from the obstacle apex up to the robot face
   EXPECT_NEAR(c.separation, gap, 1e-15);
   EXPECT_TRUE(c.robot_point.isApprox(V(0, 0, gap)));
   EXPECT_EQ(c.obstacle_feature[0], 0);
@@ -272,7 +283,8 @@ TEST(Contacts, LinearizedConstraintPredictsTheSignAfterASmallTwist) {
   std::normal_distribution<double> n01;
   Scene scene;
   scene.robot = box(V(-0.5, -0.4, 0), V(0.6, 0.5, 0.8));
-  scene.obstacles.push_back(make_mesh({V(-3, -3, 0), V(3, -3, 0), V(3, 3, 0.3), V(-3, 3, 0.3)}, {{0, 1, 2}, {0, 2, 3}}));
+  scene.obstacles.push_back(
+      make_mesh({V(-3, -3, 0), V(3, -3, 0), V(3, 3, 0.3), V(-3, 3, 0.3)}, {{0, 1, 2}, {0, 2, 3}}));
   scene.obstacles.push_back(box(V(0.7, -1, 0), V(1.5, 1, 1.5)));
   const auto backend = make_collision_backend("cgal", scene);
   int checked = 0, kinds_seen = 0;
@@ -361,8 +373,7 @@ bool has_vertex_pair(const std::vector<ContactPair>& pairs, int vertex, bool rob
     const auto& theirs = robot_vertex ? c.obstacle_feature : c.robot_feature;
     if (!kind_ok || mine[0] != vertex) continue;
     bool inside = true;
-    for (int id : theirs)
-      inside = inside && (id == kNone || id == corners[0] || id == corners[1] || id == corners[2]);
+    for (int id : theirs) inside = inside && (id == kNone || id == corners[0] || id == corners[1] || id == corners[2]);
     if (inside) return true;
   }
   return false;
@@ -435,7 +446,7 @@ TEST(Contacts, SameAnswersWithVertexIdsAbove16Bits) {
   std::vector<Scene> scenes(2);
   scenes[0].robot = random_soup(rng, 30, V::Zero(), 0.5, 0.3);
   scenes[0].obstacles.push_back(random_soup(rng, 40, V::Zero(), 1.0, 0.4));
-  scenes[1] = box_on_plane(1e-4);  // equal separations: ordered by key
+  scenes[1] = box_on_plane(1e-4);                                       // equal separations: ordered by key
   scenes[1].obstacles.push_back(box(V(0.6, -0.5, 0), V(1.6, 0.5, 1)));  // shared edges and vertices
   auto shift = [](int id) { return id == kNone ? kNone : id + kShift; };
   std::size_t compared = 0;

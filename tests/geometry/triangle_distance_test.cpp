@@ -1,5 +1,5 @@
-#include "geometry/exact_reference.h"
 #include "geometry/triangle_distance.h"
+#include "geometry/exact_reference.h"
 
 #include <gtest/gtest.h>
 
@@ -16,10 +16,10 @@ TriangleCorners random_triangle(std::mt19937_64& rng, int degeneracy) {
   std::uniform_real_distribution<double> u(-1, 1);
   TriangleCorners t{V(u(rng), u(rng), u(rng)), V(u(rng), u(rng), u(rng)), V(u(rng), u(rng), u(rng))};
   switch (degeneracy) {
-    case 1: t[2] = t[1]; break;                              // two equal corners: a segment
-    case 2: t[1] = t[2] = t[0]; break;                       // a point
-    case 3: t[2] = 0.25 * t[0] + 0.75 * t[1]; break;         // (nearly) collinear
-    case 4: t[2] = t[1] + V(1e-13, 0, 0); break;             // needle
+    case 1: t[2] = t[1]; break;                       // two equal corners: a segment
+    case 2: t[1] = t[2] = t[0]; break;                // a point
+    case 3: t[2] = 0.25 * t[0] + 0.75 * t[1]; break;  // (nearly) collinear
+    case 4: t[2] = t[1] + V(1e-13, 0, 0); break;      // needle
     default: break;
   }
   return t;

@@ -12,11 +12,10 @@
 #include "geometry/collision_backend.h"
 #include "geometry/disp.h"
 #include "planning/certification/path_certification.h"
-#include "planning/space/se3_space.h"
 #include "planning/ompl/ompl_bridge.h"
+#include "planning/space/se3_space.h"
 #include "support/scratch_dir.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -24,6 +23,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/util/Console.h>
+#include <assimp/Importer.hpp>
 
 #include <gtest/gtest.h>
 
@@ -113,12 +113,12 @@ class OmplAppWorld {
   bool valid(const ob::State* state) const {
     const auto* s = state->as<ob::SE3StateSpace::StateType>();
     const auto& r = s->rotation();
-    const fcl::Transform3d pose = fcl::Translation3d(s->getX(), s->getY(), s->getZ()) *
-                                  fcl::Quaterniond(r.w, r.x, r.y, r.z).normalized();
+    const fcl::Transform3d pose =
+        fcl::Translation3d(s->getX(), s->getY(), s->getZ()) * fcl::Quaterniond(r.w, r.x, r.y, r.z).normalized();
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
-    return fcl::collide(robot_model_.get(), pose, world_model_.get(), fcl::Transform3d::Identity(), request,
-                        result) == 0 &&
+    return fcl::collide(robot_model_.get(), pose, world_model_.get(), fcl::Transform3d::Identity(), request, result) ==
+               0 &&
            si_->satisfiesBounds(state);
   }
 
@@ -184,7 +184,8 @@ TEST(OmplAppConvention, GeneratedScenesLoadTheSameAsInRrrt) {
     const auto exact = rrrt::geometry::make_collision_backend("cgal", loaded);
     EXPECT_FALSE(exact->in_collision(problem.start));
     EXPECT_FALSE(exact->in_collision(problem.goal));
-    const rrrt::planning::Se3Space space(problem.bounds, std::make_shared<const rrrt::geometry::DispMetric>(loaded.robot));
+    const rrrt::planning::Se3Space space(problem.bounds,
+                                         std::make_shared<const rrrt::geometry::DispMetric>(loaded.robot));
     rrrt::planning::PlannerStatistics stats;
     const auto cert = rrrt::planning::certify_path(space, *exact, witness, nullptr, stats);
     EXPECT_TRUE(cert.certified) << cert.verdict();

@@ -53,7 +53,8 @@ struct WallProblem {
     rrrt::ompl_bridge::to_state(start, s.get());
     rrrt::ompl_bridge::to_state(goal, g.get());
     ss->setStartAndGoalStates(s, g);
-    planner = std::make_shared<rrrt::ompl_bridge::RrrtAsOmplPlanner>(ss->getSpaceInformation(), wall_scene(), "cgal", "rrrt");
+    planner =
+        std::make_shared<rrrt::ompl_bridge::RrrtAsOmplPlanner>(ss->getSpaceInformation(), wall_scene(), "cgal", "rrrt");
     ss->setPlanner(planner);
     ss->setup();
   }
@@ -105,8 +106,7 @@ TEST(RrrtAsOmplPlanner, FixedSeedRepeatsAfterClearAndSeedZeroDrawsNewSeeds) {
   ASSERT_EQ(s.planner->solve(budget()), ob::PlannerStatus::EXACT_SOLUTION);
   const auto& second = s.planner->rrrtResult();
   ASSERT_EQ(first.path.size(), second.path.size());
-  for (std::size_t i = 0; i < first.path.size(); ++i)
-    EXPECT_EQ(first.path[i].translation, second.path[i].translation);
+  for (std::size_t i = 0; i < first.path.size(); ++i) EXPECT_EQ(first.path[i].translation, second.path[i].translation);
   EXPECT_EQ(first.tree.size(), second.tree.size());
 
   s.planner->params().setParam("seed", "0");
@@ -146,7 +146,8 @@ TEST(RrrtAsOmplPlanner, StartInCollisionIsInvalidStartAndAnImmediateStopIsATimeo
 
 TEST(RrrtAsOmplPlanner, BidirectionalRrrtGivesTwoTreesInPlannerData) {
   WallProblem s;
-  auto bi = std::make_shared<rrrt::ompl_bridge::RrrtAsOmplPlanner>(s.ss->getSpaceInformation(), wall_scene(), "cgal", "birrrt");
+  auto bi = std::make_shared<rrrt::ompl_bridge::RrrtAsOmplPlanner>(s.ss->getSpaceInformation(), wall_scene(), "cgal",
+                                                                   "birrrt");
   EXPECT_EQ(bi->getName(), "BiRRRT");
   bi->setProblemDefinition(s.ss->getProblemDefinition());
   bi->params().setParam("seed", "2");
@@ -175,7 +176,8 @@ TEST(RrrtAsOmplPlanner, DefaultPortfolioSolvesWithACertifiedPath) {
 
 TEST(RrrtAsOmplPlanner, RunsOtherRrrtPlannersByNameAndRejectsUnknownOnes) {
   WallProblem s;
-  auto rrt = std::make_shared<rrrt::ompl_bridge::RrrtAsOmplPlanner>(s.ss->getSpaceInformation(), wall_scene(), "cgal", "rrt");
+  auto rrt =
+      std::make_shared<rrrt::ompl_bridge::RrrtAsOmplPlanner>(s.ss->getSpaceInformation(), wall_scene(), "cgal", "rrt");
   EXPECT_EQ(rrt->getName(), "rrrt_rrt");
   // The default is the portfolio, under a name of its own.
   EXPECT_EQ(rrrt::ompl_bridge::RrrtAsOmplPlanner(s.ss->getSpaceInformation(), wall_scene()).getName(), "RRRTPortfolio");
@@ -183,7 +185,8 @@ TEST(RrrtAsOmplPlanner, RunsOtherRrrtPlannersByNameAndRejectsUnknownOnes) {
   EXPECT_TRUE(rrt->params().hasParam("goal_bias"));
   EXPECT_THROW(rrrt::ompl_bridge::RrrtAsOmplPlanner(s.ss->getSpaceInformation(), wall_scene(), "cgal", "nope"),
                rrrt::InputError);
-  EXPECT_THROW(rrrt::ompl_bridge::RrrtAsOmplPlanner(s.ss->getSpaceInformation(), wall_scene(), "nope"), rrrt::InputError);
+  EXPECT_THROW(rrrt::ompl_bridge::RrrtAsOmplPlanner(s.ss->getSpaceInformation(), wall_scene(), "nope"),
+               rrrt::InputError);
 }
 
 TEST(RrrtAsOmplPlanner, RejectsASpaceThatIsNotSe3) {

@@ -1,8 +1,8 @@
 // Feature edges, colour map and downsampling: the renderer's non-GL parts.
+#include "render/feature_edges.h"
 #include "render/color.h"
 #include "render/distinct_triangles.h"
 #include "render/downsample.h"
-#include "render/feature_edges.h"
 #include "render/render_meshes.h"
 
 #include <gtest/gtest.h>
@@ -36,7 +36,8 @@ TEST(FeatureEdges, DoubleSidedSoupCountsEachFaceOnce) {
   // Every face twice, the copy reversed (as the OMPL.app environments are).
   auto box = test::box(Vector3d(0, 0, 0), Vector3d(1, 1, 1));
   const auto n = box.triangles.size();
-  for (std::size_t i = 0; i < n; ++i) box.triangles.push_back({box.triangles[i][0], box.triangles[i][2], box.triangles[i][1]});
+  for (std::size_t i = 0; i < n; ++i)
+    box.triangles.push_back({box.triangles[i][0], box.triangles[i][2], box.triangles[i][1]});
   EXPECT_EQ(feature_edges(box, 35.0).size(), 24u);
   const auto kept = distinct_triangles(box, weld_vertices(box));
   ASSERT_EQ(kept.size(), n);
@@ -60,16 +61,17 @@ TEST(FeatureEdges, TriangleBoundaryAndDegenerateFaces) {
   auto tri = test::triangle(Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0));
   EXPECT_EQ(feature_edges(tri, 35.0).size(), 6u);
   tri.vertices.push_back(Vector3d(2, 0, 0));
-  tri.triangles.push_back({0, 1, 3});  // collinear: zero area, left out
-  tri.triangles.push_back({0, 0, 1});  // repeated corner
-  tri.triangles.push_back({0, 1, 99}); // out of range
+  tri.triangles.push_back({0, 1, 3});   // collinear: zero area, left out
+  tri.triangles.push_back({0, 0, 1});   // repeated corner
+  tri.triangles.push_back({0, 1, 99});  // out of range
   EXPECT_EQ(feature_edges(tri, 35.0).size(), 6u);
 }
 
 TEST(FeatureEdges, CreaseAngleThreshold) {
   // Two triangles folded by 30 degrees along the x axis.
   geometry::TriangleMesh m;
-  m.vertices = {Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0.5, 1, 0), Vector3d(0.5, -std::cos(0.5236), std::sin(0.5236))};
+  m.vertices = {Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0.5, 1, 0),
+                Vector3d(0.5, -std::cos(0.5236), std::sin(0.5236))};
   m.triangles = {{0, 1, 2}, {1, 0, 3}};
   EXPECT_EQ(feature_edges(m, 20.0).size(), 10u);  // 4 boundary + the fold
   EXPECT_EQ(feature_edges(m, 40.0).size(), 8u);

@@ -1,8 +1,8 @@
 // Planner data -> RenderScene, and figures rendered from it.
 #include "render/planning_figure.h"
 
-#include "render/renderer.h"
 #include "render/render_meshes.h"
+#include "render/renderer.h"
 
 #include <gtest/gtest.h>
 

@@ -161,7 +161,8 @@ TEST(Renderer, RobotColoursAtStartAndGoalAndPathBetween) {
     }
   }
   // The floor is seen below the robots.
-  EXPECT_TRUE(neutral_grey(at(img, view.project(Vector3d(0, -2.5, -1.6))))) << at(img, view.project(Vector3d(0, -2.5, -1.6)));
+  EXPECT_TRUE(neutral_grey(at(img, view.project(Vector3d(0, -2.5, -1.6)))))
+      << at(img, view.project(Vector3d(0, -2.5, -1.6)));
 }
 
 TEST(Renderer, DifferentImageWhenTheCameraMoves) {
@@ -258,7 +259,8 @@ TEST(Renderer, SoupOrientationDoesNotChangeShading) {
   RenderScene a, b;
   a.meshes.push_back(obstacle_box());
   b.meshes.push_back(obstacle_box());
-  b.meshes[0].mesh = std::make_shared<const geometry::TriangleMesh>(test::box(Vector3d(-1, -1, -1), Vector3d(1, 1, 1), true));
+  b.meshes[0].mesh =
+      std::make_shared<const geometry::TriangleMesh>(test::box(Vector3d(-1, -1, -1), Vector3d(1, 1, 1), true));
   EXPECT_EQ(render(a, small_camera()).rgba, render(b, small_camera()).rgba);
 }
 

@@ -22,7 +22,8 @@ TreeDrawing sample_tree() {
   a.parent = 0;
   a.tag = kTagRetracted;
   a.time = 0.0132;
-  a.pose = geometry::Pose(Eigen::Vector3d(0.1, 1.0 / 3.0, -7e-9), Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())));
+  a.pose = geometry::Pose(Eigen::Vector3d(0.1, 1.0 / 3.0, -7e-9),
+                          Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())));
   tree.nodes.push_back(a);
   TreeDrawing::Node b = a;
   b.parent = 0;

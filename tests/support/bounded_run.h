@@ -56,7 +56,8 @@ inline BoundedRun run_bounded(const std::vector<std::string>& argv, double limit
   int open_fds = 2;
   const auto deadline = t0 + std::chrono::duration<double>(limit_seconds);
   while (open_fds > 0) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) {
       r.timed_out = true;
       ::kill(pid, SIGKILL);

@@ -34,15 +34,14 @@ inline bool running_in_ci() {
 }  // namespace rrrt::test
 
 /// Skips the current test (or fails it under CI=true) unless `path` exists.
-#define RRRT_REQUIRE_SHARED_FILE(path)                                              \
-  do {                                                                            \
-    const std::string rrrt_required_path_ = (path);                               \
-    if (!std::filesystem::exists(rrrt_required_path_)) {                          \
-      if (::rrrt::test::running_in_ci()) {                                        \
-        FAIL() << "shared data missing under CI=true: " << rrrt_required_path_;   \
-      } else {                                                                    \
-        GTEST_SKIP() << "shared data not found (needs ../shared): "               \
-                     << rrrt_required_path_;                                      \
-      }                                                                           \
-    }                                                                             \
+#define RRRT_REQUIRE_SHARED_FILE(path)                                                      \
+  do {                                                                                      \
+    const std::string rrrt_required_path_ = (path);                                         \
+    if (!std::filesystem::exists(rrrt_required_path_)) {                                    \
+      if (::rrrt::test::running_in_ci()) {                                                  \
+        FAIL() << "shared data missing under CI=true: " << rrrt_required_path_;             \
+      } else {                                                                              \
+        GTEST_SKIP() << "shared data not found (needs ../shared): " << rrrt_required_path_; \
+      }                                                                                     \
+    }                                                                                       \
   } while (0)

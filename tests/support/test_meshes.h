@@ -43,7 +43,8 @@ inline TriangleMesh triangle_mesh(const Eigen::Vector3d& a, const Eigen::Vector3
 }
 
 /// Closed torus around the z axis: major radius R, minor radius r.
-inline TriangleMesh torus_mesh(double R, double r, int nu, int nv, const Eigen::Vector3d& center = Eigen::Vector3d::Zero()) {
+inline TriangleMesh torus_mesh(double R, double r, int nu, int nv,
+                               const Eigen::Vector3d& center = Eigen::Vector3d::Zero()) {
   TriangleMesh m;
   m.name = "torus";
   const double two_pi = 6.283185307179586;

@@ -43,9 +43,8 @@ BenchRun row_without_result(const BenchCell& cell, const SlurmTaskState* task) {
     r.status = "missing";  // the task ended without writing its row
   } else {
     r.status = task->state;
-    std::transform(r.status.begin(), r.status.end(), r.status.begin(), [](unsigned char c) {
-      return c == '_' ? ' ' : static_cast<char>(std::tolower(c));
-    });
+    std::transform(r.status.begin(), r.status.end(), r.status.begin(),
+                   [](unsigned char c) { return c == '_' ? ' ' : static_cast<char>(std::tolower(c)); });
   }
   r.note = "no result; Slurm: " + task->state + " (task " + task->task + ", output slurm/" + task->task + ".out)";
   return r;

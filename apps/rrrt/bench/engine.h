@@ -19,7 +19,7 @@ void run_local(const std::string& exe, const std::filesystem::path& dir, const B
                const std::vector<std::size_t>& cells, int jobs, bool quiet);
 
 struct SlurmOptions {
-  std::string partition;                ///< empty: the cluster's default partition
+  std::string partition;                 ///< empty: the cluster's default partition
   std::vector<std::string> sbatch_args;  ///< passed to sbatch as they are
 };
 

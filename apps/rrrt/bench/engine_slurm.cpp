@@ -161,9 +161,10 @@ void check_slurm(const BenchPlan& plan, const std::vector<std::size_t>& cells, c
   constexpr double kPingSeconds = 20;
   const CapturedOutcome ping = run_captured({scontrol, "ping"}, kPingSeconds);
   if (!ping.ok())
-    throw InputError("--engine slurm: the Slurm controller does not answer (scontrol ping" +
-                     (ping.outcome.timed_out ? ", stopped after " + std::to_string(static_cast<int>(kPingSeconds)) + " s" : "") + ": " +
-                     one_line(ping.output) + "); nothing submitted");
+    throw InputError(
+        "--engine slurm: the Slurm controller does not answer (scontrol ping" +
+        (ping.outcome.timed_out ? ", stopped after " + std::to_string(static_cast<int>(kPingSeconds)) + " s" : "") +
+        ": " + one_line(ping.output) + "); nothing submitted");
   std::vector<std::string> argv = {sbatch, "--test-only"};
   const auto opts = sbatch_options(fs::temp_directory_path(), plan, cells, options);
   argv.insert(argv.end(), opts.begin(), opts.end());
@@ -171,8 +172,9 @@ void check_slurm(const BenchPlan& plan, const std::vector<std::size_t>& cells, c
   const CapturedOutcome test = run_captured(argv, kClientSeconds);
   // Slurm's default MaxArraySize (1001) allows indices up to 1000.
   const std::size_t highest = *std::max_element(cells.begin(), cells.end());
-  const std::string hint = highest < 1000 ? "" : "; the highest array index here is " + std::to_string(highest) +
-                                                     ": the cluster's MaxArraySize (scontrol show config) must exceed it";
+  const std::string hint = highest < 1000 ? ""
+                                          : "; the highest array index here is " + std::to_string(highest) +
+                                                ": the cluster's MaxArraySize (scontrol show config) must exceed it";
   if (!test.ok())
     throw InputError("--engine slurm: sbatch refuses the job array (sbatch --test-only: " + one_line(test.output) +
                      hint + "); nothing submitted");

@@ -29,8 +29,7 @@ EngineChoice engine_of(const Args& args) {
   if (e.name != "local" && e.name != "slurm")
     throw InputError("--engine: '" + e.name + "' is not an engine (expected local or slurm)");
   for (const char* option : {"--partition", "--sbatch-arg", "--wait"})
-    if (e.name == "local" && args.has(option))
-      throw InputError(std::string(option) + ": only with --engine slurm");
+    if (e.name == "local" && args.has(option)) throw InputError(std::string(option) + ": only with --engine slurm");
   if (e.name == "slurm" && args.has("--jobs"))
     throw InputError("--jobs: only with --engine local (Slurm decides how many runs go at once)");
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
@@ -65,8 +64,7 @@ int execute(const fs::path& dir, const BenchPlan& plan, const std::vector<std::s
 }
 
 int run_collect(const Args& args) {
-  if (args.positional().size() != 2)
-    throw InputError("collect: expected one results folder (rrrt bench collect DIR)");
+  if (args.positional().size() != 2) throw InputError("collect: expected one results folder (rrrt bench collect DIR)");
   for (const char* option : kGridOptions)
     if (args.has(option)) throw InputError(std::string(option) + ": not with collect (the grid is in DIR/bench.json)");
   for (const char* option : {"--engine", "--partition", "--sbatch-arg", "--jobs", "--resume"})
@@ -105,8 +103,9 @@ int run_resume(const Args& args, const EngineChoice& engine) {
   // A cell still queued or running would run twice.
   if (!cells.empty() && !slurm_jobs(dir).empty())
     for (const auto& [cell, task] : slurm_task_states(dir))
-      if (std::find(cells.begin(), cells.end(), cell) != cells.end() && (task.state == "PENDING" || task.state == "RUNNING" || task.state == "COMPLETING" ||
-          task.state == "CONFIGURING" || task.state == "SUSPENDED" || task.state == "REQUEUED"))
+      if (std::find(cells.begin(), cells.end(), cell) != cells.end() &&
+          (task.state == "PENDING" || task.state == "RUNNING" || task.state == "COMPLETING" ||
+           task.state == "CONFIGURING" || task.state == "SUSPENDED" || task.state == "REQUEUED"))
         throw InputError("--resume: task " + task.task + " (" + plan.cells[cell].problem + " " +
                          plan.cells[cell].planner + " seed " + std::to_string(plan.cells[cell].seed) + ") is " +
                          task.state + " in Slurm: wait for the array (rrrt bench collect " + dir.string() +

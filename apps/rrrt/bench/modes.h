@@ -16,7 +16,7 @@ namespace rrrt::app {
 struct EngineChoice {
   std::string name;  ///< "local" or "slurm"
   SlurmOptions slurm;
-  int jobs = 1;      ///< --jobs, local only
+  int jobs = 1;       ///< --jobs, local only
   bool wait = false;  ///< --wait, Slurm only
 };
 EngineChoice engine_of(const Args& args);

@@ -6,8 +6,8 @@
 #include "geometry/atomic_file.h"
 #include "geometry/input_error.h"
 
-#include <nlohmann/json.hpp>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <fstream>
 
@@ -102,9 +102,20 @@ BenchRun run_cell(const std::string& exe, const fs::path& dir, const BenchPlan& 
   // A rerun (--resume) must not read an earlier run's statistics.
   std::error_code ec;
   fs::remove(base + ".json", ec);
-  std::vector<std::string> argv = {exe, "plan", s.cfg, "--planner", s.planner, "--seed", std::to_string(s.seed),
-                                   "--time-limit", std::to_string(s.time_limit), "--backend", plan.setup.backend,
-                                   "--stats-json", base + ".json", "--quiet"};
+  std::vector<std::string> argv = {exe,
+                                   "plan",
+                                   s.cfg,
+                                   "--planner",
+                                   s.planner,
+                                   "--seed",
+                                   std::to_string(s.seed),
+                                   "--time-limit",
+                                   std::to_string(s.time_limit),
+                                   "--backend",
+                                   plan.setup.backend,
+                                   "--stats-json",
+                                   base + ".json",
+                                   "--quiet"};
   argv.insert(argv.end(), plan.plan_args.begin(), plan.plan_args.end());
   BenchRun r;
   r.problem = s.problem;

@@ -49,8 +49,7 @@ double backstop_seconds(const BenchCell& cell);
 
 /// Runs cell `index` as an isolated `rrrt plan` child of the program `exe`
 /// (outputs runs/STEM.json and .log), writes its row file and returns the row.
-BenchRun run_cell(const std::string& exe, const std::filesystem::path& dir, const BenchPlan& plan,
-                  std::size_t index);
+BenchRun run_cell(const std::string& exe, const std::filesystem::path& dir, const BenchPlan& plan, std::size_t index);
 
 /// The cell's row when its run has ended (std::nullopt when it has no result
 /// yet); throws InputError for an unreadable row file.

@@ -89,8 +89,8 @@ void write_ompl_log(const BenchSetup& setup, const std::string& problem, const s
       if (r.planner == planner) mine.push_back(&r);
     out << mine.size() << " runs\n";
     for (const BenchRun* r : mine)
-      out << r->time << "; " << (r->solved ? 1 : 0) << "; " << (r->solved && r->certified ? 1 : 0) << "; " << r->nodes << "; "
-          << r->collision_queries << "; " << r->contact_queries << "; " << r->retraction_share << "; "
+      out << r->time << "; " << (r->solved ? 1 : 0) << "; " << (r->solved && r->certified ? 1 : 0) << "; " << r->nodes
+          << "; " << r->collision_queries << "; " << r->contact_queries << "; " << r->retraction_share << "; "
           << (r->solved ? r->path_length : 0.0) << "; " << r->seed << "; \n";
     out << ".\n";
   }
@@ -128,9 +128,10 @@ std::vector<BenchSummaryRow> summarize(const std::vector<BenchRun>& runs, double
 }
 
 void print_summary(const std::vector<BenchSummaryRow>& rows, std::ostream& out) {
-  out << std::left << std::setw(16) << "problem" << std::setw(20) << "planner" << std::right << std::setw(9)
-      << "solved" << std::setw(12) << "median s" << std::setw(10) << "min s" << std::setw(10) << "max s"
-      << std::setw(13) << "median nodes" << std::setw(9) << "collide" << "\n";
+  out << std::left << std::setw(16) << "problem" << std::setw(20) << "planner" << std::right << std::setw(9) << "solved"
+      << std::setw(12) << "median s" << std::setw(10) << "min s" << std::setw(10) << "max s" << std::setw(13)
+      << "median nodes" << std::setw(9) << "collide"
+      << "\n";
   for (const auto& r : rows) {
     std::ostringstream solved;
     solved << r.solved << "/" << r.runs;

@@ -11,17 +11,17 @@ namespace rrrt::app {
 
 /// One planning run of `rrrt bench`, as measured by the child `rrrt plan`.
 struct BenchRun {
-  std::string problem;   ///< problem name (the .cfg's stem)
-  std::string planner;   ///< e.g. "rrrt", "rrt", "ompl:RRTConnect"
+  std::string problem;  ///< problem name (the .cfg's stem)
+  std::string planner;  ///< e.g. "rrrt", "rrt", "ompl:RRTConnect"
   std::uint64_t seed = 0;
-  std::string status;    ///< the planner's status string, or "crashed" / "killed"; without a
-                         ///< result, Slurm's state ("cancelled", ...) or "missing" (bench/collect.h)
-  bool solved = false;   ///< exact solution, every segment certified (baseline: OMPL's exact solution)
-  bool baseline = false;  ///< an omplapp:NAME run: solved as OMPL says, certified after the clock
-  bool certified = false; ///< the returned path certified
-  std::string path_check; ///< the certification's verdict ("certified", "collides at segment k, s = ...", ...)
-  double time = 0;       ///< planning time (s) as reported by the planner
-  double wall_time = 0;  ///< child process wall time (s), loading included
+  std::string status;      ///< the planner's status string, or "crashed" / "killed"; without a
+                           ///< result, Slurm's state ("cancelled", ...) or "missing" (bench/collect.h)
+  bool solved = false;     ///< exact solution, every segment certified (baseline: OMPL's exact solution)
+  bool baseline = false;   ///< an omplapp:NAME run: solved as OMPL says, certified after the clock
+  bool certified = false;  ///< the returned path certified
+  std::string path_check;  ///< the certification's verdict ("certified", "collides at segment k, s = ...", ...)
+  double time = 0;         ///< planning time (s) as reported by the planner
+  double wall_time = 0;    ///< child process wall time (s), loading included
   long long nodes = 0;
   long long collision_queries = 0;
   long long contact_queries = 0;
@@ -29,8 +29,8 @@ struct BenchRun {
   double path_length = 0;       ///< DISP length of the path (0 if none)
   long long max_rss_kb = 0;     ///< peak memory of the run (child process)
   int exit_code = 0;
-  std::string note;             ///< error text or crash description
-  std::string host;             ///< the machine the run ran on (a cluster node under Slurm)
+  std::string note;  ///< error text or crash description
+  std::string host;  ///< the machine the run ran on (a cluster node under Slurm)
 };
 
 /// What a whole benchmark was run with (written as the header of every output).

@@ -4,12 +4,12 @@
 #include "rrrt/bench/modes.h"
 #include "rrrt/command.h"
 
+#include "common/build_info.h"
+#include "common/plan_run.h"
 #include "datasets/problem_file.h"
 #include "geometry/input_error.h"
 #include "planning/ompl/ompl_bridge.h"
 #include "planning/ompl/ompl_planner.h"
-#include "common/build_info.h"
-#include "common/plan_run.h"
 #include "planning/ompl/omplapp_setup.h"
 #include "planning/planner_factory.h"
 
@@ -78,12 +78,14 @@ BenchPlan grid_plan(const Args& args, const GridOptions& grid) {
   plan.plan_args = split(args.text("--plan-args", ""), ' ');
   for (const auto& cfg : args.positional()) {
     const datasets::Problem problem = datasets::read_problem(cfg);
-    const double limit = args.has("--time-limit") ? args.number_in("--time-limit", 0, 1e-3, 1e6)
-                                                  : problem.time_limit.value_or(60.0);
+    const double limit =
+        args.has("--time-limit") ? args.number_in("--time-limit", 0, 1e-3, 1e6) : problem.time_limit.value_or(60.0);
     plan.setup.problems.push_back(problem.name);
     for (const auto& planner : planners)
       if (ompl_bridge::is_omplapp_planner_name(planner))
-        ompl_bridge::omplapp_planner_setup(omplapp_cfg(problem), ompl_bridge::parse_baseline_name(planner.substr(8)).planner);  // throws for an unknown name
+        ompl_bridge::omplapp_planner_setup(
+            omplapp_cfg(problem),
+            ompl_bridge::parse_baseline_name(planner.substr(8)).planner);  // throws for an unknown name
     for (const auto& planner : planners)
       for (int k = 0; k < grid.runs; ++k)
         plan.cells.push_back({fs::absolute(cfg).string(), problem.name, planner,
@@ -171,7 +173,9 @@ const CommandRegistrar registrar({
     "run problems x planners x seeds as isolated runs; CSV, JSON, OMPL logs, plots",
     "PROBLEM.cfg [PROBLEM.cfg ...] --out DIR [options]  |  --resume DIR [options]  |  collect DIR [--wait]",
     {{"--out", 1, "DIR", "output folder (must not hold results already)"},
-     {"--planners", 1, "LIST", "comma-separated planners (default portfolio,rrrt,rrt; ompl:NAME for OMPL's on rrrt's checker, omplapp:NAME for the OMPL.app baseline)"},
+     {"--planners", 1, "LIST",
+      "comma-separated planners (default portfolio,rrrt,rrt; ompl:NAME for OMPL's on rrrt's checker, omplapp:NAME for "
+      "the OMPL.app baseline)"},
      {"--runs", 1, "N", "runs (seeds) per problem and planner (default 10)"},
      {"--seed", 1, "S", "first seed; run k uses S+k (default 1)"},
      {"--time-limit", 1, "SECONDS", "per run (default: the cfg's [benchmark] time_limit, else 60)"},

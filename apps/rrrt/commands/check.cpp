@@ -38,19 +38,19 @@ std::string vec(const Eigen::Vector3d& v) { return "(" + num(v.x()) + ", " + num
 void warn_bounds(const datasets::Problem& problem, const std::string& what, const Pose& pose) {
   if (problem.bounds.contains(pose.translation)) return;
   std::cerr << "rrrt check: warning: " << what << " position " << vec(pose.translation)
-            << " is outside the problem's volume " << vec(problem.bounds.min) << " - " << vec(problem.bounds.max) << "\n";
+            << " is outside the problem's volume " << vec(problem.bounds.min) << " - " << vec(problem.bounds.max)
+            << "\n";
 }
 
 int check_path(const datasets::Problem& problem, const geometry::CollisionBackend& backend, double radius,
                const std::string& file, double resolution, bool quiet) {
   const std::vector<Pose> poses = datasets::read_path(file);
-  std::cout << "path " << file << ": " << poses.size() << " poses, " << poses.size() - 1
-            << " segments, checked every " << num(resolution, 6)
-            << " of robot-point displacement (scene units)\n";
+  std::cout << "path " << file << ": " << poses.size() << " poses, " << poses.size() - 1 << " segments, checked every "
+            << num(resolution, 6) << " of robot-point displacement (scene units)\n";
   ProgressLine progress("check: segments", quiet);
-  const planning::DiscretePathCheck c = planning::check_path_discrete(
-      backend, problem.bounds, poses, radius, resolution,
-      [&progress](std::size_t i, std::size_t n) { progress.update(i, n); });
+  const planning::DiscretePathCheck c =
+      planning::check_path_discrete(backend, problem.bounds, poses, radius, resolution,
+                                    [&progress](std::size_t i, std::size_t n) { progress.update(i, n); });
   progress.finish();
   // At most 5 warnings.
   for (std::size_t k = 0; k < c.out_of_bounds.size() && k < 5; ++k)
@@ -62,8 +62,8 @@ int check_path(const datasets::Problem& problem, const geometry::CollisionBacken
               << planning::describe_collision(hit.result) << " at t = " << num(hit.t, 6) << "\n";
   if (c.out_of_bounds.size() > 5)
     std::cerr << "rrrt check: warning: " << c.out_of_bounds.size() << " path poses are outside the problem's volume\n";
-  const std::string checked = std::to_string(c.poses) + " poses and " + std::to_string(c.interpolated) +
-                              " interpolated poses checked";
+  const std::string checked =
+      std::to_string(c.poses) + " poses and " + std::to_string(c.interpolated) + " interpolated poses checked";
   if (c.free()) {
     std::cout << "path: free (" << checked << ")\n";
     return 0;
@@ -161,18 +161,21 @@ int run(const Args& args) {
 const CommandRegistrar registrar({
     "check",
     "collision-check robot poses (start, goal, a pose, a path file) in a problem",
-    "PROBLEM.cfg [--start] [--goal] [--pose x y z qx qy qz qw] [--path FILE [--resolution D | --certify]] [--backend NAME]",
+    "PROBLEM.cfg [--start] [--goal] [--pose x y z qx qy qz qw] [--path FILE [--resolution D | --certify]] [--backend "
+    "NAME]",
     {
         {"--start", 0, "", "check the problem's start pose"},
         {"--goal", 0, "", "check the problem's goal pose"},
         {"--pose", 7, "x y z qx qy qz qw", "check this pose (position, unit quaternion with w last)"},
-        {"--path", 1, "FILE", "check every pose of an OMPL.app .path file and the motions between them; exit 1 if any collides"},
+        {"--path", 1, "FILE",
+         "check every pose of an OMPL.app .path file and the motions between them; exit 1 if any collides"},
         {"--certify", 0, "",
          "--path: prove every motion collision-free as the planners do (windows of exact clearance queries); "
          "exit 0 certified, 1 with the first colliding segment, its parameter s and pose, or not certified "
          "with the reason"},
         {"--resolution", 1, "D",
-         "--path: largest robot-point displacement between checked poses, scene units (default: 1% of the volume's diagonal)"},
+         "--path: largest robot-point displacement between checked poses, scene units (default: 1% of the volume's "
+         "diagonal)"},
         {"--backend", 1, "NAME", "collision backend: cgal (exact, default) or fcl (approximate)"},
         quiet_option(),
     },

@@ -82,7 +82,8 @@ void print_text(const std::string& file, const MeshReadInfo& info, const MeshSta
                            std::to_string(s.collinear) + ")";
   if (!s.degenerate_examples.empty()) degenerate += "; first: " + list(s.degenerate_examples);
   row("degenerate triangles:", degenerate);
-  std::string duplicates = std::to_string(s.duplicate_triangles) + " (" + std::to_string(s.flipped_duplicates) + " flipped)";
+  std::string duplicates =
+      std::to_string(s.duplicate_triangles) + " (" + std::to_string(s.flipped_duplicates) + " flipped)";
   if (!s.duplicate_examples.empty()) duplicates += "; first: " + list(s.duplicate_examples);
   row("duplicate triangles:", duplicates);
   row("edges:", std::to_string(s.edges) + " (boundary " + std::to_string(s.boundary_edges) + ", non-manifold " +
@@ -100,8 +101,8 @@ void print_text(const std::string& file, const MeshReadInfo& info, const MeshSta
                             " vertices (robot origin, OMPL.app's rule)");
     return;
   }
-  row("vertex mean:", vec(info.vertex_mean, 10) + " over the file's " + std::to_string(info.vertex_mean_count) +
-                          " vertices");
+  row("vertex mean:",
+      vec(info.vertex_mean, 10) + " over the file's " + std::to_string(info.vertex_mean_count) + " vertices");
   // OMPL.app (and rrrt, robot_origin = mean) centre a robot on the mean of
   // the vertices assimp imports, which is another mean for these formats.
   try {
@@ -158,8 +159,10 @@ int run(const Args& args) {
   MeshReadInfo info;
   const geometry::TriangleMesh mesh = geometry::read_mesh(file, &info);
   const MeshStats stats = geometry::mesh_stats(mesh);
-  if (args.has("--json")) print_json(file, info, stats, std::cout);
-  else print_text(file, info, stats, std::cout);
+  if (args.has("--json"))
+    print_json(file, info, stats, std::cout);
+  else
+    print_text(file, info, stats, std::cout);
   return 0;
 }
 

@@ -93,7 +93,8 @@ int run_pd(const Args& args) {
   Pose guess;
   if (args.has("--guess")) {
     guess = pose_option(args, "--guess");
-    if (!local.is_valid(guess)) throw InputError("--guess: the pose is in collision or outside the bounds (expected a free pose)");
+    if (!local.is_valid(guess))
+      throw InputError("--guess: the pose is in collision or outside the bounds (expected a free pose)");
   } else if (!find_free_guess(q, local, *metric, space.max_extent(), rng, guess)) {
     throw InputError("no free configuration found around --pose (give one with --guess)");
   }
@@ -112,8 +113,7 @@ int run_pd(const Args& args) {
             << "witness (free, in contact within tolerance): " << pose_text(witness) << "\n"
             << "free guess:         " << pose_text(guess) << "  (DISP " << metric->distance(guess, q) << ")\n"
             << "iterations:         " << out.iterations << (out.converged ? ", converged" : ", iteration limit") << "\n"
-            << "contact queries:    " << stats.contact_count << ", collision queries " << stats.collision_count
-            << "\n"
+            << "contact queries:    " << stats.contact_count << ", collision queries " << stats.collision_count << "\n"
             << "exact: every configuration printed passed the exact collision check; the value is a local\n"
                "minimum (an upper bound on the global PD_g) up to the contact tolerance "
             << local_settings.contact_tolerance << "\n";

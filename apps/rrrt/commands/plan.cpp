@@ -1,8 +1,8 @@
 // rrrt plan PROBLEM.cfg: plans a path with one of rrrt's planners, certifies
 // it, and writes the path, the tree and the run's statistics.
+#include "common/figure_options.h"
 #include "common/plan_run.h"
 #include "rrrt/command.h"
-#include "common/figure_options.h"
 
 #include "datasets/path_file.h"
 #include "datasets/problem_file.h"
@@ -56,8 +56,7 @@ void parse_params(const std::string& list, std::vector<std::pair<std::string, st
     const std::string item = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     if (!item.empty()) {
       const std::size_t eq = item.find('=');
-      if (eq == std::string::npos || eq == 0)
-        throw InputError("--param: '" + item + "' is not NAME=VALUE");
+      if (eq == std::string::npos || eq == 0) throw InputError("--param: '" + item + "' is not NAME=VALUE");
       out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
     }
     if (comma == std::string::npos) break;
@@ -123,8 +122,7 @@ PlannerStatus solve_with_progress(PlanRun& run, const std::string& planner, bool
 void write_outputs(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene,
                    const PlanRun& run) {
   const PlannerResult& result = run.result();
-  if (args.has("--path-out") && !result.path.empty())
-    datasets::write_path(result.path, args.text("--path-out", ""));
+  if (args.has("--path-out") && !result.path.empty()) datasets::write_path(result.path, args.text("--path-out", ""));
   if (args.has("--tree-out")) {
     try {
       render::write_tree_file(tree_drawing(result), args.text("--tree-out", ""));
@@ -177,7 +175,8 @@ std::string planner_help() {
   return "planner: " + names + " (default portfolio), ompl:NAME with NAME one of " + ompl +
          " (OMPL's planner on rrrt's checker, path certified), or omplapp:NAME (the OMPL.app baseline: FCL checker, "
          "OMPL's discrete motion check, the cfg's [planner] options and sampler=; solved as OMPL says, the path "
-         "certified after the clock; NAME may also be a [planner] instance's .name; NAME@T runs T instances under OMPL's "
+         "certified after the clock; NAME may also be a [planner] instance's .name; NAME@T runs T instances under "
+         "OMPL's "
          "ParallelPlan, the first solution stopping the others)";
 }
 
@@ -193,24 +192,26 @@ const CommandRegistrar reg({
 
 std::vector<OptionSpec> plan_options() {
   std::vector<OptionSpec> specs = {
-        {"--planner", 1, "NAME", planner_help()},
-        {"--seed", 1, "N", "random seed (default 1); same seed, same tree"},
-        {"--time-limit", 1, "S", "seconds (default: the cfg's [benchmark] time_limit, else 60)"},
-        {"--memory-limit", 1, "MB", "stop when the planner's data exceed this (default: none)"},
-        {"--max-iterations", 1, "N", "stop after N iterations of the planner's loop (default: none); with a time limit "
-                                     "that does not fire, runs are reproducible bit for bit"},
-        {"--path-out", 1, "FILE", "write the path (x y z qx qy qz qw per line) when there is one"},
-        {"--tree-out", 1, "FILE", "write the tree (render/tree_file.h format)"},
-        {"--stats-json", 1, "FILE", "write the run's statistics and settings as JSON"},
-        {"--backend", 1, "NAME", "search backend: cgal (exact, default) or fcl (omplapp:NAME always checks with fcl, as "
-                                 "OMPL.app); certification is always exact"},
-        {"--goal-bias", 1, "P", "probability of sampling the goal (default 0.05)"},
-        {"--range", 1, "R", "longest extension, DISP (default inf: the paper's standard extension)"},
-        {"--resolution", 1, "R", "discrete check step, DISP (default: 1% of the bounds' largest extent)"},
-        {"--param", 1, "NAME=V,...", "set any planner parameter (see --list-params)"},
-        {"--list-params", 0, "", "print the planner's parameters with units, defaults and ranges"},
-        {"--render", 1, "IMAGE.png", "draw the problem, the path and the tree (figure options as in rrrt render)"},
-        quiet_option(),
+      {"--planner", 1, "NAME", planner_help()},
+      {"--seed", 1, "N", "random seed (default 1); same seed, same tree"},
+      {"--time-limit", 1, "S", "seconds (default: the cfg's [benchmark] time_limit, else 60)"},
+      {"--memory-limit", 1, "MB", "stop when the planner's data exceed this (default: none)"},
+      {"--max-iterations", 1, "N",
+       "stop after N iterations of the planner's loop (default: none); with a time limit "
+       "that does not fire, runs are reproducible bit for bit"},
+      {"--path-out", 1, "FILE", "write the path (x y z qx qy qz qw per line) when there is one"},
+      {"--tree-out", 1, "FILE", "write the tree (render/tree_file.h format)"},
+      {"--stats-json", 1, "FILE", "write the run's statistics and settings as JSON"},
+      {"--backend", 1, "NAME",
+       "search backend: cgal (exact, default) or fcl (omplapp:NAME always checks with fcl, as "
+       "OMPL.app); certification is always exact"},
+      {"--goal-bias", 1, "P", "probability of sampling the goal (default 0.05)"},
+      {"--range", 1, "R", "longest extension, DISP (default inf: the paper's standard extension)"},
+      {"--resolution", 1, "R", "discrete check step, DISP (default: 1% of the bounds' largest extent)"},
+      {"--param", 1, "NAME=V,...", "set any planner parameter (see --list-params)"},
+      {"--list-params", 0, "", "print the planner's parameters with units, defaults and ranges"},
+      {"--render", 1, "IMAGE.png", "draw the problem, the path and the tree (figure options as in rrrt render)"},
+      quiet_option(),
   };
   for (auto& spec : figure_option_specs()) specs.push_back(std::move(spec));
   return specs;

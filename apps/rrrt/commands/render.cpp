@@ -1,6 +1,6 @@
 // rrrt render: a figure of a problem, optionally with a path and a tree, to PNG.
-#include "rrrt/command.h"
 #include "common/figure_options.h"
+#include "rrrt/command.h"
 
 #include "datasets/path_file.h"
 #include "datasets/problem_file.h"

@@ -3,14 +3,14 @@
 #include "rrrt/command.h"
 #include "rrrt/progress.h"
 
+#include "common/backend_validation.h"
 #include "datasets/degenerate_suite.h"
 #include "datasets/path_file.h"
 #include "datasets/problem_file.h"
 #include "datasets/problem_scene.h"
-#include "geometry/collision_backend.h"
 #include "geometry/atomic_file.h"
+#include "geometry/collision_backend.h"
 #include "geometry/input_error.h"
-#include "common/backend_validation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -67,7 +67,6 @@ std::string pose_text(const Pose& p) {
   return out.str();
 }
 
-
 /// The agreement table: one row per pose set.
 void print_counts(std::ostream& out, const BackendValidation& v) {
   out << pad("poses", 14) << pad("count", 8, true) << pad("exact hits", 12, true) << pad("agree", 8, true)
@@ -75,7 +74,8 @@ void print_counts(std::ostream& out, const BackendValidation& v) {
   auto row = [&](const std::string& name, const ValidationCounts& s) {
     out << pad(name, 14) << pad(std::to_string(s.poses), 8, true) << pad(std::to_string(s.exact_collisions), 12, true)
         << pad(std::to_string(s.agree), 8, true)
-        << pad(s.poses ? fmt("%.2f%%", 100.0 * static_cast<double>(s.agree) / static_cast<double>(s.poses)) : "-", 9, true)
+        << pad(s.poses ? fmt("%.2f%%", 100.0 * static_cast<double>(s.agree) / static_cast<double>(s.poses)) : "-", 9,
+               true)
         << pad(std::to_string(s.false_positive), 13, true) << pad(std::to_string(s.false_negative), 13, true) << "\n";
   };
   row("uniform", v.uniform);
@@ -86,8 +86,8 @@ void print_counts(std::ostream& out, const BackendValidation& v) {
 /// Time per query of both backends: collision, then distance and clearance per pose set.
 void print_query_times(std::ostream& out, const BackendValidation& v, const std::string& exact_name,
                        const std::string& fcl_name) {
-  out << "\n" << pad("per query", 14) << pad(exact_name, 12, true) << pad(fcl_name, 12, true)
-      << pad("ratio", 9, true) << "\n";
+  out << "\n"
+      << pad("per query", 14) << pad(exact_name, 12, true) << pad(fcl_name, 12, true) << pad("ratio", 9, true) << "\n";
   auto us = [](double total, std::size_t n) { return n ? fmt("%.1f us", 1e6 * total / static_cast<double>(n)) : "-"; };
   const double exact_time = v.exact_collision_time, fcl_time = v.approximate_collision_time;
   out << pad("collision", 14) << pad(us(exact_time, v.all.poses), 12, true) << pad(us(fcl_time, v.all.poses), 12, true)
@@ -95,12 +95,12 @@ void print_query_times(std::ostream& out, const BackendValidation& v, const std:
   auto ratio = [](double a, double b) { return b > 0 ? fmt("%.2f", a / b) : std::string("-"); };
   for (const auto& [set, t] : v.times) {
     out << pad("distance", 14) << pad(us(t.exact_distance, t.n), 12, true)
-        << pad(us(t.approximate_distance, t.n), 12, true) << pad(ratio(t.exact_distance, t.approximate_distance), 9, true)
-        << "  (" << t.n << " " << set << " poses)\n";
+        << pad(us(t.approximate_distance, t.n), 12, true)
+        << pad(ratio(t.exact_distance, t.approximate_distance), 9, true) << "  (" << t.n << " " << set << " poses)\n";
     out << pad("clearance", 14) << pad(us(t.exact_clearance, t.n), 12, true)
-        << pad(us(t.approximate_collision, t.n), 12, true) << pad(ratio(t.exact_clearance, t.approximate_collision), 9, true)
-        << "  (" << set << "; cgal's certification query at " << fmt("%.3g", v.tolerance)
-        << " against fcl's collision query)\n";
+        << pad(us(t.approximate_collision, t.n), 12, true)
+        << pad(ratio(t.exact_clearance, t.approximate_collision), 9, true) << "  (" << set
+        << "; cgal's certification query at " << fmt("%.3g", v.tolerance) << " against fcl's collision query)\n";
   }
   out << "(ratio = " << exact_name << " time / " << fcl_name << " time; collision over all poses)\n";
 }
@@ -118,8 +118,8 @@ void print_disagreements(std::ostream& out, const std::vector<validation::Disagr
   out << "\nlargest exact gap behind an FCL false +: " << fmt("%.3e", fp_max)
       << "; largest FCL distance behind an FCL false -: " << fmt("%.3e", fn_max) << "\n";
   out << "disagreements (exact distance: the gap FCL missed for a false +, 0 for a false -):\n";
-  out << pad("#", 7, true) << "  " << pad("set", 13) << pad("exact", 9) << pad("fcl", 9) << pad("exact distance", 16, true)
-      << pad("fcl distance", 16, true) << "\n";
+  out << pad("#", 7, true) << "  " << pad("set", 13) << pad("exact", 9) << pad("fcl", 9)
+      << pad("exact distance", 16, true) << pad("fcl distance", 16, true) << "\n";
   const std::size_t shown = std::min<std::size_t>(disagreements.size(), 20);
   for (std::size_t k = 0; k < shown; ++k) {
     const auto& d = disagreements[k];
@@ -176,8 +176,8 @@ int run_problem(const Args& args) {
   for (const auto& o : scene.obstacles) obstacle_triangles += o.num_triangles();
 
   std::unique_ptr<ProgressLine> line;
-  const BackendValidation v =
-      validation::validate_backends(*exact, *fcl, problem.bounds, problem.start, samples, seed, progress_lines(line, quiet));
+  const BackendValidation v = validation::validate_backends(*exact, *fcl, problem.bounds, problem.start, samples, seed,
+                                                            progress_lines(line, quiet));
 
   std::ostream& out = std::cout;
   out << "validate " << problem.name << ": robot " << scene.robot.num_triangles() << " triangles, obstacles "
@@ -195,8 +195,7 @@ std::string answer(bool collide) { return collide ? "collide" : "free"; }
 
 int run_suite(const Args& args) {
   const std::string suite = args.text("--suite", "");
-  if (suite != "degenerate")
-    throw InputError("--suite: unknown suite '" + suite + "' (expected: degenerate)");
+  if (suite != "degenerate") throw InputError("--suite: unknown suite '" + suite + "' (expected: degenerate)");
   if (!args.positional().empty()) throw InputError("--suite takes no PROBLEM.cfg");
   const std::string csv = args.text("--csv", "");
   const bool quiet = args.has("--quiet");
@@ -221,7 +220,8 @@ int run_suite(const Args& args) {
         << pad(fmt("%.3g", r.fcl_distance), 11, true) << "  " << pad(r.exact == truth ? "yes" : "NO", 7) << "  "
         << (r.fcl == truth ? "yes" : "NO") << "\n";
   }
-  out << "\n" << rows.size() << " cases: cgal agrees with the exact ground truth in " << exact_ok << ", fcl in " << fcl_ok
+  out << "\n"
+      << rows.size() << " cases: cgal agrees with the exact ground truth in " << exact_ok << ", fcl in " << fcl_ok
       << "\n(truth: brute-force exact arithmetic, CGAL Epeck; distance = sqrt of the exact squared distance)\n";
 
   if (!csv.empty()) {
@@ -249,8 +249,11 @@ const CommandRegistrar reg({
         {"--samples", 1, "N", "uniform poses, and as many near-contact poses (default 1000)"},
         {"--seed", 1, "S", "random seed (default 1)"},
         {"--csv", 1, "FILE", "write the disagreeing poses with both answers and distances (or the suite table) as CSV"},
-        {"--path-out", 1, "FILE", "write the disagreeing poses as an OMPL.app .path file (rrrt check --path replays it)"},
-        {"--suite", 1, "NAME", "run a generated suite instead of a problem: degenerate (exit 1 if cgal disagrees with its exact ground truth)"},
+        {"--path-out", 1, "FILE",
+         "write the disagreeing poses as an OMPL.app .path file (rrrt check --path replays it)"},
+        {"--suite", 1, "NAME",
+         "run a generated suite instead of a problem: degenerate (exit 1 if cgal disagrees with its exact ground "
+         "truth)"},
         quiet_option(),
     },
     run,

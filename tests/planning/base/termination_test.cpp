@@ -1,5 +1,5 @@
-#include "planning/base/parameter_set.h"
 #include "planning/base/termination.h"
+#include "planning/base/parameter_set.h"
 
 #include "geometry/input_error.h"
 

@@ -35,7 +35,7 @@ TEST(CertificationOrder, DeepestChainRootFirstThenOldest) {
   g.add(2, 1);    // 4, depth 3: the deepest
   EXPECT_EQ(g.drain(), (std::vector<std::size_t>{1, 2, 4, 3}));
   // A new deepest vertex below handed edges: only its own edge is left.
-  g.add(3, 10);  // 5, depth 10.5
+  g.add(3, 10);   // 5, depth 10.5
   g.add(1, 0.1);  // 6
   EXPECT_EQ(g.drain(), (std::vector<std::size_t>{5, 6}));
 }
@@ -54,8 +54,8 @@ TEST(CertificationOrder, FollowsTheDeepestChainAsItGrows) {
 TEST(CertificationOrder, SkipsPrunedVertices) {
   Grown g;
   g.add(-1, 0);
-  g.add(0, 1);  // 1
-  g.add(1, 1);  // 2, the deepest
+  g.add(0, 1);    // 1
+  g.add(1, 1);    // 2, the deepest
   g.add(0, 0.5);  // 3
   g.vertices[2].pruned = true;
   EXPECT_EQ(g.drain(), (std::vector<std::size_t>{1, 3}));

@@ -1,8 +1,8 @@
-#include "planning/space/interpolation.h"
 #include "planning/certification/local_planner.h"
+#include "planning/space/interpolation.h"
 
-#include "geometry/input_error.h"
 #include "../toy_backend.h"
+#include "geometry/input_error.h"
 
 #include <gtest/gtest.h>
 
@@ -222,7 +222,8 @@ TEST(LocalPlanner, CertificationIsNotSearchWork) {
   const Certification c = lp.certify(a, b);
   ASSERT_EQ(c.outcome, CertificationOutcome::Certified) << c.reason;
   EXPECT_EQ(f.stats.collision_count + f.stats.clearance_count, queries_before + c.collision_queries + c.steps);
-  EXPECT_EQ(f.stats.certification_work, query_work(c.collision_tests, c.clearance_tests, c.collision_queries + c.steps));
+  EXPECT_EQ(f.stats.certification_work,
+            query_work(c.collision_tests, c.clearance_tests, c.collision_queries + c.steps));
   EXPECT_GT(f.stats.certification_work, 0u);
   EXPECT_EQ(search_work(f.stats), searched);
 }

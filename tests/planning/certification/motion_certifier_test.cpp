@@ -2,15 +2,15 @@
 // certifier: a sliver crossed between two free configurations, a contact of
 // exactly zero distance at one interior parameter, and rotations whose
 // farthest robot point moves most.
+#include "planning/certification/motion_certifier.h"
 #include "planning/certification/background_certifier.h"
 #include "planning/space/interpolation.h"
-#include "planning/certification/motion_certifier.h"
 
 #include "geometry/collision_backend.h"
 #include "support/test_meshes.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <chrono>
 #include <cmath>
@@ -39,8 +39,8 @@ struct CertifierRig {
     Bounds3 bounds;
     bounds.min = V(-20, -20, -20);
     bounds.max = V(20, 20, 20);
-    space = std::make_unique<Se3Space>(bounds,
-        std::make_shared<const rrrt::geometry::DispMetric>(rrrt::geometry::DispMetric(scene.robot)));
+    space = std::make_unique<Se3Space>(
+        bounds, std::make_shared<const rrrt::geometry::DispMetric>(rrrt::geometry::DispMetric(scene.robot)));
     certifier = std::make_unique<MotionCertifier>(*space, *backend, CertifierSettings{});
   }
   bool free_at(const Pose& a, const Pose& b, double s) const { return !backend->in_collision(interpolate(a, b, s)); }
@@ -154,7 +154,7 @@ TEST(MotionCertifier, InOrderOnTwoThreadsMatchesOneThread) {
   const CertifierRig t(scene);
   std::vector<std::pair<Pose, Pose>> motions;
   for (int k = 0; k < 6; ++k) motions.emplace_back(at(k, 0), at(k + 1, 1.4));  // clearance 0.1 at the end
-  motions.emplace_back(at(6, 1.4), at(6, 2.4));  // into the block
+  motions.emplace_back(at(6, 1.4), at(6, 2.4));                                // into the block
   motions.emplace_back(at(7, 0), at(8, 0));
   const auto one = t.certifier->certify_in_order(motions, 1);
   const auto two = t.certifier->certify_in_order(motions, 2);

@@ -1,6 +1,6 @@
+#include "planning/nearest/nearest_neighbors.h"
 #include "planning/nearest/brute_force_nearest.h"
 #include "planning/nearest/disp_kd_tree.h"
-#include "planning/nearest/nearest_neighbors.h"
 #include "planning/space/random.h"
 
 #include "geometry/input_error.h"
@@ -61,7 +61,7 @@ TEST(NearestNeighbors, KdTreeEqualsBruteForceOnTenThousandPoses) {
       for (int i = 0; i < queries; ++i) {
         Pose query = random_pose(rng, 25);
         if (i % 5 == 0) query = brute.pose(rng.uniform_int(brute.size()));  // distance 0 (and duplicates)
-        if (i % 5 == 1) {  // a tiny move from a stored pose
+        if (i % 5 == 1) {                                                   // a tiny move from a stored pose
           query = brute.pose(rng.uniform_int(brute.size()));
           query.translation += V(1e-9, 0, 0);
         }
@@ -94,7 +94,8 @@ TEST(NearestNeighbors, FrontierInsertionOrderStaysExact) {
   const auto metric = elongated_robot(rng);
   std::vector<Pose> poses;
   for (int i = 0; i < 3000; ++i) poses.push_back(random_pose(rng, 30));
-  std::sort(poses.begin(), poses.end(), [](const Pose& a, const Pose& b) { return a.translation.x() < b.translation.x(); });
+  std::sort(poses.begin(), poses.end(),
+            [](const Pose& a, const Pose& b) { return a.translation.x() < b.translation.x(); });
   DispKdTree tree(metric);
   BruteForceNearest brute(metric);
   for (const auto& p : poses) {
@@ -106,8 +107,8 @@ TEST(NearestNeighbors, FrontierInsertionOrderStaysExact) {
 
 TEST(NearestNeighbors, FlatRobotAndLargeCoordinates) {
   Rng rng(3);
-  const auto metric = std::make_shared<const DispMetric>(
-      DispMetric::from_points({V(0, 0, 0), V(2, 0, 0), V(2, 1, 0), V(0, 1, 0)}));
+  const auto metric =
+      std::make_shared<const DispMetric>(DispMetric::from_points({V(0, 0, 0), V(2, 0, 0), V(2, 1, 0), V(0, 1, 0)}));
   DispKdTree tree(metric);
   BruteForceNearest brute(metric);
   for (int i = 0; i < 2000; ++i) {

@@ -1,10 +1,10 @@
 // The portfolio (the default planner) through the slot.
-#include "planning/planner_factory.h"
 #include "planning/planners/portfolio_planner.h"
+#include "planning/planner_factory.h"
 
-#include "geometry/input_error.h"
 #include "../same_tree.h"
 #include "../slot_scene.h"
+#include "geometry/input_error.h"
 
 #include <gtest/gtest.h>
 

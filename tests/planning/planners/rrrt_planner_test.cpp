@@ -1,10 +1,10 @@
 // RRRT and bidirectional RRRT through the slot, with the exact backend.
-#include "planning/planner_factory.h"
 #include "planning/planners/rrrt_planner.h"
+#include "planning/planner_factory.h"
 
-#include "geometry/input_error.h"
 #include "../same_tree.h"
 #include "../slot_scene.h"
+#include "geometry/input_error.h"
 
 #include <gtest/gtest.h>
 
@@ -35,7 +35,8 @@ TEST(Rrrt, SolvesANarrowSlotWithCertifiedPathAndSameSeedSameTree) {
   for (const auto& v : ra.tree) retracted += v.tag == VertexTag::Retracted ? 1 : 0;
   EXPECT_GT(retracted, 0);
   bool has_eps = false;
-  for (const auto& s : ra.settings) has_eps = has_eps || (s.name == "contact_eps" && s.note.find("auto") != std::string::npos);
+  for (const auto& s : ra.settings)
+    has_eps = has_eps || (s.name == "contact_eps" && s.note.find("auto") != std::string::npos);
   EXPECT_TRUE(has_eps);
 }
 

@@ -1,10 +1,10 @@
+#include "planning/planner_factory.h"
 #include "planning/planners/basic_rrt.h"
 #include "planning/planners/ranged_rrt.h"
-#include "planning/planner_factory.h"
 
-#include "geometry/input_error.h"
 #include "../same_tree.h"
 #include "../toy_backend.h"
+#include "geometry/input_error.h"
 
 #include <gtest/gtest.h>
 
@@ -105,7 +105,8 @@ TEST(BasicRrt, SolvesATinySceneWithCertifiedPathAndSameSeedSameTree) {
   EXPECT_EQ(ra.stats.collision_count, rb.stats.collision_count);
   // Another seed, another tree.
   bool differs = c.result().tree.size() != ra.tree.size();
-  for (std::size_t i = 0; !differs && i < ra.tree.size(); ++i) differs = !same(ra.tree[i].pose, c.result().tree[i].pose);
+  for (std::size_t i = 0; !differs && i < ra.tree.size(); ++i)
+    differs = !same(ra.tree[i].pose, c.result().tree[i].pose);
   EXPECT_TRUE(differs);
   // Statistics and settings are filled in.
   EXPECT_EQ(ra.seed, 7u);
@@ -348,7 +349,9 @@ class ThreeWayExtension : public ExtensionStrategy {
  public:
   int calls = 0;
   std::string name() const override { return "three-way"; }
-  void declare_parameters(ParameterSet& p) override { p.declare_integer("ways", "", "extensions per sample", 3, 1, 10); }
+  void declare_parameters(ParameterSet& p) override {
+    p.declare_integer("ways", "", "extensions per sample", 3, 1, 10);
+  }
   void setup(ParameterSet& p, const PlanningContext&) override { ways_ = static_cast<std::size_t>(p.integer("ways")); }
   void extend(const Pose& q_r, bool, ExtensionHost& host) override {
     ++calls;

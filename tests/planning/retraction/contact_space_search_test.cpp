@@ -38,7 +38,8 @@ TEST(Twist, PointJacobianIsFirstOrderMotion) {
   xi << 0.1, -0.2, 0.05, 0.3, -0.1, 0.2;
   const double h = 1e-6;
   const Eigen::Vector3d moved = apply_twist(pose, h * xi).apply(body);
-  const Eigen::Vector3d predicted = pose.apply(body) + h * point_motion_jacobian(pose.apply(body), pose.translation) * xi;
+  const Eigen::Vector3d predicted =
+      pose.apply(body) + h * point_motion_jacobian(pose.apply(body), pose.translation) * xi;
   EXPECT_LT((moved - predicted).norm(), 1e-11);
 }
 
@@ -70,7 +71,8 @@ TEST(SmallQp, CornerOfTwoConstraintsAndMetric) {
 TEST(SmallQp, FeasiblePointIsUnchanged) {
   Eigen::MatrixXd a(1, 2);
   a << 1, 1;
-  const auto r = project_onto_polyhedron(Eigen::MatrixXd::Identity(2, 2), Eigen::Vector2d(3, 4), a, Eigen::VectorXd::Ones(1));
+  const auto r =
+      project_onto_polyhedron(Eigen::MatrixXd::Identity(2, 2), Eigen::Vector2d(3, 4), a, Eigen::VectorXd::Ones(1));
   EXPECT_EQ(r.x, Eigen::VectorXd(Eigen::Vector2d(3, 4)));
   EXPECT_EQ(r.sweeps, 0);
 }
@@ -121,8 +123,8 @@ TEST(SmallQp, InfeasibleSystemIsReported) {
   // x >= 1 and x <= 0.
   Eigen::MatrixXd a(2, 1);
   a << 1, -1;
-  const auto r = project_onto_polyhedron(Eigen::MatrixXd::Identity(1, 1), Eigen::VectorXd::Zero(1), a,
-                                         Eigen::Vector2d(1, 0));
+  const auto r =
+      project_onto_polyhedron(Eigen::MatrixXd::Identity(1, 1), Eigen::VectorXd::Zero(1), a, Eigen::Vector2d(1, 0));
   EXPECT_FALSE(r.converged);
   EXPECT_GT(r.max_violation, 0);
 }
@@ -143,7 +145,8 @@ TEST_P(ContactSpaceSearch, CandidatesSlideAlongTheFloor) {
     if (c.z() > 0) continue;
     LinearizedConstraint k;
     k.value = 0;
-    k.jacobian = Eigen::Vector3d::UnitZ().transpose() * point_motion_jacobian(q.contact_pose.apply(c), q.contact_pose.translation);
+    k.jacobian = Eigen::Vector3d::UnitZ().transpose() *
+                 point_motion_jacobian(q.contact_pose.apply(c), q.contact_pose.translation);
     q.constraints.push_back(k);
   }
   ContactSpaceSearchSettings s;
@@ -164,13 +167,15 @@ TEST_P(ContactSpaceSearch, CandidatesSlideAlongTheFloor) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Strategies, ContactSpaceSearch,
-                         ::testing::Values(CandidateStrategy::RandomProjection, CandidateStrategy::QuadraticProjection));
+                         ::testing::Values(CandidateStrategy::RandomProjection,
+                                           CandidateStrategy::QuadraticProjection));
 
 TEST(ContactSpaceSearchQp, SurrogateReachesAnUnconstrainedTarget) {
   // No constraints, target within the trust region: the QP lands on it.
   ContactSpaceQuery q;
   q.contact_pose = Pose();
-  q.target = Pose(Eigen::Vector3d(0.05, 0.02, 0), Eigen::Quaterniond(Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitZ())));
+  q.target =
+      Pose(Eigen::Vector3d(0.05, 0.02, 0), Eigen::Quaterniond(Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitZ())));
   q.hull_body = unit_cube_corners();
   q.hull_radius = std::sqrt(0.75);
   ContactSpaceSearchSettings s;

@@ -1,9 +1,9 @@
 // The retraction step on hand-built scenes, with the exact backend.
 #include "planning/retraction/retraction.h"
 
-#include "geometry/input_error.h"
 #include "../same_tree.h"
 #include "../slot_scene.h"
+#include "geometry/input_error.h"
 
 #include <gtest/gtest.h>
 
@@ -51,7 +51,8 @@ TEST_P(RetractionStrategies, SlidesIntoANarrowSlot) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Strategies, RetractionStrategies,
-                         ::testing::Values(CandidateStrategy::RandomProjection, CandidateStrategy::QuadraticProjection));
+                         ::testing::Values(CandidateStrategy::RandomProjection,
+                                           CandidateStrategy::QuadraticProjection));
 
 TEST(Retraction, FreeReachableTargetEndsTheSequence) {
   Fixture f({{V(-4, -4, -1), V(4, 4, 0)}});

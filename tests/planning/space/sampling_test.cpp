@@ -94,7 +94,8 @@ TEST(Sampling, PositionsAreUniformInTheBox) {
       ++counts[static_cast<std::size_t>(k)][std::min(bins - 1, static_cast<int>(u * bins))];
     }
   }
-  for (int k = 0; k < 3; ++k) EXPECT_LT(chi_square(counts[static_cast<std::size_t>(k)], n / double(bins)), kChi2Crit19) << k;
+  for (int k = 0; k < 3; ++k)
+    EXPECT_LT(chi_square(counts[static_cast<std::size_t>(k)], n / double(bins)), kChi2Crit19) << k;
 }
 
 TEST(Sampling, RotationsAreUniformOnSO3) {
