@@ -15,6 +15,7 @@ add_library(rrrt_frontend STATIC
   common/args.cpp
   common/backend_validation.cpp
   common/build_info.cpp
+  common/install_layout.cpp
   common/figure_options.cpp
   common/plan_run.cpp)
 rrrt_target_defaults(rrrt_frontend)
@@ -50,8 +51,14 @@ add_executable(rrrt
 rrrt_target_defaults(rrrt)
 target_include_directories(rrrt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rrrt PRIVATE rrrt_frontend)
-target_compile_definitions(rrrt PRIVATE RRRT_OMPLAPP_DIR="${RRRT_OMPLAPP_DIR}")
-target_compile_definitions(rrrt PRIVATE RRRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The data the programs read at run time (the bench plots' script), in
+# PREFIX/share/rrrt once installed and in the same place of the build tree.
+include(GNUInstallDirs)
+set(RRRT_DATA_DIR ${CMAKE_INSTALL_DATADIR}/rrrt)
+configure_file(${CMAKE_SOURCE_DIR}/papers/plot_bench.py ${CMAKE_BINARY_DIR}/${RRRT_DATA_DIR}/plot_bench.py COPYONLY)
+install(PROGRAMS ${CMAKE_SOURCE_DIR}/papers/plot_bench.py DESTINATION ${RRRT_DATA_DIR})
+set_property(SOURCE common/install_layout.cpp APPEND PROPERTY COMPILE_DEFINITIONS RRRT_DATA_DIR="${RRRT_DATA_DIR}")
 
 # The paper's four benchmark scenes at their default parameters (notch at
 # scale 0.95), generated into ${CMAKE_BINARY_DIR}/scenes/NAME/ by every build

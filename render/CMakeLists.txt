@@ -36,8 +36,10 @@ if(RRRT_WITH_OSMESA)
     target_link_options(rrrt_osmesa PRIVATE -Wl,--no-undefined)
   endif()
   install(TARGETS rrrt_osmesa LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/rrrt)
+  # In the build tree where it is once installed, relative to the programs.
+  set_target_properties(rrrt_osmesa PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/rrrt)
   set_property(SOURCE renderer.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-    RRRT_OSMESA_BUILD_PATH="$<TARGET_FILE:rrrt_osmesa>" RRRT_OSMESA_FILE_NAME="$<TARGET_FILE_NAME:rrrt_osmesa>")
+    RRRT_OSMESA_FILE_NAME="$<TARGET_FILE_NAME:rrrt_osmesa>")
   # Whatever links rrrt_render can draw: the module is built with it.
   add_dependencies(rrrt_render rrrt_osmesa)
 else()

@@ -22,9 +22,11 @@ std::string folder_of(const std::string& file) {
 }
 
 /// Where the module may be, in order: $RRRT_OSMESA_MODULE alone if set;
-/// PREFIX/LIBDIR/rrrt/ of an installed program (PREFIX/bin/rrrt) or Python
-/// module (PREFIX/lib/python3.X/dist-packages/rrrt.*.so, the object holding
-/// this code); the build tree it was built in.
+/// else PREFIX/LIBDIR/rrrt/ found from the program (PREFIX/bin/rrrt) or from
+/// the object holding this code, a Python module
+/// (PREFIX/lib/python3.X/dist-packages/rrrt.*.so). A build tree has the
+/// same layout (build/apps/rrrt, build/apps/python/rrrt.*.so and the module
+/// in build/LIBDIR/rrrt/), so no path of it is compiled in.
 std::vector<std::string> module_candidates() {
   if (const char* path = std::getenv("RRRT_OSMESA_MODULE"); path && *path) return {path};
   std::vector<std::string> out;
@@ -34,11 +36,10 @@ std::vector<std::string> module_candidates() {
   if (n > 0) out.push_back(folder_of(std::string(exe.data(), static_cast<std::size_t>(n))) + installed);
   Dl_info self{};
   const bool found = dladdr(reinterpret_cast<void*>(&folder_of), &self) && self.dli_fname;
-  if (found && std::string(self.dli_fname).find('/') != std::string::npos)
-    out.push_back(folder_of(self.dli_fname) + "/../.." + installed);
-#if RRRT_WITH_OSMESA
-  out.push_back(RRRT_OSMESA_BUILD_PATH);
-#endif
+  if (found && std::string(self.dli_fname).find('/') != std::string::npos) {
+    out.push_back(folder_of(self.dli_fname) + "/../.." + installed);  // PREFIX/lib/python3.X/dist-packages
+    out.push_back(folder_of(self.dli_fname) + "/.." + installed);     // build/apps/python
+  }
   return out;
 }
 

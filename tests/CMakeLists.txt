@@ -25,6 +25,12 @@ if(RRRT_BUILD_EXAMPLES)
       $<$<BOOL:${RRRT_WITH_PYTHON}>:${Python3_EXECUTABLE}>)
   set_tests_properties(examples.installed_package PROPERTIES TIMEOUT 900)
 endif()
+if(RRRT_BUILD_APPS)
+  add_test(NAME examples.relocated_install
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/relocated_install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+      $<$<BOOL:${RRRT_WITH_PYTHON}>:${Python3_EXECUTABLE}>)
+  set_tests_properties(examples.relocated_install PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()
 
 add_library(rrrt_test_support INTERFACE)
 target_include_directories(rrrt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

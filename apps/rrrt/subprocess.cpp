@@ -88,11 +88,4 @@ std::string find_on_path(const std::string& name) {
   return "";
 }
 
-std::string self_executable() {
-  char buffer[4096];
-  const ssize_t n = readlink("/proc/self/exe", buffer, sizeof(buffer) - 1);
-  if (n <= 0) throw std::runtime_error("cannot resolve /proc/self/exe");
-  return std::string(buffer, static_cast<std::size_t>(n));
-}
-
 }  // namespace rrrt::app

@@ -32,7 +32,4 @@ CapturedOutcome run_captured(const std::vector<std::string>& argv, double wall_l
 /// The program `name` as found on the PATH (absolute), or "" when absent.
 std::string find_on_path(const std::string& name);
 
-/// Absolute path of the running executable (/proc/self/exe).
-std::string self_executable();
-
 }  // namespace rrrt::app

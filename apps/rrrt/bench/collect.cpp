@@ -1,5 +1,7 @@
 #include "rrrt/bench/collect.h"
 
+#include "common/install_layout.h"
+
 #include "rrrt/bench/engine.h"
 #include "rrrt/bench/plan.h"
 #include "rrrt/bench/report.h"
@@ -99,13 +101,15 @@ std::size_t collect(const fs::path& dir, const CollectOptions& options) {
   write(dir / "results.csv", [&](std::ostream& o) { write_csv(setup, results, o); });
   print_summary(rows, std::cout);
 
-  const std::string script = RRRT_SOURCE_DIR "/papers/plot_bench.py";
+  const std::string script = installed_data_file("plot_bench.py");
   if (fs::exists(script) && options.plots) {
     const std::string command = "/usr/bin/python3 '" + script + "' '" + (dir / "results.csv").string() + "' '" +
                                 dir.string() + "' > '" + (dir / "plots.log").string() + "' 2>&1";
     if (std::system(command.c_str()) != 0)
       std::cerr << "rrrt bench: warning: plotting failed, see " << (dir / "plots.log").string() << "\n";
   }
+  if (!fs::exists(script) && options.plots)
+    std::cerr << "rrrt bench: warning: no plots: " << script << " is missing (an incomplete install?)\n";
   if (!missing.empty()) {
     std::string counts;
     for (const auto& a : absent) counts += (counts.empty() ? "" : ", ") + std::to_string(a.second) + " " + a.first;

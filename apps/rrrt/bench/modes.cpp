@@ -1,5 +1,7 @@
 #include "rrrt/bench/modes.h"
 
+#include "common/install_layout.h"
+
 #include "rrrt/bench/collect.h"
 #include "rrrt/subprocess.h"
 
