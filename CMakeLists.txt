@@ -110,6 +110,7 @@ endif()
 # cmake --install: libraries, public headers, the rrrt program, CMake package.
 if(RRRT_BUILD_APPS)
   include(cmake/rrrt_install.cmake)
+  include(cmake/rrrt_package.cmake)
 endif()
 
 if(RRRT_BUILD_TESTS)

@@ -30,6 +30,10 @@ if(RRRT_BUILD_APPS)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/relocated_install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
       $<$<BOOL:${RRRT_WITH_PYTHON}>:${Python3_EXECUTABLE}>)
   set_tests_properties(examples.relocated_install PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  add_test(NAME examples.deb_package
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/deb_package_test.sh ${CMAKE_BINARY_DIR}
+      ${CMAKE_CURRENT_BINARY_DIR}/deb_package_test $<$<BOOL:${RRRT_WITH_PYTHON}>:${Python3_EXECUTABLE}>)
+  set_tests_properties(examples.deb_package PROPERTIES TIMEOUT 600)
 endif()
 
 add_library(rrrt_test_support INTERFACE)

@@ -9,7 +9,15 @@ rrrt_target_defaults(rrrt_python)
 target_link_libraries(rrrt_python PRIVATE rrrt_frontend)
 
 # cmake --install: into PREFIX/lib/python3.X/dist-packages, which Debian's
-# python3 has on its path for PREFIX /usr/local.
+# python3 has on its path for PREFIX /usr/local; for PREFIX /usr (the Debian
+# package) into Debian's own lib/python3/dist-packages. Decided when
+# installing, since `cmake --install --prefix` and CPack choose the prefix then.
 set(RRRT_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
-  CACHE PATH "Where cmake --install puts the rrrt module (relative to the prefix)")
-install(TARGETS rrrt_python LIBRARY DESTINATION ${RRRT_PYTHON_INSTALL_DIR})
+  CACHE PATH "Where cmake --install puts the rrrt module (relative to a prefix other than /usr)")
+install(CODE "
+  set(rrrt_python_dir \"${RRRT_PYTHON_INSTALL_DIR}\")
+  if(CMAKE_INSTALL_PREFIX STREQUAL \"/usr\")
+    set(rrrt_python_dir lib/python3/dist-packages)
+  endif()
+  file(INSTALL \"$<TARGET_FILE:rrrt_python>\" DESTINATION \"\${CMAKE_INSTALL_PREFIX}/\${rrrt_python_dir}\")
+")
