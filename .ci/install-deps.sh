@@ -9,6 +9,7 @@ packages=(
   libosmesa6-dev libpng-dev
   libgtest-dev libbenchmark-dev
   nlohmann-json3-dev python3-matplotlib pybind11-dev python3-numpy
+  python3-mypy python3-venv python3-pip python3-setuptools python3-wheel dpkg-dev
   libboost-filesystem-dev
   clang clang-format libclang-rt-14-dev
   slurm-wlm munge

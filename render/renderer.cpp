@@ -23,10 +23,11 @@ std::string folder_of(const std::string& file) {
 
 /// Where the module may be, in order: $RRRT_OSMESA_MODULE alone if set;
 /// else PREFIX/LIBDIR/rrrt/ found from the program (PREFIX/bin/rrrt) or from
-/// the object holding this code, a Python module
-/// (PREFIX/lib/python3.X/dist-packages/rrrt.*.so). A build tree has the
-/// same layout (build/apps/rrrt, build/apps/python/rrrt.*.so and the module
-/// in build/LIBDIR/rrrt/), so no path of it is compiled in.
+/// the object holding this code, the Python package's compiled module
+/// (PREFIX/lib/python3.X/dist-packages/rrrt/_rrrt.*.so), or beside that
+/// module (a package pip installed). A build tree has the same layout
+/// (build/apps/rrrt, build/apps/python/rrrt/_rrrt.*.so and the module in
+/// build/LIBDIR/rrrt/), so no path of it is compiled in.
 std::vector<std::string> module_candidates() {
   if (const char* path = std::getenv("RRRT_OSMESA_MODULE"); path && *path) return {path};
   std::vector<std::string> out;
@@ -37,8 +38,10 @@ std::vector<std::string> module_candidates() {
   Dl_info self{};
   const bool found = dladdr(reinterpret_cast<void*>(&folder_of), &self) && self.dli_fname;
   if (found && std::string(self.dli_fname).find('/') != std::string::npos) {
-    out.push_back(folder_of(self.dli_fname) + "/../.." + installed);  // PREFIX/lib/python3.X/dist-packages
-    out.push_back(folder_of(self.dli_fname) + "/.." + installed);     // build/apps/python
+    const std::string package = folder_of(self.dli_fname);
+    out.push_back(package + "/" RRRT_OSMESA_FILE_NAME);  // pip's install
+    out.push_back(package + "/../../.." + installed);    // PREFIX/lib/python3.X/dist-packages/rrrt
+    out.push_back(package + "/../.." + installed);       // build/apps/python/rrrt
   }
   return out;
 }

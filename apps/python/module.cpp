@@ -344,7 +344,7 @@ void bind_meshes(py::module_& m) {
 
 }  // namespace rrrt::python
 
-PYBIND11_MODULE(rrrt, m) {
+PYBIND11_MODULE(_rrrt, m) {
   namespace py = pybind11;
   m.doc() = R"doc(rrrt: retraction-based RRT planning on exact geometry, from Python.
 

@@ -23,7 +23,7 @@ rrrt=$work/root/usr/bin/rrrt
 "$rrrt" render torus/torus.cfg --path torus.path --size 64x48 --out torus.png > /dev/null
 test -s torus.png
 if [ -n "$python" ]; then
-  test -f "$work"/root/usr/lib/python3/dist-packages/rrrt.cpython-*.so
+  test -f "$work"/root/usr/lib/python3/dist-packages/rrrt/_rrrt.cpython-*.so
   PYTHONPATH=$work/root/usr/lib/python3/dist-packages "$python" -c "
 import rrrt
 assert rrrt.__file__.startswith('$work/root/usr/lib/python3/dist-packages/'), rrrt.__file__

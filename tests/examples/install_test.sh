@@ -67,7 +67,7 @@ test -s "$work/run/notch.png"
 grep -F "file=$(cd "$prefix/bin" && pwd -P)/../" "$work/run/render.log" | grep -q "/rrrt/librrrt_osmesa.so"
 
 if [ -n "$python" ]; then
-  module=$(find "$prefix" -name 'rrrt.cpython-*.so')
+  module=$(dirname "$(find "$prefix" -name '_rrrt.cpython-*.so')")
   test -n "$module"
   PYTHONPATH=$(dirname "$module") "$python" - "$work/run/notch/notch.cfg" <<'PY'
 import sys

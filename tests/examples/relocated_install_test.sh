@@ -35,7 +35,7 @@ done < <(find "$prefix" -type f -print0)
 echo "no installed file of $(find "$prefix" -type f | wc -l) names $src or $build"
 
 module=""
-[ -n "$python" ] && module=$(dirname "$(find "$prefix" -name 'rrrt.cpython-*.so' | head -1)")
+[ -n "$python" ] && module=$(dirname "$(dirname "$(find "$prefix" -name '_rrrt.cpython-*.so' | head -1)")")
 # Everything below runs with the checkout and the build folder out of reach.
 unshare --mount bash -euo pipefail -s "$prefix" "$src" "$build" "$work" "$python" "$module" <<'SH'
 prefix=$1 src=$2 build=$3 work=$4 python=$5 module=$6
