@@ -32,6 +32,18 @@ def collided(runs):
     return sum(1 for r in runs if r["solved"] == "1" and r.get("path_check", "").startswith("collides"))
 
 
+def panels(count):
+    """A figure of `count` panels, at most five a row, and its axes in order
+    (the unused ones of the last row hidden)."""
+    columns = min(count, 5)
+    rows = (count + columns - 1) // columns
+    fig, axes = plt.subplots(rows, columns, figsize=(4 * columns, 3.6 * rows), squeeze=False)
+    flat = [ax for row in axes for ax in row]
+    for ax in flat[count:]:
+        ax.set_visible(False)
+    return fig, flat[:count]
+
+
 def main():
     rows, limit = read_runs(sys.argv[1])
     out = sys.argv[2]
@@ -39,8 +51,8 @@ def main():
     planners = list(dict.fromkeys(r["planner"] for r in rows))
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 
-    fig, axes = plt.subplots(1, len(problems), figsize=(4 * len(problems), 3.6), squeeze=False)
-    for ax, problem in zip(axes[0], problems):
+    fig, axes = panels(len(problems))
+    for ax, problem in zip(axes, problems):
         data, labels = [], []
         for planner in planners:
             times = [float(r["time"]) if r["solved"] == "1" else max(float(r["time"]), limit)
@@ -48,19 +60,19 @@ def main():
             if times:
                 data.append(times)
                 mine = [r for r in rows if r["problem"] == problem and r["planner"] == planner]
-                labels.append(planner + (" (%d collide)" % collided(mine) if is_baseline(planner) else ""))
+                labels.append(planner + ("\n(%d collide)" % collided(mine) if is_baseline(planner) else ""))
         ax.boxplot(data, labels=labels, showfliers=True)
         if limit > 0:
             ax.axhline(limit, color="grey", linestyle=":", linewidth=1)
         ax.set_yscale("log")
         ax.set_title(problem)
         ax.set_ylabel("time (s), unsolved at the limit")
-        ax.tick_params(axis="x", rotation=30)
+        plt.setp(ax.get_xticklabels(), rotation=40, ha="right", fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "times.png"), dpi=110)
 
-    fig, axes = plt.subplots(1, len(problems), figsize=(4 * len(problems), 3.6), squeeze=False)
-    for ax, problem in zip(axes[0], problems):
+    fig, axes = panels(len(problems))
+    for ax, problem in zip(axes, problems):
         for k, planner in enumerate(planners):
             runs = [r for r in rows if r["problem"] == problem and r["planner"] == planner]
             if not runs:
