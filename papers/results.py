@@ -52,6 +52,8 @@ def parse_args(argv):
     p.add_argument("--readme", default=os.path.join(ROOT, "README.md"), help="README whose headline table to fill ('' : none)")
     p.add_argument("--work", default=os.path.join(ROOT, "out", "results-bench"), help="where the bench output goes")
     p.add_argument("--quiet", action="store_true", help="no progress line")
+    p.add_argument("--report-only", action="store_true",
+                   help="write the page again from the grid already in --work (no runs)")
     args = p.parse_args(argv)
     if args.runs < 1 or args.time_limit <= 0 or args.jobs < 1:
         p.error("--runs and --jobs must be at least 1 and --time-limit positive")
@@ -166,15 +168,16 @@ def headline(table):
     return lines
 
 
-def page(table, planners, setup, command, wall, args):
+def page(table, planners, setup, grid):
     out = ["# Results", "",
            "Written by `papers/results.py`; do not edit by hand. Run it again to measure anew.", "",
-           f"- revision: `{revision()}` (the bench runs report `{setup.get('revision', '?')}`)",
+           f"- revision: `{setup.get('revision', '?')}` (the rrrt that ran the grid, as built; the checkout was "
+           f"`{grid['checkout']}` when the grid started)",
            f"- date: {setup.get('date', datetime.now(timezone.utc).strftime('%Y-%m-%d %H:%M UTC'))}",
            f"- machine: {machine()}",
-           f"- command: `{command}`",
-           f"- grid: {len(table)} problems x {len(planners)} planners x {args.runs} seeds, "
-           f"{args.time_limit:g} s a run, {args.jobs} run(s) at a time; wall time {wall:.0f} s", "",
+           f"- command: `{grid['command']}`",
+           f"- grid: {len(table)} problems x {len(planners)} planners x {grid['runs']} seeds, "
+           f"{grid['time_limit']:g} s a run, {grid['jobs']} run(s) at a time; wall time {grid['wall']:.0f} s", "",
            "Times are planning seconds (the median over the seeds; an unsolved run counts at the time limit, so a "
            "median marked >= is a lower bound). The default planner is `portfolio`; its paths are certified. "
            "OMPL.app's planners (`omplapp:NAME`, FCL and OMPL's discrete motion check, `@2`: two threads) count "
@@ -210,21 +213,39 @@ def fill_readme(path, table):
     write_atomically(path, text[: begin + len(README_BEGIN)] + "\n" + body + "\n" + text[end:])
 
 
+def run_grid(args, problems):
+    """Runs the grid and records how (grid.json in the work folder), so that
+    --report-only can write the page again from it."""
+    grid = {"checkout": revision(), "command": shlex.join(["/usr/bin/python3", "papers/results.py", *args.argv]),
+            "runs": args.runs, "time_limit": args.time_limit, "jobs": args.jobs}
+    grid["planners"], grid["wall"] = run_bench(args, problems, args.work)
+    with open(os.path.join(args.work, "grid.json"), "w") as f:
+        json.dump(grid, f, indent=1)
+    return grid
+
+
 def main(argv):
     args = parse_args(argv)
+    args.argv = argv
     problems = find_problems(args)
     out_dir = os.path.dirname(os.path.abspath(args.out))
     work = args.work
-    planners, wall = run_bench(args, problems, work)
+    if args.report_only:
+        with open(os.path.join(work, "grid.json")) as f:
+            grid = json.load(f)
+    else:
+        grid = run_grid(args, problems)
+    planners, wall = grid["planners"], grid["wall"]
     rows, setup = read_runs(work)
-    table = summarize(rows, planners, problems, args.time_limit)
+    names = list(dict.fromkeys(r["problem"] for r in rows))
+    problems = {name: problems.get(name, "") for name in names}
+    table = summarize(rows, planners, problems, grid["time_limit"])
     plots = os.path.join(out_dir, "results")
     os.makedirs(plots, exist_ok=True)
     for name in ("times.png", "success.png"):
         if os.path.exists(os.path.join(work, name)):
             shutil.copyfile(os.path.join(work, name), os.path.join(plots, name))
-    command = shlex.join(["/usr/bin/python3", "papers/results.py", *argv])
-    write_atomically(args.out, page(table, planners, setup, command, wall, args))
+    write_atomically(args.out, page(table, planners, setup, grid))
     if args.readme:
         fill_readme(args.readme, table)
     print(f"results.py: wrote {args.out} ({len(table)} problems, {wall:.0f} s)")
