@@ -16,16 +16,18 @@ usage: /usr/bin/python3 papers/results.py [--rrrt build/apps/rrrt] [--out docs/r
          [--readme README.md] [--runs 5] [--time-limit 30] [--jobs 1] [--problems A,B] [--quiet]
 """
 import argparse
-import csv
 import json
 import os
 import shlex
 import shutil
-import statistics
 import subprocess
 import sys
 import time
 from datetime import datetime, timezone
+
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+from repro.runs import machine, read_bench, revision  # noqa: E402
+from repro.tables import group, median_time, median_unsolved  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -98,29 +100,23 @@ def run_bench(args, problems, work):
     return planners, time.monotonic() - start
 
 
-def read_runs(work):
-    with open(os.path.join(work, "results.csv")) as f:
-        f.readline()  # the '#' header line
-        rows = list(csv.DictReader(f))
+def read_setup(work):
     with open(os.path.join(work, "results.json")) as f:
-        setup = json.load(f)["setup"]
-    return rows, setup
+        return json.load(f)["setup"]
 
 
 def cell(rows, limit):
     """Solved count and median time (unsolved runs at the limit) of one problem and planner."""
-    times = [float(r["time"]) if r["solved"] == "1" else limit for r in rows]
     solved = sum(r["solved"] == "1" for r in rows)
-    median = statistics.median(times)
-    lower_bound = solved * 2 <= len(rows)  # the median is an unsolved run: the true one is longer
     collide = sum(r["solved"] == "1" and r.get("path_check", "").startswith("collides") for r in rows)
-    return {"solved": solved, "runs": len(rows), "median": median, "lower_bound": lower_bound, "collide": collide}
+    return {"solved": solved, "runs": len(rows), "median": median_time(rows, limit),
+            "lower_bound": median_unsolved(rows), "collide": collide}
 
 
 def summarize(rows, planners, problems, limit):
     table = []
     for name in problems:
-        by = {p: cell([r for r in rows if r["problem"] == name and r["planner"] == p], limit) for p in planners}
+        by = {p: cell(group(rows, name, p), limit) for p in planners}
         ours = by[DEFAULT_PLANNER]
         baselines = [p for p in planners if p != DEFAULT_PLANNER]
         best = min(baselines, key=lambda p: (-by[p]["solved"], by[p]["median"]))
@@ -138,24 +134,6 @@ def ratio(row):
         return "n/a (not solved)"
     text = f"{ours['median'] / theirs['median']:.2f}x"
     return ("<= " + text) if theirs["lower_bound"] else text
-
-
-def machine():
-    cpu = "unknown CPU"
-    try:
-        with open("/proc/cpuinfo") as f:
-            cpu = next(line.split(":", 1)[1].strip() for line in f if line.startswith("model name"))
-    except (OSError, StopIteration):
-        pass
-    return f"{os.cpu_count()} cores, {cpu}"
-
-
-def revision():
-    try:
-        rev = subprocess.run(["git", "-C", ROOT, "describe", "--always", "--dirty"], capture_output=True, text=True)
-        return rev.stdout.strip() or "unknown"
-    except OSError:
-        return "unknown"
 
 
 def headline(table):
@@ -236,7 +214,7 @@ def main(argv):
     else:
         grid = run_grid(args, problems)
     planners, wall = grid["planners"], grid["wall"]
-    rows, setup = read_runs(work)
+    rows, setup = read_bench(work), read_setup(work)
     names = list(dict.fromkeys(r["problem"] for r in rows))
     problems = {name: problems.get(name, "") for name in names}
     table = summarize(rows, planners, problems, grid["time_limit"])

@@ -40,7 +40,7 @@ class ResultsSmoke(unittest.TestCase):
         for key in ("revision", "date", "machine", "command", "grid"):
             self.assertRegex(page, rf"(?m)^- {key}: \S", key)
         self.assertIn("--problems torus,alpha", page)
-        self.assertRegex(page, r"machine: \d+ cores")
+        self.assertRegex(page, r"(?m)^- machine: .*\b\d+ cores")
         self.assertEqual(len(re.findall(r"(?m)^\| \[(torus|alpha)\]\(#", page)), 2, page)
         for problem in ("torus", "alpha"):
             section = page.split(f"## {problem}\n", 1)[1].split("\n## ", 1)[0]
