@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ccache pkg-config git
   libeigen3-dev libboost-dev libcgal-dev libgmp-dev libmpfr-dev
-  libassimp-dev libfcl-dev libompl-dev ompl-demos
+  libassimp-dev libfcl-dev libbullet-dev libompl-dev ompl-demos
   libosmesa6-dev libpng-dev
   libgtest-dev libbenchmark-dev
   nlohmann-json3-dev python3-matplotlib pybind11-dev python3-numpy

@@ -41,6 +41,7 @@ add_executable(rrrt
   rrrt/commands/plan.cpp
   rrrt/commands/render.cpp
   rrrt/commands/validate.cpp
+  rrrt/commands/validate_report.cpp
   rrrt/bench/collect.cpp
   rrrt/bench/engine_local.cpp
   rrrt/bench/engine_slurm.cpp
@@ -58,6 +59,9 @@ include(GNUInstallDirs)
 set(RRRT_DATA_DIR ${CMAKE_INSTALL_DATADIR}/rrrt)
 configure_file(${CMAKE_SOURCE_DIR}/papers/plot_bench.py ${CMAKE_BINARY_DIR}/${RRRT_DATA_DIR}/plot_bench.py COPYONLY)
 install(PROGRAMS ${CMAKE_SOURCE_DIR}/papers/plot_bench.py DESTINATION ${RRRT_DATA_DIR})
+configure_file(${CMAKE_SOURCE_DIR}/papers/plot_validation.py ${CMAKE_BINARY_DIR}/${RRRT_DATA_DIR}/plot_validation.py
+  COPYONLY)
+install(PROGRAMS ${CMAKE_SOURCE_DIR}/papers/plot_validation.py DESTINATION ${RRRT_DATA_DIR})
 set_property(SOURCE common/install_layout.cpp APPEND PROPERTY COMPILE_DEFINITIONS RRRT_DATA_DIR="${RRRT_DATA_DIR}")
 
 # The paper's four benchmark scenes at their default parameters (notch at

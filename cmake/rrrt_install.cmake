@@ -18,13 +18,13 @@ install(TARGETS ${rrrt_exported_targets} EXPORT rrrtTargets
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS rrrt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# Public headers only: the quarantined backends (CGAL, FCL, assimp, OSMesa)
+# Public headers only: the quarantined backends (CGAL, FCL, Bullet, assimp, OSMesa)
 # keep their headers private, so installed headers include only the
 # standard library, Eigen and (planning/ompl/) OMPL.
 install(DIRECTORY geometry datasets planning render
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h"
-  PATTERN "cgal" EXCLUDE PATTERN "fcl" EXCLUDE PATTERN "assimp" EXCLUDE PATTERN "osmesa" EXCLUDE)
+  PATTERN "cgal" EXCLUDE PATTERN "fcl" EXCLUDE PATTERN "bullet" EXCLUDE PATTERN "assimp" EXCLUDE PATTERN "osmesa" EXCLUDE)
 
 install(EXPORT rrrtTargets NAMESPACE rrrt:: DESTINATION ${RRRT_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/rrrtConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rrrtConfig.cmake

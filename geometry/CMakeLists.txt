@@ -1,7 +1,9 @@
 # rrrt::geometry: meshes, poses, DISP, the collision backends. Only
-# geometry/cgal/ includes CGAL, geometry/fcl/ FCL, geometry/assimp/ assimp.
+# geometry/cgal/ includes CGAL, geometry/fcl/ FCL, geometry/bullet/ Bullet,
+# geometry/assimp/ assimp.
 set(geometry_sources
   atomic_file.cpp
+  backend_input.cpp
   collision_backend.cpp
   collision_backend_factory.cpp
   contact_constraint.cpp
@@ -54,5 +56,14 @@ if(RRRT_WITH_ASSIMP)
   target_sources(rrrt_geometry PRIVATE assimp/collada_reader.cpp assimp/library_version.cpp)
   target_link_libraries(rrrt_geometry PRIVATE assimp::assimp)
 endif()
+if(RRRT_WITH_BULLET)
+  # Bullet's double-precision build: BT_USE_DOUBLE_PRECISION in its sources only.
+  set(rrrt_bullet_sources bullet/bullet_backend.cpp bullet/library_version.cpp)
+  target_sources(rrrt_geometry PRIVATE ${rrrt_bullet_sources})
+  set_property(SOURCE ${rrrt_bullet_sources} APPEND PROPERTY COMPILE_DEFINITIONS BT_USE_DOUBLE_PRECISION)
+  target_include_directories(rrrt_geometry SYSTEM PRIVATE ${RRRT_BULLET_INCLUDE_DIR})
+  target_link_libraries(rrrt_geometry PRIVATE ${RRRT_BULLET_LIBRARIES})
+endif()
 rrrt_bridge_definition(RRRT_WITH_FCL collision_backend_factory.cpp library_versions.cpp)
+rrrt_bridge_definition(RRRT_WITH_BULLET collision_backend_factory.cpp library_versions.cpp)
 rrrt_bridge_definition(RRRT_WITH_ASSIMP mesh_io.cpp library_versions.cpp)

@@ -3,8 +3,8 @@
 //
 // Plain request/result structs (doubles, Eigen, indices: never CGAL or FCL
 // types). Backends are chosen by name through make_collision_backend(), so
-// apps and benchmarks can select "cgal" (exact, the default) or "fcl"
-// (approximate) by string.
+// apps and benchmarks can select "cgal" (exact, the default), "fcl" or
+// "bullet" (approximate) by string.
 #include "geometry/pose.h"
 #include "geometry/scene.h"
 
@@ -297,7 +297,8 @@ class CollisionBackend {
   mutable QueryCounters counters_;
 };
 
-/// Names accepted by make_collision_backend ("cgal", "fcl").
+/// Names accepted by make_collision_backend ("cgal", and "fcl" and "bullet"
+/// where this build has them).
 std::vector<std::string> collision_backend_names();
 
 /// Builds the backend `name` over `scene`; throws InputError for an unknown

@@ -5,15 +5,21 @@
 #if RRRT_WITH_FCL
 #include "geometry/fcl/fcl_backend.h"
 #endif
+#if RRRT_WITH_BULLET
+#include "geometry/bullet/bullet_backend.h"
+#endif
 
 namespace rrrt::geometry {
 
 std::vector<std::string> collision_backend_names() {
+  std::vector<std::string> names{"cgal"};
 #if RRRT_WITH_FCL
-  return {"cgal", "fcl"};
-#else
-  return {"cgal"};
+  names.emplace_back("fcl");
 #endif
+#if RRRT_WITH_BULLET
+  names.emplace_back("bullet");
+#endif
+  return names;
 }
 
 std::unique_ptr<CollisionBackend> make_collision_backend(const std::string& name, const Scene& scene) {
@@ -23,6 +29,12 @@ std::unique_ptr<CollisionBackend> make_collision_backend(const std::string& name
 #else
   if (name == "fcl")
     throw InputError("collision backend 'fcl' is not in this build (configured with RRRT_WITH_FCL=OFF)");
+#endif
+#if RRRT_WITH_BULLET
+  if (name == "bullet") return make_bullet_backend(scene);
+#else
+  if (name == "bullet")
+    throw InputError("collision backend 'bullet' is not in this build (configured with RRRT_WITH_BULLET=OFF)");
 #endif
   std::string known;
   for (const auto& n : collision_backend_names()) known += (known.empty() ? "" : ", ") + n;

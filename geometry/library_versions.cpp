@@ -12,6 +12,9 @@ std::vector<std::pair<std::string, std::string>> library_versions() {
 #if RRRT_WITH_FCL
   out.emplace_back("FCL", fcl::fcl_version());
 #endif
+#if RRRT_WITH_BULLET
+  out.emplace_back("Bullet", bullet::bullet_version());
+#endif
 #if RRRT_WITH_ASSIMP
   out.emplace_back("assimp", assimp::assimp_version());
 #endif

@@ -7,7 +7,7 @@
 
 namespace rrrt::geometry {
 
-/// (library, version): CGAL, Eigen, and FCL and assimp where this build has them.
+/// (library, version): CGAL, Eigen, and FCL, Bullet and assimp where this build has them.
 std::vector<std::pair<std::string, std::string>> library_versions();
 
 namespace cgal {
@@ -15,6 +15,9 @@ std::string cgal_version();  ///< geometry/cgal/library_version.cpp
 }
 namespace fcl {
 std::string fcl_version();  ///< geometry/fcl/library_version.cpp (builds with RRRT_WITH_FCL)
+}
+namespace bullet {
+std::string bullet_version();  ///< geometry/bullet/library_version.cpp (builds with RRRT_WITH_BULLET)
 }
 namespace assimp {
 std::string assimp_version();  ///< geometry/assimp/library_version.cpp (builds with RRRT_WITH_ASSIMP)

@@ -50,7 +50,7 @@ endif()
 
 # rrrt_add_test_area(AREA SOURCES files... LIBRARIES targets...): one
 # GoogleTest executable for the tests of one area (tests/AREA/ mirrors the
-# sources' AREA/). Test files may ask RRRT_WITH_FCL and RRRT_WITH_ASSIMP.
+# sources' AREA/). Test files may ask RRRT_WITH_FCL, RRRT_WITH_BULLET and RRRT_WITH_ASSIMP.
 function(rrrt_add_test_area area)
   cmake_parse_arguments(arg "" "" "SOURCES;LIBRARIES" ${ARGN})
   set(target rrrt_${area}_tests)
@@ -58,7 +58,7 @@ function(rrrt_add_test_area area)
   add_executable(${target} ${arg_SOURCES})
   rrrt_target_defaults(${target})
   target_link_libraries(${target} PRIVATE ${arg_LIBRARIES} rrrt_test_support GTest::gtest GTest::gtest_main)
-  foreach(bridge RRRT_WITH_FCL RRRT_WITH_ASSIMP)
+  foreach(bridge RRRT_WITH_FCL RRRT_WITH_BULLET RRRT_WITH_ASSIMP)
     if(${bridge})
       target_compile_definitions(${target} PRIVATE ${bridge}=1)
     else()

@@ -4,6 +4,9 @@
 #include "planning/space/random.h"
 #include "planning/space/se3_space.h"
 
+#include "geometry/input_error.h"
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -86,64 +89,91 @@ void add_near_contact_poses(const CollisionBackend& exact, const geometry::Bound
   report(progress, "validate: near-contact poses", samples, samples);
 }
 
-/// Both backends' collision answers on every pose (timed): the counts per
-/// set and the disagreements with both distances.
-void compare_collisions(const CollisionBackend& exact, const CollisionBackend& approximate, BackendValidation& out,
-                        const ValidationProgress& progress) {
-  const auto& poses = out.poses;
+void add_counts(ValidationCounts& total, const ValidationCounts& part) {
+  total.poses += part.poses;
+  total.agree += part.agree;
+  total.false_positive += part.false_positive;
+  total.false_negative += part.false_negative;
+  total.exact_collisions += part.exact_collisions;
+}
+
+/// One approximate backend's collision answers on every pose (timed),
+/// against the exact answers: the counts per set and the disagreements with
+/// both distances.
+void compare_collisions(const CollisionBackend& exact, const CollisionBackend& approximate, const BackendValidation& v,
+                        ApproximateReport& out, const ValidationProgress& progress) {
+  const auto& poses = v.poses;
+  const std::string stage = "validate: " + approximate.name() + " collision queries";
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    if (i % 64 == 0) report(progress, "validate: collision queries", i, poses.size());
+    if (i % 64 == 0) report(progress, stage, i, poses.size());
     const auto& [set, pose] = poses[i];
-    const Timed a = timed_collide(exact, pose);
+    const bool truth = v.exact_answers[i];
     const Timed b = timed_collide(approximate, pose);
-    out.exact_collision_time += a.seconds;
-    out.approximate_collision_time += b.seconds;
+    out.collision_time += b.seconds;
     ValidationCounts& s = set == "uniform" ? out.uniform : out.near_contact;
     ++s.poses;
-    s.exact_collisions += a.collide;
-    if (a.collide == b.collide) {
+    s.exact_collisions += truth;
+    if (truth == b.collide) {
       ++s.agree;
       continue;
     }
     (b.collide ? s.false_positive : s.false_negative)++;
     Disagreement d;
+    d.backend = approximate.name();
     d.set = set;
     d.index = i;
     d.pose = pose;
-    d.exact = a.collide;
+    d.exact = truth;
     d.approximate = b.collide;
     d.exact_distance = distance_or_nan(exact, pose);
     d.approximate_distance = distance_or_nan(approximate, pose);
     out.disagreements.push_back(d);
   }
-  report(progress, "validate: collision queries", poses.size(), poses.size());
-  for (const ValidationCounts* s : {&out.uniform, &out.near_contact}) {
-    out.all.poses += s->poses;
-    out.all.agree += s->agree;
-    out.all.false_positive += s->false_positive;
-    out.all.false_negative += s->false_negative;
-    out.all.exact_collisions += s->exact_collisions;
+  report(progress, stage, poses.size(), poses.size());
+  add_counts(out.all, out.uniform);
+  add_counts(out.all, out.near_contact);
+}
+
+/// The exact answers on every pose (timed), and the exact distance of every
+/// free pose when asked for.
+void exact_answers(const CollisionBackend& exact, BackendValidation& v, bool clearances,
+                   const ValidationProgress& progress) {
+  for (std::size_t i = 0; i < v.poses.size(); ++i) {
+    if (i % 64 == 0) report(progress, "validate: exact collision queries", i, v.poses.size());
+    const Timed a = timed_collide(exact, v.poses[i].second);
+    v.exact_collision_time += a.seconds;
+    v.exact_answers.push_back(a.collide);
+    if (clearances) v.exact_clearances.push_back(a.collide ? 0.0 : distance_or_nan(exact, v.poses[i].second));
   }
+  report(progress, "validate: exact collision queries", v.poses.size(), v.poses.size());
 }
 
 /// Timing on each pose set (both backends, the same poses, up to 1000 of
-/// each): distance, and the certification query (exact clearance at one
-/// motion resolution, out.tolerance) against the approximate collision
-/// query, the cheapest thing FCL could answer instead.
+/// each): distance and its error, and the certification query (exact
+/// clearance at one motion resolution, v.tolerance) against the approximate
+/// collision query, the cheapest thing the approximate backend could answer
+/// instead.
 void time_distance_and_clearance(const CollisionBackend& exact, const CollisionBackend& approximate,
-                                 BackendValidation& out, const ValidationProgress& progress) {
-  const auto& poses = out.poses;
+                                 const BackendValidation& v, ApproximateReport& out,
+                                 const ValidationProgress& progress) {
+  const auto& poses = v.poses;
+  const std::string stage = "validate: " + approximate.name() + " distance and clearance queries";
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    if (i % 32 == 0) report(progress, "validate: distance and clearance queries", i, poses.size());
+    if (i % 32 == 0) report(progress, stage, i, poses.size());
     ValidationTimes& t = out.times[poses[i].first];
     if (t.n >= 1000) continue;
     double ta = 0, tb = 0;
-    distance_or_nan(exact, poses[i].second, &ta);
-    distance_or_nan(approximate, poses[i].second, &tb);
+    const double da = distance_or_nan(exact, poses[i].second, &ta);
+    const double db = distance_or_nan(approximate, poses[i].second, &tb);
     t.exact_distance += ta;
     t.approximate_distance += tb;
+    const double error = std::abs(db - da);
+    if (std::isfinite(error)) {
+      t.max_distance_error = std::max(t.max_distance_error, error);
+      t.sum_distance_error += error;
+    }
     geometry::ClearanceRequest request;
-    request.translation = out.tolerance;
+    request.translation = v.tolerance;
     geometry::ClearanceResult clear;
     const auto t0 = Clock::now();
     exact.clearance(poses[i].second, request, clear);
@@ -151,40 +181,77 @@ void time_distance_and_clearance(const CollisionBackend& exact, const CollisionB
     t.approximate_collision += timed_collide(approximate, poses[i].second).seconds;
     ++t.n;
   }
-  report(progress, "validate: distance and clearance queries", poses.size(), poses.size());
+  report(progress, stage, poses.size(), poses.size());
 }
 
 }  // namespace
 
-BackendValidation validate_backends(const CollisionBackend& exact, const CollisionBackend& approximate,
+BackendValidation validate_backends(const CollisionBackend& exact,
+                                    const std::vector<const CollisionBackend*>& approximate,
                                     const geometry::Bounds3& bounds, const Pose& start, std::size_t samples,
-                                    std::uint64_t seed, const ValidationProgress& progress) {
-  BackendValidation out;
+                                    std::uint64_t seed, const ValidationProgress& progress,
+                                    const ValidationOptions& options) {
+  BackendValidation v;
   Rng rng(seed);  // one generator: the uniform poses, then the near-contact ones
-  out.poses.reserve(2 * samples);
-  for (std::size_t i = 0; i < samples; ++i) out.poses.emplace_back("uniform", sample_uniform_pose(rng, bounds));
-  add_near_contact_poses(exact, bounds, start, samples, rng, out.poses, progress);
-  compare_collisions(exact, approximate, out, progress);
+  v.poses.reserve(2 * samples);
+  for (std::size_t i = 0; i < samples; ++i) v.poses.emplace_back("uniform", sample_uniform_pose(rng, bounds));
+  add_near_contact_poses(exact, bounds, start, samples, rng, v.poses, progress);
+  exact_answers(exact, v, options.exact_clearances, progress);
   // The clearance of the timed certification queries: 1% of the bounds' largest extent.
-  out.tolerance = 0.01 * bounds.extent().maxCoeff();
-  if (exact.capabilities().distance && approximate.capabilities().distance)
-    time_distance_and_clearance(exact, approximate, out, progress);
-  return out;
+  v.tolerance = 0.01 * bounds.extent().maxCoeff();
+  for (const CollisionBackend* backend : approximate) {
+    ApproximateReport r;
+    r.name = backend->name();
+    compare_collisions(exact, *backend, v, r, progress);
+    r.has_distance = exact.capabilities().distance && backend->capabilities().distance;
+    if (r.has_distance) time_distance_and_clearance(exact, *backend, v, r, progress);
+    v.backends.push_back(std::move(r));
+  }
+  return v;
 }
 
 std::vector<SuiteRow> validate_suite(const std::vector<datasets::DegenerateCase>& cases,
-                                     const ValidationProgress& progress) {
+                                     const std::vector<std::string>& approximate, const ValidationProgress& progress) {
+  const auto answer = [](const CollisionBackend& b, const Pose& pose) {
+    return SuiteAnswer{b.in_collision(pose), distance_or_nan(b, pose)};
+  };
   std::vector<SuiteRow> rows;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     report(progress, "validate: degenerate suite", i, cases.size());
     const auto& c = cases[i];
-    const auto exact = geometry::make_collision_backend("cgal", c.scene);
-    const auto fcl = geometry::make_collision_backend("fcl", c.scene);
-    rows.push_back({&c, exact->in_collision(c.pose), fcl->in_collision(c.pose), distance_or_nan(*exact, c.pose),
-                    distance_or_nan(*fcl, c.pose)});
+    SuiteRow row;
+    row.c = &c;
+    row.exact = answer(*geometry::make_collision_backend("cgal", c.scene), c.pose);
+    for (const auto& name : approximate)
+      row.approximate.push_back(answer(*geometry::make_collision_backend(name, c.scene), c.pose));
+    rows.push_back(row);
   }
   report(progress, "validate: degenerate suite", cases.size(), cases.size());
   return rows;
+}
+
+std::vector<std::string> approximate_backend_list(const std::string& list, const std::string& option) {
+  const auto known = geometry::collision_backend_names();
+  std::vector<std::string> names;
+  std::size_t from = 0;
+  while (from <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', from), list.size());
+    const std::string name = list.substr(from, comma - from);
+    from = comma + 1;
+    std::string expected;
+    for (const auto& n : known)
+      if (n != "cgal") expected += (expected.empty() ? "" : ", ") + n;
+    if (name == "cgal")
+      throw InputError(option + ": 'cgal' is the exact reference every backend is compared with; expected " +
+                       "approximate backends (" + expected + ")");
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      throw InputError(option + ": unknown collision backend '" + name + "', expected a comma-separated list of " +
+                       expected);
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      throw InputError(option + ": backend '" + name + "' is named twice");
+    names.push_back(name);
+  }
+  return names;
 }
 
 }  // namespace rrrt::validation

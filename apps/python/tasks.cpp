@@ -220,68 +220,109 @@ py::dict counts_dict(const validation::ValidationCounts& c) {
                   py::arg("false_negative") = c.false_negative);
 }
 
-py::dict validate(Problem& p, std::size_t samples, std::uint64_t seed) {
-  if (samples < 1 || samples > 100000000) throw InputError("samples: expected 1 to 1e+08 poses");
-  const Backend exact = p.scene->backend("cgal");
-  const Backend fcl = p.scene->backend("fcl");
-  validation::BackendValidation v;
-  {
-    py::gil_scoped_release release;
-    v = validation::validate_backends(*exact.backend, *fcl.backend, p.problem.bounds, p.problem.start, samples, seed);
-  }
+/// One backend's disagreements as numpy arrays (keys "exact", NAME, "exact_distance", NAME + "_distance").
+py::dict disagreements_dict(const validation::ApproximateReport& r) {
   std::vector<Pose> poses;
-  py::list sets, exact_answers, fcl_answers, exact_distances, fcl_distances;
+  py::list sets, exact_answers, answers, exact_distances, distances;
   py::list index;
-  for (const auto& d : v.disagreements) {
+  for (const auto& d : r.disagreements) {
     poses.push_back(d.pose);
     sets.append(d.set);
     index.append(d.index);
     exact_answers.append(d.exact);
-    fcl_answers.append(d.approximate);
+    answers.append(d.approximate);
     exact_distances.append(d.exact_distance);
-    fcl_distances.append(d.approximate_distance);
+    distances.append(d.approximate_distance);
   }
   const auto np = py::module_::import("numpy");
-  py::dict disagreements;
-  disagreements["poses"] = poses_to_array(poses);
-  disagreements["set"] = sets;
-  disagreements["index"] = np.attr("array")(index, "int64");
-  disagreements["exact"] = np.attr("array")(exact_answers, "bool");
-  disagreements["fcl"] = np.attr("array")(fcl_answers, "bool");
-  disagreements["exact_distance"] = np.attr("array")(exact_distances, "float64");
-  disagreements["fcl_distance"] = np.attr("array")(fcl_distances, "float64");
+  py::dict out;
+  out["poses"] = poses_to_array(poses);
+  out["set"] = sets;
+  out["index"] = np.attr("array")(index, "int64");
+  out["exact"] = np.attr("array")(exact_answers, "bool");
+  out[py::str(r.name)] = np.attr("array")(answers, "bool");
+  out["exact_distance"] = np.attr("array")(exact_distances, "float64");
+  out[py::str(r.name + "_distance")] = np.attr("array")(distances, "float64");
+  return out;
+}
+
+/// One backend's figures: counts, disagreements, collision time, and the
+/// distance and clearance times with the distance error where it answers distance.
+py::dict report_dict(const validation::BackendValidation& v, const validation::ApproximateReport& r) {
   py::dict times;
-  for (const auto& [set, t] : v.times)
-    times[py::str(set)] =
-        py::dict(py::arg("poses") = t.n, py::arg("cgal_distance_s") = t.exact_distance,
-                 py::arg("fcl_distance_s") = t.approximate_distance, py::arg("cgal_clearance_s") = t.exact_clearance,
-                 py::arg("fcl_collision_s") = t.approximate_collision);
+  for (const auto& [set, t] : r.times) {
+    py::dict entry;
+    entry["poses"] = t.n;
+    entry["cgal_distance_s"] = t.exact_distance;
+    entry[py::str(r.name + "_distance_s")] = t.approximate_distance;
+    entry["cgal_clearance_s"] = t.exact_clearance;
+    entry[py::str(r.name + "_collision_s")] = t.approximate_collision;
+    entry["max_distance_error"] = t.max_distance_error;
+    entry["mean_distance_error"] = t.n ? t.sum_distance_error / static_cast<double>(t.n) : 0.0;
+    times[py::str(set)] = entry;
+  }
   py::dict d;
-  d["seed"] = seed;
-  d["uniform"] = counts_dict(v.uniform);
-  d["near_contact"] = counts_dict(v.near_contact);
-  d["all"] = counts_dict(v.all);
-  d["disagreements"] = disagreements;
-  d["collision_time_s"] =
-      py::dict(py::arg("cgal") = v.exact_collision_time, py::arg("fcl") = v.approximate_collision_time);
+  d["uniform"] = counts_dict(r.uniform);
+  d["near_contact"] = counts_dict(r.near_contact);
+  d["all"] = counts_dict(r.all);
+  d["disagreements"] = disagreements_dict(r);
+  py::dict collision_time;
+  collision_time["cgal"] = v.exact_collision_time;
+  collision_time[py::str(r.name)] = r.collision_time;
+  d["collision_time_s"] = collision_time;
   d["times"] = times;
+  d["distance"] = r.has_distance;
+  return d;
+}
+
+py::dict validate(Problem& p, std::size_t samples, std::uint64_t seed, const std::vector<std::string>& backends) {
+  if (samples < 1 || samples > 100000000) throw InputError("samples: expected 1 to 1e+08 poses");
+  std::string list;
+  for (const auto& b : backends) list += (list.empty() ? "" : ",") + b;
+  const auto names = validation::approximate_backend_list(list, "backends");
+  const Backend exact = p.scene->backend("cgal");
+  std::vector<Backend> held;
+  std::vector<const geometry::CollisionBackend*> approximate;
+  for (const auto& name : names) held.push_back(p.scene->backend(name));
+  for (const auto& b : held) approximate.push_back(b.backend.get());
+  validation::BackendValidation v;
+  {
+    py::gil_scoped_release release;
+    v = validation::validate_backends(*exact.backend, approximate, p.problem.bounds, p.problem.start, samples, seed);
+  }
+  // The first backend's figures at the top level (what a one-backend
+  // validation has always returned), every backend's under "backends".
+  py::dict d = report_dict(v, v.first());
+  py::dict each;
+  for (const auto& r : v.backends) each[py::str(r.name)] = report_dict(v, r);
+  d["seed"] = seed;
+  d["backends"] = each;
   d["clearance_tolerance"] = v.tolerance;
   return d;
 }
 
-py::list validate_suite() {
+py::list validate_suite(const std::vector<std::string>& backends) {
+  std::string list;
+  for (const auto& b : backends) list += (list.empty() ? "" : ",") + b;
+  const auto names = validation::approximate_backend_list(list, "backends");
   const auto cases = datasets::degenerate_suite();
   std::vector<validation::SuiteRow> rows;
   {
     py::gil_scoped_release release;
-    rows = validation::validate_suite(cases);
+    rows = validation::validate_suite(cases, names);
   }
   py::list out;
-  for (const auto& r : rows)
-    out.append(py::dict(
-        py::arg("case") = r.c->name, py::arg("category") = r.c->category, py::arg("truth") = r.c->truth.in_collision,
-        py::arg("truth_distance") = std::sqrt(r.c->truth.squared_distance), py::arg("cgal") = r.exact,
-        py::arg("cgal_distance") = r.exact_distance, py::arg("fcl") = r.fcl, py::arg("fcl_distance") = r.fcl_distance));
+  for (const auto& r : rows) {
+    py::dict row(py::arg("case") = r.c->name, py::arg("category") = r.c->category,
+                 py::arg("truth") = r.c->truth.in_collision,
+                 py::arg("truth_distance") = std::sqrt(r.c->truth.squared_distance), py::arg("cgal") = r.exact.collide,
+                 py::arg("cgal_distance") = r.exact.distance);
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      row[py::str(names[k])] = r.approximate[k].collide;
+      row[py::str(names[k] + "_distance")] = r.approximate[k].distance;
+    }
+    out.append(row);
+  }
   return out;
 }
 
@@ -369,20 +410,28 @@ frame_size, no_frames=True, no_outline=True, line_scale. Bad values raise
 InputError with the CLI's message (naming the option, e.g. --size).)doc");
 }
 
-/// FCL against the exact backend: validate and validate_suite.
+/// Approximate backends against the exact one: validate and validate_suite.
 void bind_validation(py::module_& m) {
   m.def("validate", &validate, py::arg("problem"), py::arg("samples") = 1000, py::arg("seed") = 1,
-        R"doc(FCL against the exact backend, as `rrrt validate PROBLEM.cfg` runs it:
-`samples` uniform poses and as many near-contact poses (bisected onto the
-contact space), both backends' collision answers compared. Returns a dict:
-uniform, near_contact, all ({poses, exact_collisions, agree,
-false_positive, false_negative}: FCL's false answers), disagreements
-(poses (K, 7), set, index, exact, fcl, exact_distance, fcl_distance), the
-query times and the seed. Same seed, same poses and counts.)doc");
-  m.def("validate_suite", &validate_suite,
-        R"doc(The degenerate suite of `rrrt validate --suite degenerate`: one dict per
-case with its name, category, exact ground truth (truth, truth_distance)
-and both backends' answers (cgal, cgal_distance, fcl, fcl_distance).)doc");
+        py::arg("backends") = std::vector<std::string>{"fcl"},
+        R"doc(Approximate backends against the exact one, as `rrrt validate PROBLEM.cfg
+--backends fcl,bullet` runs it: `samples` uniform poses and as many
+near-contact poses (bisected onto the contact space), every backend's
+collision answers compared with the exact ones on the same poses. Returns a
+dict: for the first backend of `backends` (default ["fcl"]) uniform,
+near_contact, all ({poses, exact_collisions, agree, false_positive,
+false_negative}: its false answers), disagreements (poses (K, 7), set,
+index, exact, NAME, exact_distance, NAME_distance), collision_time_s, times
+(distance and clearance times and distance errors per set, where it answers
+distance), distance (whether it does); the same for every backend under
+backends[NAME]; clearance_tolerance and the seed. Same seed, same poses and
+counts.)doc");
+  m.def("validate_suite", &validate_suite, py::arg("backends") = std::vector<std::string>{"fcl"},
+        R"doc(The degenerate suite of `rrrt validate --suite degenerate --backends ...`:
+one dict per case with its name, category, exact ground truth (truth,
+truth_distance) and every backend's answers (cgal, cgal_distance, and NAME,
+NAME_distance for each of `backends`, default ["fcl"]; the distance is NaN
+where the backend has no distance query).)doc");
 }
 
 }  // namespace

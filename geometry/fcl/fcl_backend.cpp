@@ -1,13 +1,12 @@
 #include "geometry/fcl/fcl_backend.h"
 
-#include "geometry/input_error.h"
+#include "geometry/backend_input.h"
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
-#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -15,23 +14,6 @@ namespace rrrt::geometry {
 namespace {
 
 using Model = fcl::BVHModel<fcl::OBBRSSd>;
-
-std::string label(const TriangleMesh& mesh, const std::string& role) {
-  return role + (mesh.name.empty() ? std::string() : " '" + mesh.name + "'");
-}
-
-void validate(const TriangleMesh& mesh, const std::string& what) {
-  const auto nv = static_cast<long long>(mesh.vertices.size());
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
-    for (int v : mesh.triangles[f])
-      if (v < 0 || v >= nv)
-        throw InputError(what + ": triangle " + std::to_string(f) + " has vertex index " + std::to_string(v) +
-                         ", expected an index in [0, " + std::to_string(nv) + ")");
-  for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
-    if (!mesh.vertices[v].allFinite())
-      throw InputError(what + ": vertex " + std::to_string(v) +
-                       " has a non-finite coordinate, expected finite numbers");
-}
 
 void add_mesh(Model& model, const TriangleMesh& mesh) {
   std::vector<fcl::Vector3d> points(mesh.vertices.begin(), mesh.vertices.end());
@@ -43,32 +25,11 @@ void add_mesh(Model& model, const TriangleMesh& mesh) {
 }
 
 fcl::Transform3d transform_of(const Pose& pose) {
-  const Eigen::Vector4d q = pose.rotation.coeffs();
-  if (!q.allFinite() || !pose.translation.allFinite())
-    throw InputError("robot pose has a non-finite coordinate (expected finite x y z qx qy qz qw)");
-  if (!(q.norm() > 0)) throw InputError("robot pose has a zero quaternion (expected a unit quaternion)");
   fcl::Transform3d tf = fcl::Transform3d::Identity();
-  tf.linear() = Eigen::Quaterniond(q / q.norm()).toRotationMatrix();
+  tf.linear() = checked_rotation(pose);
   tf.translation() = pose.translation;
   return tf;
 }
-
-class ScopedTimer {
- public:
-  ScopedTimer(std::atomic<std::uint64_t>& count, std::atomic<std::uint64_t>& ns)
-      : count_(count), ns_(ns), start_(std::chrono::steady_clock::now()) {}
-  ~ScopedTimer() {
-    const auto d = std::chrono::steady_clock::now() - start_;
-    count_.fetch_add(1, std::memory_order_relaxed);
-    ns_.fetch_add(static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(d).count()),
-                  std::memory_order_relaxed);
-  }
-
- private:
-  std::atomic<std::uint64_t>& count_;
-  std::atomic<std::uint64_t>& ns_;
-  std::chrono::steady_clock::time_point start_;
-};
 
 }  // namespace
 
@@ -90,9 +51,7 @@ struct FclBackend::Impl {
 };
 
 FclBackend::FclBackend(const Scene& scene) {
-  const std::string robot_label = label(scene.robot, "robot mesh");
-  if (scene.robot.empty()) throw InputError(robot_label + " has no triangles, expected a non-empty robot");
-  validate(scene.robot, robot_label);
+  check_backend_scene(scene);
   auto impl = std::make_unique<Impl>();
   impl->robot = std::make_shared<Model>();
   impl->robot->beginModel();
@@ -100,10 +59,7 @@ FclBackend::FclBackend(const Scene& scene) {
   impl->robot->endModel();
 
   std::size_t total = 0;
-  for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
-    validate(scene.obstacles[k], label(scene.obstacles[k], "obstacle " + std::to_string(k) + " mesh"));
-    total += scene.obstacles[k].triangles.size();
-  }
+  for (const auto& obstacle : scene.obstacles) total += obstacle.triangles.size();
   if (total > 0) {
     impl->obstacles = std::make_shared<Model>();
     impl->obstacles->beginModel();
@@ -132,7 +88,7 @@ Capabilities FclBackend::capabilities() const {
 }
 
 void FclBackend::collide(const Pose& robot_pose, const CollisionRequest& request, CollisionResult& result) const {
-  ScopedTimer timer(counters_.collision_queries, counters_.collision_ns);
+  ScopedQueryTimer timer(counters_.collision_queries, counters_.collision_ns);
   result.clear();
   result.guarantee = Guarantee::Approximate;
   const fcl::Transform3d tf = transform_of(robot_pose);
@@ -152,7 +108,7 @@ void FclBackend::collide(const Pose& robot_pose, const CollisionRequest& request
 }
 
 void FclBackend::distance(const Pose& robot_pose, const DistanceRequest&, DistanceResult& result) const {
-  ScopedTimer timer(counters_.distance_queries, counters_.distance_ns);
+  ScopedQueryTimer timer(counters_.distance_queries, counters_.distance_ns);
   result = DistanceResult{};
   result.guarantee = Guarantee::Approximate;
   const fcl::Transform3d tf = transform_of(robot_pose);

@@ -28,12 +28,19 @@ struct CgalName {
 struct FclName {
   static constexpr const char* name = "fcl";
 };
+struct BulletName {
+  static constexpr const char* name = "bullet";
+};
 
 // Every backend this build has.
 const std::vector<std::string> kBackends = {"cgal"
 #if RRRT_WITH_FCL
                                             ,
                                             "fcl"
+#endif
+#if RRRT_WITH_BULLET
+                                            ,
+                                            "bullet"
 #endif
 };
 
@@ -52,7 +59,9 @@ class CollisionBackendTest : public ::testing::Test {
   static Pose at(double x, double y, double z) { return Pose(V(x, y, z), Eigen::Quaterniond::Identity()); }
 };
 
-#if RRRT_WITH_FCL
+#if RRRT_WITH_FCL && RRRT_WITH_BULLET
+using BackendNames = ::testing::Types<CgalName, FclName, BulletName>;
+#elif RRRT_WITH_FCL
 using BackendNames = ::testing::Types<CgalName, FclName>;
 #else
 using BackendNames = ::testing::Types<CgalName>;
@@ -64,7 +73,12 @@ TYPED_TEST(CollisionBackendTest, NameAndCapabilities) {
   EXPECT_EQ(b->name(), TypeParam::name);
   const Capabilities caps = b->capabilities();
   EXPECT_EQ(caps.exact, b->name() == "cgal");
-  EXPECT_EQ(caps.containment, b->name() == "cgal");  // FCL tests surfaces only
+  EXPECT_EQ(caps.containment, b->name() == "cgal");  // FCL and Bullet test surfaces only
+  EXPECT_EQ(caps.distance, b->name() != "bullet");   // GImpact reports overlapping pairs only
+  if (!caps.distance) {
+    DistanceResult d;
+    EXPECT_THROW(b->distance(this->at(3, 0.5, 0.5), DistanceRequest{}, d), std::logic_error);
+  }
 }
 
 TYPED_TEST(CollisionBackendTest, DisjointBoxesAreFree) {
@@ -208,12 +222,12 @@ TEST(CollisionBackendFactory, UnknownNameListsTheKnownOnes) {
   Scene scene;
   scene.robot = unit_box();
   try {
-    make_collision_backend("bullet", scene);
+    make_collision_backend("ode", scene);
     FAIL() << "expected InputError";
   } catch (const rrrt::InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex(RRRT_WITH_FCL ? "unknown collision backend 'bullet'.*cgal, fcl"
-                                                                     : "unknown collision backend 'bullet'.*cgal")))
-        << e.what();
+    std::string known = "cgal";
+    for (std::size_t k = 1; k < kBackends.size(); ++k) known += ", " + kBackends[k];
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex("unknown collision backend 'ode'.*" + known))) << e.what();
   }
 }
 

@@ -107,4 +107,8 @@ TEST(ConcurrentQueries, ExactBackendFromFourThreads) { expect_thread_safe("cgal"
 TEST(ConcurrentQueries, FclBackendFromFourThreads) { expect_thread_safe("fcl"); }
 #endif
 
+#if RRRT_WITH_BULLET
+TEST(ConcurrentQueries, BulletBackendFromFourThreads) { expect_thread_safe("bullet"); }
+#endif
+
 }  // namespace

@@ -87,8 +87,8 @@ class Problems(unittest.TestCase):
         empty = rrrt.Scene(rrrt.Mesh(np.zeros((0, 3)), np.zeros((0, 3), dtype=int)), [rrrt.Mesh(v, f)])
         with self.assertRaises(ValueError):
             empty.backend("cgal")
-        with self.assertRaisesRegex(ValueError, "unknown collision backend 'bullet', expected one of: cgal, fcl"):
-            scene.backend("bullet")
+        with self.assertRaisesRegex(ValueError, "unknown collision backend 'ode', expected one of: cgal, fcl"):
+            scene.backend("ode")
 
     def test_paths_round_trip(self):
         poses = rrrt.random_poses([-1, -1, -1], [1, 1, 1], 20, seed=3)

@@ -1,0 +1,53 @@
+#pragma once
+// The approximate Bullet backend ("bullet"). Bullet-free header (pimpl).
+#include "geometry/collision_backend.h"
+#include "geometry/scene.h"
+
+#include <memory>
+#include <string>
+
+namespace rrrt::geometry {
+
+/// Collision through Bullet 3's GImpact (double-precision build of Debian's
+/// libbullet-dev), for validating Bullet against the exact backend.
+///
+/// Concave against concave: the robot and the obstacles are each one
+/// btGImpactMeshShape (one mesh part per non-empty obstacle, so a witness
+/// names its obstacle and triangle), collided by btGImpactCollisionAlgorithm.
+/// GImpact against GImpact walks the two box trees together and tests each
+/// overlapping triangle pair with GImpact's own clipping test, whose margin
+/// can be zero; a static world as btBvhTriangleMeshShape instead would send
+/// every world triangle in the robot's box through the convex pipeline (GJK
+/// with nonzero convex margins). Every margin (shape and triangle) is set to
+/// zero. A pose collides when Bullet adds a contact point with distance <= 0.
+///
+/// Floating point throughout: answers are Guarantee::Approximate and may be
+/// wrong at or near contact (touching, coplanar, degenerate triangles).
+/// Surfaces only: containment is not tested (capabilities().containment is
+/// false). No distance query: Bullet's distances (GJK) are for convex
+/// shapes, and GImpact reports only overlapping triangle pairs, so distance,
+/// contacts and clearance throw std::logic_error. The pose's quaternion is
+/// normalized first, as in the exact backend.
+///
+/// Thread safe: Bullet's shapes and dispatcher keep per-query state (locks
+/// of the mesh parts, the algorithm pool, the contact manifold), so each
+/// concurrent query takes its own copy of them from a pool, built on first
+/// use; copies are identical, so every thread gets the same answers.
+class BulletBackend final : public CollisionBackend {
+ public:
+  explicit BulletBackend(const Scene& scene);  ///< throws InputError (see make_collision_backend)
+  ~BulletBackend() override;
+
+  std::string name() const override { return "bullet"; }
+  Capabilities capabilities() const override;
+  void collide(const Pose& robot_pose, const CollisionRequest& request, CollisionResult& result) const override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// make_collision_backend("bullet", scene).
+std::unique_ptr<CollisionBackend> make_bullet_backend(const Scene& scene);
+
+}  // namespace rrrt::geometry
