@@ -7,6 +7,7 @@
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+#include <BulletCollision/CollisionShapes/btBvhTriangleMeshShape.h>
 #include <BulletCollision/CollisionShapes/btTriangleIndexVertexArray.h>
 #include <BulletCollision/Gimpact/btGImpactCollisionAlgorithm.h>
 #include <BulletCollision/Gimpact/btGImpactShape.h>
@@ -42,16 +43,28 @@ struct FlatMesh {
   }
 };
 
-/// A GImpact mesh over some flat meshes (one part each), all margins zero.
-struct GImpactMesh {
+/// The robot: a GImpact mesh (one part), all margins zero.
+struct RobotMesh {
   btTriangleIndexVertexArray arrays;
   std::unique_ptr<btGImpactMeshShape> shape;
 
-  explicit GImpactMesh(const std::vector<FlatMesh>& parts) {
-    for (const auto& p : parts) arrays.addIndexedMesh(p.indexed(), PHY_INTEGER);
+  explicit RobotMesh(const FlatMesh& mesh) {
+    arrays.addIndexedMesh(mesh.indexed(), PHY_INTEGER);
     shape = std::make_unique<btGImpactMeshShape>(&arrays);
-    shape->setMargin(0);  // the shape's and every part's (their triangles take it on)
+    shape->setMargin(0);  // the shape's and its part's (their triangles take it on)
     shape->updateBound();
+  }
+};
+
+/// The obstacles: one static BVH triangle mesh, one part per obstacle, margin zero.
+struct WorldMesh {
+  btTriangleIndexVertexArray arrays;
+  std::unique_ptr<btBvhTriangleMeshShape> shape;
+
+  explicit WorldMesh(const std::vector<FlatMesh>& parts) {
+    for (const auto& p : parts) arrays.addIndexedMesh(p.indexed(), PHY_INTEGER);
+    shape = std::make_unique<btBvhTriangleMeshShape>(&arrays, /*useQuantizedAabbCompression=*/true);
+    shape->setMargin(0);  // GImpact gives each world triangle this margin
   }
 };
 
@@ -61,11 +74,12 @@ struct QueryWorld {
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
   btDispatcherInfo info;
-  GImpactMesh robot, world;
+  RobotMesh robot;
+  WorldMesh world;
   btCollisionObject robot_object, world_object;
 
-  QueryWorld(const std::vector<FlatMesh>& robot_parts, const std::vector<FlatMesh>& world_parts)
-      : robot(robot_parts), world(world_parts) {
+  QueryWorld(const FlatMesh& robot_mesh, const std::vector<FlatMesh>& world_parts)
+      : robot(robot_mesh), world(world_parts) {
     btGImpactCollisionAlgorithm::registerAlgorithm(&dispatcher);
     robot_object.setCollisionShape(robot.shape.get());
     world_object.setCollisionShape(world.shape.get());
@@ -114,7 +128,7 @@ btTransform transform_of(const Pose& pose) {
 }  // namespace
 
 struct BulletBackend::Impl {
-  std::vector<FlatMesh> robot_parts, world_parts;  // world_parts empty: nothing to collide with
+  std::vector<FlatMesh> robot, world_parts;  // world_parts empty: nothing to collide with
 
   std::mutex mutex;                               // guards `idle`
   std::vector<std::unique_ptr<QueryWorld>> idle;  // built worlds not in use by a query
@@ -130,7 +144,7 @@ struct BulletBackend::Impl {
           impl.idle.pop_back();
         }
       }
-      if (!world_) world_ = std::make_unique<QueryWorld>(impl.robot_parts, impl.world_parts);
+      if (!world_) world_ = std::make_unique<QueryWorld>(impl.robot.front(), impl.world_parts);
     }
     ~Lease() {
       std::lock_guard<std::mutex> lock(impl_.mutex);
@@ -148,7 +162,7 @@ struct BulletBackend::Impl {
 
 BulletBackend::BulletBackend(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   check_backend_scene(scene);
-  impl_->robot_parts.emplace_back(scene.robot, kNone);
+  impl_->robot.emplace_back(scene.robot, kNone);
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
     if (!scene.obstacles[k].empty()) impl_->world_parts.emplace_back(scene.obstacles[k], static_cast<int>(k));
   // Build the first world now: bad input to Bullet shows here, not in a query.
