@@ -87,6 +87,9 @@ set(geometry_tests
 if(RRRT_WITH_FCL)
   list(APPEND geometry_tests collision_random_test.cpp)
 endif()
+if(RRRT_WITH_BULLET)
+  list(APPEND geometry_tests bullet_backend_test.cpp)
+endif()
 set(datasets_tests
   degenerate_suite_test.cpp
   path_file_test.cpp

@@ -70,8 +70,17 @@ struct WorldMesh {
 
 /// Everything one query touches: Bullet's shapes and dispatcher keep state
 /// while a query runs, so each concurrent query has its own.
+/// Pools for the few manifolds and algorithms one query holds at a time
+/// (Bullet's defaults are sized for a physics world).
+btDefaultCollisionConstructionInfo small_pools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 16;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+  return info;
+}
+
 struct QueryWorld {
-  btDefaultCollisionConfiguration configuration;
+  btDefaultCollisionConfiguration configuration{small_pools()};
   btCollisionDispatcher dispatcher{&configuration};
   btDispatcherInfo info;
   RobotMesh robot;
