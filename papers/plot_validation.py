@@ -23,34 +23,35 @@ def read_poses(path):
     return rows, backends
 
 
-def clearance_bins(free):
-    """Decade bins of log10(clearance) covering the free poses (at least one)."""
-    logs = [math.log10(max(float(r["exact_clearance"]), 1e-300)) for r in free]
-    lo = math.floor(min(logs)) if logs else -3
-    hi = math.ceil(max(logs)) if logs else 0
-    return list(range(lo, max(hi, lo + 1) + 1)), logs
+FLOOR = -17  # clearances below 1e-17 (a few ulps and less) share the first bin
+
+
+def decade(row):
+    c = float(row["exact_clearance"])
+    return max(FLOOR, math.floor(math.log10(c))) if c > 0 else FLOOR
 
 
 def plot(rows, backends, out):
     free = [r for r in rows if r["exact"] == "free"]
     colliding = [r for r in rows if r["exact"] == "collide"]
-    edges, logs = clearance_bins(free)
+    bins = sorted({decade(r) for r in free})
     fig, (left, right) = plt.subplots(1, 2, figsize=(10, 3.8), gridspec_kw={"width_ratios": [3, 1]})
-    centres = [0.5 * (a + b) for a, b in zip(edges, edges[1:])]
+    x = list(range(len(bins)))
     for b in backends:
         shares = []
-        for a, z in zip(edges, edges[1:]):
-            inside = [r for r, x in zip(free, logs) if a <= x < z or (z == edges[-1] and x == z)]
-            wrong = sum(1 for r in inside if r[b] == "collide")
-            shares.append(100.0 * wrong / len(inside) if inside else float("nan"))
-        left.plot(centres, shares, marker="o", label=b)
-    counts = []
-    for a, z in zip(edges, edges[1:]):
-        counts.append(sum(1 for x in logs if a <= x < z or (z == edges[-1] and x == z)))
-    left.set_xticks(centres)
-    left.set_xticklabels([f"1e{a}..1e{z}\n({n})" for a, z, n in zip(edges, edges[1:], counts)], fontsize=7, rotation=30)
-    left.set_xlabel("exact clearance of free poses (poses in the bin)")
+        for d in bins:
+            inside = [r for r in free if decade(r) == d]
+            shares.append(100.0 * sum(1 for r in inside if r[b] == "collide") / len(inside))
+        left.plot(x, shares, marker="o", label=b)
+    labels = []
+    for d in bins:
+        n = sum(1 for r in free if decade(r) == d)
+        labels.append(f"{'<' if d == FLOOR else ''}1e{d + 1 if d == FLOOR else d}\n({n})")
+    left.set_xticks(x)
+    left.set_xticklabels(labels, fontsize=7)
+    left.set_xlabel("exact clearance of free poses, decade from (poses in the bin)")
     left.set_ylabel("called colliding (false +), %")
+    left.set_ylim(-3, 103)
     left.legend()
     left.grid(alpha=0.3)
     shares = [100.0 * sum(1 for r in colliding if r[b] == "free") / len(colliding) if colliding else 0 for b in backends]

@@ -49,7 +49,7 @@ struct PlanRequest {
   /// rrt, ranged-rrt, rrrt, birrt, birrrt (planning::planner_list), ompl:NAME or omplapp:NAME.
   std::string planner = "portfolio";
   std::uint64_t seed = 1;
-  /// Search backend: cgal or fcl; omplapp:NAME always uses fcl, as OMPL.app.
+  /// Search backend: cgal, fcl or bullet; omplapp:NAME always uses fcl, as OMPL.app.
   /// Certification is always exact (cgal).
   std::string backend = "cgal";
   std::optional<double> time_limit;             ///< seconds, > 0 (default: the cfg's, else kDefaultTimeLimit)

@@ -255,7 +255,7 @@ and shared.)doc")
       .def_property_readonly("obstacles", [](const SceneHolder& s) { return s.scene().obstacles; })
       .def("backend", &SceneHolder::backend, py::arg("name") = "cgal",
            R"doc(The collision backend `name` over this scene: "cgal" (exact, the
-default) or "fcl" (approximate). Built once per name. Raises InputError for
+default), "fcl" or "bullet" (approximate). Built once per name. Raises InputError for
 an unknown name or an empty robot.)doc");
 }
 

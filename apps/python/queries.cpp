@@ -180,7 +180,7 @@ py::dict contacts(const Backend& b, const py::handle& pose_arg, double eps, std:
 
 void bind_queries(py::module_& m) {
   py::class_<Backend>(m, "Backend", R"doc(A collision backend over a fixed scene (Problem.backend(name) or
-Scene.backend(name)): "cgal", the exact backend, or "fcl", FCL's OBBRSS.
+Scene.backend(name)): "cgal", the exact backend, "fcl", FCL's OBBRSS, or "bullet", Bullet's GImpact.
 
 Every query takes one pose, a (7,) array x y z qx qy qz qw, or a batch,
 an (N, 7) array, and answers a scalar or dict of scalars for one pose and

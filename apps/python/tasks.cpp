@@ -386,7 +386,7 @@ birrrt, ompl:NAME or
 omplapp:NAME[@THREADS]; seed: same seed, same tree (with max_iterations, bit for bit);
 time_limit in seconds (default: the cfg's, else 60); params: {name: value}
 as `--param` (see `rrrt plan --list-params`); backend: the search's
-("cgal" or "fcl"; certification is always exact); memory_limit in MB. The
+("cgal", "fcl" or "bullet"; certification is always exact); memory_limit in MB. The
 GIL is released while planning. An invalid start or goal, an unknown
 planner or parameter raises InputError with the CLI's message; how the
 search ended is the status.)doc");

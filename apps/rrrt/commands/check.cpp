@@ -176,7 +176,7 @@ const CommandRegistrar registrar({
         {"--resolution", 1, "D",
          "--path: largest robot-point displacement between checked poses, scene units (default: 1% of the volume's "
          "diagonal)"},
-        {"--backend", 1, "NAME", "collision backend: cgal (exact, default) or fcl (approximate)"},
+        {"--backend", 1, "NAME", "collision backend: cgal (exact, default), fcl or bullet (approximate)"},
         quiet_option(),
     },
     run,

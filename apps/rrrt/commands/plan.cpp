@@ -203,7 +203,7 @@ std::vector<OptionSpec> plan_options() {
       {"--tree-out", 1, "FILE", "write the tree (render/tree_file.h format)"},
       {"--stats-json", 1, "FILE", "write the run's statistics and settings as JSON"},
       {"--backend", 1, "NAME",
-       "search backend: cgal (exact, default) or fcl (omplapp:NAME always checks with fcl, as "
+       "search backend: cgal (exact, default), fcl or bullet (omplapp:NAME always checks with fcl, as "
        "OMPL.app); certification is always exact"},
       {"--goal-bias", 1, "P", "probability of sampling the goal (default 0.05)"},
       {"--range", 1, "R", "longest extension, DISP (default inf: the paper's standard extension)"},
