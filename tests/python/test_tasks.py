@@ -164,7 +164,7 @@ class Planning(unittest.TestCase):
             (dict(time_limit=float("nan")), "time_limit: nan is not a positive number of seconds"),
             (dict(memory_limit=-1), "memory_limit: -1.0 is not a positive number of MB"),
             (dict(max_iterations=0), "max_iterations: expected a whole number >= 1"),
-            (dict(backend="bullet"), "unknown collision backend 'bullet'"),
+            (dict(backend="ode"), "unknown collision backend 'ode'"),
         ]
         for kwargs, message in cases:
             with self.subTest(kwargs=kwargs):
@@ -247,6 +247,37 @@ class Validation(unittest.TestCase):
         np.testing.assert_array_equal(again["disagreements"]["poses"], v["disagreements"]["poses"])
         with self.assertRaisesRegex(ValueError, "samples: expected 1 to"):
             rrrt.validate(rrrt.load_problem(NOTCH_CFG), samples=0)
+
+    def test_several_backends_like_the_cli(self):
+        problem = rrrt.load_problem(NOTCH_CFG)
+        try:
+            problem.backend("bullet")
+        except ValueError as e:
+            self.skipTest(str(e))  # configured with RRRT_WITH_BULLET=OFF
+        v = rrrt.validate(problem, samples=40, seed=5, backends=["fcl", "bullet"])
+        code, out, _ = run_rrrt("validate", NOTCH_CFG, "--samples", "40", "--seed", "5", "--backends", "fcl,bullet",
+                                "--quiet")
+        self.assertEqual(code, 0)
+        self.assertEqual(sorted(v["backends"]), ["bullet", "fcl"])
+        for name in ("fcl", "bullet"):
+            b = v["backends"][name]
+            for key, label in (("uniform", "uniform"), ("near_contact", "near-contact"), ("all", "all")):
+                row = re.search(rf"^{name}\s+{label}\s+(\d+)\s+(\d+)\s+(\d+)\s+\S+\s+(\d+)\s+(\d+)", out, re.M)
+                c = b[key]
+                self.assertEqual([int(x) for x in row.groups()],
+                                 [c["poses"], c["exact_collisions"], c["agree"], c["false_positive"],
+                                  c["false_negative"]])
+            np.testing.assert_array_equal(b["disagreements"]["exact"], ~b["disagreements"][name])
+        # The first backend's figures at the top level, as with one backend.
+        self.assertEqual(v["all"], v["backends"]["fcl"]["all"])
+        self.assertTrue(v["backends"]["fcl"]["distance"])
+        self.assertFalse(v["backends"]["bullet"]["distance"])
+        self.assertTrue(np.isnan(v["backends"]["bullet"]["disagreements"]["bullet_distance"]).all())
+        with self.assertRaisesRegex(ValueError, "'cgal' is the exact reference"):
+            rrrt.validate(problem, samples=3, backends=["cgal"])
+        rows = rrrt.validate_suite(backends=["fcl", "bullet"])
+        gap = next(r for r in rows if r["case"] == "vertex_above_face_1e-20")
+        self.assertEqual((gap["truth"], gap["cgal"], gap["bullet"]), (False, False, True))
 
     def test_degenerate_suite(self):
         rows = rrrt.validate_suite()
