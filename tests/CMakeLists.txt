@@ -194,6 +194,13 @@ if(RRRT_BUILD_APPS AND Python3_Interpreter_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/papers/results_smoke_test.py
             $<TARGET_FILE:rrrt> ${CMAKE_BINARY_DIR}/results-smoke)
   set_tests_properties(papers.results_smoke PROPERTIES TIMEOUT 300)
+  if(RRRT_WITH_BULLET)
+    # The validation page's generator on two generated problems, a few poses.
+    add_test(NAME papers.validation_smoke
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/papers/validation_smoke_test.py
+              $<TARGET_FILE:rrrt> ${CMAKE_BINARY_DIR}/validation-smoke)
+    set_tests_properties(papers.validation_smoke PROPERTIES TIMEOUT 300)
+  endif()
 endif()
 
 # The Python module's tests (tests/python/test_*.py, one ctest each), run by
