@@ -1,6 +1,7 @@
 #pragma once
-// What the floating-point backends (fcl, bullet) check before a scene or a
-// pose reaches their library, and how they time a query: one copy for all.
+// What the backends check before a scene or a pose reaches their library
+// (all of them check scenes alike; fcl and bullet also poses), and how the
+// approximate backends time a query: one copy for all.
 #include "geometry/pose.h"
 #include "geometry/scene.h"
 

@@ -26,13 +26,13 @@ import time
 from datetime import datetime, timezone
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+from repro.problems import find_problems  # noqa: E402
 from repro.runs import machine, read_bench, revision  # noqa: E402
 from repro.tables import group, median_time, median_unsolved  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 DEFAULT_OMPLAPP = os.path.join(os.path.dirname(ROOT), "shared", "datasets", "omplapp")
-GENERATED = ["notch", "torus", "flange", "alpha"]
 DEFAULT_PLANNER = "portfolio"
 BASELINES = ["RRTConnect", "RRT", "KPIECE1", "RRTConnect@2", "RRT@2"]
 README_BEGIN = "<!-- results:begin (written by papers/results.py) -->"
@@ -62,29 +62,6 @@ def parse_args(argv):
     if not os.access(args.rrrt, os.X_OK):
         p.error(f"--rrrt {args.rrrt}: not an executable program")
     return args
-
-
-def find_problems(args):
-    scenes = args.scenes or os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(args.rrrt))), "scenes")
-    found = {}
-    if os.path.isdir(args.omplapp):
-        for name in sorted(os.listdir(args.omplapp)):
-            stem = name[:-4]
-            if name.endswith(".cfg") and (stem != "alpha-1.0" or args.alpha10):
-                found[stem] = os.path.join(args.omplapp, name)
-    for name in GENERATED:
-        cfg = os.path.join(scenes, name, name + ".cfg")
-        if os.path.exists(cfg):
-            found["generated " + name if name in found else name] = cfg
-    if args.problems:
-        wanted = args.problems.split(",")
-        unknown = [w for w in wanted if w not in found]
-        if unknown:
-            sys.exit(f"results.py: unknown problem(s) {', '.join(unknown)} (known: {', '.join(found)})")
-        found = {w: found[w] for w in wanted}
-    if not found:
-        sys.exit(f"results.py: no problems found in {args.omplapp} or {scenes}")
-    return found
 
 
 def run_bench(args, problems, work):
@@ -205,7 +182,7 @@ def run_grid(args, problems):
 def main(argv):
     args = parse_args(argv)
     args.argv = argv
-    problems = find_problems(args)
+    problems = find_problems(args, "results.py", skip=() if args.alpha10 else ("alpha-1.0",))
     out_dir = os.path.dirname(os.path.abspath(args.out))
     work = args.work
     if args.report_only:

@@ -23,12 +23,12 @@ import time
 from datetime import datetime, timezone
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+from repro.constants import DEFAULT_OMPLAPP  # noqa: E402
+from repro.problems import find_problems  # noqa: E402
 from repro.runs import machine, revision  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-DEFAULT_OMPLAPP = os.path.join(os.path.dirname(ROOT), "shared", "datasets", "omplapp")
-GENERATED = ["notch", "torus", "flange", "alpha"]
 ROW = re.compile(r"^(\S+)\s+(uniform|near-contact|all)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\S+)\s+(\d+)\s+(\d+)\s+"
                  r"(no query|\S+)(?:\s+([0-9.]+) us\s+([0-9.]+))?\s*$")
 EXACT_ROW = re.compile(r"^cgal\s+all\s+(\d+)\s+reference\s+([0-9.]+) us\s+1\.00\s*$")
@@ -51,28 +51,6 @@ def parse_args(argv):
     if not os.access(args.rrrt, os.X_OK):
         p.error(f"--rrrt {args.rrrt}: not an executable program")
     return args
-
-
-def find_problems(args):
-    scenes = args.scenes or os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(args.rrrt))), "scenes")
-    found = {}
-    if os.path.isdir(args.omplapp):
-        for name in sorted(os.listdir(args.omplapp)):
-            if name.endswith(".cfg"):
-                found[name[:-4]] = os.path.join(args.omplapp, name)
-    for name in GENERATED:
-        cfg = os.path.join(scenes, name, name + ".cfg")
-        if os.path.exists(cfg):
-            found["generated " + name if name in found else name] = cfg
-    if args.problems:
-        wanted = args.problems.split(",")
-        unknown = [w for w in wanted if w not in found]
-        if unknown:
-            sys.exit(f"validation.py: unknown problem(s) {', '.join(unknown)} (known: {', '.join(found)})")
-        found = {w: found[w] for w in wanted}
-    if not found:
-        sys.exit(f"validation.py: no problems found in {args.omplapp} or {scenes}")
-    return found
 
 
 def run(cmd, ok=(0,)):
@@ -222,7 +200,7 @@ def main(argv):
     args = parse_args(argv)
     args.argv = argv
     backends = args.backends.split(",")
-    problems = find_problems(args)
+    problems = find_problems(args, "validation.py")
     os.makedirs(args.work, exist_ok=True)
     start = time.monotonic()
     results = {name: validate_problem(args, name, cfg) for name, cfg in problems.items()}

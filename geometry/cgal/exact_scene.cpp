@@ -1,8 +1,8 @@
 #include "geometry/cgal/exact_scene.h"
 
+#include "geometry/backend_input.h"
 #include "geometry/cgal/obb_overlap.h"
 #include "geometry/cgal/soup_topology.h"
-#include "geometry/input_error.h"
 
 #include <algorithm>
 #include <array>
@@ -16,23 +16,6 @@ namespace {
 // One triangle per leaf, as FCL: leaf tests are exact predicates and cost
 // more than a box test, so tight leaves pay.
 constexpr int kLeafSize = 1;
-
-std::string mesh_label(const TriangleMesh& mesh, const std::string& role) {
-  return role + (mesh.name.empty() ? std::string() : " '" + mesh.name + "'");
-}
-
-void validate(const TriangleMesh& mesh, const std::string& label) {
-  const auto nv = static_cast<long long>(mesh.vertices.size());
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
-    for (int v : mesh.triangles[f])
-      if (v < 0 || v >= nv)
-        throw InputError(label + ": triangle " + std::to_string(f) + " has vertex index " + std::to_string(v) +
-                         ", expected an index in [0, " + std::to_string(nv) + ")");
-  for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
-    if (!mesh.vertices[v].allFinite())
-      throw InputError(label + ": vertex " + std::to_string(v) +
-                       " has a non-finite coordinate, expected finite numbers");
-}
 
 double max_abs(const TriangleMesh& mesh) {
   double s = 0;
@@ -113,11 +96,7 @@ void build_tree(ObbTree& tree, const std::vector<ObbTree::Corners>& corners, con
 
 std::shared_ptr<const ExactScene> ExactScene::build(const Scene& scene) {
   auto out = std::make_shared<ExactScene>();
-  const std::string robot_label = mesh_label(scene.robot, "robot mesh");
-  if (scene.robot.empty()) throw InputError(robot_label + " has no triangles, expected a non-empty robot");
-  validate(scene.robot, robot_label);
-  for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
-    validate(scene.obstacles[k], mesh_label(scene.obstacles[k], "obstacle " + std::to_string(k) + " mesh"));
+  check_backend_scene(scene);
 
   // Robot, body frame.
   RobotModel& robot = out->robot;
