@@ -26,7 +26,7 @@ import time
 from datetime import datetime, timezone
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-from repro.problems import find_problems  # noqa: E402
+from repro.pages import find_problems, write_atomically  # noqa: E402
 from repro.runs import machine, read_bench, revision  # noqa: E402
 from repro.tables import group, median_time, median_unsolved  # noqa: E402
 
@@ -149,13 +149,6 @@ def page(table, planners, setup, grid):
     out += ["", "## Plots", "", "Time per run and problem:", "", "![times](results/times.png)", "",
             "Runs solved over time:", "", "![success](results/success.png)", ""]
     return "\n".join(out)
-
-
-def write_atomically(path, text):
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
 
 
 def fill_readme(path, table):

@@ -24,7 +24,7 @@ from datetime import datetime, timezone
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 from repro.constants import DEFAULT_OMPLAPP  # noqa: E402
-from repro.problems import find_problems  # noqa: E402
+from repro.pages import find_problems, write_atomically  # noqa: E402
 from repro.runs import machine, revision  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -187,13 +187,6 @@ def page(args, results, suite_rows, suite_summary, backends, wall):
     out += suite_table(suite_rows, backends)
     out += [""]
     return "\n".join(out)
-
-
-def write_atomically(path, text):
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
 
 
 def main(argv):

@@ -1,5 +1,6 @@
-"""The problems a results page runs: every .cfg of the OMPL.app data folder
-and the generated benchmark scenes of the build, by name."""
+"""What the results pages' generators (results.py, validation.py) share: the
+problems they run (every .cfg of the OMPL.app data folder and the generated
+benchmark scenes of the build, by name) and how they write a page."""
 import os
 import sys
 
@@ -31,3 +32,11 @@ def find_problems(args, tool, skip=()):
     if not found:
         sys.exit(f"{tool}: no problems found in {args.omplapp} or {scenes}")
     return found
+
+
+def write_atomically(path, text):
+    """Writes `text` to `path` through a temporary file: nothing half-written."""
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
