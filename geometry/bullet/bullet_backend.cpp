@@ -95,8 +95,8 @@ struct QueryWorld {
   }
 };
 
-/// Receives GImpact's contact points: the distinct triangle pairs with a
-/// contact at distance <= 0 (touching or overlapping), up to a limit.
+/// Receives the contact points of the triangle pairs: the distinct pairs
+/// with a contact at distance <= 0 (touching or overlapping), up to a limit.
 class PairCollector : public btManifoldResult {
  public:
   PairCollector(const btCollisionObjectWrapper* robot, const btCollisionObjectWrapper* world, std::size_t max_pairs,
@@ -104,7 +104,7 @@ class PairCollector : public btManifoldResult {
       : btManifoldResult(robot, world), max_pairs_(max_pairs), world_parts_(world_parts) {}
 
   void addContactPoint(const btVector3&, const btVector3&, btScalar depth) override {
-    if (!(depth <= 0)) return;  // a speculative point within a margin is not a contact
+    if (!(depth <= 0)) return;  // a closest point GJK reports short of contact
     colliding_ = true;
     TrianglePair pair;
     pair.robot_triangle = m_index0;
@@ -183,7 +183,7 @@ BulletBackend::~BulletBackend() = default;
 Capabilities BulletBackend::capabilities() const {
   Capabilities caps;
   caps.exact = false;
-  caps.distance = false;  // GImpact reports overlapping triangle pairs only
+  caps.distance = false;  // Bullet's distances are for convex shapes
   caps.contacts = false;
   caps.containment = false;  // surfaces only
   return caps;

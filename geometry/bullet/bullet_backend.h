@@ -8,24 +8,26 @@
 
 namespace rrrt::geometry {
 
-/// Collision through Bullet 3's GImpact (double-precision build of Debian's
+/// Collision through Bullet 3 (the double-precision build of Debian's
 /// libbullet-dev), for validating Bullet against the exact backend.
 ///
-/// Concave against concave: the robot and the obstacles are each one
-/// btGImpactMeshShape (one mesh part per non-empty obstacle, so a witness
-/// names its obstacle and triangle), collided by btGImpactCollisionAlgorithm.
-/// GImpact against GImpact walks the two box trees together and tests each
-/// overlapping triangle pair with GImpact's own clipping test, whose margin
-/// can be zero; a static world as btBvhTriangleMeshShape instead would send
-/// every world triangle in the robot's box through the convex pipeline (GJK
-/// with nonzero convex margins). Every margin (shape and triangle) is set to
-/// zero. A pose collides when Bullet adds a contact point with distance <= 0.
+/// Concave against concave: the robot is a btGImpactMeshShape (Bullet's shape
+/// for moving concave meshes), the obstacles one static
+/// btBvhTriangleMeshShape with one mesh part per non-empty obstacle (so a
+/// witness names its obstacle and triangle), collided by
+/// btGImpactCollisionAlgorithm: each world triangle in the robot's box is
+/// tested against the robot's box tree, and each overlapping triangle pair
+/// by Bullet's convex-convex algorithm (GJK; EPA when they penetrate).
+/// GImpact against GImpact would test pairs with GImpact's one-sided
+/// clipping method instead, which calls parallel triangles far apart
+/// colliding (docs/validation.md). Every margin (shapes and triangles) is
+/// zero; a pose collides when Bullet adds a contact point at distance <= 0.
 ///
 /// Floating point throughout: answers are Guarantee::Approximate and may be
-/// wrong at or near contact (touching, coplanar, degenerate triangles).
-/// Surfaces only: containment is not tested (capabilities().containment is
-/// false). No distance query: Bullet's distances (GJK) are for convex
-/// shapes, and GImpact reports only overlapping triangle pairs, so distance,
+/// wrong at or near contact (tiny gaps, zero-area triangles). Surfaces only:
+/// containment is not tested (capabilities().containment is false). No
+/// distance query: Bullet's distances (GJK) are for convex shapes, and for a
+/// soup it reports only the contacts of close triangle pairs, so distance,
 /// contacts and clearance throw std::logic_error. The pose's quaternion is
 /// normalized first, as in the exact backend.
 ///
