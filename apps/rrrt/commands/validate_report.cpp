@@ -67,12 +67,13 @@ std::string ratio(double a, double b) { return b > 0 ? fmt("%.2f", a / b) : std:
 /// The agreement table of one backend: one row per pose set.
 void print_counts(std::ostream& out, const ApproximateReport& r) {
   const std::string who = display_name(r.name);
+  const std::size_t w = std::max<std::size_t>(13, who.size() + 10);
   out << pad("poses", 14) << pad("count", 8, true) << pad("exact hits", 12, true) << pad("agree", 8, true)
-      << pad("rate", 9, true) << pad(who + " false +", 13, true) << pad(who + " false -", 13, true) << "\n";
+      << pad("rate", 9, true) << pad(who + " false +", w, true) << pad(who + " false -", w, true) << "\n";
   auto row = [&](const std::string& name, const ValidationCounts& s) {
     out << pad(name, 14) << pad(std::to_string(s.poses), 8, true) << pad(std::to_string(s.exact_collisions), 12, true)
         << pad(std::to_string(s.agree), 8, true) << pad(rate(s), 9, true)
-        << pad(std::to_string(s.false_positive), 13, true) << pad(std::to_string(s.false_negative), 13, true) << "\n";
+        << pad(std::to_string(s.false_positive), w, true) << pad(std::to_string(s.false_negative), w, true) << "\n";
   };
   row("uniform", r.uniform);
   row("near-contact", r.near_contact);
@@ -111,8 +112,9 @@ void print_disagreements(std::ostream& out, const ApproximateReport& r) {
     if (d.approximate && std::isfinite(d.exact_distance)) fp_max = std::max(fp_max, d.exact_distance);
     if (!d.approximate && std::isfinite(d.approximate_distance)) fn_max = std::max(fn_max, d.approximate_distance);
   }
-  out << "\nlargest exact gap behind an " << who << " false +: " << fmt("%.3e", fp_max) << "; largest " << who
-      << " distance behind an " << who << " false -: " << (r.has_distance ? fmt("%.3e", fn_max) : "-") << "\n";
+  const std::string a = who == "FCL" ? "an " : "a ";  // as the name is read out
+  out << "\nlargest exact gap behind " << a << who << " false +: " << fmt("%.3e", fp_max) << "; largest " << who
+      << " distance behind " << a << who << " false -: " << (r.has_distance ? fmt("%.3e", fn_max) : "-") << "\n";
   out << "disagreements (exact distance: the gap " << who << " missed for a false +, 0 for a false -):\n";
   out << pad("#", 7, true) << "  " << pad("set", 13) << pad("exact", 9) << pad(r.name, 9)
       << pad("exact distance", 16, true) << pad(r.name + " distance", 16, true) << "\n";
