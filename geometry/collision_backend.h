@@ -241,7 +241,8 @@ struct ContactPair {
 struct ContactResult {
   bool in_collision = false;       ///< the exact collision answer at the pose
   std::vector<ContactPair> pairs;  ///< closest first
-  bool truncated = false;          ///< more than max_pairs were found
+  bool truncated = false;  ///< more than max_pairs within eps were found, or may exist (the walk skipped boxes beyond
+                           ///< the max_pairs-th closest)
   QueryStatus status = QueryStatus::Decided;
   /// Bounding-volume and primitive tests the query made: its effort, the
   /// same on any machine (the exact backend counts them; others give 0).

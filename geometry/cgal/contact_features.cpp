@@ -287,9 +287,7 @@ void collect_contacts(const FeatureSet& robot, const FeatureSet& obstacle, const
 
 namespace {
 
-// A feature pair's identity: kind, robot feature, obstacle index, obstacle
-// feature (edges in ascending vertex order).
-using WideKey = std::array<int, 8>;
+using WideKey = ContactKey;
 // The same fields in 16 bits each (value + 1), when every one fits: the
 // same order, compared in two steps.
 using PackedKey = std::pair<std::uint64_t, std::uint64_t>;
@@ -305,7 +303,8 @@ struct Proxy {
 // the first `max_pairs`; returns whether any were dropped for the limit.
 template <class Key>
 bool order_pairs(std::vector<Proxy<Key>>& proxies, std::size_t max_pairs) {
-  std::sort(proxies.begin(), proxies.end(), [](const Proxy<Key>& a, const Proxy<Key>& b) { return a.key < b.key; });
+  std::stable_sort(proxies.begin(), proxies.end(),
+                   [](const Proxy<Key>& a, const Proxy<Key>& b) { return a.key < b.key; });
   proxies.erase(std::unique(proxies.begin(), proxies.end(),
                             [](const Proxy<Key>& a, const Proxy<Key>& b) { return a.key == b.key; }),
                 proxies.end());
@@ -340,20 +339,50 @@ PackedKey as_packed(const WideKey& k) {
 
 }  // namespace
 
+ContactKey contact_key(const ContactPair& c) {
+  auto r = c.robot_feature, o = c.obstacle_feature;
+  // Edges are the same feature either way round.
+  if ((c.kind == FeatureKind::EdgeEdge || c.kind == FeatureKind::EdgeVertex) && r[1] < r[0]) std::swap(r[0], r[1]);
+  if ((c.kind == FeatureKind::EdgeEdge || c.kind == FeatureKind::VertexEdge) && o[1] < o[0]) std::swap(o[0], o[1]);
+  return {static_cast<int>(c.kind), r[0], r[1], r[2], c.triangles.obstacle, o[0], o[1], o[2]};
+}
+
+void ClosestContacts::offer(const ContactPair& pair) {
+  // Full and no nearer than the farthest held: neither a new entry nor a
+  // nearer copy of a held one.
+  if (full() && !(pair.separation < worst_)) return;
+  const ContactKey key = contact_key(pair);
+  for (Entry& e : entries_)
+    if (e.key == key) {
+      if (pair.separation >= e.separation) return;
+      e.separation = pair.separation;  // a duplicate nearer by rounding: keep the nearer
+      worst_ = 0;
+      for (const Entry& x : entries_) worst_ = std::max(worst_, x.separation);
+      return;
+    }
+  if (!full()) {
+    entries_.push_back({key, pair.separation});
+    worst_ = std::max(worst_, pair.separation);
+    return;
+  }
+  // Replaces the farthest entry, then finds the new farthest.
+  std::size_t far = 0;
+  for (std::size_t i = 1; i < entries_.size(); ++i)
+    if (entries_[i].separation > entries_[far].separation) far = i;
+  entries_[far] = {key, pair.separation};
+  worst_ = 0;
+  for (const Entry& x : entries_) worst_ = std::max(worst_, x.separation);
+}
+
 bool finish_contacts(std::vector<ContactPair>& pairs, std::size_t max_pairs) {
   // The pairs are sorted through light proxies that carry each pair's key,
-  // computed once: the sorts see the same comparisons as on the pairs
-  // themselves, so they make the same permutation (the same duplicate
-  // survives), at a fraction of the cost of moving whole pairs.
+  // computed once, at a fraction of the cost of moving whole pairs; the
+  // sorts are stable, so the first found of a repeated pair stays.
   static thread_local std::vector<WideKey> keys;
   keys.clear();
   bool fits = true;
   for (const ContactPair& c : pairs) {
-    auto r = c.robot_feature, o = c.obstacle_feature;
-    // Edges are the same feature either way round.
-    if ((c.kind == FeatureKind::EdgeEdge || c.kind == FeatureKind::EdgeVertex) && r[1] < r[0]) std::swap(r[0], r[1]);
-    if ((c.kind == FeatureKind::EdgeEdge || c.kind == FeatureKind::VertexEdge) && o[1] < o[0]) std::swap(o[0], o[1]);
-    keys.push_back({static_cast<int>(c.kind), r[0], r[1], r[2], c.triangles.obstacle, o[0], o[1], o[2]});
+    keys.push_back(contact_key(c));
     for (int v : keys.back()) fits = fits && v >= -1 && v < 0xffff;
   }
   return fits ? finish_with<PackedKey>(keys, pairs, max_pairs, as_packed)

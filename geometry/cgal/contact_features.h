@@ -38,9 +38,36 @@ FeatureSet make_feature_set(const std::array<Point, 3>& corners, const std::arra
 void collect_contacts(const FeatureSet& robot, const FeatureSet& obstacle, const TrianglePair& ids, double eps,
                       std::vector<ContactPair>& out);
 
+/// A feature pair's identity: kind, robot feature, obstacle index, obstacle
+/// feature, edges in ascending vertex order (the same pair found from two
+/// triangle pairs has one key).
+using ContactKey = std::array<int, 8>;
+ContactKey contact_key(const ContactPair& pair);
+
+/// The `capacity` closest distinct feature pairs seen so far, by separation:
+/// while it is full, no pair farther than worst() can be among the closest
+/// `capacity` of a query, so the walk skips boxes beyond it.
+class ClosestContacts {
+ public:
+  explicit ClosestContacts(std::size_t capacity) : capacity_(capacity) {}
+  void offer(const ContactPair& pair);
+  bool full() const { return entries_.size() >= capacity_; }
+  /// The largest separation held (meaningful when full()).
+  double worst() const { return worst_; }
+
+ private:
+  struct Entry {
+    ContactKey key;
+    double separation;
+  };
+  std::size_t capacity_;
+  std::vector<Entry> entries_;
+  double worst_ = 0;
+};
+
 /// Removes duplicates (the same feature pair found from several triangle
-/// pairs), sorts closest first (ties in a fixed order) and keeps `max_pairs`;
-/// returns true when pairs were dropped.
+/// pairs; the first found stays), sorts closest first (ties by key) and
+/// keeps `max_pairs`; returns true when pairs were dropped.
 bool finish_contacts(std::vector<ContactPair>& pairs, std::size_t max_pairs);
 
 }  // namespace rrrt::geometry::cgal

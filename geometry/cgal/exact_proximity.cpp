@@ -117,13 +117,27 @@ struct DistanceTraits : ProximityWalk {
   }
 };
 
-/// Collects every leaf pair's feature pairs within eps.
+/// Collects the leaf pairs' feature pairs within eps, nearer box pairs
+/// first. Once max_pairs distinct pairs are held, a box pair farther than
+/// the farthest of them cannot add one of the max_pairs closest: it is
+/// skipped (with a relative allowance, since separations and box bounds
+/// round differently).
 struct ContactTraits : ProximityWalk {
+  static constexpr bool kOrdered = true;
   double eps;
   std::vector<ContactPair>& out;
+  ClosestContacts closest;
+  bool skipped = false;  // a box pair within eps was skipped for the cut-off
 
-  bool overlap(std::int32_t r, std::int32_t o) {
-    return obb_distance_lower_bound(prox.obstacle_tree.node(o).box, boxes.box(r), margin, eps) <= eps;
+  double cutoff() const { return closest.full() ? std::min(eps, closest.worst() * (1 + 1e-7)) : eps; }
+  double priority(std::int32_t r, std::int32_t o) {
+    return obb_distance_lower_bound(prox.obstacle_tree.node(o).box, boxes.box(r), margin, cutoff());
+  }
+  bool visit(std::int32_t, std::int32_t, double bound) {
+    if (bound > eps) return false;
+    if (bound <= cutoff()) return true;
+    skipped = true;
+    return false;
   }
   bool leaf(std::int32_t rp, std::int32_t op) {
     const std::int32_t rt = prox.robot_triangle[static_cast<std::size_t>(rp)];
@@ -136,7 +150,9 @@ struct ContactTraits : ProximityWalk {
         make_feature_set({to_point(v[static_cast<std::size_t>(ids[0])]), to_point(v[static_cast<std::size_t>(ids[1])]),
                           to_point(v[static_cast<std::size_t>(ids[2])])},
                          ids);
+    const std::size_t before = out.size();
     collect_contacts(rf, of, pair_of(scene, rt, static_cast<std::int32_t>(ot)), eps, out);
+    for (std::size_t i = before; i < out.size(); ++i) closest.offer(out[i]);
     return false;
   }
 };
@@ -360,9 +376,10 @@ void exact_contacts(const ExactScene& scene, const ProximityScene& prox, PosedRo
   }
   const double eps = std::max(0.0, request.eps);
   PosedProximityBoxes boxes(prox.robot_tree, robot.map());
-  ContactTraits traits{{scene, prox, robot, boxes, margin}, eps, result.pairs};
+  const std::size_t max_pairs = request.max_pairs;
+  ContactTraits traits{{scene, prox, robot, boxes, margin}, eps, result.pairs, ClosestContacts(max_pairs)};
   two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits);
-  result.truncated = finish_contacts(result.pairs, request.max_pairs);
+  result.truncated = finish_contacts(result.pairs, max_pairs) || traits.skipped;
 }
 
 namespace {
