@@ -20,6 +20,7 @@ option(RRRT_WITH_ASSIMP "COLLADA meshes and OMPL.app's robot origin through assi
 option(RRRT_WITH_OMPL "The OMPL bridge (rrrt::ompl) and the omplapp: baselines" ON)
 option(RRRT_WITH_OSMESA "The offscreen renderer module (OSMesa)" ON)
 option(RRRT_WITH_PYTHON "The rrrt Python module (pybind11)" ON)
+option(RRRT_WITH_FFMPEG "Videos (rrrt render --animate) through FFmpeg's libraries" ON)
 option(RRRT_BUILD_APPS "The rrrt program and its shared front-end library (needs every bridge but Python)" ON)
 option(RRRT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RRRT_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
@@ -65,6 +66,10 @@ endif()
 if(RRRT_WITH_OSMESA)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+endif()
+if(RRRT_WITH_FFMPEG AND RRRT_BUILD_APPS)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 endif()
 # The Python module (apps/python) is built for Debian's interpreter, whose
 # numpy it uses, not for a python3 found earlier on the PATH (pyenv's).

@@ -16,6 +16,7 @@ add_library(rrrt_frontend STATIC
   common/backend_validation.cpp
   common/build_info.cpp
   common/install_layout.cpp
+  common/animation.cpp
   common/figure_options.cpp
   common/plan_run.cpp)
 rrrt_target_defaults(rrrt_frontend)

@@ -105,6 +105,23 @@ double bounding_radius(const geometry::TriangleMesh& robot) {
   return r;
 }
 
+geometry::Pose pose_at_length(const std::vector<geometry::Pose>& path, const std::vector<double>& cumulative,
+                              double s) {
+  if (path.empty() || cumulative.size() != path.size())
+    throw std::invalid_argument("pose_at_length: one cumulative length per pose is needed");
+  if (path.size() == 1 || !(s > cumulative.front())) return path.front();
+  if (s >= cumulative.back()) return path.back();
+  std::size_t seg =
+      static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), s) - cumulative.begin());
+  seg = std::clamp<std::size_t>(seg, 1, path.size() - 1);
+  const double len = cumulative[seg] - cumulative[seg - 1];
+  const double t = len > 0 ? (s - cumulative[seg - 1]) / len : 0.0;
+  const geometry::Pose& a = path[seg - 1];
+  const geometry::Pose& b = path[seg];
+  return geometry::Pose(a.translation + t * (b.translation - a.translation),
+                        a.rotation.slerp(t, b.rotation).normalized());
+}
+
 std::vector<geometry::Pose> poses_along_path(const std::vector<geometry::Pose>& path, int count, double radius) {
   std::vector<geometry::Pose> out;
   if (path.size() < 2 || count <= 0) return out;
@@ -116,19 +133,8 @@ std::vector<geometry::Pose> poses_along_path(const std::vector<geometry::Pose>& 
   }
   const double total = cumulative.back();
   for (int g = 1; g <= count; ++g) {
-    const double s = total * g / (count + 1);
-    if (!(total > 0)) {  // a path that does not move: all ghosts at the start
-      out.push_back(path.front());
-      continue;
-    }
-    std::size_t seg =
-        static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), s) - cumulative.begin());
-    seg = std::clamp<std::size_t>(seg, 1, path.size() - 1);
-    const double len = cumulative[seg] - cumulative[seg - 1];
-    const double t = len > 0 ? (s - cumulative[seg - 1]) / len : 0.0;
-    const geometry::Pose& a = path[seg - 1];
-    const geometry::Pose& b = path[seg];
-    out.emplace_back(a.translation + t * (b.translation - a.translation), a.rotation.slerp(t, b.rotation).normalized());
+    // A path that does not move: all ghosts at the start.
+    out.push_back(total > 0 ? pose_at_length(path, cumulative, total * g / (count + 1)) : path.front());
   }
   return out;
 }
@@ -146,6 +152,7 @@ RenderScene planning_figure(const geometry::TriangleMesh& robot, const std::vect
   const double radius = bounding_radius(robot);
   if (data.start) scene.meshes.push_back(instance(robot_mesh, data.start->matrix(), style.start, style.outline));
   if (data.goal) scene.meshes.push_back(instance(robot_mesh, data.goal->matrix(), style.goal, style.outline));
+  if (data.robot) scene.meshes.push_back(instance(robot_mesh, data.robot->matrix(), style.robot, style.outline));
 
   if (!data.path.empty()) {
     for (const auto& pose : poses_along_path(data.path, style.ghosts, radius))

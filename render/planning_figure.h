@@ -38,7 +38,8 @@ struct FigureStyle {
   /// counting start and goal, which are always drawn).
   int ghosts = 6;
   Color ghost = palette::ghost;
-  float ghost_alpha = 0.55f;  ///< ghosts are translucent below 1
+  Color robot = palette::ghost;  ///< the robot at PlanningFigureData::robot (an animation's moving robot), opaque
+  float ghost_alpha = 0.55f;     ///< ghosts are translucent below 1
   /// Draw the path over everything. Off by default: opaque obstacles and the
   /// start and goal robots hide it where they are in front, while it shows
   /// over translucent ghosts and obstacles (see RenderScene's draw order).
@@ -62,7 +63,10 @@ struct PlanningFigureData {
   std::optional<geometry::Pose> start;
   std::optional<geometry::Pose> goal;
   std::vector<geometry::Pose> path;  ///< empty: no path
-  std::optional<TreeDrawing> tree;   ///< no tree: none drawn
+  /// The robot at one more pose, drawn opaque in FigureStyle::robot: the
+  /// moving robot of an animation frame (`rrrt render --robot-at`).
+  std::optional<geometry::Pose> robot;
+  std::optional<TreeDrawing> tree;  ///< no tree: none drawn
   /// One value per tree node for TreeColoring::kValue (any unit).
   std::vector<double> node_values;
 };
@@ -83,6 +87,15 @@ RenderScene planning_figure(const geometry::TriangleMesh& robot, const std::vect
 /// rotation by slerp (the local planner's motion). Empty for fewer than 2
 /// poses or count <= 0.
 std::vector<geometry::Pose> poses_along_path(const std::vector<geometry::Pose>& path, int count, double radius);
+
+/// The pose at length `s` along `path`, where cumulative[i] is the length
+/// from path[0] to path[i] (one per pose, nondecreasing, cumulative[0] = 0,
+/// in any unit): within the segment holding s, the translation
+/// interpolates linearly and the rotation by slerp at the fraction of that
+/// segment's length (the local planner's motion). s is clamped to the
+/// ends. Throws std::invalid_argument for an empty path or a cumulative
+/// list of another size.
+geometry::Pose pose_at_length(const std::vector<geometry::Pose>& path, const std::vector<double>& cumulative, double s);
 
 /// Largest distance of a robot vertex (used by triangles) from the body origin.
 double bounding_radius(const geometry::TriangleMesh& robot);

@@ -1,8 +1,10 @@
 #include "common/args.h"
 
+#include "datasets/path_file.h"
 #include "geometry/input_error.h"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -115,6 +117,17 @@ void check_output_file(const std::string& path, const std::string& option) {
   if (!std::filesystem::is_directory(dir, ec))
     throw InputError(option + ": directory '" + dir.string() + "' does not exist", path);
   if (std::filesystem::is_directory(path, ec)) throw InputError(option + ": is a directory", path);
+}
+
+geometry::Pose pose_option(const Args& args, const std::string& name) {
+  const auto v = args.numbers(name);
+  std::array<double, 7> values{};
+  std::copy(v.begin(), v.end(), values.begin());
+  try {
+    return datasets::pose_from_values(values);
+  } catch (const InputError& e) {
+    throw InputError(name + ": " + e.what());
+  }
 }
 
 }  // namespace rrrt::app

@@ -2,6 +2,8 @@
 // Option parsing shared by the front ends (the rrrt program and the Python
 // module): options by name with their arity, finite numbers, output checks.
 // Every failure is an InputError naming the option and the value.
+#include "geometry/pose.h"
+
 #include <map>
 #include <string>
 #include <vector>
@@ -45,6 +47,11 @@ class Args {
   std::map<std::string, std::vector<std::string>> values_;
   std::vector<std::string> positional_;
 };
+
+/// The 7 values of `name` (x y z qx qy qz qw) as a pose, checked as
+/// path-file poses are (datasets::pose_from_values; one rule for both).
+/// Throws InputError naming the option.
+geometry::Pose pose_option(const Args& args, const std::string& name);
 
 /// Parses a finite double from `token`; throws InputError naming `what`.
 double parse_finite(const std::string& token, const std::string& what);

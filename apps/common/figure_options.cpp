@@ -57,10 +57,10 @@ int parse_dimension(const std::string& token, const std::string& whole) {
 
 }  // namespace
 
-render::Camera camera_from_args(const Args& args) {
+render::Camera camera_from_args(const Args& args, int default_width, int default_height) {
   render::Camera c;
-  c.width = 1600;
-  c.height = 1200;
+  c.width = default_width;
+  c.height = default_height;
   if (args.has("--size")) {
     const std::string s = args.text("--size", "");
     const auto x = s.find_first_of("xX");
@@ -135,9 +135,8 @@ void check_png_output(const std::string& out, const std::string& option) {
   check_output_file(out, option);
 }
 
-render::Image draw_figure(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene,
-                          const render::PlanningFigureData& data, render::Camera* camera_out) {
-  render::Camera camera = camera_from_args(args);
+render::Camera fit_camera(const Args& args, render::Camera camera, const datasets::Problem& problem,
+                          const geometry::Scene& scene, const render::PlanningFigureData& data) {
   const render::FigureStyle style = style_from_args(args);
   const std::string fit = fit_option(args);
   if (fit == "bounds") {
@@ -157,7 +156,13 @@ render::Image draw_figure(const Args& args, const datasets::Problem& problem, co
     }
   }
   render::validate_camera(camera);
-  const render::RenderScene figure = render::planning_figure(scene.robot, scene.obstacles, data, style);
+  return camera;
+}
+
+render::Image draw_figure(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene,
+                          const render::PlanningFigureData& data, render::Camera* camera_out) {
+  const render::Camera camera = fit_camera(args, camera_from_args(args), problem, scene, data);
+  const render::RenderScene figure = render::planning_figure(scene.robot, scene.obstacles, data, style_from_args(args));
   if (camera_out) *camera_out = camera;
   return render::render(figure, camera);
 }

@@ -25,7 +25,15 @@ std::vector<OptionSpec> figure_option_specs();
 /// 1600x1200); line widths scale with the image (min(W, H) / 800, at least
 /// 0.75) unless --line-scale is given. Throws InputError naming the option
 /// and the value for anything malformed or out of range.
-render::Camera camera_from_args(const Args& args);
+/// `default_width` x `default_height` is the size without --size (a video's
+/// default is smaller than a figure's).
+render::Camera camera_from_args(const Args& args, int default_width = 1600, int default_height = 1200);
+
+/// `camera` with the --fit option applied for `data` over `scene` (see
+/// write_figure): "scene" and "bounds" set Camera::fit; "content" leaves it
+/// unset (the renderer fits what it draws). Validated (InputError).
+render::Camera fit_camera(const Args& args, render::Camera camera, const datasets::Problem& problem,
+                          const geometry::Scene& scene, const render::PlanningFigureData& data);
 
 /// The figure style those options describe.
 render::FigureStyle style_from_args(const Args& args);

@@ -22,18 +22,6 @@ namespace {
 
 using geometry::Pose;
 
-/// A 7-value pose option, checked as path-file poses are (one rule for both).
-Pose pose_option(const Args& args, const std::string& name) {
-  const auto v = args.numbers(name);
-  std::array<double, 7> values{};
-  std::copy(v.begin(), v.end(), values.begin());
-  try {
-    return datasets::pose_from_values(values);
-  } catch (const InputError& e) {
-    throw InputError(name + ": " + e.what());
-  }
-}
-
 std::string pose_text(const Pose& p) {
   char b[256];
   std::snprintf(b, sizeof b, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g", p.translation.x(), p.translation.y(),

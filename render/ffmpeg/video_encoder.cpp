@@ -1,0 +1,254 @@
+// The only translation unit that includes FFmpeg: VideoEncoder over
+// libavformat (the container), libavcodec (H.264, VP9, GIF) and libswscale
+// (RGBA to yuv420p). Frames go straight to the encoder, so memory does not
+// grow with the video's length.
+#include "render/video_encoder.h"
+
+#include "geometry/input_error.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+namespace rrrt::render {
+
+namespace {
+
+std::string av_error(int code) {
+  std::array<char, AV_ERROR_MAX_STRING_SIZE> text{};
+  av_strerror(code, text.data(), text.size());
+  return text.data();
+}
+
+void check_av(int code, const std::string& what) {
+  if (code < 0) throw std::runtime_error("video: " + what + ": " + av_error(code));
+}
+
+/// The encoder for a format, the first of its candidates this FFmpeg has.
+const AVCodec* find_encoder(VideoFormat format) {
+  switch (format) {
+    case VideoFormat::kMp4:
+      if (const AVCodec* c = avcodec_find_encoder_by_name("libx264")) return c;
+      return avcodec_find_encoder(AV_CODEC_ID_H264);
+    case VideoFormat::kWebm:
+      if (const AVCodec* c = avcodec_find_encoder_by_name("libvpx-vp9")) return c;
+      return avcodec_find_encoder(AV_CODEC_ID_VP8);
+    case VideoFormat::kGif: return avcodec_find_encoder(AV_CODEC_ID_GIF);
+  }
+  return nullptr;
+}
+
+/// GIF's fixed palette: a 6 x 6 x 6 colour cube (indices 0..215) and 40
+/// greys between its levels (216..255), as 0xAARRGGBB.
+std::array<std::uint32_t, 256> gif_palette() {
+  std::array<std::uint32_t, 256> p{};
+  for (int i = 0; i < 216; ++i) {
+    const std::uint32_t r = 51u * static_cast<std::uint32_t>(i / 36), g = 51u * static_cast<std::uint32_t>(i / 6 % 6),
+                        b = 51u * static_cast<std::uint32_t>(i % 6);
+    p[static_cast<std::size_t>(i)] = 0xff000000u | (r << 16) | (g << 8) | b;
+  }
+  for (std::uint32_t k = 0; k < 40; ++k) {
+    const std::uint32_t v = (k * 255u + 20u) / 40u;
+    p[216 + k] = 0xff000000u | (v << 16) | (v << 8) | v;
+  }
+  return p;
+}
+
+/// The nearest palette entry: the nearest cube colour or the nearest grey,
+/// whichever is closer.
+std::uint8_t palette_index(const std::uint8_t* rgba, const std::array<std::uint32_t, 256>& palette) {
+  auto level = [](int v) { return (v + 25) / 51; };
+  const int r = rgba[0], g = rgba[1], b = rgba[2];
+  const int cube = 36 * level(r) + 6 * level(g) + level(b);
+  auto error = [&](std::size_t i) {
+    const int pr = static_cast<int>(palette[i] >> 16 & 0xff), pg = static_cast<int>(palette[i] >> 8 & 0xff),
+              pb = static_cast<int>(palette[i] & 0xff);
+    return (r - pr) * (r - pr) + (g - pg) * (g - pg) + (b - pb) * (b - pb);
+  };
+  const int grey = 216 + std::clamp(((r + g + b) / 3 * 40) / 256, 0, 39);
+  return static_cast<std::uint8_t>(
+      error(static_cast<std::size_t>(grey)) < error(static_cast<std::size_t>(cube)) ? grey : cube);
+}
+
+}  // namespace
+
+bool video_encoding_available() { return true; }
+
+struct VideoEncoder::Impl {
+  VideoRequest request;
+  std::string temp;
+  AVFormatContext* format = nullptr;
+  AVCodecContext* codec = nullptr;
+  AVStream* stream = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  SwsContext* scaler = nullptr;
+  std::array<std::uint32_t, 256> palette = gif_palette();
+  int frames = 0;
+  bool finished = false;
+
+  ~Impl() {
+    sws_freeContext(scaler);
+    av_packet_free(&packet);
+    av_frame_free(&frame);
+    avcodec_free_context(&codec);
+    if (format) {
+      if (format->pb) avio_closep(&format->pb);
+      avformat_free_context(format);
+    }
+    if (!finished) {
+      std::error_code ignored;
+      std::filesystem::remove(temp, ignored);
+    }
+  }
+
+  void open_codec();
+  void open_file();
+  void convert(const Image& image);
+  void encode(const AVFrame* f);
+};
+
+void VideoEncoder::Impl::open_codec() {
+  const AVCodec* encoder = find_encoder(request.format);
+  if (!encoder) throw std::runtime_error("video: this FFmpeg has no " + video_format_name(request.format) + " encoder");
+  codec = avcodec_alloc_context3(encoder);
+  if (!codec) throw std::runtime_error("video: cannot allocate the encoder");
+  codec->width = request.width;
+  codec->height = request.height;
+  codec->time_base = AVRational{1, request.fps};
+  codec->framerate = AVRational{request.fps, 1};
+  codec->thread_count = 2;
+  const bool gif = request.format == VideoFormat::kGif;
+  codec->pix_fmt = gif ? AV_PIX_FMT_PAL8 : AV_PIX_FMT_YUV420P;
+  if (!gif) {
+    // Figures are sRGB; tagged BT.709 (limited range), the matrix the scaler converts with.
+    codec->colorspace = AVCOL_SPC_BT709;
+    codec->color_primaries = AVCOL_PRI_BT709;
+    codec->color_trc = AVCOL_TRC_IEC61966_2_1;
+    codec->color_range = AVCOL_RANGE_MPEG;
+    codec->gop_size = request.fps;
+  }
+  if (format->oformat->flags & AVFMT_GLOBALHEADER) codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  AVDictionary* options = nullptr;
+  // Constant quality: figures are flat colours and thin lines, which a low
+  // quantizer keeps sharp at a small bit rate.
+  if (std::string(encoder->name) == "libx264") {
+    av_dict_set(&options, "crf", "18", 0);
+    av_dict_set(&options, "preset", "veryfast", 0);
+  } else if (std::string(encoder->name) == "libvpx-vp9") {
+    codec->bit_rate = 0;
+    av_dict_set(&options, "crf", "31", 0);
+    av_dict_set(&options, "deadline", "realtime", 0);
+    av_dict_set(&options, "cpu-used", "8", 0);
+  }
+  const int opened = avcodec_open2(codec, encoder, &options);
+  av_dict_free(&options);
+  check_av(opened, "cannot open the " + std::string(encoder->name) + " encoder");
+
+  frame = av_frame_alloc();
+  packet = av_packet_alloc();
+  if (!frame || !packet) throw std::runtime_error("video: cannot allocate a frame");
+  frame->format = codec->pix_fmt;
+  frame->width = request.width;
+  frame->height = request.height;
+  check_av(av_frame_get_buffer(frame, 0), "cannot allocate a frame");
+  if (!gif) {
+    scaler = sws_getContext(request.width, request.height, AV_PIX_FMT_RGBA, request.width, request.height,
+                            AV_PIX_FMT_YUV420P, SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, nullptr, nullptr,
+                            nullptr);
+    if (!scaler) throw std::runtime_error("video: cannot set up the RGBA to yuv420p conversion");
+    const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+    sws_setColorspaceDetails(scaler, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+  }
+}
+
+void VideoEncoder::Impl::open_file() {
+  stream = avformat_new_stream(format, nullptr);
+  if (!stream) throw std::runtime_error("video: cannot add a stream");
+  check_av(avcodec_parameters_from_context(stream->codecpar, codec), "cannot describe the stream");
+  stream->time_base = codec->time_base;
+  const int opened = avio_open(&format->pb, temp.c_str(), AVIO_FLAG_WRITE);
+  if (opened < 0) throw InputError(request.path + ": cannot write the video file (" + av_error(opened) + ")");
+  check_av(avformat_write_header(format, nullptr), "cannot write the " + video_format_name(request.format) + " header");
+}
+
+void VideoEncoder::Impl::convert(const Image& image) {
+  if (scaler) {
+    const std::uint8_t* source[1] = {image.rgba.data()};
+    const int stride[1] = {image.width * 4};
+    sws_scale(scaler, source, stride, 0, image.height, frame->data, frame->linesize);
+    return;
+  }
+  for (int y = 0; y < image.height; ++y) {
+    std::uint8_t* row = frame->data[0] + static_cast<std::ptrdiff_t>(y) * frame->linesize[0];
+    for (int x = 0; x < image.width; ++x) row[x] = palette_index(image.pixel(x, y), palette);
+  }
+  std::copy(palette.begin(), palette.end(), reinterpret_cast<std::uint32_t*>(frame->data[1]));
+}
+
+void VideoEncoder::Impl::encode(const AVFrame* f) {
+  check_av(avcodec_send_frame(codec, f), "encoding failed");
+  for (;;) {
+    const int got = avcodec_receive_packet(codec, packet);
+    if (got == AVERROR(EAGAIN) || got == AVERROR_EOF) return;
+    check_av(got, "encoding failed");
+    av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
+    packet->stream_index = stream->index;
+    const int written = av_interleaved_write_frame(format, packet);
+    av_packet_unref(packet);
+    check_av(written, "cannot write to " + temp);
+  }
+}
+
+VideoEncoder::VideoEncoder(const VideoRequest& request) : impl_(std::make_unique<Impl>()) {
+  validate_video_request(request);
+  // Errors come back as exceptions; the codecs' own statistics are noise.
+  av_log_set_level(AV_LOG_ERROR);
+  impl_->request = request;
+  impl_->temp = request.path + ".tmp";
+  const std::string muxer = video_format_name(request.format);
+  check_av(avformat_alloc_output_context2(&impl_->format, nullptr, muxer.c_str(), impl_->temp.c_str()),
+           "cannot set up the " + muxer + " container");
+  impl_->open_codec();
+  impl_->open_file();
+}
+
+VideoEncoder::~VideoEncoder() = default;
+
+void VideoEncoder::add_frame(const Image& image) {
+  if (image.width != impl_->request.width || image.height != impl_->request.height)
+    throw std::invalid_argument("video: a " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                " frame for a " + std::to_string(impl_->request.width) + "x" +
+                                std::to_string(impl_->request.height) + " video");
+  if (impl_->finished) throw std::logic_error("video: add_frame after finish");
+  check_av(av_frame_make_writable(impl_->frame), "cannot reuse the frame");
+  impl_->convert(image);
+  impl_->frame->pts = impl_->frames++;
+  impl_->encode(impl_->frame);
+}
+
+int VideoEncoder::frames() const { return impl_->frames; }
+
+void VideoEncoder::finish() {
+  if (impl_->finished) return;
+  impl_->encode(nullptr);
+  check_av(av_write_trailer(impl_->format), "cannot finish " + impl_->temp);
+  check_av(avio_closep(&impl_->format->pb), "cannot close " + impl_->temp);
+  std::error_code error;
+  std::filesystem::rename(impl_->temp, impl_->request.path, error);
+  if (error) throw InputError(impl_->request.path + ": cannot write the video file (" + error.message() + ")");
+  impl_->finished = true;
+}
+
+}  // namespace rrrt::render
