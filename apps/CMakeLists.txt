@@ -18,13 +18,36 @@ add_library(rrrt_frontend STATIC
   common/install_layout.cpp
   common/animation.cpp
   common/figure_options.cpp
-  common/plan_run.cpp)
+  common/plan_run.cpp
+  common/scene_viewer.cpp)
 rrrt_target_defaults(rrrt_frontend)
 target_include_directories(rrrt_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rrrt_frontend PUBLIC rrrt_ompl rrrt_planning rrrt_datasets rrrt_geometry rrrt_render)
 add_dependencies(rrrt_frontend rrrt_revision)
 set_property(SOURCE common/build_info.cpp APPEND PROPERTY COMPILE_DEFINITIONS RRRT_VERSION="${PROJECT_VERSION}")
 set_property(SOURCE common/build_info.cpp APPEND PROPERTY INCLUDE_DIRECTORIES ${RRRT_GENERATED_DIR})
+
+# rrrt view's pages inline three.js (Debian's libjs-three) and their own
+# template and script: compiled into rrrt_frontend (cmake/rrrt_embed.cmake),
+# so an installed rrrt, or the Python module, needs nothing at run time.
+set(RRRT_THREE_JS_DIR /usr/share/javascript/three CACHE PATH "three.js r111 (Debian's libjs-three)")
+set(rrrt_embedded
+  three_js ${RRRT_THREE_JS_DIR}/three.min.js
+  orbit_controls ${RRRT_THREE_JS_DIR}/examples/js/controls/OrbitControls.js
+  viewer_html ${CMAKE_CURRENT_SOURCE_DIR}/common/viewer/viewer.html
+  viewer_js ${CMAKE_CURRENT_SOURCE_DIR}/common/viewer/viewer.js)
+while(rrrt_embedded)
+  list(POP_FRONT rrrt_embedded symbol input)
+  if(NOT EXISTS ${input})
+    message(FATAL_ERROR "${input} is missing: install Debian's libjs-three (bash .ci/install-deps.sh) or set RRRT_THREE_JS_DIR")
+  endif()
+  set(cpp ${RRRT_GENERATED_DIR}/embedded_${symbol}.cpp)
+  add_custom_command(OUTPUT ${cpp}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${input} -DOUT=${cpp} -DSYMBOL=${symbol} -P ${CMAKE_SOURCE_DIR}/cmake/rrrt_embed.cmake
+    DEPENDS ${input} ${CMAKE_SOURCE_DIR}/cmake/rrrt_embed.cmake
+    COMMENT "Embedding ${input}")
+  target_sources(rrrt_frontend PRIVATE ${cpp})
+endwhile()
 
 # The rrrt program: one file per sub-command under rrrt/commands/, each
 # registering itself, so adding a command touches no shared file; the
@@ -42,6 +65,7 @@ add_executable(rrrt
   rrrt/commands/plan.cpp
   rrrt/commands/render.cpp
   rrrt/commands/validate.cpp
+  rrrt/commands/view.cpp
   rrrt/bench/collect.cpp
   rrrt/bench/engine_local.cpp
   rrrt/bench/engine_slurm.cpp

@@ -46,10 +46,7 @@ AnimationSettings animation_settings(const Args& args) {
   return s;
 }
 
-namespace {
-
-/// Cumulative DISP along the path: 0, then the sum over segments.
-std::vector<double> disp_lengths(const geometry::TriangleMesh& robot, const std::vector<geometry::Pose>& path) {
+std::vector<double> cumulative_disp(const geometry::TriangleMesh& robot, const std::vector<geometry::Pose>& path) {
   std::vector<double> out;
   if (path.empty()) return out;
   const geometry::DispMetric disp(robot);
@@ -58,31 +55,7 @@ std::vector<double> disp_lengths(const geometry::TriangleMesh& robot, const std:
   return out;
 }
 
-/// Everything any frame draws: the whole figure and the robot's bounding
-/// box at every frame's pose.
-std::optional<geometry::Bounds3> content_box(const geometry::Scene& scene, const render::PlanningFigureData& data,
-                                             const std::vector<render::AnimationFrame>& frames,
-                                             const render::FigureStyle& style) {
-  std::vector<Eigen::Vector3d> points =
-      render::scene_points(render::planning_figure(scene.robot, scene.obstacles, data, style));
-  const geometry::Bounds3 robot = geometry::bounds_of(scene.robot);
-  for (const auto& f : frames) {
-    if (!f.robot) continue;
-    for (int corner = 0; corner < 8; ++corner) {
-      const Eigen::Vector3d p((corner & 1) ? robot.max.x() : robot.min.x(),
-                              (corner & 2) ? robot.max.y() : robot.min.y(),
-                              (corner & 4) ? robot.max.z() : robot.min.z());
-      points.push_back(f.robot->rotation * p + f.robot->translation);
-    }
-  }
-  if (points.empty()) return std::nullopt;
-  geometry::Bounds3 box{points.front(), points.front()};
-  for (const auto& p : points) {
-    box.min = box.min.cwiseMin(p);
-    box.max = box.max.cwiseMax(p);
-  }
-  return box;
-}
+namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -98,10 +71,15 @@ AnimationReport write_animation(const Args& args, const AnimationSettings& setti
     throw InputError("--animate: nothing moves: give --path FILE (the motion), or --tree FILE with --grow");
   render::FigureStyle style = style_from_args(args);
   if (!args.has("--ghosts")) style.ghosts = 0;
-  const auto frames = render::animation_frames(data.path, disp_lengths(scene.robot, data.path), data.tree,
+  const auto frames = render::animation_frames(data.path, cumulative_disp(scene.robot, data.path), data.tree,
                                                {settings.frames, settings.grow});
   render::Camera camera = fit_camera(args, camera_from_args(args, 1280, 720), problem, scene, data);
-  if (!camera.fit) camera.fit = content_box(scene, data, frames, style);
+  if (!camera.fit) {
+    std::vector<geometry::Pose> sweep;
+    for (const auto& f : frames)
+      if (f.robot) sweep.push_back(*f.robot);
+    camera.fit = figure_content_box(scene, data, style, sweep);
+  }
 
   render::VideoEncoder encoder({settings.out, settings.format, camera.width, camera.height, settings.fps});
   AnimationReport report;

@@ -37,6 +37,11 @@ struct AnimationSettings {
 /// is loaded. Throws InputError naming the option and the value.
 AnimationSettings animation_settings(const Args& args);
 
+/// The DISP length along `path` up to each pose: 0, then the running sum of
+/// the exact DISP between consecutive poses (geometry::DispMetric). Empty
+/// for an empty path.
+std::vector<double> cumulative_disp(const geometry::TriangleMesh& robot, const std::vector<geometry::Pose>& path);
+
 /// How an animation went.
 struct AnimationReport {
   int frames = 0;

@@ -1,14 +1,18 @@
 #include "common/figure_options.h"
 
+#include "datasets/path_file.h"
 #include "geometry/input_error.h"
 #include "render/image.h"
 #include "render/renderer.h"
+#include "render/tree_file.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
+#include <sstream>
 #include <string>
 
 namespace rrrt::app {
@@ -57,6 +61,14 @@ int parse_dimension(const std::string& token, const std::string& whole) {
 
 }  // namespace
 
+Eigen::Vector3d up_from_args(const Args& args) {
+  const std::string up = args.text("--up", "z");
+  if (up == "x") return Eigen::Vector3d::UnitX();
+  if (up == "y") return Eigen::Vector3d::UnitY();
+  if (up == "z") return Eigen::Vector3d::UnitZ();
+  throw InputError("--up: '" + up + "' is not an axis (expected x, y or z)");
+}
+
 render::Camera camera_from_args(const Args& args, int default_width, int default_height) {
   render::Camera c;
   c.width = default_width;
@@ -75,15 +87,7 @@ render::Camera camera_from_args(const Args& args, int default_width, int default
     const auto v = args.numbers("--look-at");
     c.look_at = Eigen::Vector3d(v[0], v[1], v[2]);
   }
-  const std::string up = args.text("--up", "z");
-  if (up == "x")
-    c.up = Eigen::Vector3d::UnitX();
-  else if (up == "y")
-    c.up = Eigen::Vector3d::UnitY();
-  else if (up == "z")
-    c.up = Eigen::Vector3d::UnitZ();
-  else
-    throw InputError("--up: '" + up + "' is not an axis (expected x, y or z)");
+  c.up = up_from_args(args);
   c.orthographic = args.has("--ortho");
   c.fov_deg = args.number_in("--fov", c.fov_deg, 1, 120);
   c.supersample = static_cast<int>(args.integer("--supersample", 3, 1, render::max_supersample));
@@ -159,6 +163,30 @@ render::Camera fit_camera(const Args& args, render::Camera camera, const dataset
   return camera;
 }
 
+std::optional<geometry::Bounds3> figure_content_box(const geometry::Scene& scene,
+                                                    const render::PlanningFigureData& data,
+                                                    const render::FigureStyle& style,
+                                                    const std::vector<geometry::Pose>& robot_poses) {
+  std::vector<Eigen::Vector3d> points =
+      render::scene_points(render::planning_figure(scene.robot, scene.obstacles, data, style));
+  const geometry::Bounds3 robot = geometry::bounds_of(scene.robot);
+  for (const auto& pose : robot_poses) {
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3d p((corner & 1) ? robot.max.x() : robot.min.x(),
+                              (corner & 2) ? robot.max.y() : robot.min.y(),
+                              (corner & 4) ? robot.max.z() : robot.min.z());
+      points.push_back(pose.rotation * p + pose.translation);
+    }
+  }
+  if (points.empty()) return std::nullopt;
+  geometry::Bounds3 box{points.front(), points.front()};
+  for (const auto& p : points) {
+    box.min = box.min.cwiseMin(p);
+    box.max = box.max.cwiseMax(p);
+  }
+  return box;
+}
+
 render::Image draw_figure(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene,
                           const render::PlanningFigureData& data, render::Camera* camera_out) {
   const render::Camera camera = fit_camera(args, camera_from_args(args), problem, scene, data);
@@ -172,6 +200,50 @@ render::Camera write_figure(const Args& args, const datasets::Problem& problem, 
   render::Camera camera;
   render::write_png(draw_figure(args, problem, scene, data, &camera), out);
   return camera;
+}
+
+namespace {
+
+/// Warns (stderr) about poses whose position lies outside the problem's
+/// bounds: they are drawn anyway.
+void warn_outside(const std::vector<geometry::Pose>& poses, const geometry::Bounds3& bounds, const std::string& what,
+                  const std::string& file, const std::string& command) {
+  std::size_t outside = 0, first = 0;
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    if (!bounds.contains(poses[i].translation)) {
+      if (outside++ == 0) first = i;
+    }
+  if (outside == 0) return;
+  const auto& p = poses[first].translation;
+  std::ostringstream msg;
+  msg << command << ": warning: " << file << ": " << outside << " of " << poses.size() << " " << what
+      << " lie outside the problem's bounds (first: " << what << " " << first << " at " << p.x() << " " << p.y() << " "
+      << p.z() << "); drawn anyway\n";
+  std::cerr << msg.str();
+}
+
+}  // namespace
+
+render::PlanningFigureData figure_data_from_args(const Args& args, const datasets::Problem& problem,
+                                                 const std::string& cfg, const std::string& command) {
+  render::PlanningFigureData data;
+  data.start = problem.start;
+  data.goal = problem.goal;
+  warn_outside({problem.start, problem.goal}, problem.bounds, "start/goal poses", cfg, command);
+  if (args.has("--path")) {
+    const std::string file = args.text("--path", "");
+    data.path = datasets::read_path(file);
+    warn_outside(data.path, problem.bounds, "path poses", file, command);
+  }
+  if (args.has("--tree")) {
+    const std::string file = args.text("--tree", "");
+    data.tree = render::read_tree_file(file);
+    std::vector<geometry::Pose> poses;
+    for (const auto& n : data.tree->nodes) poses.push_back(n.pose);
+    warn_outside(poses, problem.bounds, "tree nodes", file, command);
+  }
+  if (args.has("--robot-at")) data.robot = pose_option(args, "--robot-at");
+  return data;
 }
 
 }  // namespace rrrt::app

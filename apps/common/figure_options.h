@@ -9,6 +9,7 @@
 #include "render/image.h"
 #include "render/planning_figure.h"
 
+#include <optional>
 #include <string>
 
 #include <vector>
@@ -35,6 +36,16 @@ render::Camera camera_from_args(const Args& args, int default_width = 1600, int 
 render::Camera fit_camera(const Args& args, render::Camera camera, const datasets::Problem& problem,
                           const geometry::Scene& scene, const render::PlanningFigureData& data);
 
+/// The world up axis --up names (x, y or z; default z). Throws InputError.
+Eigen::Vector3d up_from_args(const Args& args);
+
+/// What a command draws: the problem's start and goal, the --path and
+/// --tree files given (read, with a warning on stderr, prefixed by
+/// `command`, for poses outside the problem's bounds: drawn anyway), and
+/// --robot-at when the command has it. Throws InputError for a bad file.
+render::PlanningFigureData figure_data_from_args(const Args& args, const datasets::Problem& problem,
+                                                 const std::string& cfg, const std::string& command);
+
 /// The figure style those options describe.
 render::FigureStyle style_from_args(const Args& args);
 
@@ -54,6 +65,15 @@ void check_png_output(const std::string& out, const std::string& option);
 /// "bounds" fits the problem's volume. Returns the camera used.
 render::Camera write_figure(const Args& args, const datasets::Problem& problem, const geometry::Scene& scene,
                             const render::PlanningFigureData& data, const std::string& out);
+
+/// The box around everything a figure of `data` draws in `style` and the
+/// robot's bounding box at each of `robot_poses` (a moving robot's sweep):
+/// what a camera fits when the content changes from frame to frame. None
+/// when there is nothing at all.
+std::optional<geometry::Bounds3> figure_content_box(const geometry::Scene& scene,
+                                                    const render::PlanningFigureData& data,
+                                                    const render::FigureStyle& style,
+                                                    const std::vector<geometry::Pose>& robot_poses);
 
 /// The same figure as an image, not written (the Python module's render());
 /// `camera_out` (may be null) receives the camera used.

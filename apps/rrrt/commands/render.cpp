@@ -19,46 +19,6 @@
 namespace rrrt::app {
 namespace {
 
-/// Warns (stderr) about poses whose position lies outside the problem's
-/// bounds: they are drawn anyway.
-void warn_outside(const std::vector<geometry::Pose>& poses, const geometry::Bounds3& bounds, const std::string& what,
-                  const std::string& file) {
-  std::size_t outside = 0, first = 0;
-  for (std::size_t i = 0; i < poses.size(); ++i)
-    if (!bounds.contains(poses[i].translation)) {
-      if (outside++ == 0) first = i;
-    }
-  if (outside == 0) return;
-  const auto& p = poses[first].translation;
-  std::ostringstream msg;
-  msg << "rrrt render: warning: " << file << ": " << outside << " of " << poses.size() << " " << what
-      << " lie outside the problem's bounds (first: " << what << " " << first << " at " << p.x() << " " << p.y() << " "
-      << p.z() << "); drawn anyway\n";
-  std::cerr << msg.str();
-}
-
-/// What to draw: start, goal, and the --path, --tree and --robot-at given.
-render::PlanningFigureData figure_data(const Args& args, const datasets::Problem& problem, const std::string& cfg) {
-  render::PlanningFigureData data;
-  data.start = problem.start;
-  data.goal = problem.goal;
-  warn_outside({problem.start, problem.goal}, problem.bounds, "start/goal poses", cfg);
-  if (args.has("--path")) {
-    const std::string file = args.text("--path", "");
-    data.path = datasets::read_path(file);
-    warn_outside(data.path, problem.bounds, "path poses", file);
-  }
-  if (args.has("--tree")) {
-    const std::string file = args.text("--tree", "");
-    data.tree = render::read_tree_file(file);
-    std::vector<geometry::Pose> poses;
-    for (const auto& n : data.tree->nodes) poses.push_back(n.pose);
-    warn_outside(poses, problem.bounds, "tree nodes", file);
-  }
-  if (args.has("--robot-at")) data.robot = pose_option(args, "--robot-at");
-  return data;
-}
-
 std::string scene_counts(const geometry::Scene& scene, const render::PlanningFigureData& data) {
   std::size_t obstacle_triangles = 0;
   for (const auto& o : scene.obstacles) obstacle_triangles += o.num_triangles();
@@ -74,7 +34,7 @@ int animate(const Args& args, const std::string& cfg, std::chrono::steady_clock:
   const AnimationSettings settings = animation_settings(args);
   const datasets::Problem problem = datasets::read_problem(cfg);
   const geometry::Scene scene = datasets::load_scene(problem);
-  const render::PlanningFigureData data = figure_data(args, problem, cfg);
+  const render::PlanningFigureData data = figure_data_from_args(args, problem, cfg, "rrrt render");
   const bool quiet = args.has("--quiet");
   ProgressLine line("frames", quiet);
   const AnimationReport report = write_animation(
@@ -108,7 +68,7 @@ int run(const Args& args) {
 
   const datasets::Problem problem = datasets::read_problem(cfg);
   const geometry::Scene scene = datasets::load_scene(problem);
-  const render::PlanningFigureData data = figure_data(args, problem, cfg);
+  const render::PlanningFigureData data = figure_data_from_args(args, problem, cfg, "rrrt render");
   const render::Camera camera = write_figure(args, problem, scene, data, out);
 
   if (!args.has("--quiet")) {
