@@ -118,6 +118,7 @@ rrrt_add_test_area(planning SOURCES ${planning_tests} LIBRARIES rrrt_planning rr
 
 if(RRRT_BUILD_APPS)
   rrrt_add_test_area(render LIBRARIES rrrt_render SOURCES
+    animation_test.cpp
     feature_edges_test.cpp
     image_test.cpp
     planning_figure_test.cpp
@@ -131,6 +132,7 @@ if(RRRT_BUILD_APPS)
   # imports with assimp and checks with FCL itself, apart from rrrt's code.
   target_link_libraries(rrrt_ompl_tests PRIVATE assimp::assimp fcl)
   rrrt_add_test_area(apps LIBRARIES rrrt_planning rrrt_datasets rrrt_render rrrt_geometry SOURCES
+    animate_command_test.cpp
     bad_input_corpus_test.cpp
     bench_command_test.cpp
     bench_resume_test.cpp
@@ -169,6 +171,15 @@ if(RRRT_BUILD_APPS AND NOT RRRT_LIBRARY_TESTS_ONLY)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/slurm_cluster_test.sh $<TARGET_FILE:rrrt> ${CMAKE_SOURCE_DIR}
             ${CMAKE_BINARY_DIR}/scenes)
   set_tests_properties(apps.slurm_cluster PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
+
+# rrrt view's page in headless Chromium, network off (skipped, exit 77,
+# without chromium unless CI=true).
+if(RRRT_BUILD_APPS AND NOT RRRT_LIBRARY_TESTS_ONLY AND EXISTS /usr/bin/python3)
+  add_test(NAME apps.view_chromium
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/apps/view_chromium_test.py $<TARGET_FILE:rrrt>
+            ${CMAKE_BINARY_DIR}/scenes ${CMAKE_CURRENT_BINARY_DIR}/view_chromium_test)
+  set_tests_properties(apps.view_chromium PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 
 # The README's and docs/' example commands run as shown, and their links resolve.

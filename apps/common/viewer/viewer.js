@@ -61,6 +61,10 @@
   var start = new THREE.Mesh(robotGeometry, surface(palette.start));
   var goal = new THREE.Mesh(robotGeometry, surface(palette.goal));
   var moving = new THREE.Mesh(robotGeometry, surface(palette.robot));
+  // Drawn over the start and goal robots where it coincides with them.
+  moving.material.polygonOffset = true;
+  moving.material.polygonOffsetFactor = -1;
+  moving.material.polygonOffsetUnits = -4;
   place(start, data.start);
   place(goal, data.goal);
   scene.add(start, goal);
@@ -194,11 +198,19 @@
     return box;
   }
 
+  // Frames drawn per second over `seconds`, counted after a few warm-up
+  // frames (the first ones compile shaders and upload buffers).
   function bench(seconds) {
-    var frames = 0, first = 0;
+    var warmup = 5, frames = 0, first = 0;
     function tick(now) {
-      if (!first) first = now;
-      var elapsed = (now - first) / 1000;
+      if (warmup > 0) {
+        --warmup;
+      } else if (!first) {
+        first = now;
+      } else {
+        ++frames;
+      }
+      var elapsed = first ? (now - first) / 1000 : 0;
       if (elapsed >= seconds) {
         window.rrrtBench = {fps: frames / elapsed, frames: frames, seconds: elapsed, triangles: data.triangles};
         document.title = 'rrrt bench fps=' + window.rrrtBench.fps.toFixed(2);
@@ -208,7 +220,6 @@
       camera.lookAt(center);
       setFraction((elapsed / seconds) % 1);
       draw();
-      ++frames;
       requestAnimationFrame(tick);
     }
     requestAnimationFrame(tick);

@@ -31,6 +31,7 @@ std::string scene_counts(const geometry::Scene& scene, const render::PlanningFig
 
 int animate(const Args& args, const std::string& cfg, std::chrono::steady_clock::time_point t0) {
   if (args.has("--out")) throw InputError("--out and --animate: give one (a PNG or a video)");
+  if (args.has("--robot-at")) throw InputError("--robot-at is for a still (--out): a video moves the robot itself");
   const AnimationSettings settings = animation_settings(args);
   const datasets::Problem problem = datasets::read_problem(cfg);
   const geometry::Scene scene = datasets::load_scene(problem);
