@@ -213,7 +213,7 @@ if(RRRT_WITH_PYTHON AND NOT RRRT_LIBRARY_TESTS_ONLY)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install_test.sh ${CMAKE_SOURCE_DIR}
       ${CMAKE_CURRENT_BINARY_DIR}/pip_install_test ${Python3_EXECUTABLE} ${CMAKE_BINARY_DIR}/scenes)
   set_tests_properties(python.pip_install PROPERTIES TIMEOUT 1200)
-  foreach(stem test_docs_and_example test_problems test_queries test_stubs test_tasks)
+  foreach(stem test_docs_and_example test_pictures test_problems test_queries test_stubs test_tasks)
     add_test(NAME python.${stem} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/${stem}.py)
     set_tests_properties(python.${stem} PROPERTIES TIMEOUT 600 ENVIRONMENT
       "PYTHONPATH=$<TARGET_FILE_DIR:rrrt_python>/..:${CMAKE_CURRENT_SOURCE_DIR}/python;RRRT_SOURCE_DIR=${CMAKE_SOURCE_DIR};RRRT_SCENES_DIR=${CMAKE_BINARY_DIR}/scenes;RRRT_OMPLAPP_DIR=${RRRT_OMPLAPP_DIR};RRRT_EXE=$<TARGET_FILE:rrrt>;MPLBACKEND=Agg")

@@ -7,7 +7,7 @@
 # libraries at link time on 2 cores. The build tree holds the package as
 # installed: build/apps/python/rrrt/.
 set(RRRT_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rrrt)
-pybind11_add_module(rrrt_python MODULE NO_EXTRAS module.cpp queries.cpp tasks.cpp)
+pybind11_add_module(rrrt_python MODULE NO_EXTRAS module.cpp queries.cpp tasks.cpp pictures.cpp)
 set_target_properties(rrrt_python PROPERTIES OUTPUT_NAME _rrrt LIBRARY_OUTPUT_DIRECTORY ${RRRT_PYTHON_PACKAGE_DIR})
 rrrt_target_defaults(rrrt_python)
 target_link_libraries(rrrt_python PRIVATE rrrt_frontend)

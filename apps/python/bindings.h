@@ -2,10 +2,12 @@
 // The Python module's shared pieces (apps/python/*.cpp): the wrapped types,
 // pose and mesh conversions from numpy. Plain rrrt interfaces only: no CGAL,
 // FCL, OMPL or OSMesa header reaches these translation units.
+#include "common/args.h"
 #include "datasets/problem_file.h"
 #include "geometry/collision_backend.h"
 #include "geometry/pose.h"
 #include "geometry/scene.h"
+#include "render/planning_figure.h"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -62,8 +64,19 @@ py::array_t<double> poses_to_array(const std::vector<geometry::Pose>& poses);
 /// (7,) float64.
 py::array_t<double> pose_to_array(const geometry::Pose& pose);
 
+/// What rrrt.render and rrrt.view draw: the problem's start and goal, a
+/// path (an (N, 7) array, a .path file or a PlanResult) and a tree (a
+/// PlanResult or a tree file). Throws InputError.
+render::PlanningFigureData figure_data(const Problem& p, const py::handle& path, const py::handle& tree);
+/// Keyword options as the CLI's options of `specs` (see tasks.cpp).
+app::Args figure_args(const py::kwargs& options, const std::vector<app::OptionSpec>& specs);
+/// rrrt.render(animate=FILE): the video, and a dict of how it went.
+py::object animate_figure(const Problem& p, const py::handle& path, const py::handle& tree, const std::string& video,
+                          const py::kwargs& options);
+
 void bind_meshes(py::module_& m);
 void bind_queries(py::module_& m);
 void bind_tasks(py::module_& m);
+void bind_pictures(py::module_& m);
 
 }  // namespace rrrt::python

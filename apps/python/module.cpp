@@ -376,4 +376,5 @@ CLI's message (file, line, value and what was expected).)doc";
   rrrt::python::bind_meshes(m);
   rrrt::python::bind_queries(m);
   rrrt::python::bind_tasks(m);
+  rrrt::python::bind_pictures(m);
 }

@@ -146,6 +146,8 @@ py::dict tree_dict(const planning::PlannerResult& r) {
   return d;
 }
 
+}  // namespace
+
 render::PlanningFigureData figure_data(const Problem& p, const py::handle& path, const py::handle& tree) {
   render::PlanningFigureData data;
   data.start = p.problem.start;
@@ -170,7 +172,7 @@ render::PlanningFigureData figure_data(const Problem& p, const py::handle& path,
 // Keyword options as the CLI's figure options: size="800x600" or (800, 600)
 // is --size 800x600, translucent=True is --translucent (False: left out),
 // look_at=(x, y, z) is --look-at x y z; the CLI's parser checks them all.
-app::Args figure_args(const py::kwargs& options) {
+app::Args figure_args(const py::kwargs& options, const std::vector<app::OptionSpec>& specs) {
   std::vector<std::string> tokens;
   for (const auto& [key, value] : options) {
     std::string name = "--" + key.cast<std::string>();
@@ -193,12 +195,19 @@ app::Args figure_args(const py::kwargs& options) {
     }
     for (const auto& item : items) tokens.push_back(param_text(item));
   }
-  return app::Args("render", app::figure_option_specs(), tokens);
+  return app::Args("render", specs, tokens);
 }
 
-py::array_t<std::uint8_t> render_figure(const Problem& p, const py::handle& path, const py::handle& tree,
-                                        const std::optional<std::string>& out, const py::kwargs& options) {
-  const app::Args args = figure_args(options);
+namespace {
+
+py::object render_figure(const Problem& p, const py::handle& path, const py::handle& tree,
+                         const std::optional<std::string>& out, const std::optional<std::string>& animate,
+                         const py::kwargs& options) {
+  if (animate) {
+    if (out) throw InputError("out and animate: give one (a PNG or a video)");
+    return animate_figure(p, path, tree, *animate, options);
+  }
+  const app::Args args = figure_args(options, app::figure_option_specs());
   if (out) app::check_png_output(*out, "out");
   app::check_figure_options(args);
   const render::PlanningFigureData data = figure_data(p, path, tree);
@@ -354,8 +363,8 @@ search ended is the status.)doc");
 /// rrrt.render: figures as `rrrt render` draws them.
 void bind_rendering(py::module_& m) {
   m.def("render", &render_figure, py::arg("problem"), py::arg("path") = py::none(), py::arg("tree") = py::none(),
-        py::arg("out") = py::none(),
-        R"doc(render(problem, path=None, tree=None, out=None, **options)
+        py::arg("out") = py::none(), py::arg("animate") = py::none(),
+        R"doc(render(problem, path=None, tree=None, out=None, animate=None, **options)
 
 Draws the problem (obstacles, the robot at start and goal), a path (an
 (N, 7) array, a .path file or a PlanResult) and a tree (a PlanResult or a
@@ -366,7 +375,13 @@ underscores: size="800x600" or (800, 600), azimuth, elevation, zoom,
 look_at=(x, y, z), up="y", fit="content"|"scene"|"bounds", ortho=True,
 fov, supersample, transparent=True, translucent=True, ghosts, color_by,
 frame_size, no_frames=True, no_outline=True, line_scale. Bad values raise
-InputError with the CLI's message (naming the option, e.g. --size).)doc");
+InputError with the CLI's message (naming the option, e.g. --size).
+
+animate="FILE.mp4" (.webm, .gif) writes a video instead, as
+`rrrt render --animate` does (the robot along the path at constant DISP
+speed), with fps, duration, orbit, grow=True and poses_out="FILE.path"
+besides the figure options (size defaults to 1280x720), and returns a
+dict: out, frames, width, height, fps, draw_seconds, encode_seconds.)doc");
 }
 
 /// FCL against the exact backend: validate and validate_suite.
