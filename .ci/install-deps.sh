@@ -13,6 +13,7 @@ packages=(
   libboost-filesystem-dev
   clang clang-format libclang-rt-14-dev
   slurm-wlm munge
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev ffmpeg libjs-three chromium
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -17,6 +17,7 @@ import sys
 import matplotlib.image
 import numpy as np
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "papers"))
 import headless_chromium  # noqa: E402
 

@@ -3,7 +3,8 @@
 README.md and docs/*.md runs (from the checkout root, page by page in order)
 and must exit as shown (0, or N for a line ending in `# exits N`) and print
 the first output line shown (digits masked); and every relative link of
-those pages resolves (a file, and a heading for #anchors into Markdown).
+those pages resolves (a file, or a file under out/ an example writes, and a
+heading for #anchors into Markdown).
 docs/notes/ is history and not checked.
 usage: docs_test.py examples|links RRRT_EXE"""
 import os
@@ -87,9 +88,21 @@ class Examples(unittest.TestCase):
         self.assertGreater(ran, 0)
 
 
+def example_outputs():
+    """The files under out/ that the pages' examples name (they write them when they run)."""
+    named = set()
+    for page in pages():
+        with open(page) as f:
+            for _, command, _, _ in console_examples(f.read()):
+                named.update(os.path.normpath(os.path.join(ROOT, t)) for t in shlex.split(command)
+                             if t.startswith("out/"))
+    return named
+
+
 class Links(unittest.TestCase):
     def test_every_relative_link_resolves(self):
         checked, broken = 0, []
+        written = example_outputs()  # a link to a file an example writes resolves once the examples ran
         for page in pages():
             with open(page) as f:
                 text = re.sub(r"(?s)```.*?```", "", f.read())
@@ -99,7 +112,7 @@ class Links(unittest.TestCase):
                 path, _, anchor = target.partition("#")
                 resolved = os.path.normpath(os.path.join(os.path.dirname(page), path)) if path else page
                 where = f"{os.path.relpath(page, ROOT)}: ({target})"
-                if not os.path.exists(resolved):
+                if not os.path.exists(resolved) and resolved not in written:
                     broken.append(f"{where}: no such file")
                 elif anchor and resolved.endswith(".md") and anchor not in anchors(resolved):
                     broken.append(f"{where}: no such heading")
