@@ -86,8 +86,8 @@ def video(args, cfg, extra, out):
     return int(m.group(1)), float(m.group(2)), float(m.group(3))
 
 
-def viewer_fps(browser, page):
-    browser.open("file://" + os.path.abspath(page) + f"?bench={BENCH_SECONDS}")
+def viewer_fps(browser, page, options=""):
+    browser.open("file://" + os.path.abspath(page) + f"?bench={BENCH_SECONDS}{options}")
     return browser.wait_for("window.rrrtBench", BENCH_SECONDS + 120)
 
 
@@ -125,7 +125,7 @@ def measure(args):
         browser.open("file://" + pages["notch"] + "#t=0.45")
         browser.wait_for("window.rrrtViewer && window.rrrtViewer.ready")
         browser.screenshot(os.path.join(args.figures, "viewer.png"))
-        fps = {key: viewer_fps(browser, page) for key, page in pages.items()}
+        fps = {key: (viewer_fps(browser, page), viewer_fps(browser, page, "&aa=0")) for key, page in pages.items()}
     version = run(args, [args.rrrt, "--version"]).splitlines()[0]
     return {"rows": rows, "fps": fps, "plan": plan, "big_triangles": big_triangles, "version": version}
 
@@ -142,11 +142,14 @@ def section(m):
              "| --- | --- | --- | --- | --- |"]
     for name, size, frames, drawn, encoded in m["rows"]:
         lines.append(f"| {name} | {size} | {frames} | {drawn:.1f} | {encoded:.2f} |")
-    lines += ["", f"| page (`rrrt view`) | triangles | frames per second, {VIEW_SIZE[0]}x{VIEW_SIZE[1]}, "
-              f"{BENCH_SECONDS} s turning |", "| --- | --- | --- |"]
+    lines += ["", f"Frames per second of the page, {VIEW_SIZE[0]}x{VIEW_SIZE[1]}, the camera turning for "
+              f"{BENCH_SECONDS} s (`?bench={BENCH_SECONDS}`), antialiased (the default) and not (`&aa=0`):", "",
+              "| page (`rrrt view`) | triangles | frames per second | without antialiasing |",
+              "| --- | --- | --- | --- |"]
     for key, name in [("notch", "notch (path and tree)"), ("big", f"bugtrap x{TILES} (path)")]:
-        b = m["fps"][key]
-        lines.append(f"| {name} | {b['triangles']} | {b['fps']:.1f} ({b['frames']} frames) |")
+        aa, plain = m["fps"][key]
+        lines.append(f"| {name} | {aa['triangles']} | {aa['fps']:.1f} ({aa['frames']} frames) | "
+                     f"{plain['fps']:.1f} ({plain['frames']} frames) |")
     return "\n".join(lines + ["", END])
 
 

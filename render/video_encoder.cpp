@@ -49,6 +49,8 @@ void validate_video_request(const VideoRequest& request) {
 
 bool video_encoding_available() { return false; }
 
+std::string video_library_version() { return ""; }
+
 struct VideoEncoder::Impl {};
 
 VideoEncoder::VideoEncoder(const VideoRequest& request) { validate_video_request(request); }

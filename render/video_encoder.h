@@ -44,6 +44,10 @@ void validate_video_request(const VideoRequest& request);
 /// True when this build was made with FFmpeg's libraries (RRRT_WITH_FFMPEG).
 bool video_encoding_available();
 
+/// FFmpeg's version and libavcodec's, as linked ("5.1.9, libavcodec
+/// 59.37.100"); "" without RRRT_WITH_FFMPEG (`rrrt --version` lists it).
+std::string video_library_version();
+
 /// One video being written. Frames are encoded as they come (memory does
 /// not grow with the length); finish() flushes the encoder, writes the
 /// trailer and renames the temporary file into place. Destroyed without

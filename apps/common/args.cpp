@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -117,6 +118,13 @@ void check_output_file(const std::string& path, const std::string& option) {
   if (!std::filesystem::is_directory(dir, ec))
     throw InputError(option + ": directory '" + dir.string() + "' does not exist", path);
   if (std::filesystem::is_directory(path, ec)) throw InputError(option + ": is a directory", path);
+}
+
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
 }
 
 geometry::Pose pose_option(const Args& args, const std::string& name) {

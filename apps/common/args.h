@@ -53,6 +53,9 @@ class Args {
 /// Throws InputError naming the option.
 geometry::Pose pose_option(const Args& args, const std::string& name);
 
+/// The extension of `path` in lower case, with its dot (".png"), or "".
+std::string lowercase_extension(const std::string& path);
+
 /// Parses a finite double from `token`; throws InputError naming `what`.
 double parse_finite(const std::string& token, const std::string& what);
 

@@ -132,10 +132,7 @@ void check_figure_options(const Args& args) {
 }
 
 void check_png_output(const std::string& out, const std::string& option) {
-  std::string ext = std::filesystem::path(out).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext != ".png") throw InputError(option + ": '" + out + "' must name a .png file");
+  if (lowercase_extension(out) != ".png") throw InputError(option + ": '" + out + "' must name a .png file");
   check_output_file(out, option);
 }
 

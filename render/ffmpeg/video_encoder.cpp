@@ -85,6 +85,12 @@ std::uint8_t palette_index(const std::uint8_t* rgba, const std::array<std::uint3
 
 bool video_encoding_available() { return true; }
 
+std::string video_library_version() {
+  const unsigned v = avcodec_version();
+  return std::string(av_version_info()) + ", libavcodec " + std::to_string(AV_VERSION_MAJOR(v)) + "." +
+         std::to_string(AV_VERSION_MINOR(v)) + "." + std::to_string(AV_VERSION_MICRO(v));
+}
+
 struct VideoEncoder::Impl {
   VideoRequest request;
   std::string temp;

@@ -53,6 +53,17 @@ grep -q '^  CGAL ' version.txt
 test -s torus.png
 "$rrrt" bench torus/torus.cfg --planners rrt --runs 1 --time-limit 10 --quiet --out bench > bench.log
 test -s bench/results.csv && test -s bench/times.png && test -s bench/success.png
+# Videos and the 3D page need nothing outside the install either: not even
+# Debian's three.js, which the program carries.
+if [ -d /usr/share/javascript/three ]; then mount -t tmpfs none /usr/share/javascript/three; fi
+"$rrrt" view torus/torus.cfg --path torus.path --out torus.html > /dev/null
+grep -q 'REVISION="111"' torus.html
+if "$rrrt" render torus/torus.cfg --path torus.path --animate torus.mp4 --size 64x48 --fps 10 --duration 0.5 \
+    --quiet 2> animate.err; then
+  test -s torus.mp4
+else
+  grep -q 'RRRT_WITH_FFMPEG=OFF' animate.err
+fi
 if [ -n "$python" ]; then
   PYTHONPATH=$module "$python" -c "
 import rrrt
@@ -60,6 +71,7 @@ p = rrrt.load_problem('torus/torus.cfg')
 r = rrrt.plan(p, planner='rrrt', seed=1)
 assert r.solved, r.summary
 assert rrrt.render(p, size=(64, 48)).shape == (48, 64, 4)
+assert 'REVISION=\"111\"' in rrrt.view(p).html
 print('python module', rrrt.__version__, rrrt.__revision__, 'from', rrrt.__file__)
 "
 fi

@@ -4,6 +4,8 @@
 //   t=F      the slider at fraction F (0 start, 1 goal) when the page opens
 //   bench=S  draw continuously for S seconds (the camera turning, the robot
 //            moving) and report the frame rate in window.rrrtBench and the title
+//   aa=0     no antialiasing (multisampling costs a software renderer half
+//            its frame rate; a GPU, nothing)
 // The camera is a function of the scene alone (and the window's size), so
 // screenshots of one file are comparable.
 (function () {
@@ -29,7 +31,7 @@
   var opts = options();
 
   var view = document.getElementById('view');
-  var renderer = new THREE.WebGLRenderer({antialias: true, preserveDrawingBuffer: true});
+  var renderer = new THREE.WebGLRenderer({antialias: opts.aa !== '0', preserveDrawingBuffer: true});
   renderer.setPixelRatio(1);
   renderer.setClearColor(0xffffff, 1);
   renderer.setSize(view.clientWidth, view.clientHeight);

@@ -8,10 +8,7 @@
 #include "datasets/problem_scene.h"
 #include "geometry/input_error.h"
 
-#include <algorithm>
-#include <cctype>
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -19,9 +16,7 @@ namespace rrrt::app {
 namespace {
 
 void check_html_output(const std::string& out) {
-  std::string ext = std::filesystem::path(out).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = lowercase_extension(out);
   if (ext != ".html" && ext != ".htm") throw InputError("--out: '" + out + "' must name a .html file");
   check_output_file(out, "--out");
 }
