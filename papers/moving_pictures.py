@@ -92,6 +92,7 @@ def viewer_fps(browser, page, options=""):
 
 
 def measure(args):
+    checkout = revision()  # before anything is written
     work = os.path.abspath(args.work)
     os.makedirs(work, exist_ok=True)
     run(args, [args.rrrt, "datasets", "generate", "notch", "--out", os.path.join(work, "notch"), "--quiet"])
@@ -119,7 +120,8 @@ def measure(args):
                "-vframes", "1", os.path.join(args.figures, "animation-frame.png")])
 
     pages = {"notch": os.path.join(work, "notch.html"), "big": os.path.join(work, "bugtrap-x8.html")}
-    run(args, [args.rrrt, "view", notch, "--path", notch_path, "--tree", notch_tree, "--out", pages["notch"]])
+    run(args, [args.rrrt, "view", notch, "--path", notch_path, "--tree", notch_tree, "--translucent",
+               "--out", pages["notch"]])
     run(args, [args.rrrt, "view", big, "--path", big_path, "--up", "y", "--out", pages["big"]])
     with headless_chromium.Browser(*VIEW_SIZE) as browser:
         browser.open("file://" + pages["notch"] + "#t=0.45")
@@ -127,13 +129,14 @@ def measure(args):
         browser.screenshot(os.path.join(args.figures, "viewer.png"))
         fps = {key: (viewer_fps(browser, page), viewer_fps(browser, page, "&aa=0")) for key, page in pages.items()}
     version = run(args, [args.rrrt, "--version"]).splitlines()[0]
-    return {"rows": rows, "fps": fps, "plan": plan, "big_triangles": big_triangles, "version": version}
+    return {"rows": rows, "fps": fps, "plan": plan, "big_triangles": big_triangles, "version": version,
+            "checkout": checkout}
 
 
 def section(m):
     lines = [BEGIN, "",
              f"Measured by `/usr/bin/python3 papers/moving_pictures.py` on {datetime.now(timezone.utc):%Y-%m-%d}, "
-             f"checkout {revision()} ({m['version']}), on {machine()}; "
+             f"checkout {m['checkout']} ({m['version']}), on {machine()}; "
              "software rendering throughout (OSMesa's llvmpipe for videos, Chromium's SwiftShader for the page), "
              "while other work shared the machine.", "",
              f"Notch: `{m['plan']}`; the video replays the tree's growth, then the path. "

@@ -123,7 +123,8 @@ if(RRRT_BUILD_APPS)
     image_test.cpp
     planning_figure_test.cpp
     renderer_test.cpp
-    tree_file_test.cpp)
+    tree_file_test.cpp
+    video_encoder_test.cpp)
   rrrt_add_test_area(ompl LIBRARIES rrrt_ompl rrrt_planning rrrt_datasets rrrt_geometry SOURCES
     omplapp_convention_test.cpp
     omplapp_setup_test.cpp

@@ -118,7 +118,8 @@ std::string scene_json(const datasets::Problem& problem, const geometry::Scene& 
   j << "{\"name\":" << json_string(problem.name) << ",\"triangles\":" << triangles;
   j << ",\"up\":[" << number(options.up.x()) << "," << number(options.up.y()) << "," << number(options.up.z()) << "]";
   j << ",\"camera\":{\"azimuth\":" << number(options.azimuth_deg) << ",\"elevation\":" << number(options.elevation_deg)
-    << ",\"fov\":" << number(options.fov_deg) << "},\"play_seconds\":" << number(options.play_seconds);
+    << ",\"fov\":" << number(options.fov_deg) << "},\"play_seconds\":" << number(options.play_seconds)
+    << ",\"translucent\":" << (options.translucent ? "true" : "false");
   j << ",\"bounds\":[" << number(bounds.min.x()) << "," << number(bounds.min.y()) << "," << number(bounds.min.z())
     << "," << number(bounds.max.x()) << "," << number(bounds.max.y()) << "," << number(bounds.max.z()) << "]";
   if (!obstacles.empty()) j << ",\"obstacles\":" << packed(obstacles);

@@ -20,6 +20,7 @@ struct ViewerOptions {
   double elevation_deg = 25.0;
   double fov_deg = 30.0;       ///< vertical field of view, degrees
   double play_seconds = 10.0;  ///< the play button runs the path in this time
+  bool translucent = false;    ///< obstacles see-through when the page opens (a checkbox)
 };
 
 /// The page for `data` (start, goal, path, tree; node values are not

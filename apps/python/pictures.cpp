@@ -59,7 +59,8 @@ struct ViewerPage {
 };
 
 ViewerPage view(const Problem& p, const py::handle& path, const py::handle& tree, const std::optional<std::string>& out,
-                const std::string& up, double azimuth, double elevation, double fov, double play_seconds, int height) {
+                const std::string& up, double azimuth, double elevation, double fov, double play_seconds, int height,
+                bool translucent) {
   app::ViewerOptions options;
   if (up == "x")
     options.up = Eigen::Vector3d::UnitX();
@@ -80,6 +81,7 @@ ViewerPage view(const Problem& p, const py::handle& path, const py::handle& tree
   options.elevation_deg = elevation;
   options.fov_deg = fov;
   options.play_seconds = play_seconds;
+  options.translucent = translucent;
   if (out) app::check_output_file(*out, "out");
   const render::PlanningFigureData data = figure_data(p, path, tree);
   ViewerPage page;
@@ -102,15 +104,16 @@ void bind_pictures(py::module_& m) {
   m.def(
       "view", &view, py::arg("problem"), py::arg("path") = py::none(), py::arg("tree") = py::none(),
       py::arg("out") = py::none(), py::arg("up") = "z", py::arg("azimuth") = 35.0, py::arg("elevation") = 25.0,
-      py::arg("fov") = 30.0, py::arg("play_seconds") = 10.0, py::arg("height") = 480,
-      R"doc(view(problem, path=None, tree=None, out=None, up="z", azimuth=35, elevation=25, fov=30, play_seconds=10, height=480)
+      py::arg("fov") = 30.0, py::arg("play_seconds") = 10.0, py::arg("height") = 480, py::arg("translucent") = false,
+      R"doc(view(problem, path=None, tree=None, out=None, up="z", azimuth=35, elevation=25, fov=30, play_seconds=10, height=480, translucent=False)
 
 The page `rrrt view` writes: the obstacles, the robot at start and goal, a
 path (an (N, 7) array, a .path file or a PlanResult) under a slider and a
 play button, a tree (a PlanResult or a tree file); orbit and zoom with the
 mouse. Returns a ViewerPage (its html; shown inline in Jupyter, in an
 iframe `height` pixels high); out="FILE.html" also writes it. up is the
-world up axis (OMPL.app scenes are y-up).)doc");
+world up axis (OMPL.app scenes are y-up); translucent=True opens it with
+the obstacles see-through.)doc");
 }
 
 }  // namespace rrrt::python

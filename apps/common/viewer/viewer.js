@@ -4,6 +4,7 @@
 //   t=F      the slider at fraction F (0 start, 1 goal) when the page opens
 //   bench=S  draw continuously for S seconds (the camera turning, the robot
 //            moving) and report the frame rate in window.rrrtBench and the title
+//   translucent=1  see-through obstacles (the checkbox; default: the page's)
 //   aa=0     no antialiasing (multisampling costs a software renderer half
 //            its frame rate; a GPU, nothing)
 // The camera is a function of the scene alone (and the window's size), so
@@ -58,7 +59,17 @@
   }
 
   // One merged buffer for every obstacle: one draw call whatever their number.
-  if (data.obstacles) scene.add(new THREE.Mesh(soup(floats(data.obstacles)), surface(palette.obstacle)));
+  var obstacles = surface(palette.obstacle);
+  if (data.obstacles) scene.add(new THREE.Mesh(soup(floats(data.obstacles)), obstacles));
+  // See-through: drawn last, blended, hiding nothing (rrrt render --translucent).
+  function setTranslucent(on) {
+    obstacles.transparent = on;
+    obstacles.opacity = on ? 0.35 : 1;
+    obstacles.depthWrite = !on;
+    obstacles.needsUpdate = true;
+    document.getElementById('translucent').checked = on;
+  }
+  setTranslucent(opts.translucent !== undefined ? opts.translucent !== '0' : data.translucent);
   var robotGeometry = soup(floats(data.robot));
   var start = new THREE.Mesh(robotGeometry, surface(palette.start));
   var goal = new THREE.Mesh(robotGeometry, surface(palette.goal));
@@ -121,7 +132,8 @@
     var w = view.clientWidth, h = view.clientHeight, half = data.camera.fov * Math.PI / 360;
     camera.aspect = w / h;
     var fitHalf = Math.min(half, Math.atan(Math.tan(half) * camera.aspect));
-    camera.position.copy(center).addScaledVector(direction, radius / Math.sin(fitHalf));
+    // The bounding sphere of a box overstates what shows: 0.85 of its fit.
+    camera.position.copy(center).addScaledVector(direction, 0.85 * radius / Math.sin(fitHalf));
     camera.lookAt(center);
     camera.updateProjectionMatrix();
     renderer.setSize(w, h);
@@ -165,6 +177,10 @@
     label.textContent = 'DISP ' + s.toPrecision(4) + ' of ' + lengths[poses - 1].toPrecision(4);
   }
   slider.addEventListener('input', function () { setFraction(slider.value / 1000); redraw(); });
+  document.getElementById('translucent').addEventListener('change', function (e) {
+    setTranslucent(e.target.checked);
+    redraw();
+  });
   controls.addEventListener('change', redraw);
   window.addEventListener('resize', function () { fit(); redraw(); });
 

@@ -28,6 +28,7 @@ ViewerOptions viewer_options(const Args& args) {
   v.elevation_deg = args.number_in("--elevation", v.elevation_deg, -90, 90);
   v.fov_deg = args.number_in("--fov", v.fov_deg, 1, 120);
   v.play_seconds = args.number_in("--play-seconds", v.play_seconds, 0.1, 3600);
+  v.translucent = args.has("--translucent");
   return v;
 }
 
@@ -73,6 +74,7 @@ const CommandRegistrar reg(
          {"--elevation", 1, "DEG", "initial camera elevation, degrees, -90 to 90 (default 25)"},
          {"--fov", 1, "DEG", "vertical field of view, 1 to 120 degrees (default 30)"},
          {"--play-seconds", 1, "S", "the play button runs the path in S seconds, 0.1 to 3600 (default 10)"},
+         {"--translucent", 0, "", "see-through obstacles when the page opens (a checkbox toggles them)"},
          quiet_option(),
      },
      run});
