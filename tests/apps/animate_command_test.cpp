@@ -45,8 +45,17 @@ int shell(const std::string& command, std::string* out = nullptr) {
 /// under CI=true and is skipped otherwise.
 bool have_ffmpeg_programs() { return shell("command -v ffprobe >/dev/null && command -v ffmpeg >/dev/null") == 0; }
 
+/// Whether this rrrt encodes videos (RRRT_WITH_FFMPEG: `rrrt --version` lists FFmpeg).
+bool rrrt_encodes_videos() { return run_rrrt("--version").output.find("\n  FFmpeg ") != std::string::npos; }
+
+#define REQUIRE_VIDEOS()                                                                \
+  do {                                                                                  \
+    if (!rrrt_encodes_videos()) GTEST_SKIP() << "rrrt built with RRRT_WITH_FFMPEG=OFF"; \
+  } while (0)
+
 #define REQUIRE_FFMPEG_PROGRAMS()                                                       \
   do {                                                                                  \
+    REQUIRE_VIDEOS();                                                                   \
     if (!have_ffmpeg_programs()) {                                                      \
       const char* ci = std::getenv("CI");                                               \
       if (ci && std::string(ci) == "true") FAIL() << "ffprobe/ffmpeg missing under CI"; \
@@ -197,6 +206,7 @@ TEST_F(AnimateCommand, GifAndWebmWithAnOrbit) {
 }
 
 TEST_F(AnimateCommand, BadOptionsExitTwoAndWriteNothing) {
+  REQUIRE_VIDEOS();
   const std::string witness = std::string(RRRT_SCENES_DIR) + "/notch/notch-witness.path";
   const std::string base = "render " + kNotch + " --path " + witness;
   const std::string out = file("out.mp4").string();
