@@ -13,6 +13,7 @@
 #include "render/tree_file.h"
 
 #include <chrono>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -47,8 +48,9 @@ int animate(const Args& args, const std::string& cfg, std::chrono::steady_clock:
     msg.precision(3);
     msg << "wrote " << settings.out << " (" << render::video_format_name(settings.format) << ", " << report.width << "x"
         << report.height << ", " << report.frames << " frames at " << settings.fps << " fps, "
-        << scene_counts(scene, data) << ") in " << seconds << " s: " << 1000 * report.draw_seconds / report.frames
-        << " ms a frame drawn, " << 1000 * report.encode_seconds / report.frames << " ms encoded\n";
+        << scene_counts(scene, data) << ") in " << seconds << " s: " << std::fixed << std::setprecision(1)
+        << 1000 * report.draw_seconds / report.frames << " ms a frame drawn, "
+        << 1000 * report.encode_seconds / report.frames << " ms encoded\n";
     std::cout << msg.str();
   }
   return 0;
