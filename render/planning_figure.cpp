@@ -139,17 +139,28 @@ std::vector<geometry::Pose> poses_along_path(const std::vector<geometry::Pose>& 
   return out;
 }
 
+FigureMeshes share_meshes(const geometry::TriangleMesh& robot, const std::vector<geometry::TriangleMesh>& obstacles) {
+  FigureMeshes out;
+  out.robot = std::make_shared<const geometry::TriangleMesh>(robot);
+  for (const auto& o : obstacles) out.obstacles.push_back(std::make_shared<const geometry::TriangleMesh>(o));
+  return out;
+}
+
 RenderScene planning_figure(const geometry::TriangleMesh& robot, const std::vector<geometry::TriangleMesh>& obstacles,
                             const PlanningFigureData& data, const FigureStyle& style) {
+  return planning_figure(share_meshes(robot, obstacles), data, style);
+}
+
+RenderScene planning_figure(const FigureMeshes& meshes, const PlanningFigureData& data, const FigureStyle& style) {
+  if (!meshes.robot) throw std::invalid_argument("planning_figure: no robot mesh");
   RenderScene scene;
   const Color obstacle_color =
       style.translucent_obstacles ? style.obstacle.with_alpha(style.obstacle_alpha) : style.obstacle;
-  for (const auto& o : obstacles)
-    scene.meshes.push_back(instance(std::make_shared<const geometry::TriangleMesh>(o), Eigen::Matrix4d::Identity(),
-                                    obstacle_color, style.outline));
+  for (const auto& o : meshes.obstacles)
+    scene.meshes.push_back(instance(o, Eigen::Matrix4d::Identity(), obstacle_color, style.outline));
 
-  const auto robot_mesh = std::make_shared<const geometry::TriangleMesh>(robot);
-  const double radius = bounding_radius(robot);
+  const auto& robot_mesh = meshes.robot;
+  const double radius = bounding_radius(*robot_mesh);
   if (data.start) scene.meshes.push_back(instance(robot_mesh, data.start->matrix(), style.start, style.outline));
   if (data.goal) scene.meshes.push_back(instance(robot_mesh, data.goal->matrix(), style.goal, style.outline));
   if (data.robot) scene.meshes.push_back(instance(robot_mesh, data.robot->matrix(), style.robot, style.outline));

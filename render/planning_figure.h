@@ -7,6 +7,7 @@
 #include "render/render_scene.h"
 #include "render/tree_drawing.h"
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -70,6 +71,20 @@ struct PlanningFigureData {
   /// One value per tree node for TreeColoring::kValue (any unit).
   std::vector<double> node_values;
 };
+
+/// A figure's meshes in shared storage: the frames of a video drawn over
+/// the same FigureMeshes share their meshes, which render_sequence then
+/// compiles once.
+struct FigureMeshes {
+  std::shared_ptr<const geometry::TriangleMesh> robot;  ///< body frame, not null
+  std::vector<std::shared_ptr<const geometry::TriangleMesh>> obstacles;
+};
+
+/// Copies the meshes once into shared storage.
+FigureMeshes share_meshes(const geometry::TriangleMesh& robot, const std::vector<geometry::TriangleMesh>& obstacles);
+
+/// Builds the figure's RenderScene over shared meshes (see below).
+RenderScene planning_figure(const FigureMeshes& meshes, const PlanningFigureData& data, const FigureStyle& style = {});
 
 /// Builds the figure's RenderScene. The meshes are copied once into shared
 /// storage: the robot's instances (start, goal, ghosts) share one copy.

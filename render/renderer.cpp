@@ -48,6 +48,7 @@ std::vector<std::string> module_candidates() {
 
 struct LoadedModule {
   OsmesaEntryPoint entry = nullptr;
+  OsmesaSequenceEntryPoint sequence = nullptr;
   std::string error;  ///< why it could not be loaded (entry null)
 };
 
@@ -68,11 +69,14 @@ LoadedModule load_module() {
       m.error += " " + (why ? std::string(why) : path + ": dlopen failed") + ";";
       continue;
     }
-    if (void* entry = dlsym(handle, kOsmesaEntryPoint)) {
+    void* entry = dlsym(handle, kOsmesaEntryPoint);
+    void* sequence = dlsym(handle, kOsmesaSequenceEntryPoint);
+    if (entry && sequence) {
       m.entry = reinterpret_cast<OsmesaEntryPoint>(entry);
+      m.sequence = reinterpret_cast<OsmesaSequenceEntryPoint>(sequence);
       return m;
     }
-    m.error += " " + path + ": no symbol " + kOsmesaEntryPoint + ";";
+    m.error += " " + path + ": no symbol " + (entry ? kOsmesaSequenceEntryPoint : kOsmesaEntryPoint) + ";";
   }
   return m;
 }
@@ -95,6 +99,12 @@ Image render(const RenderScene& scene, const Camera& camera, CameraView& view_ou
   Image image;
   m.entry(&scene, &camera, &view_out, &image);
   return image;
+}
+
+void render_sequence(std::size_t count, const FrameSource& source, const FrameSink& sink) {
+  const LoadedModule& m = module();
+  if (!m.sequence) throw std::runtime_error(m.error);
+  m.sequence(count, &source, &sink);
 }
 
 }  // namespace rrrt::render

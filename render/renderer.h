@@ -4,6 +4,9 @@
 #include "render/image.h"
 #include "render/render_scene.h"
 
+#include <cstddef>
+#include <functional>
+
 namespace rrrt::render {
 
 /// Renders `scene` as seen by `camera` into a camera.width x camera.height
@@ -31,5 +34,20 @@ Image render(const RenderScene& scene, const Camera& camera);
 
 /// The same, also returning the resolved view (for projecting points).
 Image render(const RenderScene& scene, const Camera& camera, CameraView& view_out);
+
+/// Fills frame `index`'s scene and camera (both start empty/default).
+using FrameSource = std::function<void(std::size_t index, RenderScene& scene, Camera& camera)>;
+/// Receives frame `index`'s image.
+using FrameSink = std::function<void(std::size_t index, const Image& image)>;
+
+/// Renders `count` frames in order on the calling thread, each exactly as
+/// render() draws it, handing each image to `sink` before the next frame
+/// is asked of `source`. For videos: one OSMesa context serves every frame
+/// (made again only when a frame needs another buffer size), and a mesh
+/// that comes back in a later frame as the same object (the same
+/// shared_ptr target, e.g. planning_figure over shared FigureMeshes) is
+/// compiled once. Throws what render() throws, and what source and sink
+/// throw (the sequence stops there).
+void render_sequence(std::size_t count, const FrameSource& source, const FrameSink& sink);
 
 }  // namespace rrrt::render

@@ -122,6 +122,7 @@ if(RRRT_BUILD_APPS)
     feature_edges_test.cpp
     image_test.cpp
     planning_figure_test.cpp
+    render_sequence_test.cpp
     renderer_test.cpp
     tree_file_test.cpp
     video_encoder_test.cpp)

@@ -85,33 +85,40 @@ AnimationReport write_animation(const Args& args, const AnimationSettings& setti
   AnimationReport report;
   report.width = camera.width;
   report.height = camera.height;
-  std::vector<geometry::Pose> poses;
-  const geometry::Pose rest = data.start ? *data.start : data.path.empty() ? geometry::Pose() : data.path.front();
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const render::AnimationFrame& f = frames[i];
-    auto t0 = std::chrono::steady_clock::now();
-    render::PlanningFigureData frame;
-    frame.start = data.start;
-    frame.goal = data.goal;
-    if (f.show_path) frame.path = data.path;
-    frame.robot = f.robot;
-    if (data.tree) frame.tree = render::tree_prefix(*data.tree, f.tree_nodes);
-    render::Camera view = camera;
-    view.azimuth_deg += settings.orbit_deg * f.progress;
-    const render::Image image =
-        render::render(render::planning_figure(scene.robot, scene.obstacles, frame, style), view);
-    report.draw_seconds += seconds_since(t0);
-    t0 = std::chrono::steady_clock::now();
-    encoder.add_frame(image);
-    report.encode_seconds += seconds_since(t0);
-    poses.push_back(f.robot.value_or(rest));
-    if (progress) progress(i + 1, frames.size());
-  }
+  const render::FigureMeshes meshes = render::share_meshes(scene.robot, scene.obstacles);
   const auto t0 = std::chrono::steady_clock::now();
+  render::render_sequence(
+      frames.size(),
+      [&](std::size_t i, render::RenderScene& figure, render::Camera& view) {
+        const render::AnimationFrame& f = frames[i];
+        render::PlanningFigureData frame;
+        frame.start = data.start;
+        frame.goal = data.goal;
+        if (f.show_path) frame.path = data.path;
+        frame.robot = f.robot;
+        if (data.tree) frame.tree = render::tree_prefix(*data.tree, f.tree_nodes);
+        figure = render::planning_figure(meshes, frame, style);
+        view = camera;
+        view.azimuth_deg += settings.orbit_deg * f.progress;
+      },
+      [&](std::size_t i, const render::Image& image) {
+        const auto t1 = std::chrono::steady_clock::now();
+        encoder.add_frame(image);
+        report.encode_seconds += seconds_since(t1);
+        if (progress) progress(i + 1, frames.size());
+      });
+  const auto t2 = std::chrono::steady_clock::now();
   encoder.finish();
-  report.encode_seconds += seconds_since(t0);
+  report.encode_seconds += seconds_since(t2);
+  report.draw_seconds = seconds_since(t0) - report.encode_seconds;
   report.frames = static_cast<int>(frames.size());
-  if (!settings.poses_out.empty()) datasets::write_path(poses, settings.poses_out);
+  if (!settings.poses_out.empty()) {
+    // The robot waits at the start while the tree grows.
+    const geometry::Pose rest = data.start ? *data.start : data.path.empty() ? geometry::Pose() : data.path.front();
+    std::vector<geometry::Pose> poses;
+    for (const auto& f : frames) poses.push_back(f.robot.value_or(rest));
+    datasets::write_path(poses, settings.poses_out);
+  }
   return report;
 }
 

@@ -9,6 +9,9 @@
 #include "render/camera.h"
 #include "render/image.h"
 #include "render/render_scene.h"
+#include "render/renderer.h"
+
+#include <cstddef>
 
 namespace rrrt::render {
 
@@ -17,5 +20,8 @@ namespace rrrt::render {
 inline constexpr const char* kOsmesaEntryPoint = "rrrt_osmesa_render";
 using OsmesaEntryPoint = void (*)(const RenderScene* scene, const Camera* camera, CameraView* view_out,
                                   Image* image_out);
+/// render_sequence(): `count` frames in one context.
+inline constexpr const char* kOsmesaSequenceEntryPoint = "rrrt_osmesa_render_sequence";
+using OsmesaSequenceEntryPoint = void (*)(std::size_t count, const FrameSource* source, const FrameSink* sink);
 
 }  // namespace rrrt::render

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -73,12 +74,6 @@ void check_gl(const char* where) {
 }
 
 void set_color(const Color& c) { glColor4f(c.r, c.g, c.b, c.a); }
-
-/// Display lists of one mesh: its faces (per-face normals) and feature edges.
-struct MeshLists {
-  GLuint faces = 0;
-  GLuint edges = 0;  // 0 when no instance asks for outlines
-};
 
 GLuint compile_faces(const geometry::TriangleMesh& mesh) {
   const GLuint list = glGenLists(1);
@@ -154,28 +149,46 @@ void setup_lights() {
 
 float clamp_width(double px) { return static_cast<float>(std::clamp(px, 1.0, 255.0)); }
 
+/// The display lists compiled in one context, by mesh: kept while the
+/// context lives, so a sequence of frames compiles each mesh once. The
+/// cache holds every mesh it compiled, so no other mesh can take its address.
+class MeshCache {
+ public:
+  MeshCache() = default;
+  ~MeshCache() {
+    for (const auto& [mesh, list] : faces_) glDeleteLists(list.second, 1);
+    for (const auto& [key, list] : edges_) glDeleteLists(list.second, 1);
+  }
+  MeshCache(const MeshCache&) = delete;
+  MeshCache& operator=(const MeshCache&) = delete;
+
+  GLuint faces(const std::shared_ptr<const geometry::TriangleMesh>& mesh) {
+    auto& entry = faces_[mesh.get()];
+    if (!entry.first) entry = {mesh, compile_faces(*mesh)};
+    return entry.second;
+  }
+  GLuint edges(const std::shared_ptr<const geometry::TriangleMesh>& mesh, double crease_angle_deg) {
+    auto& entry = edges_[{mesh.get(), crease_angle_deg}];
+    if (!entry.first) entry = {mesh, compile_edges(*mesh, crease_angle_deg)};
+    return entry.second;
+  }
+
+ private:
+  using Held = std::pair<std::shared_ptr<const geometry::TriangleMesh>, GLuint>;
+  std::map<const geometry::TriangleMesh*, Held> faces_;
+  std::map<std::pair<const geometry::TriangleMesh*, double>, Held> edges_;
+};
+
 class Drawer {
  public:
-  Drawer(const RenderScene& scene, double pixel_scale) : scene_(scene), scale_(pixel_scale) {
+  Drawer(const RenderScene& scene, double pixel_scale, MeshCache& cache) : scene_(scene), scale_(pixel_scale) {
     // One display list per distinct mesh, shared by all its instances.
     for (const auto& instance : scene.meshes) {
-      if (!instance.mesh) continue;
-      auto& lists = lists_[instance.mesh.get()];
-      if (!lists.faces) lists.faces = compile_faces(*instance.mesh);
-      if (instance.outline) {
-        auto key = std::make_pair(instance.mesh.get(), instance.crease_angle_deg);
-        auto it = edge_lists_.find(key);
-        if (it == edge_lists_.end()) edge_lists_.emplace(key, compile_edges(*instance.mesh, instance.crease_angle_deg));
-      }
+      faces_.push_back(instance.mesh ? cache.faces(instance.mesh) : 0);
+      edges_.push_back(instance.mesh && instance.outline ? cache.edges(instance.mesh, instance.crease_angle_deg) : 0);
     }
     check_gl("compiling meshes");
   }
-  ~Drawer() {
-    for (const auto& [mesh, lists] : lists_) glDeleteLists(lists.faces, 1);
-    for (const auto& [key, list] : edge_lists_) glDeleteLists(list, 1);
-  }
-  Drawer(const Drawer&) = delete;
-  Drawer& operator=(const Drawer&) = delete;
 
   /// Draws the whole scene with the current projection and view.
   void draw(const Eigen::Matrix4d& view) {
@@ -191,8 +204,8 @@ class Drawer {
     glEnable(GL_LIGHTING);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.f, 1.f);
-    for (const auto& instance : scene_.meshes)
-      if (instance.mesh && instance.color.a >= 1.f) draw_mesh(instance);
+    for (std::size_t i = 0; i < scene_.meshes.size(); ++i)
+      if (scene_.meshes[i].mesh && scene_.meshes[i].color.a >= 1.f) draw_mesh(i);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDisable(GL_LIGHTING);
 
@@ -201,14 +214,14 @@ class Drawer {
     // for transparent backgrounds (the buffer holds premultiplied colour).
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    for (const auto& instance : scene_.meshes)
-      if (instance.mesh && instance.outline) draw_outline(instance);
+    for (std::size_t i = 0; i < scene_.meshes.size(); ++i)
+      if (scene_.meshes[i].mesh && scene_.meshes[i].outline) draw_outline(i);
 
     // Translucent surfaces without depth writes, so they hide nothing.
     glDepthMask(GL_FALSE);
     glEnable(GL_LIGHTING);
-    for (const auto& instance : scene_.meshes)
-      if (instance.mesh && instance.color.a < 1.f) draw_mesh(instance);
+    for (std::size_t i = 0; i < scene_.meshes.size(); ++i)
+      if (scene_.meshes[i].mesh && scene_.meshes[i].color.a < 1.f) draw_mesh(i);
     glDisable(GL_LIGHTING);
     glDepthMask(GL_TRUE);
 
@@ -223,20 +236,22 @@ class Drawer {
   }
 
  private:
-  void draw_mesh(const MeshInstance& instance) {
+  void draw_mesh(std::size_t i) {
+    const MeshInstance& instance = scene_.meshes[i];
     glPushMatrix();
     glMultMatrixd(instance.transform.data());
     set_color(instance.color);
-    glCallList(lists_.at(instance.mesh.get()).faces);
+    glCallList(faces_[i]);
     glPopMatrix();
   }
 
-  void draw_outline(const MeshInstance& instance) {
+  void draw_outline(std::size_t i) {
+    const MeshInstance& instance = scene_.meshes[i];
     glPushMatrix();
     glMultMatrixd(instance.transform.data());
     set_color(instance.outline_color);
     glLineWidth(clamp_width(instance.outline_width_px * scale_));
-    glCallList(edge_lists_.at({instance.mesh.get(), instance.crease_angle_deg}));
+    glCallList(edges_[i]);
     glPopMatrix();
   }
 
@@ -310,15 +325,45 @@ class Drawer {
 
   const RenderScene& scene_;
   double scale_;
-  std::map<const geometry::TriangleMesh*, MeshLists> lists_;
-  std::map<std::pair<const geometry::TriangleMesh*, double>, GLuint> edge_lists_;
+  std::vector<GLuint> faces_;  ///< per instance: its mesh's faces (0: no mesh)
+  std::vector<GLuint> edges_;  ///< per instance: its mesh's feature edges (0: no outline)
 };
 
 }  // namespace
 
 namespace {
 
-Image render_with_osmesa(const RenderScene& scene, const Camera& camera, CameraView& view_out) {
+/// One OSMesa context and the meshes compiled in it, for one frame or a
+/// sequence of frames on one thread: the context is made again only when a
+/// frame needs another buffer size (its display lists then go with it).
+class Session {
+ public:
+  Image render(const RenderScene& scene, const Camera& camera, CameraView& view_out);
+
+ private:
+  /// The context for a buf_w x buf_h buffer, current, its fixed state set.
+  void make_current(int buf_w, int buf_h);
+
+  std::unique_ptr<OsmesaContext> context_;
+  // Destroyed before the context (reverse order), while it is still current.
+  std::unique_ptr<MeshCache> cache_;
+};
+
+void Session::make_current(int buf_w, int buf_h) {
+  if (context_ && context_->width() == buf_w && context_->height() == buf_h) return;
+  cache_.reset();
+  context_.reset();
+  context_ = std::make_unique<OsmesaContext>(buf_w, buf_h);
+  cache_ = std::make_unique<MeshCache>();
+  glViewport(0, 0, buf_w, buf_h);
+  glShadeModel(GL_FLAT);
+  glDisable(GL_CULL_FACE);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  setup_lights();
+}
+
+Image Session::render(const RenderScene& scene, const Camera& camera, CameraView& view_out) {
   const CameraView view = resolve_camera(camera, scene);
   view_out = view;
   const int k = camera.supersample;
@@ -343,20 +388,12 @@ Image render_with_osmesa(const RenderScene& scene, const Camera& camera, CameraV
     for (const auto& f : scene.frames) widest = std::max(widest, static_cast<double>(f.width_px));
     margin = static_cast<int>(std::ceil(std::min(255.0, widest * pixel_scale) * 0.5)) + 2;
   }
-  OsmesaContext context(tile_w + 2 * margin, tile_h + 2 * margin);
-  const int buf_w = context.width(), buf_h = context.height();
-  glViewport(0, 0, buf_w, buf_h);
+  const int buf_w = tile_w + 2 * margin, buf_h = tile_h + 2 * margin;
+  make_current(buf_w, buf_h);
   const float alpha = camera.transparent_background ? 0.f : camera.background.a;
   // The buffer holds premultiplied colour (see downsample_box).
   glClearColor(camera.background.r * alpha, camera.background.g * alpha, camera.background.b * alpha, alpha);
-  glShadeModel(GL_FLAT);
-  glDisable(GL_CULL_FACE);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  setup_lights();
-  // Declared after the context: its display lists are deleted while the
-  // context is still current.
-  Drawer drawer(scene, pixel_scale);
+  Drawer drawer(scene, pixel_scale, *cache_);
 
   for (long long y0 = 0; y0 < full_h; y0 += tile_h) {
     for (long long x0 = 0; x0 < full_w; x0 += tile_w) {
@@ -382,7 +419,7 @@ Image render_with_osmesa(const RenderScene& scene, const Camera& camera, CameraV
       const int out_x = static_cast<int>(x0 / k), out_y = static_cast<int>(y0 / k);
       const int out_w = std::min(tile_w / k, camera.width - out_x), out_h = std::min(tile_h / k, camera.height - out_y);
       const std::uint8_t* src =
-          context.pixels() +
+          context_->pixels() +
           (static_cast<std::size_t>(margin) * static_cast<std::size_t>(buf_w) + static_cast<std::size_t>(margin)) * 4;
       downsample_box(src, buf_w * 4, k, out_w, out_h, image.pixel(out_x, out_y), image.width * 4);
     }
@@ -398,8 +435,23 @@ extern "C" __attribute__((visibility("default"))) void rrrt_osmesa_render(const 
                                                                           const rrrt::render::Camera* camera,
                                                                           rrrt::render::CameraView* view_out,
                                                                           rrrt::render::Image* image_out) {
-  *image_out = rrrt::render::render_with_osmesa(*scene, *camera, *view_out);
+  rrrt::render::Session session;
+  *image_out = session.render(*scene, *camera, *view_out);
+}
+
+extern "C" __attribute__((visibility("default"))) void rrrt_osmesa_render_sequence(
+    std::size_t count, const rrrt::render::FrameSource* source, const rrrt::render::FrameSink* sink) {
+  rrrt::render::Session session;
+  for (std::size_t i = 0; i < count; ++i) {
+    rrrt::render::RenderScene scene;
+    rrrt::render::Camera camera;
+    (*source)(i, scene, camera);
+    rrrt::render::CameraView view;
+    const rrrt::render::Image image = session.render(scene, camera, view);
+    (*sink)(i, image);
+  }
 }
 
 // Checked against the loader's type, so that the two cannot drift apart.
 static_assert(std::is_same_v<decltype(&rrrt_osmesa_render), rrrt::render::OsmesaEntryPoint>);
+static_assert(std::is_same_v<decltype(&rrrt_osmesa_render_sequence), rrrt::render::OsmesaSequenceEntryPoint>);
