@@ -105,6 +105,23 @@ double bounding_radius(const geometry::TriangleMesh& robot) {
   return r;
 }
 
+geometry::Pose pose_at_length(const std::vector<geometry::Pose>& path, const std::vector<double>& cumulative,
+                              double s) {
+  if (path.empty() || cumulative.size() != path.size())
+    throw std::invalid_argument("pose_at_length: one cumulative length per pose is needed");
+  if (path.size() == 1 || !(s > cumulative.front())) return path.front();
+  if (s >= cumulative.back()) return path.back();
+  std::size_t seg =
+      static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), s) - cumulative.begin());
+  seg = std::clamp<std::size_t>(seg, 1, path.size() - 1);
+  const double len = cumulative[seg] - cumulative[seg - 1];
+  const double t = len > 0 ? (s - cumulative[seg - 1]) / len : 0.0;
+  const geometry::Pose& a = path[seg - 1];
+  const geometry::Pose& b = path[seg];
+  return geometry::Pose(a.translation + t * (b.translation - a.translation),
+                        a.rotation.slerp(t, b.rotation).normalized());
+}
+
 std::vector<geometry::Pose> poses_along_path(const std::vector<geometry::Pose>& path, int count, double radius) {
   std::vector<geometry::Pose> out;
   if (path.size() < 2 || count <= 0) return out;
@@ -116,36 +133,37 @@ std::vector<geometry::Pose> poses_along_path(const std::vector<geometry::Pose>& 
   }
   const double total = cumulative.back();
   for (int g = 1; g <= count; ++g) {
-    const double s = total * g / (count + 1);
-    if (!(total > 0)) {  // a path that does not move: all ghosts at the start
-      out.push_back(path.front());
-      continue;
-    }
-    std::size_t seg =
-        static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), s) - cumulative.begin());
-    seg = std::clamp<std::size_t>(seg, 1, path.size() - 1);
-    const double len = cumulative[seg] - cumulative[seg - 1];
-    const double t = len > 0 ? (s - cumulative[seg - 1]) / len : 0.0;
-    const geometry::Pose& a = path[seg - 1];
-    const geometry::Pose& b = path[seg];
-    out.emplace_back(a.translation + t * (b.translation - a.translation), a.rotation.slerp(t, b.rotation).normalized());
+    // A path that does not move: all ghosts at the start.
+    out.push_back(total > 0 ? pose_at_length(path, cumulative, total * g / (count + 1)) : path.front());
   }
+  return out;
+}
+
+FigureMeshes share_meshes(const geometry::TriangleMesh& robot, const std::vector<geometry::TriangleMesh>& obstacles) {
+  FigureMeshes out;
+  out.robot = std::make_shared<const geometry::TriangleMesh>(robot);
+  for (const auto& o : obstacles) out.obstacles.push_back(std::make_shared<const geometry::TriangleMesh>(o));
   return out;
 }
 
 RenderScene planning_figure(const geometry::TriangleMesh& robot, const std::vector<geometry::TriangleMesh>& obstacles,
                             const PlanningFigureData& data, const FigureStyle& style) {
+  return planning_figure(share_meshes(robot, obstacles), data, style);
+}
+
+RenderScene planning_figure(const FigureMeshes& meshes, const PlanningFigureData& data, const FigureStyle& style) {
+  if (!meshes.robot) throw std::invalid_argument("planning_figure: no robot mesh");
   RenderScene scene;
   const Color obstacle_color =
       style.translucent_obstacles ? style.obstacle.with_alpha(style.obstacle_alpha) : style.obstacle;
-  for (const auto& o : obstacles)
-    scene.meshes.push_back(instance(std::make_shared<const geometry::TriangleMesh>(o), Eigen::Matrix4d::Identity(),
-                                    obstacle_color, style.outline));
+  for (const auto& o : meshes.obstacles)
+    scene.meshes.push_back(instance(o, Eigen::Matrix4d::Identity(), obstacle_color, style.outline));
 
-  const auto robot_mesh = std::make_shared<const geometry::TriangleMesh>(robot);
-  const double radius = bounding_radius(robot);
+  const auto& robot_mesh = meshes.robot;
+  const double radius = bounding_radius(*robot_mesh);
   if (data.start) scene.meshes.push_back(instance(robot_mesh, data.start->matrix(), style.start, style.outline));
   if (data.goal) scene.meshes.push_back(instance(robot_mesh, data.goal->matrix(), style.goal, style.outline));
+  if (data.robot) scene.meshes.push_back(instance(robot_mesh, data.robot->matrix(), style.robot, style.outline));
 
   if (!data.path.empty()) {
     for (const auto& pose : poses_along_path(data.path, style.ghosts, radius))

@@ -7,6 +7,7 @@
 #include "render/render_scene.h"
 #include "render/tree_drawing.h"
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -38,7 +39,8 @@ struct FigureStyle {
   /// counting start and goal, which are always drawn).
   int ghosts = 6;
   Color ghost = palette::ghost;
-  float ghost_alpha = 0.55f;  ///< ghosts are translucent below 1
+  Color robot = palette::ghost;  ///< the robot at PlanningFigureData::robot (an animation's moving robot), opaque
+  float ghost_alpha = 0.55f;     ///< ghosts are translucent below 1
   /// Draw the path over everything. Off by default: opaque obstacles and the
   /// start and goal robots hide it where they are in front, while it shows
   /// over translucent ghosts and obstacles (see RenderScene's draw order).
@@ -62,10 +64,27 @@ struct PlanningFigureData {
   std::optional<geometry::Pose> start;
   std::optional<geometry::Pose> goal;
   std::vector<geometry::Pose> path;  ///< empty: no path
-  std::optional<TreeDrawing> tree;   ///< no tree: none drawn
+  /// The robot at one more pose, drawn opaque in FigureStyle::robot: the
+  /// moving robot of an animation frame (`rrrt render --robot-at`).
+  std::optional<geometry::Pose> robot;
+  std::optional<TreeDrawing> tree;  ///< no tree: none drawn
   /// One value per tree node for TreeColoring::kValue (any unit).
   std::vector<double> node_values;
 };
+
+/// A figure's meshes in shared storage: the frames of a video drawn over
+/// the same FigureMeshes share their meshes, which render_sequence then
+/// compiles once.
+struct FigureMeshes {
+  std::shared_ptr<const geometry::TriangleMesh> robot;  ///< body frame, not null
+  std::vector<std::shared_ptr<const geometry::TriangleMesh>> obstacles;
+};
+
+/// Copies the meshes once into shared storage.
+FigureMeshes share_meshes(const geometry::TriangleMesh& robot, const std::vector<geometry::TriangleMesh>& obstacles);
+
+/// Builds the figure's RenderScene over shared meshes (see below).
+RenderScene planning_figure(const FigureMeshes& meshes, const PlanningFigureData& data, const FigureStyle& style = {});
 
 /// Builds the figure's RenderScene. The meshes are copied once into shared
 /// storage: the robot's instances (start, goal, ghosts) share one copy.
@@ -83,6 +102,15 @@ RenderScene planning_figure(const geometry::TriangleMesh& robot, const std::vect
 /// rotation by slerp (the local planner's motion). Empty for fewer than 2
 /// poses or count <= 0.
 std::vector<geometry::Pose> poses_along_path(const std::vector<geometry::Pose>& path, int count, double radius);
+
+/// The pose at length `s` along `path`, where cumulative[i] is the length
+/// from path[0] to path[i] (one per pose, nondecreasing, cumulative[0] = 0,
+/// in any unit): within the segment holding s, the translation
+/// interpolates linearly and the rotation by slerp at the fraction of that
+/// segment's length (the local planner's motion). s is clamped to the
+/// ends. Throws std::invalid_argument for an empty path or a cumulative
+/// list of another size.
+geometry::Pose pose_at_length(const std::vector<geometry::Pose>& path, const std::vector<double>& cumulative, double s);
 
 /// Largest distance of a robot vertex (used by triangles) from the body origin.
 double bounding_radius(const geometry::TriangleMesh& robot);

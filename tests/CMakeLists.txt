@@ -121,11 +121,14 @@ rrrt_add_test_area(planning SOURCES ${planning_tests} LIBRARIES rrrt_planning rr
 
 if(RRRT_BUILD_APPS)
   rrrt_add_test_area(render LIBRARIES rrrt_render SOURCES
+    animation_test.cpp
     feature_edges_test.cpp
     image_test.cpp
     planning_figure_test.cpp
+    render_sequence_test.cpp
     renderer_test.cpp
-    tree_file_test.cpp)
+    tree_file_test.cpp
+    video_encoder_test.cpp)
   rrrt_add_test_area(ompl LIBRARIES rrrt_ompl rrrt_planning rrrt_datasets rrrt_geometry SOURCES
     omplapp_convention_test.cpp
     omplapp_setup_test.cpp
@@ -134,6 +137,7 @@ if(RRRT_BUILD_APPS)
   # imports with assimp and checks with FCL itself, apart from rrrt's code.
   target_link_libraries(rrrt_ompl_tests PRIVATE assimp::assimp fcl)
   rrrt_add_test_area(apps LIBRARIES rrrt_planning rrrt_datasets rrrt_render rrrt_geometry SOURCES
+    animate_command_test.cpp
     bad_input_corpus_test.cpp
     bench_command_test.cpp
     bench_resume_test.cpp
@@ -174,6 +178,15 @@ if(RRRT_BUILD_APPS AND NOT RRRT_LIBRARY_TESTS_ONLY)
   set_tests_properties(apps.slurm_cluster PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 
+# rrrt view's page in headless Chromium, network off (skipped, exit 77,
+# without chromium unless CI=true).
+if(RRRT_BUILD_APPS AND NOT RRRT_LIBRARY_TESTS_ONLY AND EXISTS /usr/bin/python3)
+  add_test(NAME apps.view_chromium
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/apps/view_chromium_test.py $<TARGET_FILE:rrrt>
+            ${CMAKE_BINARY_DIR}/scenes ${CMAKE_CURRENT_BINARY_DIR}/view_chromium_test)
+  set_tests_properties(apps.view_chromium PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
+
 # The README's and docs/' example commands run as shown, and their links resolve.
 if(RRRT_BUILD_APPS AND Python3_Interpreter_FOUND)
   foreach(mode examples links)
@@ -212,7 +225,7 @@ if(RRRT_WITH_PYTHON AND NOT RRRT_LIBRARY_TESTS_ONLY)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install_test.sh ${CMAKE_SOURCE_DIR}
       ${CMAKE_CURRENT_BINARY_DIR}/pip_install_test ${Python3_EXECUTABLE} ${CMAKE_BINARY_DIR}/scenes)
   set_tests_properties(python.pip_install PROPERTIES TIMEOUT 1200)
-  foreach(stem test_docs_and_example test_problems test_queries test_stubs test_tasks)
+  foreach(stem test_docs_and_example test_pictures test_problems test_queries test_stubs test_tasks)
     add_test(NAME python.${stem} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/${stem}.py)
     set_tests_properties(python.${stem} PROPERTIES TIMEOUT 600 ENVIRONMENT
       "PYTHONPATH=$<TARGET_FILE_DIR:rrrt_python>/..:${CMAKE_CURRENT_SOURCE_DIR}/python;RRRT_SOURCE_DIR=${CMAKE_SOURCE_DIR};RRRT_SCENES_DIR=${CMAKE_BINARY_DIR}/scenes;RRRT_OMPLAPP_DIR=${RRRT_OMPLAPP_DIR};RRRT_EXE=$<TARGET_FILE:rrrt>;MPLBACKEND=Agg")

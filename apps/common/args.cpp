@@ -1,8 +1,11 @@
 #include "common/args.h"
 
+#include "datasets/path_file.h"
 #include "geometry/input_error.h"
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -115,6 +118,24 @@ void check_output_file(const std::string& path, const std::string& option) {
   if (!std::filesystem::is_directory(dir, ec))
     throw InputError(option + ": directory '" + dir.string() + "' does not exist", path);
   if (std::filesystem::is_directory(path, ec)) throw InputError(option + ": is a directory", path);
+}
+
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+geometry::Pose pose_option(const Args& args, const std::string& name) {
+  const auto v = args.numbers(name);
+  std::array<double, 7> values{};
+  std::copy(v.begin(), v.end(), values.begin());
+  try {
+    return datasets::pose_from_values(values);
+  } catch (const InputError& e) {
+    throw InputError(name + ": " + e.what());
+  }
 }
 
 }  // namespace rrrt::app
