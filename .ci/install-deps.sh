@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake ccache pkg-config git
-  libeigen3-dev libboost-dev libcgal-dev libgmp-dev libmpfr-dev
+  libeigen3-dev libboost-dev libcgal-dev libgmp-dev libmpfr-dev libfast-float-dev
   libassimp-dev libfcl-dev libompl-dev ompl-demos
   libosmesa6-dev libpng-dev
   libgtest-dev libbenchmark-dev

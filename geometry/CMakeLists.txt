@@ -13,6 +13,7 @@ set(geometry_sources
   mesh_stats.cpp
   obj_file_check.cpp
   off_file_check.cpp
+  off_plain_reader.cpp
   ply_file_check.cpp
   ply_header.cpp
   pose.cpp
@@ -43,6 +44,9 @@ add_library(rrrt::geometry ALIAS rrrt_geometry)
 rrrt_target_defaults(rrrt_geometry)
 target_include_directories(rrrt_geometry PUBLIC $<BUILD_INTERFACE:${RRRT_INCLUDE_ROOT}>)
 target_link_libraries(rrrt_geometry PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL)
+# fast_float (header-only) parses the numbers of mesh files.
+find_package(FastFloat REQUIRED)
+target_link_libraries(rrrt_geometry PRIVATE $<BUILD_INTERFACE:FastFloat::fast_float>)
 
 # The approximate backend (FCL) and the COLLADA reader (assimp): bridges
 # that a build can leave out (RRRT_WITH_FCL, RRRT_WITH_ASSIMP).

@@ -12,10 +12,20 @@
 namespace rrrt::geometry::detail {
 
 std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw InputError("cannot open mesh file", path);
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // One read of the known size (a character at a time is slow on large files).
+  const std::streamoff size = in.tellg();
+  std::string data;
+  if (size > 0) {
+    data.resize(static_cast<std::size_t>(size));
+    in.seekg(0);
+    in.read(data.data(), size);
+    data.resize(static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) throw InputError("read error", path);
+  char extra = 0;  // a file that grew while it was read: the rest too
+  while (in.get(extra)) data.push_back(extra);
   return data;
 }
 

@@ -7,6 +7,8 @@
 #include "geometry/cgal/mesh_readers.h"
 #include "geometry/input_error.h"
 #include "geometry/mesh_file_checks.h"
+#include "geometry/mesh_file_text.h"
+#include "geometry/off_plain_reader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -58,6 +60,13 @@ std::string file_index(MeshFormat format, std::size_t index) {
   return std::to_string(index);
 }
 
+void set_vertex_mean(const TriangleMesh& mesh, MeshReadInfo& info) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const auto& p : mesh.vertices) sum += p;
+  info.vertex_mean_count = mesh.vertices.size();
+  info.vertex_mean = mesh.vertices.empty() ? sum : Eigen::Vector3d(sum / static_cast<double>(mesh.vertices.size()));
+}
+
 // Validates CGAL's soup (CGAL's readers are lenient: OBJ accepts an index one
 // past the end and faces with fewer than 3 corners) and fan-triangulates it.
 TriangleMesh soup_to_mesh(const std::string& path, MeshFormat format, cgal::PolygonSoup& soup, MeshReadInfo& info) {
@@ -90,20 +99,24 @@ TriangleMesh soup_to_mesh(const std::string& path, MeshFormat format, cgal::Poly
       mesh.triangles.push_back(
           {static_cast<int>(polygon[0]), static_cast<int>(polygon[k]), static_cast<int>(polygon[k + 1])});
   }
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (const auto& p : mesh.vertices) sum += p;
-  info.vertex_mean_count = mesh.vertices.size();
-  info.vertex_mean = mesh.vertices.empty() ? sum : Eigen::Vector3d(sum / static_cast<double>(mesh.vertices.size()));
+  set_vertex_mean(mesh, info);
   return mesh;
 }
 
 TriangleMesh read_with_cgal(const std::string& path, MeshFormat format, MeshReadInfo& info) {
   cgal::SoupFormat soup_format = cgal::SoupFormat::Off;
   switch (format) {
-    case MeshFormat::Off:
+    case MeshFormat::Off: {
+      // The common layout in one pass; anything else through the check and CGAL.
+      TriangleMesh mesh;
+      if (detail::read_plain_off(detail::read_all(path), path, mesh, info)) {
+        set_vertex_mean(mesh, info);
+        return mesh;
+      }
       detail::check_off_file(path);
       soup_format = cgal::SoupFormat::Off;
       break;
+    }
     case MeshFormat::Obj:
       detail::check_obj_file(path);
       soup_format = cgal::SoupFormat::Obj;

@@ -81,6 +81,7 @@ set(geometry_tests
   disp_test.cpp
   mesh_io_test.cpp
   mesh_stats_test.cpp
+  off_plain_reader_test.cpp
   proximity_test.cpp
   soup_topology_test.cpp
   triangle_distance_test.cpp)
@@ -159,6 +160,13 @@ if(RRRT_BUILD_BENCHMARKS AND RRRT_BUILD_APPS)
   rrrt_target_defaults(rrrt_microbench)
   target_link_libraries(rrrt_microbench PRIVATE rrrt_planning rrrt_datasets rrrt_render rrrt_geometry
     rrrt_test_support benchmark::benchmark benchmark::benchmark_main)
+endif()
+
+# The loading benchmark's baseline (papers/load_bench.py): assimp + FCL as
+# OMPL.app loads a problem, built only when both bridges are.
+if(RRRT_BUILD_BENCHMARKS AND RRRT_WITH_ASSIMP AND RRRT_WITH_FCL)
+  add_executable(assimp_fcl_load bench/assimp_fcl_load.cpp)
+  target_link_libraries(assimp_fcl_load PRIVATE assimp::assimp fcl)
 endif()
 
 # rrrt bench --engine slurm on a real single-node Slurm cluster the script

@@ -86,12 +86,12 @@ struct DistanceTraits : ProximityWalk {
   bool touching = false;                      // an intersecting pair was found (best_r, best_o)
 
   double priority(std::int32_t r, std::int32_t o) {
-    return obb_distance_lower_bound(prox.obstacle_tree.node(o).box, boxes.box(r), margin, best_distance);
+    return obb_distance_lower_bound(prox.obstacle_tree().node(o).box, boxes.box(r), margin, best_distance);
   }
   bool visit(std::int32_t, std::int32_t, double bound) { return bound * bound < best_sq; }
   bool leaf(std::int32_t rp, std::int32_t op) {
-    const std::int32_t rt = prox.robot_triangle[static_cast<std::size_t>(rp)];
-    const std::int32_t ot = prox.obstacle_triangle[static_cast<std::size_t>(op)];
+    const std::int32_t rt = prox.robot_triangle(rp);
+    const std::int32_t ot = prox.obstacle_triangle(op);
     const Shape& rs = robot.shape(rt);
     const Shape& os = scene.obstacles.shapes[static_cast<std::size_t>(ot)];
     // Every intersecting pair reaches a leaf (its boxes' bound is 0, below
@@ -123,11 +123,11 @@ struct ContactTraits : ProximityWalk {
   std::vector<ContactPair>& out;
 
   bool overlap(std::int32_t r, std::int32_t o) {
-    return obb_distance_lower_bound(prox.obstacle_tree.node(o).box, boxes.box(r), margin, eps) <= eps;
+    return obb_distance_lower_bound(prox.obstacle_tree().node(o).box, boxes.box(r), margin, eps) <= eps;
   }
   bool leaf(std::int32_t rp, std::int32_t op) {
-    const std::int32_t rt = prox.robot_triangle[static_cast<std::size_t>(rp)];
-    const auto ot = static_cast<std::size_t>(prox.obstacle_triangle[static_cast<std::size_t>(op)]);
+    const std::int32_t rt = prox.robot_triangle(rp);
+    const auto ot = static_cast<std::size_t>(prox.obstacle_triangle(op));
     const auto& t = robot.robot().triangles[static_cast<std::size_t>(rt)];
     const FeatureSet rf = make_feature_set({robot.vertex(t[0]), robot.vertex(t[1]), robot.vertex(t[2])}, t);
     const auto& ids = scene.obstacles.corners[ot];
@@ -159,7 +159,7 @@ struct ClearanceTraits : ProximityWalk {
   // most |axis x centre| + sum_i half_i |axis x axis_i| (tight for boxes
   // along the axis, as tubes and rods turning about their length are).
   double arm_node(std::int32_t r) const {
-    const Obb& b = prox.robot_tree.node(r).box;
+    const Obb& b = prox.robot_tree().node(r).box;
     const double centre_arm = request.axis.cross(b.center).norm();
     double arm = centre_arm;
     for (int i = 0; i < 3; ++i) {
@@ -217,7 +217,7 @@ struct ClearanceTraits : ProximityWalk {
   // Priority: how many times the motion the pair can take (riskiest first).
   double priority(std::int32_t r, std::int32_t o) {
     const Obb& box = boxes.box(r);
-    return obb_motion_reach(prox.obstacle_tree.node(o).box, box, margin, box_motion(r, box), reach_cap);
+    return obb_motion_reach(prox.obstacle_tree().node(o).box, box, margin, box_motion(r, box), reach_cap);
   }
   std::vector<ClearanceFront::Entry>* cut = nullptr;  // where the walk stops, when kept
   // The parameter interval a pair's reach `ratio` proves (the window scaled
@@ -229,7 +229,7 @@ struct ClearanceTraits : ProximityWalk {
   }
   bool visit(std::int32_t r, std::int32_t o, double ratio) {
     if (!(ratio > 1)) {
-      if (cut != nullptr && prox.robot_tree.node(r).leaf() && prox.obstacle_tree.node(o).leaf()) {
+      if (cut != nullptr && prox.robot_tree().node(r).leaf() && prox.obstacle_tree().node(o).leaf()) {
         // Narrowed by each of its triangle pairs (leaf()).
         leaf_entry = cut->size();
         cut->push_back(proven(r, o, std::numeric_limits<double>::infinity()));
@@ -249,8 +249,8 @@ struct ClearanceTraits : ProximityWalk {
     entry.until = std::min(entry.until, e.until);
   }
   bool leaf(std::int32_t rp, std::int32_t op) {
-    const std::int32_t rt = prox.robot_triangle[static_cast<std::size_t>(rp)];
-    const std::int32_t ot = prox.obstacle_triangle[static_cast<std::size_t>(op)];
+    const std::int32_t rt = prox.robot_triangle(rp);
+    const std::int32_t ot = prox.obstacle_triangle(op);
     const auto& t = robot.robot().triangles[static_cast<std::size_t>(rt)];
     TriangleCorners rc;
     for (int k = 0; k < 3; ++k) rc[static_cast<std::size_t>(k)] = vec(robot.vertex(t[k]));
@@ -303,7 +303,7 @@ void exact_distance(const ExactScene& scene, const ProximityScene& prox, PosedRo
                     const DistanceRequest& request, DistanceResult& result) {
   result = DistanceResult{};
   const double cap = request.upper_bound;
-  PosedProximityBoxes boxes(prox.robot_tree, robot.map());
+  PosedProximityBoxes boxes(prox.robot_tree(), robot.map());
   DistanceTraits traits{
       {scene, prox, robot, boxes, margin},
       cap < std::numeric_limits<double>::infinity() ? cap * cap : std::numeric_limits<double>::infinity(),
@@ -311,7 +311,7 @@ void exact_distance(const ExactScene& scene, const ProximityScene& prox, PosedRo
       ClosestPoints{},
       -1,
       -1};
-  two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits);
+  two_tree_walk(prox.robot_tree(), prox.obstacle_tree(), traits);
   if (traits.touching) {
     result.distance = 0;
     result.pair = pair_of(scene, traits.best_r, traits.best_o);
@@ -359,9 +359,9 @@ void exact_contacts(const ExactScene& scene, const ProximityScene& prox, PosedRo
     result.status = cres.status;
   }
   const double eps = std::max(0.0, request.eps);
-  PosedProximityBoxes boxes(prox.robot_tree, robot.map());
+  PosedProximityBoxes boxes(prox.robot_tree(), robot.map());
   ContactTraits traits{{scene, prox, robot, boxes, margin}, eps, result.pairs};
-  two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits);
+  two_tree_walk(prox.robot_tree(), prox.obstacle_tree(), traits);
   result.truncated = finish_contacts(result.pairs, request.max_pairs);
 }
 
@@ -385,10 +385,10 @@ void answer(const ExactScene& scene, const ClearanceTraits& walk, double carried
 void exact_clearance(const ExactScene& scene, const ProximityScene& prox, PosedRobot& robot, double margin,
                      const ClearanceRequest& request, ClearanceResult& result) {
   result = ClearanceResult{};
-  PosedProximityBoxes boxes(prox.robot_tree, robot.map());
+  PosedProximityBoxes boxes(prox.robot_tree(), robot.map());
   if (request.front == nullptr && !(request.window_half > 0)) {
     UnorderedClearanceTraits plain{{{scene, prox, robot, boxes, margin}, request}};
-    two_tree_walk(prox.robot_tree, prox.obstacle_tree, plain);
+    two_tree_walk(prox.robot_tree(), prox.obstacle_tree(), plain);
     answer(scene, plain, std::numeric_limits<double>::infinity(), result);
     return;
   }
@@ -429,7 +429,7 @@ void exact_clearance(const ExactScene& scene, const ProximityScene& prox, PosedR
   // Every pair was carried: nothing to walk (an empty start means the roots).
   std::vector<std::pair<std::int32_t, std::int32_t>> unvisited;
   if (!reuse || !start.empty())
-    two_tree_walk(prox.robot_tree, prox.obstacle_tree, traits, reuse ? &start : nullptr,
+    two_tree_walk(prox.robot_tree(), prox.obstacle_tree(), traits, reuse ? &start : nullptr,
                   front != nullptr ? &unvisited : nullptr);
   if (front != nullptr) {
     if (traits.failed) {

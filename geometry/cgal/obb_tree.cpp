@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <thread>
 
 namespace rrrt::geometry::cgal {
 namespace {
@@ -15,48 +16,91 @@ namespace {
 // ~450 times that, and costs nothing measurable in culling.
 constexpr double kFitRelativeMargin = 1e-12;
 
-// Half extents of `points` about `center` along the columns of `axes`.
-Eigen::Vector3d measure(const std::vector<Eigen::Vector3d>& points, const Eigen::Matrix3d& axes,
-                        const Eigen::Vector3d& center) {
-  Eigen::Vector3d h = Eigen::Vector3d::Zero();
-  for (const auto& p : points) h = h.cwiseMax((axes.transpose() * (p - center)).cwiseAbs());
-  return h;
-}
+// Below this many triangles the tree is built on one thread (a thread costs
+// more than the work it would share).
+constexpr std::size_t kParallelBuildMin = 1 << 14;
 
-// Box with the given axes: center from the projected extremes, then half
-// extents measured about that (double) center, so the stored box is what
-// was measured.
-Obb box_with_axes(const std::vector<Eigen::Vector3d>& points, const Eigen::Matrix3d& axes) {
-  const double inf = std::numeric_limits<double>::infinity();
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(inf), hi = Eigen::Vector3d::Constant(-inf);
-  for (const auto& p : points) {
-    const Eigen::Vector3d q = axes.transpose() * p;
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
+// The points of a list, visited in order.
+struct PointList {
+  const std::vector<Eigen::Vector3d>& points;
+  template <class F>
+  void each(F&& f) const {
+    for (const auto& p : points) f(p);
   }
+  std::size_t size() const { return points.size(); }
+};
+
+// The corners of the triangles in slots [begin, end) of a tree's order, in
+// slot order then corner order: the points of one node, without copying them.
+struct NodeCorners {
+  const std::vector<ObbTree::Corners>& triangles;
+  const std::int32_t* slots;
+  std::int32_t count;
+  template <class F>
+  void each(F&& f) const {
+    for (std::int32_t s = 0; s < count; ++s)
+      for (const auto& p : triangles[static_cast<std::size_t>(slots[s])]) f(p);
+  }
+  std::size_t size() const { return 3 * static_cast<std::size_t>(count); }
+};
+
+// Box with the given axes, the low/high projections already measured: center
+// from the projected extremes, then half extents measured about that (double)
+// center, so the stored box is what was measured.
+template <class Points>
+Obb box_from_extremes(const Points& points, const Eigen::Matrix3d& axes, const Eigen::Vector3d& lo,
+                      const Eigen::Vector3d& hi) {
   Obb box;
   box.axes = axes;
   box.center = axes * (0.5 * (lo + hi));
-  box.half = measure(points, axes, box.center);
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();
+  points.each([&](const Eigen::Vector3d& p) { h = h.cwiseMax((axes.transpose() * (p - box.center)).cwiseAbs()); });
+  box.half = h;
   return box;
+}
+
+template <class Points>
+Obb box_with_axes(const Points& points, const Eigen::Matrix3d& axes) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(inf), hi = Eigen::Vector3d::Constant(-inf);
+  points.each([&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d q = axes.transpose() * p;
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  });
+  return box_from_extremes(points, axes, lo, hi);
 }
 
 double surface(const Eigen::Vector3d& h) { return h.x() * h.y() + h.y() * h.z() + h.z() * h.x(); }
 
-}  // namespace
-
-Obb fit_obb(const std::vector<Eigen::Vector3d>& points, double scale, double margin) {
+// fit_obb over any point list. The mean and the coordinate box's extremes
+// share one pass, the covariance and the coordinate box's extents another:
+// every sum runs in point order, so the box is the one separate passes give.
+template <class Points>
+Obb fit_points(const Points& points, double scale, double margin) {
   Obb best;
-  if (points.empty()) return best;
+  if (points.size() == 0) return best;
+  const Eigen::Matrix3d identity = Eigen::Matrix3d::Identity();
+  const double inf = std::numeric_limits<double>::infinity();
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : points) mean += p;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(inf), hi = Eigen::Vector3d::Constant(-inf);
+  points.each([&](const Eigen::Vector3d& p) {
+    mean += p;
+    const Eigen::Vector3d q = identity.transpose() * p;
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  });
   mean /= static_cast<double>(points.size());
+  best.axes = identity;
+  best.center = identity * (0.5 * (lo + hi));
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) {
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();
+  points.each([&](const Eigen::Vector3d& p) {
     const Eigen::Vector3d d = p - mean;
     cov += d * d.transpose();
-  }
-  best = box_with_axes(points, Eigen::Matrix3d::Identity());
+    h = h.cwiseMax((identity.transpose() * (p - best.center)).cwiseAbs());
+  });
+  best.half = h;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
   if (eig.info() == Eigen::Success) {
     Eigen::Matrix3d axes = eig.eigenvectors();
@@ -74,6 +118,60 @@ Obb fit_obb(const std::vector<Eigen::Vector3d>& points, double scale, double mar
   return best;
 }
 
+}  // namespace
+
+Obb fit_obb(const std::vector<Eigen::Vector3d>& points, double scale, double margin) {
+  return fit_points(PointList{points}, scale, margin);
+}
+
+void ObbTree::fit_node(const BuildInput& in, const Task& task, std::int32_t& split) {
+  const std::int32_t count = task.end - task.begin;
+  ObbNode node;
+  node.box = fit_points(NodeCorners{*in.triangles, order_.data() + task.begin, count}, scale_, in.margin);
+  split = -1;
+  if (count <= in.leaf_size) {
+    node.first = task.begin;
+    node.count = count;
+    nodes_[static_cast<std::size_t>(task.node)] = node;
+    return;
+  }
+  // Split along the longest box axis at the mean centroid.
+  int axis = 0;
+  node.box.half.maxCoeff(&axis);
+  const Eigen::Vector3d dir = node.box.axes.col(axis);
+  const auto& centroid = *in.centroid;
+  auto key = [&](std::int32_t prim) { return dir.dot(centroid[static_cast<std::size_t>(prim)]); };
+  double mean = 0;
+  for (std::int32_t s = task.begin; s < task.end; ++s) mean += key(order_[static_cast<std::size_t>(s)]);
+  mean /= count;
+  auto first = order_.begin() + task.begin, last = order_.begin() + task.end;
+  auto mid = std::partition(first, last, [&](std::int32_t prim) { return key(prim) < mean; });
+  if (mid == first || mid == last) {
+    mid = first + count / 2;
+    std::nth_element(first, mid, last, [&](std::int32_t a, std::int32_t b) { return key(a) < key(b); });
+  }
+  split = static_cast<std::int32_t>(mid - order_.begin());
+  nodes_[static_cast<std::size_t>(task.node)] = node;
+}
+
+void ObbTree::build_subtree(const BuildInput& in, Task root, std::int32_t next_free) {
+  // Explicit work list instead of recursion: deep trees on degenerate input
+  // (thousands of identical triangles) must not overflow the stack.
+  std::vector<Task> tasks{root};
+  while (!tasks.empty()) {
+    const Task task = tasks.back();
+    tasks.pop_back();
+    std::int32_t split = -1;
+    fit_node(in, task, split);
+    if (split < 0) continue;
+    const std::int32_t child = next_free;
+    next_free += 2;
+    nodes_[static_cast<std::size_t>(task.node)].child = child;
+    tasks.push_back({child, task.begin, split});
+    tasks.push_back({child + 1, split, task.end});
+  }
+}
+
 void ObbTree::build(const std::vector<Corners>& triangles, int leaf_size, double margin,
                     const std::vector<std::int32_t>* ids) {
   nodes_.clear();
@@ -89,55 +187,67 @@ void ObbTree::build(const std::vector<Corners>& triangles, int leaf_size, double
   std::iota(order_.begin(), order_.end(), 0);
   std::vector<Eigen::Vector3d> centroid(n);
   for (std::size_t i = 0; i < n; ++i) centroid[i] = (triangles[i][0] + triangles[i][1] + triangles[i][2]) / 3.0;
+  const BuildInput in{&triangles, &centroid, leaf_size, margin};
 
-  nodes_.reserve(2 * n);
-  nodes_.emplace_back();
-  // Explicit work list instead of recursion: deep trees on degenerate input
-  // (thousands of identical triangles) must not overflow the stack.
-  struct Task {
-    std::int32_t node, begin, end;
-  };
-  std::vector<Task> tasks{{0, 0, static_cast<std::int32_t>(n)}};
-  std::vector<Eigen::Vector3d> pts;
-  while (!tasks.empty()) {
-    const Task task = tasks.back();
-    tasks.pop_back();
-    pts.clear();
-    for (std::int32_t s = task.begin; s < task.end; ++s)
-      for (const auto& p : triangles[static_cast<std::size_t>(order_[static_cast<std::size_t>(s)])]) pts.push_back(p);
-    ObbNode node;
-    node.box = fit_obb(pts, scale_, margin);
-    const std::int32_t count = task.end - task.begin;
-    if (count <= leaf_size) {
-      node.first = task.begin;
-      node.count = count;
-      nodes_[static_cast<std::size_t>(task.node)] = node;
-      continue;
+  // A binary tree with at least one triangle per leaf has at most 2n - 1 nodes.
+  nodes_.resize(2 * n - 1);
+  const Task root{0, 0, static_cast<std::int32_t>(n)};
+  std::int32_t split = -1;
+  fit_node(in, root, split);
+  if (split >= 0) {
+    // The two halves are built side by side, each in its own part of the
+    // node array (a subtree over m triangles needs at most 2m - 2 nodes
+    // below its root), then numbered as one thread would have numbered them.
+    nodes_[0].child = 1;
+    const Task left{1, 0, split}, right{2, split, root.end};
+    const std::int32_t right_free = 3 + 2 * split - 2;
+    if (n >= kParallelBuildMin && std::thread::hardware_concurrency() > 1) {
+      std::thread other([&] { build_subtree(in, right, right_free); });
+      build_subtree(in, left, 3);
+      other.join();
+    } else {
+      build_subtree(in, left, 3);
+      build_subtree(in, right, right_free);
     }
-    // Split along the longest box axis at the mean centroid.
-    int axis = 0;
-    node.box.half.maxCoeff(&axis);
-    const Eigen::Vector3d dir = node.box.axes.col(axis);
-    auto key = [&](std::int32_t prim) { return dir.dot(centroid[static_cast<std::size_t>(prim)]); };
-    double mean = 0;
-    for (std::int32_t s = task.begin; s < task.end; ++s) mean += key(order_[static_cast<std::size_t>(s)]);
-    mean /= count;
-    auto first = order_.begin() + task.begin, last = order_.begin() + task.end;
-    auto mid = std::partition(first, last, [&](std::int32_t prim) { return key(prim) < mean; });
-    if (mid == first || mid == last) {
-      mid = first + count / 2;
-      std::nth_element(first, mid, last, [&](std::int32_t a, std::int32_t b) { return key(a) < key(b); });
-    }
-    const auto split = static_cast<std::int32_t>(mid - order_.begin());
-    node.child = static_cast<std::int32_t>(nodes_.size());
-    nodes_[static_cast<std::size_t>(task.node)] = node;
-    nodes_.emplace_back();
-    nodes_.emplace_back();
-    tasks.push_back({node.child, task.begin, split});
-    tasks.push_back({node.child + 1, split, task.end});
   }
+  number_in_build_order();
   if (ids)
     for (auto& prim : order_) prim = (*ids)[static_cast<std::size_t>(prim)];
+}
+
+void ObbTree::number_in_build_order() {
+  // One thread processes nodes last in, first out (the right child first)
+  // and numbers a node's children when it processes the node.
+  std::vector<std::int32_t> index(nodes_.size(), -1);
+  std::vector<std::int32_t> stack{0};
+  index[0] = 0;
+  std::int32_t next = 1;
+  while (!stack.empty()) {
+    const std::int32_t old = stack.back();
+    stack.pop_back();
+    const std::int32_t child = nodes_[static_cast<std::size_t>(old)].child;
+    if (child < 0) continue;
+    index[static_cast<std::size_t>(child)] = next;
+    index[static_cast<std::size_t>(child) + 1] = next + 1;
+    next += 2;
+    stack.push_back(child);
+    stack.push_back(child + 1);
+  }
+  // Move every node to its number in place (each swap puts one node where
+  // it belongs; slots a subtree did not need end up past the last number).
+  for (std::size_t old = 0; old < nodes_.size(); ++old) {
+    auto& child = nodes_[old].child;
+    if (index[old] >= 0 && child >= 0) child = index[static_cast<std::size_t>(child)];
+  }
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    while (index[i] >= 0 && static_cast<std::size_t>(index[i]) != i) {
+      const auto j = static_cast<std::size_t>(index[i]);
+      std::swap(nodes_[i], nodes_[j]);
+      std::swap(index[i], index[j]);
+    }
+  }
+  nodes_.resize(static_cast<std::size_t>(next));
+  nodes_.shrink_to_fit();
 }
 
 }  // namespace rrrt::geometry::cgal

@@ -62,6 +62,23 @@ class ObbTree {
   double coordinate_scale() const { return scale_; }
 
  private:
+  struct BuildInput {
+    const std::vector<Corners>* triangles;
+    const std::vector<Eigen::Vector3d>* centroid;
+    int leaf_size;
+    double margin;
+  };
+  struct Task {
+    std::int32_t node, begin, end;
+  };
+  /// Fits task.node's box; for an internal node, partitions its slots and
+  /// sets `split` (the first slot of the second child), else -1.
+  void fit_node(const BuildInput& in, const Task& task, std::int32_t& split);
+  /// Builds the subtree of `root`, its children's nodes from `next_free` on.
+  void build_subtree(const BuildInput& in, Task root, std::int32_t next_free);
+  /// Renumbers the nodes in the order a single-threaded build numbers them.
+  void number_in_build_order();
+
   std::vector<ObbNode> nodes_;
   std::vector<std::int32_t> order_;
   double scale_ = 0;

@@ -26,35 +26,29 @@ Key key_of(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vect
 
 std::shared_ptr<const ProximityScene> ProximityScene::build(const ExactScene& scene) {
   auto out = std::make_shared<ProximityScene>();
-  {
-    const RobotModel& r = scene.robot;
-    std::set<Key> seen;
-    std::vector<ObbTree::Corners> corners;
-    for (std::size_t f = 0; f < r.triangles.size(); ++f) {
-      const auto& t = r.triangles[f];
-      const ObbTree::Corners c{r.vertices[static_cast<std::size_t>(t[0])], r.vertices[static_cast<std::size_t>(t[1])],
-                               r.vertices[static_cast<std::size_t>(t[2])]};
-      if (!seen.insert(key_of(c[0], c[1], c[2])).second) continue;
-      out->robot_triangle.push_back(static_cast<std::int32_t>(f));
-      corners.push_back(c);
-    }
-    out->robot_tree.build(corners, 1);
+  // The robot is one mesh: its first copies are the exact tree's
+  // representatives, whose primitives are already triangle indices.
+  out->robot_tree_ = &scene.robot.tree;
+  if (scene.num_obstacles <= 1) {
+    out->obstacle_tree_ = &scene.obstacles.tree;
+    return out;
   }
-  {
-    const ObstacleModel& o = scene.obstacles;
-    std::set<Key> seen;
-    std::vector<ObbTree::Corners> corners;
-    for (std::size_t f = 0; f < o.corners.size(); ++f) {
-      const auto& v = o.vertices[static_cast<std::size_t>(o.obstacle[f])];
-      const auto& t = o.corners[f];
-      const ObbTree::Corners c{v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])],
-                               v[static_cast<std::size_t>(t[2])]};
-      if (!seen.insert(key_of(c[0], c[1], c[2])).second) continue;
-      out->obstacle_triangle.push_back(static_cast<std::int32_t>(f));
-      corners.push_back(c);
-    }
-    out->obstacle_tree.build(corners, 1);
+  // Several obstacle meshes: repeats across meshes are left out here, not in
+  // the exact scene (which groups within one mesh only).
+  const ObstacleModel& o = scene.obstacles;
+  std::set<Key> seen;
+  std::vector<ObbTree::Corners> corners;
+  for (std::size_t f = 0; f < o.corners.size(); ++f) {
+    const auto& v = o.vertices[static_cast<std::size_t>(o.obstacle[f])];
+    const auto& t = o.corners[f];
+    const ObbTree::Corners c{v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])],
+                             v[static_cast<std::size_t>(t[2])]};
+    if (!seen.insert(key_of(c[0], c[1], c[2])).second) continue;
+    out->obstacle_triangle_.push_back(static_cast<std::int32_t>(f));
+    corners.push_back(c);
   }
+  out->own_obstacle_tree_.build(corners, 1);
+  out->obstacle_tree_ = &out->own_obstacle_tree_;
   return out;
 }
 

@@ -19,17 +19,33 @@
 
 namespace rrrt::geometry::cgal {
 
-struct ProximityScene {
-  ObbTree robot_tree;                        ///< body frame; primitive p is robot triangle robot_triangle[p]
-  std::vector<std::int32_t> robot_triangle;  ///< the first copy of each distinct robot point set
-  ObbTree obstacle_tree;  ///< world frame; primitive p is combined obstacle triangle obstacle_triangle[p]
-  std::vector<std::int32_t> obstacle_triangle;
+class ProximityScene {
+ public:
+  const ObbTree& robot_tree() const { return *robot_tree_; }        ///< body frame
+  const ObbTree& obstacle_tree() const { return *obstacle_tree_; }  ///< world frame
+  /// The robot triangle of robot_tree()'s primitive `p` (the exact tree's
+  /// primitives are triangle indices).
+  std::int32_t robot_triangle(std::int32_t p) const { return p; }
+  /// The combined obstacle triangle of obstacle_tree()'s primitive `p`.
+  std::int32_t obstacle_triangle(std::int32_t p) const {
+    return obstacle_triangle_.empty() ? p : obstacle_triangle_[static_cast<std::size_t>(p)];
+  }
 
-  /// Builds both trees from `scene` (and the meshes it was built from, for
-  /// the robot's body-frame corners). A repeated triangle is one whose three
-  /// corner positions, as a set, equal an earlier triangle's (orientation and
-  /// corner order ignored); the first copy is kept.
+  /// Builds both trees from `scene` (which must outlive the result). A
+  /// repeated triangle is one whose three corner positions, as a set, equal
+  /// an earlier triangle's (orientation and corner order ignored); the first
+  /// copy is kept. Within one mesh that is exactly the exact scene's
+  /// duplicate grouping (same point sets, first copy as representative), so
+  /// the robot's tree, and the obstacles' when there is one obstacle mesh,
+  /// are the exact scene's own trees (the same boxes a separate build would
+  /// give), shared instead of built again.
   static std::shared_ptr<const ProximityScene> build(const ExactScene& scene);
+
+ private:
+  ObbTree own_obstacle_tree_;
+  const ObbTree* robot_tree_ = nullptr;
+  const ObbTree* obstacle_tree_ = nullptr;
+  std::vector<std::int32_t> obstacle_triangle_;  ///< empty when the exact scene's tree is shared (identity)
 };
 
 /// World-frame boxes of ProximityScene::robot_tree's nodes at one pose,
