@@ -47,7 +47,8 @@ add_executable(rrrt
   rrrt/bench/json.cpp
   rrrt/bench/modes.cpp
   rrrt/bench/plan.cpp
-  rrrt/bench/report.cpp)
+  rrrt/bench/report.cpp
+  rrrt/bench/warm_cache.cpp)
 rrrt_target_defaults(rrrt)
 target_include_directories(rrrt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rrrt PRIVATE rrrt_frontend)

@@ -8,6 +8,7 @@ set(geometry_sources
   disp.cpp
   library_versions.cpp
   mesh.cpp
+  mesh_cache.cpp
   mesh_file_text.cpp
   mesh_io.cpp
   mesh_stats.cpp
@@ -17,6 +18,7 @@ set(geometry_sources
   ply_file_check.cpp
   ply_header.cpp
   pose.cpp
+  scene_cache.cpp
   stl_file_check.cpp
   triangle_distance.cpp)
 # The exact backend: a handful of medium-sized CGAL translation units, so
@@ -31,6 +33,7 @@ set(geometry_cgal_sources
   cgal/exact_proximity.cpp
   cgal/exact_reference.cpp
   cgal/exact_scene.cpp
+  cgal/exact_scene_cache.cpp
   cgal/exact_shapes.cpp
   cgal/library_version.cpp
   cgal/mesh_readers.cpp

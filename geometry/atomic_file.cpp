@@ -2,32 +2,41 @@
 
 #include "geometry/input_error.h"
 
+#include <unistd.h>
+
 #include <filesystem>
-#include <fstream>
 
 namespace rrrt {
 
-void write_file_atomically(const std::string& path, const std::string& content, const std::string& what) {
-  namespace fs = std::filesystem;
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
-    if (!file) throw InputError("cannot write " + what + " (cannot create " + tmp + ")", path);
-    file << content;
-    file.flush();
-    if (!file) {
-      file.close();
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError("cannot write " + what + " (write failed: disk full?)", path);
-    }
-  }
+AtomicFile::AtomicFile(const std::string& path, const std::string& what, bool per_process)
+    : path_(path),
+      tmp_(per_process ? path + "." + std::to_string(::getpid()) + ".tmp" : path + ".tmp"),
+      what_(what),
+      file_(tmp_, std::ios::binary | std::ios::trunc) {
+  if (!file_) throw InputError("cannot write " + what + " (cannot create " + tmp_ + ")", path);
+}
+
+AtomicFile::~AtomicFile() {
+  if (committed_) return;
+  file_.close();
   std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError("cannot move " + what + " into place: " + ec.message(), path);
-  }
+  std::filesystem::remove(tmp_, ec);
+}
+
+void AtomicFile::commit() {
+  file_.flush();
+  if (!file_) throw InputError("cannot write " + what_ + " (write failed: disk full?)", path_);
+  file_.close();
+  std::error_code ec;
+  std::filesystem::rename(tmp_, path_, ec);
+  if (ec) throw InputError("cannot move " + what_ + " into place: " + ec.message(), path_);
+  committed_ = true;
+}
+
+void write_file_atomically(const std::string& path, const std::string& content, const std::string& what) {
+  AtomicFile file(path, what);
+  file.stream() << content;
+  file.commit();
 }
 
 }  // namespace rrrt

@@ -6,6 +6,7 @@
 #include "geometry/atomic_file.h"
 #include "geometry/cgal/mesh_readers.h"
 #include "geometry/input_error.h"
+#include "geometry/mesh_cache.h"
 #include "geometry/mesh_file_checks.h"
 #include "geometry/mesh_file_text.h"
 #include "geometry/off_plain_reader.h"
@@ -139,6 +140,9 @@ TriangleMesh read_with_cgal(const std::string& path, MeshFormat format, MeshRead
   return soup_to_mesh(path, format, soup, info);
 }
 
+// The file read by its format's reader (read_mesh adds the cache).
+TriangleMesh read_uncached(const std::string& path, MeshFormat format, MeshReadInfo& info);
+
 }  // namespace
 
 #if !RRRT_WITH_ASSIMP
@@ -160,6 +164,15 @@ TriangleMesh read_mesh(const std::string& path, MeshReadInfo* info_out) {
 
   MeshReadInfo info;
   info.format = format;
+  TriangleMesh mesh = detail::cached_read(
+      path, format, info, [&](MeshReadInfo& read_info) { return read_uncached(path, format, read_info); });
+  if (info_out) *info_out = info;
+  return mesh;
+}
+
+namespace {
+
+TriangleMesh read_uncached(const std::string& path, MeshFormat format, MeshReadInfo& info) {
   TriangleMesh mesh;
   if (format == MeshFormat::Collada) {
 #if !RRRT_WITH_ASSIMP
@@ -177,14 +190,15 @@ TriangleMesh read_mesh(const std::string& path, MeshReadInfo* info_out) {
     mesh = read_with_cgal(path, format, info);
   }
   if (mesh.triangles.empty()) throw InputError(to_string(format) + " file has no triangles", path);
-  if (info_out) *info_out = info;
   return mesh;
 }
+
+}  // namespace
 
 Eigen::Vector3d ompl_app_robot_origin(const std::string& path, const MeshReadInfo& info) {
   if (info.format == MeshFormat::Collada) return info.vertex_mean;  // read_collada computed it
 #if RRRT_WITH_ASSIMP
-  return assimp::ompl_app_center(path).center;
+  return detail::cached_origin(path, [&] { return assimp::ompl_app_center(path).center; });
 #else
   throw InputError(kNoAssimpOrigin, path);
 #endif

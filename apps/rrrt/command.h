@@ -31,4 +31,14 @@ struct CommandRegistrar {
 /// Options every command shares.
 OptionSpec quiet_option();
 
+/// The scene cache's options (--cache-dir DIR, --no-cache), which every
+/// command takes.
+std::vector<OptionSpec> cache_options();
+
+/// Turns the scene cache on (--cache-dir, else $RRRT_CACHE_DIR, else the
+/// user's cache folder) or off (--no-cache, or $RRRT_CACHE=off), and
+/// passes the choice to child processes (rrrt bench's runs) through the
+/// environment. Throws InputError for both options at once.
+void apply_cache_options(const Args& args);
+
 }  // namespace rrrt::app

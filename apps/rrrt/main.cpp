@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
       }
     try {
       rrrt::app::Args args(name, command.options, tokens);
+      rrrt::app::apply_cache_options(args);
       return command.run(args);
     } catch (const rrrt::InputError& e) {
       std::cerr << "rrrt " << name << ": error: " << e.what() << "\n";

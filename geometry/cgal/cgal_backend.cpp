@@ -3,6 +3,7 @@
 #include "geometry/cgal/exact_collision.h"
 #include "geometry/cgal/exact_proximity.h"
 #include "geometry/cgal/exact_scene.h"
+#include "geometry/cgal/exact_scene_cache.h"
 #include "geometry/cgal/proximity_scene.h"
 #include "geometry/cgal/tree_walk.h"
 
@@ -32,7 +33,7 @@ void posed_query(const cgal::ExactScene& scene, const Pose& pose, std::atomic<st
 }  // namespace
 
 CgalBackend::CgalBackend(const Scene& scene)
-    : scene_(cgal::ExactScene::build(scene)), proximity_(cgal::ProximityScene::build(*scene_)) {}
+    : scene_(cgal::cached_exact_scene(scene)), proximity_(cgal::ProximityScene::build(*scene_)) {}
 
 CgalBackend::~CgalBackend() = default;
 

@@ -140,6 +140,15 @@ std::shared_ptr<const ExactScene> ExactScene::build(const Scene& scene) {
   out->num_obstacles = scene.obstacles.size();
   obs.solids.resize(scene.obstacles.size());
   corners.clear();
+  std::vector<Shape> shapes;
+  std::size_t total = 0;
+  for (const auto& mesh : scene.obstacles) total += mesh.triangles.size();
+  shapes.reserve(total);
+  corners.reserve(total);
+  obs.obstacle.reserve(total);
+  obs.local.reserve(total);
+  obs.corners.reserve(total);
+  obs.winding_weight.reserve(total);
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
     const TriangleMesh& mesh = scene.obstacles[k];
     obs.vertices.push_back(mesh.vertices);
@@ -156,7 +165,7 @@ std::shared_ptr<const ExactScene> ExactScene::build(const Scene& scene) {
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
       const bool closed = topo.closed[static_cast<std::size_t>(topo.component[f])] != 0;
       const std::int8_t weight = topo.winding_weight[f];
-      obs.shapes.push_back(
+      shapes.push_back(
           classify_triangle(to_point(mesh.corner(f, 0)), to_point(mesh.corner(f, 1)), to_point(mesh.corner(f, 2))));
       obs.obstacle.push_back(static_cast<std::int32_t>(k));
       obs.local.push_back(static_cast<std::int32_t>(f));
@@ -173,6 +182,7 @@ std::shared_ptr<const ExactScene> ExactScene::build(const Scene& scene) {
     }
     if (!solid.any_closed) solid.min = solid.max = Eigen::Vector3d::Zero();
   }
+  obs.shapes = SharedArray<Shape>(std::move(shapes));
   obs.duplicates = group_duplicates(corners, obs.obstacle, obs.winding_weight);
   build_tree(obs.tree, corners, obs.duplicates);
   return out;

@@ -14,6 +14,7 @@
 #include "geometry/cgal/exact_shapes.h"
 #include "geometry/cgal/obb_tree.h"
 #include "geometry/cgal/rigid_map.h"
+#include "geometry/cgal/shared_array.h"
 #include "geometry/scene.h"
 
 #include <Eigen/Core>
@@ -56,7 +57,7 @@ struct RobotModel {
 
 /// All obstacles, world frame, as one soup with back-references.
 struct ObstacleModel {
-  std::vector<Shape> shapes;                           ///< per combined triangle, classified once
+  SharedArray<Shape> shapes;                           ///< per combined triangle, classified once
   std::vector<std::int32_t> obstacle;                  ///< per combined triangle: index into Scene::obstacles
   std::vector<std::int32_t> local;                     ///< per combined triangle: index in that obstacle mesh
   std::vector<std::array<int, 3>> corners;             ///< per combined triangle: vertex indices in that obstacle mesh

@@ -127,12 +127,12 @@ Obb fit_obb(const std::vector<Eigen::Vector3d>& points, double scale, double mar
 void ObbTree::fit_node(const BuildInput& in, const Task& task, std::int32_t& split) {
   const std::int32_t count = task.end - task.begin;
   ObbNode node;
-  node.box = fit_points(NodeCorners{*in.triangles, order_.data() + task.begin, count}, scale_, in.margin);
+  node.box = fit_points(NodeCorners{*in.triangles, building_order_.data() + task.begin, count}, scale_, in.margin);
   split = -1;
   if (count <= in.leaf_size) {
     node.first = task.begin;
     node.count = count;
-    nodes_[static_cast<std::size_t>(task.node)] = node;
+    building_[static_cast<std::size_t>(task.node)] = node;
     return;
   }
   // Split along the longest box axis at the mean centroid.
@@ -142,16 +142,16 @@ void ObbTree::fit_node(const BuildInput& in, const Task& task, std::int32_t& spl
   const auto& centroid = *in.centroid;
   auto key = [&](std::int32_t prim) { return dir.dot(centroid[static_cast<std::size_t>(prim)]); };
   double mean = 0;
-  for (std::int32_t s = task.begin; s < task.end; ++s) mean += key(order_[static_cast<std::size_t>(s)]);
+  for (std::int32_t s = task.begin; s < task.end; ++s) mean += key(building_order_[static_cast<std::size_t>(s)]);
   mean /= count;
-  auto first = order_.begin() + task.begin, last = order_.begin() + task.end;
+  auto first = building_order_.begin() + task.begin, last = building_order_.begin() + task.end;
   auto mid = std::partition(first, last, [&](std::int32_t prim) { return key(prim) < mean; });
   if (mid == first || mid == last) {
     mid = first + count / 2;
     std::nth_element(first, mid, last, [&](std::int32_t a, std::int32_t b) { return key(a) < key(b); });
   }
-  split = static_cast<std::int32_t>(mid - order_.begin());
-  nodes_[static_cast<std::size_t>(task.node)] = node;
+  split = static_cast<std::int32_t>(mid - building_order_.begin());
+  building_[static_cast<std::size_t>(task.node)] = node;
 }
 
 void ObbTree::build_subtree(const BuildInput& in, Task root, std::int32_t next_free) {
@@ -166,7 +166,7 @@ void ObbTree::build_subtree(const BuildInput& in, Task root, std::int32_t next_f
     if (split < 0) continue;
     const std::int32_t child = next_free;
     next_free += 2;
-    nodes_[static_cast<std::size_t>(task.node)].child = child;
+    building_[static_cast<std::size_t>(task.node)].child = child;
     tasks.push_back({child, task.begin, split});
     tasks.push_back({child + 1, split, task.end});
   }
@@ -174,8 +174,8 @@ void ObbTree::build_subtree(const BuildInput& in, Task root, std::int32_t next_f
 
 void ObbTree::build(const std::vector<Corners>& triangles, int leaf_size, double margin,
                     const std::vector<std::int32_t>* ids) {
-  nodes_.clear();
-  order_.clear();
+  nodes_ = {};
+  order_ = {};
   scale_ = 0;
   if (triangles.empty()) return;
   leaf_size = std::max(1, leaf_size);
@@ -183,14 +183,14 @@ void ObbTree::build(const std::vector<Corners>& triangles, int leaf_size, double
     for (const auto& p : t) scale_ = std::max(scale_, p.cwiseAbs().maxCoeff());
 
   const std::size_t n = triangles.size();
-  order_.resize(n);
-  std::iota(order_.begin(), order_.end(), 0);
+  building_order_.resize(n);
+  std::iota(building_order_.begin(), building_order_.end(), 0);
   std::vector<Eigen::Vector3d> centroid(n);
   for (std::size_t i = 0; i < n; ++i) centroid[i] = (triangles[i][0] + triangles[i][1] + triangles[i][2]) / 3.0;
   const BuildInput in{&triangles, &centroid, leaf_size, margin};
 
   // A binary tree with at least one triangle per leaf has at most 2n - 1 nodes.
-  nodes_.resize(2 * n - 1);
+  building_.resize(2 * n - 1);
   const Task root{0, 0, static_cast<std::int32_t>(n)};
   std::int32_t split = -1;
   fit_node(in, root, split);
@@ -198,7 +198,7 @@ void ObbTree::build(const std::vector<Corners>& triangles, int leaf_size, double
     // The two halves are built side by side, each in its own part of the
     // node array (a subtree over m triangles needs at most 2m - 2 nodes
     // below its root), then numbered as one thread would have numbered them.
-    nodes_[0].child = 1;
+    building_[0].child = 1;
     const Task left{1, 0, split}, right{2, split, root.end};
     const std::int32_t right_free = 3 + 2 * split - 2;
     if (n >= kParallelBuildMin && std::thread::hardware_concurrency() > 1) {
@@ -212,20 +212,24 @@ void ObbTree::build(const std::vector<Corners>& triangles, int leaf_size, double
   }
   number_in_build_order();
   if (ids)
-    for (auto& prim : order_) prim = (*ids)[static_cast<std::size_t>(prim)];
+    for (auto& prim : building_order_) prim = (*ids)[static_cast<std::size_t>(prim)];
+  nodes_ = SharedArray<ObbNode>(std::move(building_));
+  order_ = SharedArray<std::int32_t>(std::move(building_order_));
+  building_ = {};
+  building_order_ = {};
 }
 
 void ObbTree::number_in_build_order() {
   // One thread processes nodes last in, first out (the right child first)
   // and numbers a node's children when it processes the node.
-  std::vector<std::int32_t> index(nodes_.size(), -1);
+  std::vector<std::int32_t> index(building_.size(), -1);
   std::vector<std::int32_t> stack{0};
   index[0] = 0;
   std::int32_t next = 1;
   while (!stack.empty()) {
     const std::int32_t old = stack.back();
     stack.pop_back();
-    const std::int32_t child = nodes_[static_cast<std::size_t>(old)].child;
+    const std::int32_t child = building_[static_cast<std::size_t>(old)].child;
     if (child < 0) continue;
     index[static_cast<std::size_t>(child)] = next;
     index[static_cast<std::size_t>(child) + 1] = next + 1;
@@ -235,19 +239,19 @@ void ObbTree::number_in_build_order() {
   }
   // Move every node to its number in place (each swap puts one node where
   // it belongs; slots a subtree did not need end up past the last number).
-  for (std::size_t old = 0; old < nodes_.size(); ++old) {
-    auto& child = nodes_[old].child;
+  for (std::size_t old = 0; old < building_.size(); ++old) {
+    auto& child = building_[old].child;
     if (index[old] >= 0 && child >= 0) child = index[static_cast<std::size_t>(child)];
   }
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+  for (std::size_t i = 0; i < building_.size(); ++i) {
     while (index[i] >= 0 && static_cast<std::size_t>(index[i]) != i) {
       const auto j = static_cast<std::size_t>(index[i]);
-      std::swap(nodes_[i], nodes_[j]);
+      std::swap(building_[i], building_[j]);
       std::swap(index[i], index[j]);
     }
   }
-  nodes_.resize(static_cast<std::size_t>(next));
-  nodes_.shrink_to_fit();
+  building_.resize(static_cast<std::size_t>(next));
+  building_.shrink_to_fit();
 }
 
 }  // namespace rrrt::geometry::cgal

@@ -6,6 +6,8 @@
 // frame) and walks them together (two_tree_walk.h). Boxes only cull; the
 // exact predicates at the leaves decide. Culling is conservative: every box
 // contains its triangles' vertices with a rounding margin (see ObbTree::build).
+#include "geometry/cgal/shared_array.h"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -52,12 +54,19 @@ class ObbTree {
   void build(const std::vector<Corners>& triangles, int leaf_size = 1, double margin = 0,
              const std::vector<std::int32_t>* ids = nullptr);
 
+  /// A tree as build() made it, from its parts (the scene cache's mapped copy).
+  void restore(SharedArray<ObbNode> nodes, SharedArray<std::int32_t> order, double scale) {
+    nodes_ = std::move(nodes);
+    order_ = std::move(order);
+    scale_ = scale;
+  }
+
   bool empty() const { return nodes_.empty(); }
-  const std::vector<ObbNode>& nodes() const { return nodes_; }
+  const SharedArray<ObbNode>& nodes() const { return nodes_; }
   const ObbNode& node(std::int32_t i) const { return nodes_[static_cast<std::size_t>(i)]; }
   /// Primitive (triangle) index stored in leaf slot `slot`.
   std::int32_t primitive(std::int32_t slot) const { return order_[static_cast<std::size_t>(slot)]; }
-  const std::vector<std::int32_t>& order() const { return order_; }
+  const SharedArray<std::int32_t>& order() const { return order_; }
   /// Largest absolute coordinate among all corners (for rounding bounds).
   double coordinate_scale() const { return scale_; }
 
@@ -79,8 +88,10 @@ class ObbTree {
   /// Renumbers the nodes in the order a single-threaded build numbers them.
   void number_in_build_order();
 
-  std::vector<ObbNode> nodes_;
-  std::vector<std::int32_t> order_;
+  std::vector<ObbNode> building_;  ///< the nodes while build() runs
+  std::vector<std::int32_t> building_order_;
+  SharedArray<ObbNode> nodes_;
+  SharedArray<std::int32_t> order_;
   double scale_ = 0;
 };
 

@@ -3,6 +3,7 @@
 #include "common/install_layout.h"
 
 #include "rrrt/bench/collect.h"
+#include "rrrt/bench/warm_cache.h"
 #include "rrrt/subprocess.h"
 
 #include "geometry/input_error.h"
@@ -48,6 +49,9 @@ int execute(const fs::path& dir, const BenchPlan& plan, const std::vector<std::s
   CollectOptions collecting;
   collecting.plots = !args.has("--no-plots");
   const std::string exe = self_executable();
+  const double warming = warm_scene_cache(plan, cells, quiet);
+  if (warming > 0 && !quiet)
+    std::cerr << "rrrt bench: scene cache warmed in " << warming << " s (the runs map the built scenes)\n";
   if (engine.name == "local") {
     const auto start = std::chrono::steady_clock::now();
     run_local(exe, dir, plan, cells, engine.jobs, quiet);
