@@ -1,8 +1,8 @@
 """Writes a large generated scene for the loading benchmark: a world of
 latitude-longitude spheres in one OFF file (n rings, 2n segments: 4 n^2
 triangles per sphere less the poles' slivers, which are kept: a soup), a small
-tetrahedron robot, and a problem file whose start is free and whose goal
-overlaps the first sphere.
+tetrahedron robot, and a problem file whose start and goal are free, in the
+gaps either side of the second sphere (a path goes round it).
 
     /usr/bin/python3 papers/sphere_scene.py --triangles 360000 --out DIR
 
@@ -67,9 +67,9 @@ start.theta = 0
 start.axis.x = 1
 start.axis.y = 0
 start.axis.z = 0
-goal.x = 0
+goal.x = 4.5
 goal.y = 0
-goal.z = 1
+goal.z = 0
 goal.theta = 0
 goal.axis.x = 1
 goal.axis.y = 0

@@ -83,6 +83,7 @@ set(geometry_tests
   mesh_stats_test.cpp
   off_plain_reader_test.cpp
   proximity_test.cpp
+  scene_cache_test.cpp
   soup_topology_test.cpp
   triangle_distance_test.cpp)
 if(RRRT_WITH_FCL)
@@ -142,6 +143,7 @@ if(RRRT_BUILD_APPS)
     plan_command_test.cpp
     render_command_test.cpp
     resource_limits_test.cpp
+    scene_cache_cli_test.cpp
     validate_command_test.cpp)
   # Tests that read the generated scenes run after the build made them.
   if(NOT RRRT_LIBRARY_TESTS_ONLY)
