@@ -6,6 +6,7 @@ set(geometry_sources
   collision_backend_factory.cpp
   contact_constraint.cpp
   disp.cpp
+  huge_pages.cpp
   library_versions.cpp
   mesh.cpp
   mesh_cache.cpp

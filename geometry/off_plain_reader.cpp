@@ -1,4 +1,5 @@
 #include "geometry/off_plain_reader.h"
+#include "geometry/huge_pages.h"
 
 #include <fast_float/fast_float.h>
 
@@ -93,6 +94,7 @@ bool read_plain_off(const std::string& bytes, const std::string& path, TriangleM
     return false;
   mesh = TriangleMesh();
   mesh.name = path;
+  reserve_huge(mesh.vertices, static_cast<std::size_t>(nv));
   mesh.vertices.resize(static_cast<std::size_t>(nv));
   for (auto& v : mesh.vertices) {
     if (in.line_is_blank()) return false;
@@ -100,7 +102,7 @@ bool read_plain_off(const std::string& bytes, const std::string& path, TriangleM
       if (!read_coordinate(in, v[k])) return false;
     if (!in.end_line()) return false;
   }
-  mesh.triangles.reserve(static_cast<std::size_t>(nf));
+  reserve_huge(mesh.triangles, static_cast<std::size_t>(nf));
   info.polygons = static_cast<std::size_t>(nf);
   info.polygons_triangulated = 0;
   for (long long f = 0; f < nf; ++f) {

@@ -1,4 +1,5 @@
 #include "geometry/cgal/exact_scene.h"
+#include "geometry/huge_pages.h"
 
 #include "geometry/cgal/obb_overlap.h"
 #include "geometry/cgal/soup_topology.h"
@@ -7,7 +8,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
 #include <string>
+#include <thread>
 #include <tuple>
 
 namespace rrrt::geometry::cgal {
@@ -43,15 +46,23 @@ double max_abs(const TriangleMesh& mesh) {
 
 Point to_point(const Eigen::Vector3d& p) { return Point(p[0], p[1], p[2]); }
 
-// Groups triangles by (part, sorted corner coordinates); moves the winding
-// weights of each group onto its representative (sign-adjusted for its
-// orientation).
+// Per triangle: its group's representative, and +1 when its corners run in
+// a rotation of the sorted order (-1 otherwise).
+struct GroupOf {
+  std::vector<std::int32_t> representative;
+  std::vector<std::int8_t> parity;
+};
+
+// Groups triangles by (part, sorted corner coordinates).
 DuplicateGroups group_duplicates(const std::vector<ObbTree::Corners>& corners, const std::vector<std::int32_t>& part,
-                                 std::vector<std::int8_t>& weights) {
+                                 GroupOf& of) {
   const std::size_t n = corners.size();
   using Key = std::array<std::array<double, 3>, 3>;
-  std::vector<Key> keys(n);
-  std::vector<int> parity(n, 1);  // +1 when the corners run in a rotation of the sorted order
+  std::vector<Key> keys;
+  reserve_huge(keys, n);
+  keys.resize(n);
+  std::vector<std::int8_t>& parity = of.parity;
+  parity.assign(n, 1);
   for (std::size_t f = 0; f < n; ++f) {
     Key raw;
     for (int k = 0; k < 3; ++k) {
@@ -72,7 +83,8 @@ DuplicateGroups group_duplicates(const std::vector<ObbTree::Corners>& corners, c
     return std::tie(part[ua], keys[ua], a) < std::tie(part[ub], keys[ub], b);
   };
   std::sort(idx.begin(), idx.end(), key_less);
-  std::vector<std::int32_t> group_rep(n);
+  std::vector<std::int32_t>& group_rep = of.representative;
+  group_rep.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto f = static_cast<std::size_t>(idx[i]);
     const bool same = i > 0 && part[static_cast<std::size_t>(idx[i - 1])] == part[f] &&
@@ -89,24 +101,83 @@ DuplicateGroups group_duplicates(const std::vector<ObbTree::Corners>& corners, c
   for (std::size_t f = 0; f < n; ++f) {  // in triangle order: the representative comes first
     const auto r = static_cast<std::size_t>(group_rep[f]);
     g.members[static_cast<std::size_t>(fill[r]++)] = static_cast<std::int32_t>(f);
-    if (r == f) {
-      g.representatives.push_back(static_cast<std::int32_t>(f));
-    } else {
-      // The representative may run the other way round: its crossings then
-      // have the opposite sign.
-      weights[r] = static_cast<std::int8_t>(weights[r] + weights[f] * parity[f] * parity[r]);
-      weights[f] = 0;
-    }
+    if (r == f) g.representatives.push_back(static_cast<std::int32_t>(f));
   }
   return g;
 }
 
+// Moves the winding weights of each group onto its representative
+// (sign-adjusted for its orientation).
+void merge_weights(const GroupOf& of, std::vector<std::int8_t>& weights) {
+  for (std::size_t f = 0; f < weights.size(); ++f) {
+    const auto r = static_cast<std::size_t>(of.representative[f]);
+    if (r == f) continue;
+    // The representative may run the other way round: its crossings then
+    // have the opposite sign.
+    weights[r] = static_cast<std::int8_t>(weights[r] + weights[f] * of.parity[f] * of.parity[r]);
+    weights[f] = 0;
+  }
+}
+
 // Builds `tree` over the representatives only.
 void build_tree(ObbTree& tree, const std::vector<ObbTree::Corners>& corners, const DuplicateGroups& groups) {
-  std::vector<ObbTree::Corners> reps;
-  reps.reserve(groups.representatives.size());
-  for (std::int32_t f : groups.representatives) reps.push_back(corners[static_cast<std::size_t>(f)]);
-  tree.build(reps, kLeafSize, 0, &groups.representatives);
+  tree.build_subset(corners, groups.representatives, kLeafSize, 0);
+}
+
+// Per combined triangle: its obstacle, index there, vertex indices and
+// corner points.
+void gather_obstacles(const Scene& scene, ObstacleModel& obs, std::vector<ObbTree::Corners>& corners) {
+  std::size_t total = 0;
+  for (const auto& mesh : scene.obstacles) total += mesh.triangles.size();
+  reserve_huge(corners, total);
+  reserve_huge(obs.obstacle, total);
+  reserve_huge(obs.local, total);
+  reserve_huge(obs.corners, total);
+  for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
+    const TriangleMesh& mesh = scene.obstacles[k];
+    obs.vertices.push_back(mesh.vertices);
+    obs.scale = std::max(obs.scale, max_abs(mesh));
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+      obs.obstacle.push_back(static_cast<std::int32_t>(k));
+      obs.local.push_back(static_cast<std::int32_t>(f));
+      obs.corners.push_back(mesh.triangles[f]);
+      corners.push_back({mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)});
+    }
+  }
+}
+
+// Per obstacle: its components, closed parts' bounds and winding weights;
+// per combined triangle: its exact shape.
+void analyze_obstacles(const Scene& scene, ObstacleModel& obs) {
+  obs.solids.resize(scene.obstacles.size());
+  std::vector<Shape> shapes;
+  reserve_huge(shapes, obs.corners.size());
+  obs.winding_weight.reserve(obs.corners.size());
+  for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
+    const TriangleMesh& mesh = scene.obstacles[k];
+    const SoupTopology topo = analyze_soup(mesh);
+    for (std::size_t c = 0; c < topo.num_components(); ++c) {
+      obs.component_point.push_back(to_point(mesh.vertices[static_cast<std::size_t>(topo.representative[c])]));
+      obs.component_obstacle.push_back(static_cast<std::int32_t>(k));
+    }
+    auto& solid = obs.solids[k];
+    const double inf = std::numeric_limits<double>::infinity();
+    solid.min.setConstant(inf);
+    solid.max.setConstant(-inf);
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+      shapes.push_back(
+          classify_triangle(to_point(mesh.corner(f, 0)), to_point(mesh.corner(f, 1)), to_point(mesh.corner(f, 2))));
+      obs.winding_weight.push_back(topo.winding_weight[f]);
+      if (topo.closed[static_cast<std::size_t>(topo.component[f])] == 0) continue;
+      solid.any_closed = true;
+      for (int j = 0; j < 3; ++j) {
+        solid.min = solid.min.cwiseMin(mesh.corner(f, j));
+        solid.max = solid.max.cwiseMax(mesh.corner(f, j));
+      }
+    }
+    if (!solid.any_closed) solid.min = solid.max = Eigen::Vector3d::Zero();
+  }
+  obs.shapes = SharedArray<Shape>(std::move(shapes));
 }
 
 }  // namespace
@@ -132,59 +203,36 @@ std::shared_ptr<const ExactScene> ExactScene::build(const Scene& scene) {
   corners.reserve(robot.triangles.size());
   for (std::size_t f = 0; f < robot.triangles.size(); ++f)
     corners.push_back({scene.robot.corner(f, 0), scene.robot.corner(f, 1), scene.robot.corner(f, 2)});
-  robot.duplicates = group_duplicates(corners, std::vector<std::int32_t>(corners.size(), 0), robot.winding_weight);
+  GroupOf robot_groups;
+  robot.duplicates = group_duplicates(corners, std::vector<std::int32_t>(corners.size(), 0), robot_groups);
+  merge_weights(robot_groups, robot.winding_weight);
   build_tree(robot.tree, corners, robot.duplicates);
 
-  // Obstacles, world frame, as one soup.
+  // Obstacles, world frame, as one soup. The tree (from the corners and
+  // the groups alone) is built while the topology is analyzed.
   ObstacleModel& obs = out->obstacles;
   out->num_obstacles = scene.obstacles.size();
-  obs.solids.resize(scene.obstacles.size());
   corners.clear();
-  std::vector<Shape> shapes;
-  std::size_t total = 0;
-  for (const auto& mesh : scene.obstacles) total += mesh.triangles.size();
-  shapes.reserve(total);
-  corners.reserve(total);
-  obs.obstacle.reserve(total);
-  obs.local.reserve(total);
-  obs.corners.reserve(total);
-  obs.winding_weight.reserve(total);
-  for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
-    const TriangleMesh& mesh = scene.obstacles[k];
-    obs.vertices.push_back(mesh.vertices);
-    obs.scale = std::max(obs.scale, max_abs(mesh));
-    const SoupTopology topo = analyze_soup(mesh);
-    for (std::size_t c = 0; c < topo.num_components(); ++c) {
-      obs.component_point.push_back(to_point(mesh.vertices[static_cast<std::size_t>(topo.representative[c])]));
-      obs.component_obstacle.push_back(static_cast<std::int32_t>(k));
+  gather_obstacles(scene, obs, corners);
+  GroupOf groups;
+  obs.duplicates = group_duplicates(corners, obs.obstacle, groups);
+  std::exception_ptr tree_error;
+  std::thread tree([&] {
+    try {
+      build_tree(obs.tree, corners, obs.duplicates);
+    } catch (...) {
+      tree_error = std::current_exception();
     }
-    auto& solid = obs.solids[k];
-    const double inf = std::numeric_limits<double>::infinity();
-    solid.min.setConstant(inf);
-    solid.max.setConstant(-inf);
-    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-      const bool closed = topo.closed[static_cast<std::size_t>(topo.component[f])] != 0;
-      const std::int8_t weight = topo.winding_weight[f];
-      shapes.push_back(
-          classify_triangle(to_point(mesh.corner(f, 0)), to_point(mesh.corner(f, 1)), to_point(mesh.corner(f, 2))));
-      obs.obstacle.push_back(static_cast<std::int32_t>(k));
-      obs.local.push_back(static_cast<std::int32_t>(f));
-      obs.corners.push_back(mesh.triangles[f]);
-      obs.winding_weight.push_back(weight);
-      corners.push_back({mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)});
-      if (closed) {
-        solid.any_closed = true;
-        for (int j = 0; j < 3; ++j) {
-          solid.min = solid.min.cwiseMin(mesh.corner(f, j));
-          solid.max = solid.max.cwiseMax(mesh.corner(f, j));
-        }
-      }
-    }
-    if (!solid.any_closed) solid.min = solid.max = Eigen::Vector3d::Zero();
+  });
+  try {
+    analyze_obstacles(scene, obs);
+  } catch (...) {
+    tree.join();
+    throw;
   }
-  obs.shapes = SharedArray<Shape>(std::move(shapes));
-  obs.duplicates = group_duplicates(corners, obs.obstacle, obs.winding_weight);
-  build_tree(obs.tree, corners, obs.duplicates);
+  merge_weights(groups, obs.winding_weight);
+  tree.join();
+  if (tree_error) std::rethrow_exception(tree_error);
   return out;
 }
 

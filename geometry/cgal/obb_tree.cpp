@@ -1,4 +1,5 @@
 #include "geometry/cgal/obb_tree.h"
+#include "geometry/huge_pages.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -174,22 +175,39 @@ void ObbTree::build_subtree(const BuildInput& in, Task root, std::int32_t next_f
 
 void ObbTree::build(const std::vector<Corners>& triangles, int leaf_size, double margin,
                     const std::vector<std::int32_t>* ids) {
+  std::vector<std::int32_t> all(triangles.size());
+  std::iota(all.begin(), all.end(), 0);
+  build_over(triangles, std::move(all), leaf_size, margin, ids);
+}
+
+void ObbTree::build_subset(const std::vector<Corners>& triangles, std::vector<std::int32_t> subset, int leaf_size,
+                           double margin) {
+  build_over(triangles, std::move(subset), leaf_size, margin, nullptr);
+}
+
+void ObbTree::build_over(const std::vector<Corners>& triangles, std::vector<std::int32_t> slots, int leaf_size,
+                         double margin, const std::vector<std::int32_t>* ids) {
   nodes_ = {};
   order_ = {};
   scale_ = 0;
-  if (triangles.empty()) return;
+  if (slots.empty()) return;
   leaf_size = std::max(1, leaf_size);
-  for (const auto& t : triangles)
-    for (const auto& p : t) scale_ = std::max(scale_, p.cwiseAbs().maxCoeff());
+  for (std::int32_t f : slots)
+    for (const auto& p : triangles[static_cast<std::size_t>(f)]) scale_ = std::max(scale_, p.cwiseAbs().maxCoeff());
 
-  const std::size_t n = triangles.size();
-  building_order_.resize(n);
-  std::iota(building_order_.begin(), building_order_.end(), 0);
-  std::vector<Eigen::Vector3d> centroid(n);
-  for (std::size_t i = 0; i < n; ++i) centroid[i] = (triangles[i][0] + triangles[i][1] + triangles[i][2]) / 3.0;
+  const std::size_t n = slots.size();
+  building_order_ = std::move(slots);
+  std::vector<Eigen::Vector3d> centroid;
+  reserve_huge(centroid, triangles.size());
+  centroid.resize(triangles.size());
+  for (std::int32_t f : building_order_) {
+    const auto& t = triangles[static_cast<std::size_t>(f)];
+    centroid[static_cast<std::size_t>(f)] = (t[0] + t[1] + t[2]) / 3.0;
+  }
   const BuildInput in{&triangles, &centroid, leaf_size, margin};
 
   // A binary tree with at least one triangle per leaf has at most 2n - 1 nodes.
+  reserve_huge(building_, 2 * n - 1);
   building_.resize(2 * n - 1);
   const Task root{0, 0, static_cast<std::int32_t>(n)};
   std::int32_t split = -1;

@@ -53,6 +53,10 @@ class ObbTree {
   /// An empty input gives an empty tree (no nodes).
   void build(const std::vector<Corners>& triangles, int leaf_size = 1, double margin = 0,
              const std::vector<std::int32_t>* ids = nullptr);
+  /// The same tree as build() over the triangles triangles[subset[i]] with
+  /// ids = subset, without copying them.
+  void build_subset(const std::vector<Corners>& triangles, std::vector<std::int32_t> subset, int leaf_size = 1,
+                    double margin = 0);
 
   /// A tree as build() made it, from its parts (the scene cache's mapped copy).
   void restore(SharedArray<ObbNode> nodes, SharedArray<std::int32_t> order, double scale) {
@@ -80,6 +84,8 @@ class ObbTree {
   struct Task {
     std::int32_t node, begin, end;
   };
+  void build_over(const std::vector<Corners>& triangles, std::vector<std::int32_t> slots, int leaf_size, double margin,
+                  const std::vector<std::int32_t>* ids);
   /// Fits task.node's box; for an internal node, partitions its slots and
   /// sets `split` (the first slot of the second child), else -1.
   void fit_node(const BuildInput& in, const Task& task, std::int32_t& split);

@@ -1,4 +1,5 @@
 #include "geometry/cgal/soup_topology.h"
+#include "geometry/huge_pages.h"
 
 #include <Eigen/Geometry>
 
@@ -146,7 +147,7 @@ FaceAdjacency link_faces(const std::vector<Face>& faces, std::size_t nc) {
     std::int8_t dir;
   };
   std::vector<Edge> edges;
-  edges.reserve(3 * faces.size());
+  reserve_huge(edges, 3 * faces.size());
   for (std::size_t g = 0; g < faces.size(); ++g) {
     const auto& k = faces[g].key;
     const auto gi = static_cast<std::int32_t>(g);
