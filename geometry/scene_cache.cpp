@@ -209,7 +209,11 @@ void CacheWriter::align(std::size_t alignment) {
 std::string cache_entry_path(const CacheEntry& entry) {
   const SceneCacheSettings s = scene_cache_settings();
   if (!s.enabled || s.dir.empty()) return {};
-  return (fs::path(s.dir) / (entry.kind + "-" + hex(hash_bytes(entry.name.data(), entry.name.size())) + ".rrrt"))
+  // Named for the program too: another build's entries are never opened
+  // (so never reported), only this build's can be stale.
+  const std::uint64_t program = hash_bytes(s.program.data(), s.program.size());
+  return (fs::path(s.dir) /
+          (entry.kind + "-" + hex(hash_bytes(entry.name.data(), entry.name.size(), program)) + ".rrrt"))
       .string();
 }
 

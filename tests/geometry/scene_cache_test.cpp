@@ -75,6 +75,12 @@ class SceneCacheTest : public ::testing::Test {
     ADD_FAILURE() << "no exact-scene entry in " << dir_.path();
     return {};
   }
+  fs::path entry_other_than(const fs::path& other) const {
+    for (const auto& f : fs::directory_iterator(dir_.path()))
+      if (f.path().filename().string().rfind("exact-scene-", 0) == 0 && f.path() != other) return f.path();
+    ADD_FAILURE() << "no second exact-scene entry in " << dir_.path();
+    return {};
+  }
   // Answers with the cache (capturing what it says on stderr) and without.
   void expect_same_answers(const Scene& scene, const std::string& said) {
     ::testing::internal::CaptureStderr();
@@ -110,11 +116,18 @@ TEST_F(SceneCacheTest, ChangedMeshesMakeTheEntryStale) {
   expect_same_answers(scene, "");  // rebuilt and stored again
 }
 
-TEST_F(SceneCacheTest, AnotherProgramMakesTheEntryStale) {
+TEST_F(SceneCacheTest, AnotherProgramHasItsOwnEntries) {
   const Scene scene = test_scene();
   expect_same_answers(scene, "");
+  const fs::path first = entry(), saved = dir_.path() / "saved";
+  fs::copy_file(first, saved);
   use_cache("rrrt test 2");
+  expect_same_answers(scene, "");  // not the first program's entry: a miss, nothing to report
+  const fs::path second = entry_other_than(first);
+  // The first program's file under the second's name: stale, rebuilt.
+  fs::copy_file(saved, second, fs::copy_options::overwrite_existing);
   expect_same_answers(scene, "stale: written by rrrt test 1");
+  expect_same_answers(scene, "");
 }
 
 TEST_F(SceneCacheTest, FlippedBytesMakeTheEntryCorrupt) {
