@@ -87,6 +87,19 @@ TEST_F(SceneCacheCli, StaleAndCorruptEntriesAreRebuiltWithTheSameAnswers) {
   EXPECT_EQ(check(cached()).output, moved);
 }
 
+TEST_F(SceneCacheCli, BenchWarmsTheCacheBeforeItsRuns) {
+  write_world(3);
+  const auto r = rrrt::test::run_rrrt("bench '" + (dir_.path() / "p.cfg").string() +
+                                      "' --planners rrt --runs 2 --time-limit 1 --jobs 1 --no-plots --out '" +
+                                      (dir_.path() / "bench").string() + "' " + cached());
+  EXPECT_TRUE(r.status == 0 || r.status == 1) << r.output;
+  EXPECT_NE(r.output.find("scene cache warmed in"), std::string::npos) << r.output;
+  std::size_t scenes = 0;
+  for (const auto& f : fs::directory_iterator(dir_.path() / "cache"))
+    scenes += f.path().filename().string().rfind("exact-scene-", 0) == 0;
+  EXPECT_EQ(scenes, 1u);
+}
+
 TEST_F(SceneCacheCli, NoCacheAndCacheDirTogetherAreABadUsage) {
   const auto r = check("--no-cache " + cached());
   EXPECT_EQ(r.status, 2) << r.output;

@@ -7,6 +7,7 @@
 #include "rrrt/progress.h"
 
 #include <chrono>
+#include <exception>
 #include <set>
 #include <string>
 
@@ -21,10 +22,14 @@ double warm_scene_cache(const BenchPlan& plan, const std::vector<std::size_t>& c
   std::size_t done = 0;
   for (const auto& cfg : problems) {
     progress.update(done++, problems.size());
-    const datasets::Problem problem = datasets::read_problem(cfg);
-    const geometry::Scene scene = datasets::load_scene(problem);
-    // Certification is always exact: every run builds the exact backend.
-    geometry::make_collision_backend("cgal", scene);
+    try {
+      const datasets::Problem problem = datasets::read_problem(cfg);
+      const geometry::Scene scene = datasets::load_scene(problem);
+      // Certification is always exact: every run builds the exact backend.
+      geometry::make_collision_backend("cgal", scene);
+    } catch (const std::exception&) {
+      // A problem that does not load is left to its runs, whose rows say why.
+    }
   }
   progress.finish();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
