@@ -60,27 +60,19 @@ CFG = """[problem]
 name = {name}
 robot = {name}_robot.off
 world = {name}_env.off
-start.x = 1.5
-start.y = 0
-start.z = 0
-start.theta = 0
-start.axis.x = 1
-start.axis.y = 0
-start.axis.z = 0
-goal.x = 4.5
-goal.y = 0
-goal.z = 0
-goal.theta = 0
-goal.axis.x = 1
-goal.axis.y = 0
-goal.axis.z = 0
-volume.min.x = -2
+{poses}volume.min.x = -2
 volume.min.y = -2
 volume.min.z = -2
 volume.max.x = {xmax}
 volume.max.y = 2
 volume.max.z = 2
 """
+
+
+def pose_lines(which, x):
+    """OMPL.app's pose keys: position (x, 0, 0), no rotation."""
+    keys = {"x": x, "y": 0, "z": 0, "theta": 0, "axis.x": 1, "axis.y": 0, "axis.z": 0}
+    return "".join(f"{which}.{k} = {v}\n" for k, v in keys.items())
 
 
 def write_scene(out, triangles, spheres=4):
@@ -94,7 +86,7 @@ def write_scene(out, triangles, spheres=4):
     write_off(os.path.join(out, name + "_robot.off"), robot_v, robot_t)
     cfg = os.path.join(out, name + ".cfg")
     with open(cfg + ".tmp", "w") as f:
-        f.write(CFG.format(name=name, xmax=3.0 * spheres))
+        f.write(CFG.format(name=name, poses=pose_lines("start", 1.5) + pose_lines("goal", 4.5), xmax=3.0 * spheres))
     os.replace(cfg + ".tmp", cfg)
     return cfg, len(t)
 
