@@ -2,6 +2,7 @@
 #include "geometry/assimp/collada_reader.h"
 
 #include "geometry/input_error.h"
+#include "geometry/mesh_file_text.h"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -154,10 +155,25 @@ bool opens_element(const std::string& text, std::size_t at, const std::string& o
 }
 
 // The count attribute of an element's opening tag text, if it has one.
-std::optional<long long> count_attribute(const std::string& tag_text) {
+// `tag_text` lies inside a NUL-terminated text and is followed there by the
+// tag's '>', where std::atoll stops as it would at the view's end.
+std::optional<long long> count_attribute(std::string_view tag_text) {
   const std::size_t c = tag_text.find(" count=\"");
-  if (c == std::string::npos) return std::nullopt;
-  return std::atoll(tag_text.c_str() + c + 8);
+  if (c == std::string_view::npos) return std::nullopt;
+  return std::atoll(tag_text.data() + c + 8);
+}
+
+// Whitespace-separated tokens in text[begin, end), as a C-locale stream reads them.
+long long count_tokens(const std::string& text, std::size_t begin, std::size_t end) {
+  long long tokens = 0;
+  bool in_token = false;
+  for (std::size_t i = begin; i < end; ++i) {
+    const char c = text[i];
+    const bool space = c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
+    if (!space && !in_token) ++tokens;
+    in_token = !space;
+  }
+  return tokens;
 }
 
 // assimp 5.2 sizes its buffers by an <input>'s offset (its slot in each <p>
@@ -173,10 +189,11 @@ void check_collada_sizes(const std::string& text, const std::string& path) {
     const std::size_t close = text.find('>', open);
     if (close == std::string::npos) break;
     const std::string_view tag(text.data() + open, close - open);  // searched alone: linear in the file
-    for (const char* name : {"offset", "count", "stride"}) {
-      const std::string key = std::string(" ") + name + "=\"";
+    static const std::string keys[] = {" offset=\"", " count=\"", " stride=\""};
+    for (const std::string& key : keys) {
       const std::size_t ka = tag.find(key);
       if (ka == std::string_view::npos) continue;
+      const std::string name = key.substr(1, key.size() - 3);
       const std::size_t kq = tag.find('"', ka + key.size());
       if (kq == std::string_view::npos) continue;
       const std::size_t a = open + ka;
@@ -184,7 +201,7 @@ void check_collada_sizes(const std::string& text, const std::string& path) {
       const bool digits = !value.empty() && value.size() <= 18 &&
                           std::all_of(value.begin(), value.end(), [](char c) { return c >= '0' && c <= '9'; });
       const unsigned long long n = digits ? std::stoull(value) : 0;
-      const bool offset = std::string(name) == "offset";
+      const bool offset = name == "offset";
       const unsigned long long limit = offset ? (inputs == 0 ? 0 : inputs - 1) : text.size();
       if (!digits || n > limit)
         throw InputError(std::string("COLLADA ") + name + "=\"" + value + "\" is not a whole number " +
@@ -209,7 +226,7 @@ void check_collada_primitive_counts(const std::string& text, const std::string& 
       if (!opens_element(text, at, open)) continue;
       const std::size_t head_end = text.find('>', at);
       if (head_end == std::string::npos) return;  // malformed XML: assimp refuses it
-      const long long declared = count_attribute(text.substr(at, head_end - at)).value_or(0);
+      const long long declared = count_attribute(std::string_view(text).substr(at, head_end - at)).value_or(0);
       const bool self_closing = text[head_end - 1] == '/';
       const std::size_t end = self_closing ? head_end : text.find(close_tag, head_end);
       if (end == std::string::npos) return;
@@ -231,9 +248,7 @@ void check_collada_primitive_counts(const std::string& text, const std::string& 
 // ...) holding anything but digits and whitespace, and XML forbids control
 // characters anyway: both are rejected here, before assimp sees the file.
 void check_collada_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot open mesh file", path);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = detail::read_all(path);
   for (std::size_t i = 0; i < text.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
     if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') {
@@ -248,13 +263,11 @@ void check_collada_text(const std::string& path) {
   for (std::size_t at = text.find("<float_array"); at != std::string::npos; at = text.find("<float_array", at + 1)) {
     const std::size_t close = text.find('>', at);
     if (close == std::string::npos) break;
-    const std::optional<long long> count = count_attribute(text.substr(at, close - at));
+    const std::optional<long long> count = count_attribute(std::string_view(text).substr(at, close - at));
     if (!count) throw InputError("COLLADA <float_array> has no count attribute", path, line_of(text, at));
     const long long declared = *count;
     const std::size_t end = text.find('<', close + 1);
-    std::istringstream values(text.substr(close + 1, (end == std::string::npos ? text.size() : end) - close - 1));
-    long long listed = 0;
-    for (std::string token; values >> token;) ++listed;
+    const long long listed = count_tokens(text, close + 1, end == std::string::npos ? text.size() : end);
     if (declared != listed)
       throw InputError("COLLADA <float_array> declares count " + std::to_string(declared) + " but lists " +
                            std::to_string(listed) + " values",
