@@ -8,16 +8,20 @@ set(geometry_sources
   collision_backend_factory.cpp
   contact_constraint.cpp
   disp.cpp
+  huge_pages.cpp
   library_versions.cpp
   mesh.cpp
+  mesh_cache.cpp
   mesh_file_text.cpp
   mesh_io.cpp
   mesh_stats.cpp
   obj_file_check.cpp
   off_file_check.cpp
+  off_plain_reader.cpp
   ply_file_check.cpp
   ply_header.cpp
   pose.cpp
+  scene_cache.cpp
   stl_file_check.cpp
   triangle_distance.cpp)
 # The exact backend: a handful of medium-sized CGAL translation units, so
@@ -32,6 +36,7 @@ set(geometry_cgal_sources
   cgal/exact_proximity.cpp
   cgal/exact_reference.cpp
   cgal/exact_scene.cpp
+  cgal/exact_scene_cache.cpp
   cgal/exact_shapes.cpp
   cgal/library_version.cpp
   cgal/mesh_readers.cpp
@@ -45,6 +50,9 @@ add_library(rrrt::geometry ALIAS rrrt_geometry)
 rrrt_target_defaults(rrrt_geometry)
 target_include_directories(rrrt_geometry PUBLIC $<BUILD_INTERFACE:${RRRT_INCLUDE_ROOT}>)
 target_link_libraries(rrrt_geometry PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL)
+# fast_float (header-only) parses the numbers of mesh files.
+find_package(FastFloat REQUIRED)
+target_link_libraries(rrrt_geometry PRIVATE $<BUILD_INTERFACE:FastFloat::fast_float>)
 
 # The approximate backend (FCL) and the COLLADA reader (assimp): bridges
 # that a build can leave out (RRRT_WITH_FCL, RRRT_WITH_ASSIMP).

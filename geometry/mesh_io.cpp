@@ -6,7 +6,10 @@
 #include "geometry/atomic_file.h"
 #include "geometry/cgal/mesh_readers.h"
 #include "geometry/input_error.h"
+#include "geometry/mesh_cache.h"
 #include "geometry/mesh_file_checks.h"
+#include "geometry/mesh_file_text.h"
+#include "geometry/off_plain_reader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -58,6 +61,13 @@ std::string file_index(MeshFormat format, std::size_t index) {
   return std::to_string(index);
 }
 
+void set_vertex_mean(const TriangleMesh& mesh, MeshReadInfo& info) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const auto& p : mesh.vertices) sum += p;
+  info.vertex_mean_count = mesh.vertices.size();
+  info.vertex_mean = mesh.vertices.empty() ? sum : Eigen::Vector3d(sum / static_cast<double>(mesh.vertices.size()));
+}
+
 // Validates CGAL's soup (CGAL's readers are lenient: OBJ accepts an index one
 // past the end and faces with fewer than 3 corners) and fan-triangulates it.
 TriangleMesh soup_to_mesh(const std::string& path, MeshFormat format, cgal::PolygonSoup& soup, MeshReadInfo& info) {
@@ -90,20 +100,24 @@ TriangleMesh soup_to_mesh(const std::string& path, MeshFormat format, cgal::Poly
       mesh.triangles.push_back(
           {static_cast<int>(polygon[0]), static_cast<int>(polygon[k]), static_cast<int>(polygon[k + 1])});
   }
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (const auto& p : mesh.vertices) sum += p;
-  info.vertex_mean_count = mesh.vertices.size();
-  info.vertex_mean = mesh.vertices.empty() ? sum : Eigen::Vector3d(sum / static_cast<double>(mesh.vertices.size()));
+  set_vertex_mean(mesh, info);
   return mesh;
 }
 
 TriangleMesh read_with_cgal(const std::string& path, MeshFormat format, MeshReadInfo& info) {
   cgal::SoupFormat soup_format = cgal::SoupFormat::Off;
   switch (format) {
-    case MeshFormat::Off:
+    case MeshFormat::Off: {
+      // The common layout in one pass; anything else through the check and CGAL.
+      TriangleMesh mesh;
+      if (detail::read_plain_off(detail::read_all(path), path, mesh, info)) {
+        set_vertex_mean(mesh, info);
+        return mesh;
+      }
       detail::check_off_file(path);
       soup_format = cgal::SoupFormat::Off;
       break;
+    }
     case MeshFormat::Obj:
       detail::check_obj_file(path);
       soup_format = cgal::SoupFormat::Obj;
@@ -126,6 +140,9 @@ TriangleMesh read_with_cgal(const std::string& path, MeshFormat format, MeshRead
   return soup_to_mesh(path, format, soup, info);
 }
 
+// The file read by its format's reader (read_mesh adds the cache).
+TriangleMesh read_uncached(const std::string& path, MeshFormat format, MeshReadInfo& info);
+
 }  // namespace
 
 #if !RRRT_WITH_ASSIMP
@@ -147,6 +164,15 @@ TriangleMesh read_mesh(const std::string& path, MeshReadInfo* info_out) {
 
   MeshReadInfo info;
   info.format = format;
+  TriangleMesh mesh = detail::cached_read(
+      path, format, info, [&](MeshReadInfo& read_info) { return read_uncached(path, format, read_info); });
+  if (info_out) *info_out = info;
+  return mesh;
+}
+
+namespace {
+
+TriangleMesh read_uncached(const std::string& path, MeshFormat format, MeshReadInfo& info) {
   TriangleMesh mesh;
   if (format == MeshFormat::Collada) {
 #if !RRRT_WITH_ASSIMP
@@ -164,14 +190,15 @@ TriangleMesh read_mesh(const std::string& path, MeshReadInfo* info_out) {
     mesh = read_with_cgal(path, format, info);
   }
   if (mesh.triangles.empty()) throw InputError(to_string(format) + " file has no triangles", path);
-  if (info_out) *info_out = info;
   return mesh;
 }
+
+}  // namespace
 
 Eigen::Vector3d ompl_app_robot_origin(const std::string& path, const MeshReadInfo& info) {
   if (info.format == MeshFormat::Collada) return info.vertex_mean;  // read_collada computed it
 #if RRRT_WITH_ASSIMP
-  return assimp::ompl_app_center(path).center;
+  return detail::cached_origin(path, [&] { return assimp::ompl_app_center(path).center; });
 #else
   throw InputError(kNoAssimpOrigin, path);
 #endif

@@ -81,7 +81,9 @@ set(geometry_tests
   disp_test.cpp
   mesh_io_test.cpp
   mesh_stats_test.cpp
+  off_plain_reader_test.cpp
   proximity_test.cpp
+  scene_cache_test.cpp
   soup_topology_test.cpp
   triangle_distance_test.cpp)
 if(RRRT_WITH_FCL)
@@ -148,6 +150,7 @@ if(RRRT_BUILD_APPS)
     plan_command_test.cpp
     render_command_test.cpp
     resource_limits_test.cpp
+    scene_cache_cli_test.cpp
     validate_command_test.cpp)
   # Tests that read the generated scenes run after the build made them.
   if(NOT RRRT_LIBRARY_TESTS_ONLY)
@@ -166,6 +169,13 @@ if(RRRT_BUILD_BENCHMARKS AND RRRT_BUILD_APPS)
   rrrt_target_defaults(rrrt_microbench)
   target_link_libraries(rrrt_microbench PRIVATE rrrt_planning rrrt_datasets rrrt_render rrrt_geometry
     rrrt_test_support benchmark::benchmark benchmark::benchmark_main)
+endif()
+
+# The loading benchmark's baseline (papers/load_bench.py): assimp + FCL as
+# OMPL.app loads a problem, built only when both bridges are.
+if(RRRT_BUILD_BENCHMARKS AND RRRT_WITH_ASSIMP AND RRRT_WITH_FCL)
+  add_executable(assimp_fcl_load bench/assimp_fcl_load.cpp)
+  target_link_libraries(assimp_fcl_load PRIVATE assimp::assimp fcl)
 endif()
 
 # rrrt bench --engine slurm on a real single-node Slurm cluster the script

@@ -6,6 +6,8 @@
 // frame) and walks them together (two_tree_walk.h). Boxes only cull; the
 // exact predicates at the leaves decide. Culling is conservative: every box
 // contains its triangles' vertices with a rounding margin (see ObbTree::build).
+#include "geometry/cgal/shared_array.h"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -51,19 +53,51 @@ class ObbTree {
   /// An empty input gives an empty tree (no nodes).
   void build(const std::vector<Corners>& triangles, int leaf_size = 1, double margin = 0,
              const std::vector<std::int32_t>* ids = nullptr);
+  /// The same tree as build() over the triangles triangles[subset[i]] with
+  /// ids = subset, without copying them.
+  void build_subset(const std::vector<Corners>& triangles, std::vector<std::int32_t> subset, int leaf_size = 1,
+                    double margin = 0);
+
+  /// A tree as build() made it, from its parts (the scene cache's mapped copy).
+  void restore(SharedArray<ObbNode> nodes, SharedArray<std::int32_t> order, double scale) {
+    nodes_ = std::move(nodes);
+    order_ = std::move(order);
+    scale_ = scale;
+  }
 
   bool empty() const { return nodes_.empty(); }
-  const std::vector<ObbNode>& nodes() const { return nodes_; }
+  const SharedArray<ObbNode>& nodes() const { return nodes_; }
   const ObbNode& node(std::int32_t i) const { return nodes_[static_cast<std::size_t>(i)]; }
   /// Primitive (triangle) index stored in leaf slot `slot`.
   std::int32_t primitive(std::int32_t slot) const { return order_[static_cast<std::size_t>(slot)]; }
-  const std::vector<std::int32_t>& order() const { return order_; }
+  const SharedArray<std::int32_t>& order() const { return order_; }
   /// Largest absolute coordinate among all corners (for rounding bounds).
   double coordinate_scale() const { return scale_; }
 
  private:
-  std::vector<ObbNode> nodes_;
-  std::vector<std::int32_t> order_;
+  struct BuildInput {
+    const std::vector<Corners>* triangles;
+    const std::vector<Eigen::Vector3d>* centroid;
+    int leaf_size;
+    double margin;
+  };
+  struct Task {
+    std::int32_t node, begin, end;
+  };
+  void build_over(const std::vector<Corners>& triangles, std::vector<std::int32_t> slots, int leaf_size, double margin,
+                  const std::vector<std::int32_t>* ids);
+  /// Fits task.node's box; for an internal node, partitions its slots and
+  /// sets `split` (the first slot of the second child), else -1.
+  void fit_node(const BuildInput& in, const Task& task, std::int32_t& split);
+  /// Builds the subtree of `root`, its children's nodes from `next_free` on.
+  void build_subtree(const BuildInput& in, Task root, std::int32_t next_free);
+  /// Renumbers the nodes in the order a single-threaded build numbers them.
+  void number_in_build_order();
+
+  std::vector<ObbNode> building_;  ///< the nodes while build() runs
+  std::vector<std::int32_t> building_order_;
+  SharedArray<ObbNode> nodes_;
+  SharedArray<std::int32_t> order_;
   double scale_ = 0;
 };
 
