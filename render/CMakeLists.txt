@@ -18,7 +18,7 @@ rrrt_target_defaults(rrrt_render_drawing)
 target_include_directories(rrrt_render_drawing PUBLIC $<BUILD_INTERFACE:${RRRT_INCLUDE_ROOT}>)
 target_link_libraries(rrrt_render_drawing PUBLIC Eigen3::Eigen rrrt_geometry PRIVATE PNG::PNG)
 
-add_library(rrrt_render renderer.cpp planning_figure.cpp tree_file.cpp video_encoder.cpp animation.cpp $<TARGET_OBJECTS:rrrt_render_drawing>)
+add_library(rrrt_render renderer.cpp module_path.cpp planning_figure.cpp tree_file.cpp video_encoder.cpp animation.cpp $<TARGET_OBJECTS:rrrt_render_drawing>)
 add_library(rrrt::render ALIAS rrrt_render)
 rrrt_target_defaults(rrrt_render)
 target_include_directories(rrrt_render PUBLIC $<BUILD_INTERFACE:${RRRT_INCLUDE_ROOT}>)
@@ -48,9 +48,25 @@ else()
 endif()
 set_property(SOURCE renderer.cpp APPEND PROPERTY COMPILE_DEFINITIONS RRRT_OSMESA_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/rrrt")
 
-# Videos: only render/ffmpeg/ includes FFmpeg's libraries (RRRT_WITH_FFMPEG).
+# Videos: only render/ffmpeg/ includes FFmpeg's libraries, built as the
+# module rrrt_ffmpeg (render/ffmpeg/ffmpeg_module.h), opened when the first
+# video is written, as the OSMesa module is.
 if(RRRT_WITH_FFMPEG)
-  target_sources(rrrt_render PRIVATE ffmpeg/video_encoder.cpp)
-  target_link_libraries(rrrt_render PRIVATE PkgConfig::LIBAV)
+  add_library(rrrt_ffmpeg MODULE ffmpeg/video_encoder.cpp)
+  rrrt_target_defaults(rrrt_ffmpeg)
+  target_include_directories(rrrt_ffmpeg PRIVATE ${RRRT_INCLUDE_ROOT})
+  target_link_libraries(rrrt_ffmpeg PRIVATE Eigen3::Eigen PkgConfig::LIBAV)
+  if(NOT RRRT_SANITIZE)
+    target_link_options(rrrt_ffmpeg PRIVATE -Wl,--no-undefined)
+  endif()
+  install(TARGETS rrrt_ffmpeg LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/rrrt)
+  set_target_properties(rrrt_ffmpeg PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/rrrt)
+  set_property(SOURCE video_encoder.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    RRRT_FFMPEG_FILE_NAME="$<TARGET_FILE_NAME:rrrt_ffmpeg>")
+  add_dependencies(rrrt_render rrrt_ffmpeg)
+else()
+  set_property(SOURCE video_encoder.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    RRRT_FFMPEG_FILE_NAME="${CMAKE_SHARED_MODULE_PREFIX}rrrt_ffmpeg${CMAKE_SHARED_MODULE_SUFFIX}")
 endif()
+set_property(SOURCE video_encoder.cpp APPEND PROPERTY COMPILE_DEFINITIONS RRRT_FFMPEG_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/rrrt")
 rrrt_bridge_definition(RRRT_WITH_FFMPEG video_encoder.cpp)

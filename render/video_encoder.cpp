@@ -1,14 +1,19 @@
 // The FFmpeg-free half of the video encoder: formats by extension, request
-// checks, and (RRRT_WITH_FFMPEG=OFF) an encoder that says it is left out.
+// checks, and VideoEncoder over the FFmpeg module, opened on first use (see
+// render/ffmpeg/ffmpeg_module.h for why it is a module).
 #include "render/video_encoder.h"
 
 #include "geometry/input_error.h"
 #include "render/camera.h"
+#include "render/ffmpeg/ffmpeg_module.h"
+#include "render/module_path.h"
 
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace rrrt::render {
 
@@ -20,15 +25,6 @@ VideoFormat video_format_for(const std::string& path, const std::string& option)
   if (ext == ".webm") return VideoFormat::kWebm;
   if (ext == ".gif") return VideoFormat::kGif;
   throw InputError(option + ": '" + path + "' must name a .mp4, .webm or .gif file");
-}
-
-std::string video_format_name(VideoFormat format) {
-  switch (format) {
-    case VideoFormat::kMp4: return "mp4";
-    case VideoFormat::kWebm: return "webm";
-    case VideoFormat::kGif: return "gif";
-  }
-  return "unknown";
 }
 
 void validate_video_request(const VideoRequest& request) {
@@ -45,20 +41,58 @@ void validate_video_request(const VideoRequest& request) {
     throw InputError("--fps: " + std::to_string(request.fps) + " is out of range (expected 1 to 120)");
 }
 
-#if !RRRT_WITH_FFMPEG
+namespace {
 
-bool video_encoding_available() { return false; }
+struct LoadedModule {
+  FfmpegOpenEntryPoint open = nullptr;
+  FfmpegVersionEntryPoint version = nullptr;
+  std::string error;  ///< why it could not be loaded (open null)
+};
 
-std::string video_library_version() { return ""; }
+LoadedModule load_module() {
+  LoadedModule m;
+  m.error = "video: cannot load the FFmpeg encoder module (set RRRT_FFMPEG_MODULE to its path);";
+  std::vector<void*> found;
+  if (open_module(module_candidates("RRRT_FFMPEG_MODULE", RRRT_FFMPEG_FILE_NAME, RRRT_FFMPEG_INSTALL_DIR),
+                  {kFfmpegOpenEntryPoint, kFfmpegVersionEntryPoint}, found, m.error)) {
+    m.open = reinterpret_cast<FfmpegOpenEntryPoint>(found[0]);
+    m.version = reinterpret_cast<FfmpegVersionEntryPoint>(found[1]);
+  }
+  return m;
+}
 
-struct VideoEncoder::Impl {};
+const LoadedModule& module() {
+  static const LoadedModule loaded = load_module();  // thread-safe, once
+  return loaded;
+}
 
-VideoEncoder::VideoEncoder(const VideoRequest& request) { validate_video_request(request); }
+}  // namespace
+
+bool video_encoding_available() { return RRRT_WITH_FFMPEG != 0; }
+
+std::string video_library_version() {
+  if (!video_encoding_available() || !module().version) return "";
+  std::string text;
+  module().version(&text);
+  return text;
+}
+
+struct VideoEncoder::Impl {
+  std::unique_ptr<VideoWriter> writer;
+};
+
+VideoEncoder::VideoEncoder(const VideoRequest& request) : impl_(std::make_unique<Impl>()) {
+  validate_video_request(request);
+  if (!module().open) throw std::runtime_error(module().error);
+  impl_->writer.reset(module().open(&request));
+}
+
 VideoEncoder::~VideoEncoder() = default;
-void VideoEncoder::add_frame(const Image&) { throw std::logic_error("video encoding is left out of this build"); }
-int VideoEncoder::frames() const { return 0; }
-void VideoEncoder::finish() { throw std::logic_error("video encoding is left out of this build"); }
 
-#endif
+void VideoEncoder::add_frame(const Image& frame) { impl_->writer->add_frame(frame); }
+
+int VideoEncoder::frames() const { return impl_->writer->frames(); }
+
+void VideoEncoder::finish() { impl_->writer->finish(); }
 
 }  // namespace rrrt::render

@@ -24,7 +24,14 @@ enum class VideoFormat {
 VideoFormat video_format_for(const std::string& path, const std::string& option);
 
 /// "mp4", "webm" or "gif".
-std::string video_format_name(VideoFormat format);
+inline std::string video_format_name(VideoFormat format) {
+  switch (format) {
+    case VideoFormat::kMp4: return "mp4";
+    case VideoFormat::kWebm: return "webm";
+    case VideoFormat::kGif: return "gif";
+  }
+  return "unknown";
+}
 
 /// What to write. Frames come at a constant rate.
 struct VideoRequest {

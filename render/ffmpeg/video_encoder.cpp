@@ -1,8 +1,9 @@
-// The only translation unit that includes FFmpeg: VideoEncoder over
+// The FFmpeg module's one translation unit, the only one that includes
+// FFmpeg (render/ffmpeg/ffmpeg_module.h says why it is a module): videos over
 // libavformat (the container), libavcodec (H.264, VP9, GIF) and libswscale
 // (RGBA to yuv420p). Frames go straight to the encoder, so memory does not
 // grow with the video's length.
-#include "render/video_encoder.h"
+#include "render/ffmpeg/ffmpeg_module.h"
 
 #include "geometry/input_error.h"
 
@@ -83,15 +84,15 @@ std::uint8_t palette_index(const std::uint8_t* rgba, const std::array<std::uint3
 
 }  // namespace
 
-bool video_encoding_available() { return true; }
+class FfmpegWriter final : public VideoWriter {
+ public:
+  explicit FfmpegWriter(const VideoRequest& request);
+  ~FfmpegWriter() override;
+  void add_frame(const Image& image) override;
+  int frames() const override { return frame_count; }
+  void finish() override;
 
-std::string video_library_version() {
-  const unsigned v = avcodec_version();
-  return std::string(av_version_info()) + ", libavcodec " + std::to_string(AV_VERSION_MAJOR(v)) + "." +
-         std::to_string(AV_VERSION_MINOR(v)) + "." + std::to_string(AV_VERSION_MICRO(v));
-}
-
-struct VideoEncoder::Impl {
+ private:
   VideoRequest request;
   std::string temp;
   AVFormatContext* format = nullptr;
@@ -101,10 +102,10 @@ struct VideoEncoder::Impl {
   AVPacket* packet = nullptr;
   SwsContext* scaler = nullptr;
   std::array<std::uint32_t, 256> palette = gif_palette();
-  int frames = 0;
+  int frame_count = 0;
   bool finished = false;
 
-  ~Impl() {
+  void release() {
     sws_freeContext(scaler);
     av_packet_free(&packet);
     av_frame_free(&frame);
@@ -112,7 +113,9 @@ struct VideoEncoder::Impl {
     if (format) {
       if (format->pb) avio_closep(&format->pb);
       avformat_free_context(format);
+      format = nullptr;
     }
+    scaler = nullptr;
     if (!finished) {
       std::error_code ignored;
       std::filesystem::remove(temp, ignored);
@@ -125,7 +128,7 @@ struct VideoEncoder::Impl {
   void encode(const AVFrame* f);
 };
 
-void VideoEncoder::Impl::open_codec() {
+void FfmpegWriter::open_codec() {
   const AVCodec* encoder = find_encoder(request.format);
   if (!encoder) throw std::runtime_error("video: this FFmpeg has no " + video_format_name(request.format) + " encoder");
   codec = avcodec_alloc_context3(encoder);
@@ -179,7 +182,7 @@ void VideoEncoder::Impl::open_codec() {
   }
 }
 
-void VideoEncoder::Impl::open_file() {
+void FfmpegWriter::open_file() {
   stream = avformat_new_stream(format, nullptr);
   if (!stream) throw std::runtime_error("video: cannot add a stream");
   check_av(avcodec_parameters_from_context(stream->codecpar, codec), "cannot describe the stream");
@@ -189,7 +192,7 @@ void VideoEncoder::Impl::open_file() {
   check_av(avformat_write_header(format, nullptr), "cannot write the " + video_format_name(request.format) + " header");
 }
 
-void VideoEncoder::Impl::convert(const Image& image) {
+void FfmpegWriter::convert(const Image& image) {
   if (scaler) {
     const std::uint8_t* source[1] = {image.rgba.data()};
     const int stride[1] = {image.width * 4};
@@ -203,7 +206,7 @@ void VideoEncoder::Impl::convert(const Image& image) {
   std::copy(palette.begin(), palette.end(), reinterpret_cast<std::uint32_t*>(frame->data[1]));
 }
 
-void VideoEncoder::Impl::encode(const AVFrame* f) {
+void FfmpegWriter::encode(const AVFrame* f) {
   check_av(avcodec_send_frame(codec, f), "encoding failed");
   for (;;) {
     const int got = avcodec_receive_packet(codec, packet);
@@ -217,44 +220,56 @@ void VideoEncoder::Impl::encode(const AVFrame* f) {
   }
 }
 
-VideoEncoder::VideoEncoder(const VideoRequest& request) : impl_(std::make_unique<Impl>()) {
-  validate_video_request(request);
+FfmpegWriter::FfmpegWriter(const VideoRequest& r) {
   // Errors come back as exceptions; the codecs' own statistics are noise.
   av_log_set_level(AV_LOG_ERROR);
-  impl_->request = request;
-  impl_->temp = request.path + ".tmp";
-  const std::string muxer = video_format_name(request.format);
-  check_av(avformat_alloc_output_context2(&impl_->format, nullptr, muxer.c_str(), impl_->temp.c_str()),
-           "cannot set up the " + muxer + " container");
-  impl_->open_codec();
-  impl_->open_file();
+  request = r;
+  temp = r.path + ".tmp";
+  const std::string muxer = video_format_name(r.format);
+  try {
+    check_av(avformat_alloc_output_context2(&format, nullptr, muxer.c_str(), temp.c_str()),
+             "cannot set up the " + muxer + " container");
+    open_codec();
+    open_file();
+  } catch (...) {
+    release();
+    throw;
+  }
 }
 
-VideoEncoder::~VideoEncoder() = default;
+FfmpegWriter::~FfmpegWriter() { release(); }
 
-void VideoEncoder::add_frame(const Image& image) {
-  if (image.width != impl_->request.width || image.height != impl_->request.height)
+void FfmpegWriter::add_frame(const Image& image) {
+  if (image.width != request.width || image.height != request.height)
     throw std::invalid_argument("video: a " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                                " frame for a " + std::to_string(impl_->request.width) + "x" +
-                                std::to_string(impl_->request.height) + " video");
-  if (impl_->finished) throw std::logic_error("video: add_frame after finish");
-  check_av(av_frame_make_writable(impl_->frame), "cannot reuse the frame");
-  impl_->convert(image);
-  impl_->frame->pts = impl_->frames++;
-  impl_->encode(impl_->frame);
+                                " frame for a " + std::to_string(request.width) + "x" + std::to_string(request.height) +
+                                " video");
+  if (finished) throw std::logic_error("video: add_frame after finish");
+  check_av(av_frame_make_writable(frame), "cannot reuse the frame");
+  convert(image);
+  frame->pts = frame_count++;
+  encode(frame);
 }
 
-int VideoEncoder::frames() const { return impl_->frames; }
-
-void VideoEncoder::finish() {
-  if (impl_->finished) return;
-  impl_->encode(nullptr);
-  check_av(av_write_trailer(impl_->format), "cannot finish " + impl_->temp);
-  check_av(avio_closep(&impl_->format->pb), "cannot close " + impl_->temp);
+void FfmpegWriter::finish() {
+  if (finished) return;
+  encode(nullptr);
+  check_av(av_write_trailer(format), "cannot finish " + temp);
+  check_av(avio_closep(&format->pb), "cannot close " + temp);
   std::error_code error;
-  std::filesystem::rename(impl_->temp, impl_->request.path, error);
-  if (error) throw InputError(impl_->request.path + ": cannot write the video file (" + error.message() + ")");
-  impl_->finished = true;
+  std::filesystem::rename(temp, request.path, error);
+  if (error) throw InputError(request.path + ": cannot write the video file (" + error.message() + ")");
+  finished = true;
 }
 
 }  // namespace rrrt::render
+
+extern "C" rrrt::render::VideoWriter* rrrt_ffmpeg_open_video(const rrrt::render::VideoRequest* request) {
+  return new rrrt::render::FfmpegWriter(*request);
+}
+
+extern "C" void rrrt_ffmpeg_version(std::string* out) {
+  const unsigned v = avcodec_version();
+  *out = std::string(av_version_info()) + ", libavcodec " + std::to_string(AV_VERSION_MAJOR(v)) + "." +
+         std::to_string(AV_VERSION_MINOR(v)) + "." + std::to_string(AV_VERSION_MICRO(v));
+}

@@ -1,5 +1,6 @@
-// VideoEncoder: formats by extension, request checks, and nothing
-// half-written (an abandoned video leaves no file; a finished one no .tmp).
+// VideoEncoder: formats by extension, request checks, nothing half-written
+// (an abandoned video leaves no file; a finished one no .tmp), and FFmpeg
+// loaded only when the first video is opened.
 #include "render/video_encoder.h"
 
 #include "geometry/input_error.h"
@@ -9,7 +10,10 @@
 #include "support/scratch_dir.h"
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
+#include <string>
 
 namespace {
 
@@ -18,6 +22,22 @@ using rrrt::render::Image;
 using rrrt::render::VideoEncoder;
 using rrrt::render::VideoFormat;
 using rrrt::render::VideoRequest;
+
+bool libavcodec_is_loaded() {
+  std::ifstream maps("/proc/self/maps");
+  const std::string text((std::istreambuf_iterator<char>(maps)), std::istreambuf_iterator<char>());
+  EXPECT_FALSE(text.empty()) << "cannot read /proc/self/maps";
+  return text.find("libavcodec") != std::string::npos;
+}
+
+// Whether FFmpeg was mapped before any test ran (it must not be: see
+// render/ffmpeg/ffmpeg_module.h).
+bool libavcodec_loaded_at_start = true;
+class RecordLoadedLibraries : public ::testing::Environment {
+ public:
+  void SetUp() override { libavcodec_loaded_at_start = libavcodec_is_loaded(); }
+};
+const auto* const record_loaded = ::testing::AddGlobalTestEnvironment(new RecordLoadedLibraries);
 
 Image solid(int w, int h, std::uint8_t r) {
   Image image(w, h);
@@ -74,6 +94,14 @@ TEST(VideoEncoder, NothingHalfWritten) {
     EXPECT_GT(fs::file_size(file), 0u) << name;
     EXPECT_FALSE(fs::exists(file + ".tmp")) << name;
   }
+}
+
+TEST(VideoEncoder, LoadsFfmpegOnlyWhenTheFirstVideoIsOpened) {
+  EXPECT_FALSE(libavcodec_loaded_at_start) << "the process mapped libavcodec before any video was written";
+  if (!rrrt::render::video_encoding_available()) GTEST_SKIP() << "built without FFmpeg (RRRT_WITH_FFMPEG=OFF)";
+  rrrt::test::ScratchDir dir("rrrt_video_module");
+  VideoEncoder video({(dir.path() / "v.gif").string(), VideoFormat::kGif, 8, 8, 10});
+  EXPECT_TRUE(libavcodec_is_loaded());
 }
 
 TEST(VideoEncoder, UnwritableFolderIsAnInputError) {
