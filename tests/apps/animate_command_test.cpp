@@ -235,4 +235,19 @@ TEST_F(AnimateCommand, BadOptionsExitTwoAndWriteNothing) {
   }
 }
 
+/// The libraries the dynamic loader opens for `rrrt ARGS` (LD_DEBUG=files).
+std::string loaded_libraries(const std::string& args) {
+  std::string text;
+  shell("LD_DEBUG=files '" + std::string(RRRT_EXE) + "' " + args + " 2>&1 >/dev/null", &text);
+  return text;
+}
+
+TEST(AnimateModule, OnlyVideosAndVersionLoadFfmpeg) {
+  REQUIRE_VIDEOS();
+  EXPECT_EQ(loaded_libraries("check " + kNotch + " --start --goal --no-cache").find("libavcodec"), std::string::npos)
+      << "rrrt check loaded FFmpeg";
+  EXPECT_NE(loaded_libraries("--version").find("libavcodec"), std::string::npos)
+      << "rrrt --version did not open the FFmpeg module";
+}
+
 }  // namespace
