@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/process_maps.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -19,12 +21,7 @@ namespace {
 
 using Eigen::Vector3d;
 
-bool osmesa_is_loaded() {
-  std::ifstream maps("/proc/self/maps");
-  const std::string text((std::istreambuf_iterator<char>(maps)), std::istreambuf_iterator<char>());
-  EXPECT_FALSE(text.empty()) << "cannot read /proc/self/maps";
-  return text.find("libOSMesa") != std::string::npos;
-}
+bool osmesa_is_loaded() { return rrrt::test::library_is_mapped("libOSMesa"); }
 
 // No window system: every render test runs with DISPLAY unset. And whether
 // OSMesa was loaded before any test drew (it must not be: see

@@ -7,11 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include "support/process_maps.h"
 #include "support/scratch_dir.h"
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -23,12 +22,7 @@ using rrrt::render::VideoEncoder;
 using rrrt::render::VideoFormat;
 using rrrt::render::VideoRequest;
 
-bool libavcodec_is_loaded() {
-  std::ifstream maps("/proc/self/maps");
-  const std::string text((std::istreambuf_iterator<char>(maps)), std::istreambuf_iterator<char>());
-  EXPECT_FALSE(text.empty()) << "cannot read /proc/self/maps";
-  return text.find("libavcodec") != std::string::npos;
-}
+bool libavcodec_is_loaded() { return rrrt::test::library_is_mapped("libavcodec"); }
 
 // Whether FFmpeg was mapped before any test ran (it must not be: see
 // render/ffmpeg/ffmpeg_module.h).
