@@ -125,7 +125,11 @@ def main(argv):
             if f.read() != stubs():
                 sys.exit(f"{argv[1]} is not what apps/python/make_stubs.py writes from this module: run it again")
         return
-    if len(argv) != 1:
+    if argv in (["-h"], ["--help"]):
+        print(__doc__)
+        return
+    # An option-like name is a mistake, not a file to write.
+    if len(argv) != 1 or argv[0].startswith("-"):
         sys.exit(__doc__)
     with open(argv[0], "w") as f:
         f.write(stubs())
