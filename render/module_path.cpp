@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <utility>
 
 namespace rrrt::render {
 
@@ -55,6 +56,14 @@ void* open_module(const std::vector<std::string>& candidates, const std::vector<
   }
   found.assign(symbols.size(), nullptr);
   return nullptr;
+}
+
+LoadedModule load_module(const char* env_var, const std::string& file_name, const std::string& install_dir,
+                         const std::vector<const char*>& symbols, std::string error) {
+  LoadedModule m;
+  m.error = std::move(error);
+  open_module(module_candidates(env_var, file_name, install_dir), symbols, m.symbols, m.error);
+  return m;
 }
 
 }  // namespace rrrt::render

@@ -24,4 +24,17 @@ std::vector<std::string> module_candidates(const char* env_var, const std::strin
 void* open_module(const std::vector<std::string>& candidates, const std::vector<const char*>& symbols,
                   std::vector<void*>& found, std::string& error);
 
+/// A module's entry points, in the order asked for (all null when it could
+/// not be opened), and why it could not be.
+struct LoadedModule {
+  std::vector<void*> symbols;
+  std::string error;
+  bool loaded() const { return !symbols.empty() && symbols.front() != nullptr; }
+};
+
+/// Opens module `file_name` (module_candidates' places) for `symbols`;
+/// `error` starts the message kept when it cannot.
+LoadedModule load_module(const char* env_var, const std::string& file_name, const std::string& install_dir,
+                         const std::vector<const char*>& symbols, std::string error);
+
 }  // namespace rrrt::render

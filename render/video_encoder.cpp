@@ -43,26 +43,11 @@ void validate_video_request(const VideoRequest& request) {
 
 namespace {
 
-struct LoadedModule {
-  FfmpegOpenEntryPoint open = nullptr;
-  FfmpegVersionEntryPoint version = nullptr;
-  std::string error;  ///< why it could not be loaded (open null)
-};
-
-LoadedModule load_module() {
-  LoadedModule m;
-  m.error = "video: cannot load the FFmpeg encoder module (set RRRT_FFMPEG_MODULE to its path);";
-  std::vector<void*> found;
-  if (open_module(module_candidates("RRRT_FFMPEG_MODULE", RRRT_FFMPEG_FILE_NAME, RRRT_FFMPEG_INSTALL_DIR),
-                  {kFfmpegOpenEntryPoint, kFfmpegVersionEntryPoint}, found, m.error)) {
-    m.open = reinterpret_cast<FfmpegOpenEntryPoint>(found[0]);
-    m.version = reinterpret_cast<FfmpegVersionEntryPoint>(found[1]);
-  }
-  return m;
-}
-
 const LoadedModule& module() {
-  static const LoadedModule loaded = load_module();  // thread-safe, once
+  static const LoadedModule loaded =  // thread-safe, once
+      load_module("RRRT_FFMPEG_MODULE", RRRT_FFMPEG_FILE_NAME, RRRT_FFMPEG_INSTALL_DIR,
+                  {kFfmpegOpenEntryPoint, kFfmpegVersionEntryPoint},
+                  "video: cannot load the FFmpeg encoder module (set RRRT_FFMPEG_MODULE to its path);");
   return loaded;
 }
 
@@ -71,9 +56,9 @@ const LoadedModule& module() {
 bool video_encoding_available() { return RRRT_WITH_FFMPEG != 0; }
 
 std::string video_library_version() {
-  if (!video_encoding_available() || !module().version) return "";
+  if (!video_encoding_available() || !module().loaded()) return "";
   std::string text;
-  module().version(&text);
+  reinterpret_cast<FfmpegVersionEntryPoint>(module().symbols[1])(&text);
   return text;
 }
 
@@ -83,8 +68,8 @@ struct VideoEncoder::Impl {
 
 VideoEncoder::VideoEncoder(const VideoRequest& request) : impl_(std::make_unique<Impl>()) {
   validate_video_request(request);
-  if (!module().open) throw std::runtime_error(module().error);
-  impl_->writer.reset(module().open(&request));
+  if (!module().loaded()) throw std::runtime_error(module().error);
+  impl_->writer.reset(reinterpret_cast<FfmpegOpenEntryPoint>(module().symbols[0])(&request));
 }
 
 VideoEncoder::~VideoEncoder() = default;
