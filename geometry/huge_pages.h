@@ -21,4 +21,23 @@ void reserve_huge(std::vector<T>& v, std::size_t n) {
   advise_huge_pages(v.data(), n * sizeof(T));
 }
 
+/// For its lifetime, the heap serves chunks up to glibc's largest mmap
+/// threshold and keeps a free stretch of at least `bytes` at its top, advised
+/// for huge pages: a parser that builds a document of many small nodes
+/// (assimp's COLLADA import) then faults once per 2 MiB instead of once per
+/// 4 KiB. On leaving, glibc's default thresholds come back and the stretch
+/// left unused returns to the system at the next free. glibc on Linux only,
+/// and a hint only: elsewhere, for less than 4 MiB, or where the system
+/// refuses, nothing changes.
+class HugeHeapScope {
+ public:
+  explicit HugeHeapScope(std::size_t bytes);
+  ~HugeHeapScope();
+  HugeHeapScope(const HugeHeapScope&) = delete;
+  HugeHeapScope& operator=(const HugeHeapScope&) = delete;
+
+ private:
+  bool active_ = false;
+};
+
 }  // namespace rrrt::geometry

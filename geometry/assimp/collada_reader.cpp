@@ -1,6 +1,7 @@
 // COLLADA import through assimp, flattened the way OMPL.app places meshes.
 #include "geometry/assimp/collada_reader.h"
 
+#include "geometry/huge_pages.h"
 #include "geometry/input_error.h"
 #include "geometry/mesh_file_text.h"
 
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -333,6 +335,11 @@ OmplAppCenter ompl_app_center_of_text(const std::string& text, const std::string
 }
 
 ColladaSoup read_collada(const std::string& path) {
+  // The checks' copy of the text and assimp's document, several times the
+  // file's size in small nodes, come from a heap of huge pages.
+  std::error_code ec;
+  const std::uintmax_t file_bytes = std::filesystem::file_size(path, ec);
+  const HugeHeapScope heap(ec ? 0 : static_cast<std::size_t>(std::min<std::uintmax_t>(file_bytes, 1u << 30)) * 8);
   check_collada_text(path);
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path, kImportFlags);
