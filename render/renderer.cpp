@@ -2,7 +2,7 @@
 // render/osmesa/osmesa_module.h for why it is a module).
 #include "render/renderer.h"
 
-#include "render/module_path.h"
+#include "geometry/module_path.h"
 #include "render/osmesa/osmesa_module.h"
 
 #include <stdexcept>
@@ -13,7 +13,7 @@ namespace rrrt::render {
 
 namespace {
 
-const LoadedModule& module() {
+const geometry::LoadedModule& module() {
 #if RRRT_WITH_OSMESA
   const char* missing = "render: cannot load the OSMesa renderer module (set RRRT_OSMESA_MODULE to its path);";
 #else
@@ -21,9 +21,9 @@ const LoadedModule& module() {
       "render: this build leaves out the OSMesa renderer (RRRT_WITH_OSMESA=OFF); set RRRT_OSMESA_MODULE to a "
       "module built elsewhere;";
 #endif
-  static const LoadedModule loaded =  // thread-safe, once
-      load_module("RRRT_OSMESA_MODULE", RRRT_OSMESA_FILE_NAME, RRRT_OSMESA_INSTALL_DIR,
-                  {kOsmesaEntryPoint, kOsmesaSequenceEntryPoint}, missing);
+  static const geometry::LoadedModule loaded =  // thread-safe, once
+      geometry::load_module("RRRT_OSMESA_MODULE", RRRT_OSMESA_FILE_NAME, RRRT_OSMESA_INSTALL_DIR,
+                            {kOsmesaEntryPoint, kOsmesaSequenceEntryPoint}, missing);
   return loaded;
 }
 
@@ -35,7 +35,7 @@ Image render(const RenderScene& scene, const Camera& camera) {
 }
 
 Image render(const RenderScene& scene, const Camera& camera, CameraView& view_out) {
-  const LoadedModule& m = module();
+  const geometry::LoadedModule& m = module();
   if (!m.loaded()) throw std::runtime_error(m.error);
   Image image;
   reinterpret_cast<OsmesaEntryPoint>(m.symbols[0])(&scene, &camera, &view_out, &image);
@@ -43,7 +43,7 @@ Image render(const RenderScene& scene, const Camera& camera, CameraView& view_ou
 }
 
 void render_sequence(std::size_t count, const FrameSource& source, const FrameSink& sink) {
-  const LoadedModule& m = module();
+  const geometry::LoadedModule& m = module();
   if (!m.loaded()) throw std::runtime_error(m.error);
   reinterpret_cast<OsmesaSequenceEntryPoint>(m.symbols[1])(count, &source, &sink);
 }

@@ -4,9 +4,9 @@
 #include "render/video_encoder.h"
 
 #include "geometry/input_error.h"
+#include "geometry/module_path.h"
 #include "render/camera.h"
 #include "render/ffmpeg/ffmpeg_module.h"
-#include "render/module_path.h"
 
 #include <algorithm>
 #include <cctype>
@@ -43,11 +43,11 @@ void validate_video_request(const VideoRequest& request) {
 
 namespace {
 
-const LoadedModule& module() {
-  static const LoadedModule loaded =  // thread-safe, once
-      load_module("RRRT_FFMPEG_MODULE", RRRT_FFMPEG_FILE_NAME, RRRT_FFMPEG_INSTALL_DIR,
-                  {kFfmpegOpenEntryPoint, kFfmpegVersionEntryPoint},
-                  "video: cannot load the FFmpeg encoder module (set RRRT_FFMPEG_MODULE to its path);");
+const geometry::LoadedModule& module() {
+  static const geometry::LoadedModule loaded =  // thread-safe, once
+      geometry::load_module("RRRT_FFMPEG_MODULE", RRRT_FFMPEG_FILE_NAME, RRRT_FFMPEG_INSTALL_DIR,
+                            {kFfmpegOpenEntryPoint, kFfmpegVersionEntryPoint},
+                            "video: cannot load the FFmpeg encoder module (set RRRT_FFMPEG_MODULE to its path);");
   return loaded;
 }
 

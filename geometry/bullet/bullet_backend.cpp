@@ -11,6 +11,7 @@
 #include <BulletCollision/CollisionShapes/btTriangleIndexVertexArray.h>
 #include <BulletCollision/Gimpact/btGImpactCollisionAlgorithm.h>
 #include <BulletCollision/Gimpact/btGImpactShape.h>
+#include <LinearMath/btScalar.h>
 
 #include <algorithm>
 #include <mutex>
@@ -211,8 +212,15 @@ void BulletBackend::collide(const Pose& robot_pose, const CollisionRequest& requ
   result.pairs = collector.pairs();
 }
 
-std::unique_ptr<CollisionBackend> make_bullet_backend(const Scene& scene) {
-  return std::make_unique<BulletBackend>(scene);
+}  // namespace rrrt::geometry
+
+// The module's entry points (geometry/backend_module.h).
+extern "C" rrrt::geometry::CollisionBackend* rrrt_bullet_make_backend(const rrrt::geometry::Scene* scene) {
+  return new rrrt::geometry::BulletBackend(*scene);
 }
 
-}  // namespace rrrt::geometry
+extern "C" void rrrt_bullet_version(std::string* out) {
+  const int v = btGetVersion();  // the library's, e.g. 324 for 3.24
+  *out = std::to_string(v / 100) + "." + std::to_string(v % 100) +
+         (btIsDoublePrecision() ? " (double precision)" : " (single precision)");
+}

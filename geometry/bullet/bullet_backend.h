@@ -1,5 +1,7 @@
 #pragma once
 // The approximate Bullet backend ("bullet"). Bullet-free header (pimpl).
+// Built as the module rrrt_bullet, which make_collision_backend opens
+// (backend_module.h).
 #include "geometry/collision_backend.h"
 #include "geometry/scene.h"
 
@@ -48,8 +50,5 @@ class BulletBackend final : public CollisionBackend {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-/// make_collision_backend("bullet", scene).
-std::unique_ptr<CollisionBackend> make_bullet_backend(const Scene& scene);
 
 }  // namespace rrrt::geometry

@@ -2,6 +2,7 @@
 
 #include "geometry/backend_input.h"
 
+#include <fcl/config.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
@@ -122,6 +123,11 @@ void FclBackend::distance(const Pose& robot_pose, const DistanceRequest&, Distan
   result.pair = impl_->pair_of(res.b1, res.b2);
 }
 
-std::unique_ptr<CollisionBackend> make_fcl_backend(const Scene& scene) { return std::make_unique<FclBackend>(scene); }
-
 }  // namespace rrrt::geometry
+
+// The module's entry points (geometry/backend_module.h).
+extern "C" rrrt::geometry::CollisionBackend* rrrt_fcl_make_backend(const rrrt::geometry::Scene* scene) {
+  return new rrrt::geometry::FclBackend(*scene);
+}
+
+extern "C" void rrrt_fcl_version(std::string* out) { *out = FCL_VERSION; }

@@ -1,5 +1,6 @@
 #pragma once
-// The approximate FCL backend ("fcl"). FCL-free header (pimpl).
+// The approximate FCL backend ("fcl"). FCL-free header (pimpl). Built as the
+// module rrrt_fcl, which make_collision_backend opens (backend_module.h).
 #include "geometry/collision_backend.h"
 #include "geometry/scene.h"
 
@@ -37,8 +38,5 @@ class FclBackend final : public CollisionBackend {
   struct Impl;
   std::unique_ptr<const Impl> impl_;
 };
-
-/// make_collision_backend("fcl", scene).
-std::unique_ptr<CollisionBackend> make_fcl_backend(const Scene& scene);
 
 }  // namespace rrrt::geometry

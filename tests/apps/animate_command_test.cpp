@@ -235,12 +235,7 @@ TEST_F(AnimateCommand, BadOptionsExitTwoAndWriteNothing) {
   }
 }
 
-/// The libraries the dynamic loader opens for `rrrt ARGS` (LD_DEBUG=files).
-std::string loaded_libraries(const std::string& args) {
-  std::string text;
-  shell("LD_DEBUG=files '" + std::string(RRRT_EXE) + "' " + args + " 2>&1 >/dev/null", &text);
-  return text;
-}
+using rrrt::test::loaded_libraries;
 
 TEST(AnimateModule, OnlyVideosAndVersionLoadFfmpeg) {
   REQUIRE_VIDEOS();

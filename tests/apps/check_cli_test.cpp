@@ -130,6 +130,26 @@ TEST_F(CheckCliTest, BadInputsExitTwoNamingTheFile) {
   }
 }
 
+// FCL and Bullet are modules: a check on the exact backend maps neither,
+// one on an approximate backend opens its own module only.
+TEST_F(CheckCliTest, ApproximateBackendsLoadOnlyWhenAsked) {
+  using rrrt::test::loaded_libraries;
+  const std::string check = "check " + cfg_ + " --start --goal --no-cache";
+  const std::string exact = loaded_libraries(check);
+  ASSERT_TRUE(matches(exact, "start: free")) << exact;
+  EXPECT_FALSE(matches(exact, "libfcl|libBullet|librrrt_fcl|librrrt_bullet")) << exact;
+#if RRRT_WITH_FCL
+  const std::string fcl = loaded_libraries(check + " --backend fcl");
+  EXPECT_TRUE(matches(fcl, "librrrt_fcl") && matches(fcl, "libfcl")) << fcl;
+  EXPECT_FALSE(matches(fcl, "libBullet")) << fcl;
+#endif
+#if RRRT_WITH_BULLET
+  const std::string bullet = loaded_libraries(check + " --backend bullet");
+  EXPECT_TRUE(matches(bullet, "librrrt_bullet") && matches(bullet, "libBulletCollision")) << bullet;
+  EXPECT_FALSE(matches(bullet, "libfcl")) << bullet;
+#endif
+}
+
 TEST_F(CheckCliTest, MeshInfoPrintsStatisticsAndJson) {
   const std::string box = write("box.off",
                                 "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"

@@ -1,7 +1,7 @@
 // The Bullet backend against the exact one: the same answers far from
 // contact, and a near-touching pose it gets wrong (kept as a regression case).
-#include "geometry/bullet/bullet_backend.h"
 #include "geometry/cgal/cgal_backend.h"
+#include "geometry/collision_backend.h"
 #include "support/test_meshes.h"
 
 #include <gtest/gtest.h>
@@ -45,7 +45,7 @@ bool deeply_colliding(const CollisionBackend& exact, const Pose& pose) {
 TEST(BulletBackend, AgreesWithExactFarFromContact) {
   const Scene scene = torus_scene();
   const auto exact = make_cgal_backend(scene);
-  const BulletBackend bullet(scene);
+  const auto bullet = make_collision_backend("bullet", scene);
   std::mt19937 rng(11);
   int free_far = 0, colliding_deep = 0;
   for (int i = 0; i < 300; ++i) {
@@ -58,7 +58,7 @@ TEST(BulletBackend, AgreesWithExactFarFromContact) {
     if (!far_free && !deep) continue;
     free_far += far_free;
     colliding_deep += deep;
-    EXPECT_EQ(bullet.in_collision(pose), collides) << "pose " << i << (collides ? " (colliding)" : " (free)");
+    EXPECT_EQ(bullet->in_collision(pose), collides) << "pose " << i << (collides ? " (colliding)" : " (free)");
   }
   // Both kinds are well represented, so the comparison means something.
   EXPECT_GT(free_far, 50);
@@ -83,27 +83,27 @@ TEST(BulletBackend, RegressionTinyGapCalledColliding) {
   const Pose lifted(V(0, 0, 0), Eigen::Quaterniond(Eigen::AngleAxisd(0.3, V(0, 0, 1))));
   const Scene scene = stacked_boxes(1e-15);
   const auto exact = make_cgal_backend(scene);
-  const BulletBackend bullet(scene);
+  const auto bullet = make_collision_backend("bullet", scene);
   EXPECT_FALSE(exact->in_collision(lifted));
-  EXPECT_TRUE(bullet.in_collision(lifted));
+  EXPECT_TRUE(bullet->in_collision(lifted));
   // A clear gap is free for both.
   const Scene apart = stacked_boxes(1e-3);
-  EXPECT_FALSE(BulletBackend(apart).in_collision(lifted));
+  EXPECT_FALSE(make_collision_backend("bullet", apart)->in_collision(lifted));
   EXPECT_FALSE(make_cgal_backend(apart)->in_collision(lifted));
 }
 
 TEST(BulletBackend, RefusesWhatItCannotAnswer) {
-  const BulletBackend bullet(torus_scene());
-  EXPECT_FALSE(bullet.capabilities().distance);
-  EXPECT_FALSE(bullet.capabilities().contacts);
-  EXPECT_FALSE(bullet.capabilities().clearance);
-  EXPECT_FALSE(bullet.capabilities().containment);
+  const auto bullet = make_collision_backend("bullet", torus_scene());
+  EXPECT_FALSE(bullet->capabilities().distance);
+  EXPECT_FALSE(bullet->capabilities().contacts);
+  EXPECT_FALSE(bullet->capabilities().clearance);
+  EXPECT_FALSE(bullet->capabilities().containment);
   DistanceResult d;
   ContactResult c;
   ClearanceResult r;
-  EXPECT_THROW(bullet.distance(Pose::identity(), DistanceRequest{}, d), std::logic_error);
-  EXPECT_THROW(bullet.contacts(Pose::identity(), ContactRequest{}, c), std::logic_error);
-  EXPECT_THROW(bullet.clearance(Pose::identity(), ClearanceRequest{}, r), std::logic_error);
+  EXPECT_THROW(bullet->distance(Pose::identity(), DistanceRequest{}, d), std::logic_error);
+  EXPECT_THROW(bullet->contacts(Pose::identity(), ContactRequest{}, c), std::logic_error);
+  EXPECT_THROW(bullet->clearance(Pose::identity(), ClearanceRequest{}, r), std::logic_error);
 }
 
 }  // namespace

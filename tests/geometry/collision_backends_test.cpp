@@ -2,7 +2,6 @@
 #include "geometry/cgal/cgal_backend.h"
 #include "geometry/collision_backend.h"
 #if RRRT_WITH_FCL
-#include "geometry/fcl/fcl_backend.h"
 #endif
 #include "geometry/input_error.h"
 #include "support/test_meshes.h"

@@ -4,7 +4,6 @@
 #include "geometry/cgal/brute_force_collision.h"
 #include "geometry/cgal/cgal_backend.h"
 #include "geometry/cgal/stock_cgal_collision.h"
-#include "geometry/fcl/fcl_backend.h"
 #include "support/test_meshes.h"
 
 #include <gtest/gtest.h>
@@ -131,20 +130,20 @@ TEST(ExactCollisionRandom, MatchesStockCgalRigidCollisionDetection) {
 TEST(ExactCollisionRandom, FclAgreesAwayFromContact) {
   const Scene scene = closed_scene();
   CgalBackend exact(scene);
-  FclBackend fcl(scene);
+  const auto fcl = make_collision_backend("fcl", scene);
   std::mt19937 rng(5);
   int compared = 0, disagreements_near_contact = 0;
   for (int i = 0; i < 500; ++i) {
     const Pose pose = rrrt::test::random_pose(rng, -1.5, 3.5);
     CollisionResult e, f;
     exact.collide(pose, CollisionRequest{}, e);
-    fcl.collide(pose, CollisionRequest{}, f);
+    fcl->collide(pose, CollisionRequest{}, f);
     if (e.by_containment) {
       EXPECT_FALSE(f.in_collision) << "FCL is documented to miss containment";
       continue;
     }
     DistanceResult d;
-    fcl.distance(pose, DistanceRequest{}, d);
+    fcl->distance(pose, DistanceRequest{}, d);
     ++compared;
     if (e.in_collision != f.in_collision) {
       // Only allowed where FCL itself sees (near) contact.
@@ -163,17 +162,17 @@ TEST(ExactCollisionRandom, FclDistanceWitnessesAreWorldPoints) {
   Scene scene;
   scene.robot = box_mesh(V(-0.5, -0.5, -0.5), V(0.5, 0.5, 0.5));
   scene.obstacles.push_back(rrrt::test::unit_box());
-  FclBackend fcl(scene);
+  const auto fcl = make_collision_backend("fcl", scene);
   DistanceResult d;
-  fcl.distance(Pose(V(0.5, 0.5, 2.0), Eigen::Quaterniond::Identity()), DistanceRequest{}, d);
+  fcl->distance(Pose(V(0.5, 0.5, 2.0), Eigen::Quaterniond::Identity()), DistanceRequest{}, d);
   EXPECT_NEAR(d.distance, 0.5, 1e-9);
   EXPECT_NEAR(d.robot_point.z(), 1.5, 1e-9);
   EXPECT_NEAR(d.obstacle_point.z(), 1.0, 1e-9);
   EXPECT_EQ(d.guarantee, Guarantee::Approximate);
   EXPECT_EQ(d.pair.obstacle, 0);
-  fcl.distance(Pose(V(0.9, 0.5, 0.5), Eigen::Quaterniond::Identity()), DistanceRequest{}, d);
+  fcl->distance(Pose(V(0.9, 0.5, 0.5), Eigen::Quaterniond::Identity()), DistanceRequest{}, d);
   EXPECT_EQ(d.distance, 0.0);
-  EXPECT_EQ(fcl.counters().distance_queries.load(), 2u);
+  EXPECT_EQ(fcl->counters().distance_queries.load(), 2u);
 }
 
 }  // namespace

@@ -13,10 +13,11 @@ struct CliRun {
   std::string output;  ///< stdout and stderr
 };
 
-/// Runs `rrrt ARGS` (ARGS as a shell would split them) and waits for it.
-inline CliRun run_rrrt(const std::string& args) {
+/// Runs `rrrt ARGS` (ARGS as a shell would split them) and waits for it;
+/// `env` ("NAME=VALUE ...") is put before the command.
+inline CliRun run_rrrt(const std::string& args, const std::string& env = "") {
   CliRun r;
-  const std::string command = std::string("'") + RRRT_EXE + "' " + args + " 2>&1";
+  const std::string command = env + (env.empty() ? "" : " ") + "'" + RRRT_EXE + "' " + args + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return r;
   std::array<char, 4096> buffer{};
@@ -26,5 +27,9 @@ inline CliRun run_rrrt(const std::string& args) {
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   return r;
 }
+
+/// What the dynamic loader reports opening for `rrrt ARGS` (LD_DEBUG=files),
+/// mixed with the program's own output.
+inline std::string loaded_libraries(const std::string& args) { return run_rrrt(args, "LD_DEBUG=files").output; }
 
 }  // namespace rrrt::test

@@ -1,4 +1,4 @@
-#include "render/module_path.h"
+#include "geometry/module_path.h"
 
 #include <dlfcn.h>
 #include <unistd.h>
@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <utility>
 
-namespace rrrt::render {
+namespace rrrt::geometry {
 
 namespace {
 
@@ -66,4 +66,4 @@ LoadedModule load_module(const char* env_var, const std::string& file_name, cons
   return m;
 }
 
-}  // namespace rrrt::render
+}  // namespace rrrt::geometry

@@ -1,12 +1,13 @@
 #pragma once
-// Finding and opening render/'s modules (OSMesa, FFmpeg): libraries whose
-// dynamic linking would cost every process start, opened on first use.
+// Finding and opening rrrt's modules (the OSMesa and FFmpeg drawing and
+// video modules, the FCL and Bullet backends): libraries whose dynamic
+// linking would cost every process start, opened on first use.
 //
-// Internal to render/.
+// Internal to rrrt (not installed).
 #include <string>
 #include <vector>
 
-namespace rrrt::render {
+namespace rrrt::geometry {
 
 /// Where module `file_name` may be, in order: the environment variable
 /// `env_var` alone if set; else PREFIX/`install_dir`/ found from the program
@@ -37,4 +38,4 @@ struct LoadedModule {
 LoadedModule load_module(const char* env_var, const std::string& file_name, const std::string& install_dir,
                          const std::vector<const char*>& symbols, std::string error);
 
-}  // namespace rrrt::render
+}  // namespace rrrt::geometry
