@@ -24,7 +24,8 @@ install(TARGETS rrrt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY geometry datasets planning render
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h"
-  PATTERN "cgal" EXCLUDE PATTERN "fcl" EXCLUDE PATTERN "bullet" EXCLUDE PATTERN "assimp" EXCLUDE PATTERN "osmesa" EXCLUDE PATTERN "ffmpeg" EXCLUDE)
+  PATTERN "cgal" EXCLUDE PATTERN "fcl" EXCLUDE PATTERN "bullet" EXCLUDE PATTERN "assimp" EXCLUDE PATTERN "osmesa" EXCLUDE PATTERN "ffmpeg" EXCLUDE
+  PATTERN "module_path.h" EXCLUDE PATTERN "backend_module.h" EXCLUDE)
 
 install(EXPORT rrrtTargets NAMESPACE rrrt:: DESTINATION ${RRRT_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/rrrtConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rrrtConfig.cmake

@@ -36,13 +36,17 @@ ALPHA = os.path.join(os.path.dirname(ROOT), "shared", "datasets", "omplapp", "al
 
 
 def timed(cmd, expect_lines):
-    """Runs `cmd` under /usr/bin/time; returns (seconds, MiB, stdout). Checks its answers."""
+    """Runs `cmd` under /usr/bin/time (for the peak memory); returns (wall seconds, MiB, stdout).
+    Checks its answers. The wall time is the monotonic clock's around the run: /usr/bin/time's
+    own is in hundredths, too coarse for a start-up of a tenth of a second."""
     with tempfile.NamedTemporaryFile("r", suffix=".time") as t:
-        r = subprocess.run(["/usr/bin/time", "-f", "%e %M", "-o", t.name] + cmd, stdout=subprocess.PIPE,
+        began = time.monotonic()
+        r = subprocess.run(["/usr/bin/time", "-f", "%M", "-o", t.name] + cmd, stdout=subprocess.PIPE,
                            stderr=subprocess.PIPE, text=True)
+        seconds = time.monotonic() - began
         if r.returncode != 0:
             sys.exit(f"load_bench: failed ({r.returncode}): {' '.join(cmd)}\n{r.stderr}")
-        seconds, kb = t.read().split()[-2:]
+        kb = t.read().split()[-1]
     for line in expect_lines:
         if line not in r.stdout:
             sys.exit(f"load_bench: {' '.join(cmd)} did not say '{line}':\n{r.stdout}")
@@ -81,10 +85,10 @@ def med(values, i):
 
 def row(name, sides):
     b_t, b_m = med(sides["baseline"], 0), med(sides["baseline"], 1)
-    cells = [name, f"{b_t:.2f} s", f"{b_m:.0f} MiB"]
+    cells = [name, f"{b_t:.3f} s", f"{b_m:.1f} MiB"]
     for side in ("cold", "first", "warm"):
         t, m = med(sides[side], 0), med(sides[side], 1)
-        cells += [f"{t:.2f} s ({t / b_t:.2f}x)", f"{m:.0f} MiB ({m / b_m:.2f}x)"]
+        cells += [f"{t:.3f} s ({t / b_t:.2f}x)", f"{m:.1f} MiB ({m / b_m:.2f}x)"]
     cells.append(f"{med(sides['warm'], 0) / med(sides['cold'], 0):.2f}x")
     return "| " + " | ".join(cells) + " |"
 
