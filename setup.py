@@ -39,12 +39,15 @@ class CMakeBuild(build_ext):
         if len(built) != 1:
             sys.exit(f"setup.py: expected one compiled module in {package}, found {built}")
         shutil.copy2(os.path.join(package, built[0]), self.get_ext_fullpath(ext.name))
-        # The renderer module beside the compiled one (render/renderer.cpp
-        # looks there); the build tree has it in LIBDIR/rrrt/.
-        renderers = glob.glob(os.path.join(cmake_dir, "lib*", "rrrt", "librrrt_osmesa.so"))
-        if len(renderers) != 1:
-            sys.exit(f"setup.py: expected one OSMesa module in {cmake_dir}/LIBDIR/rrrt, found {renderers}")
-        shutil.copy2(renderers[0], target)
+        # The modules (the renderer, the approximate backends, the video
+        # encoder: each built with the Python module) beside the compiled one,
+        # where geometry/module_path.cpp looks; the build tree has them in
+        # LIBDIR/rrrt/.
+        modules = glob.glob(os.path.join(cmake_dir, "lib*", "rrrt", "librrrt_*.so"))
+        if not any(m.endswith("librrrt_osmesa.so") for m in modules):
+            sys.exit(f"setup.py: no OSMesa module in {cmake_dir}/LIBDIR/rrrt (found {modules})")
+        for module in modules:
+            shutil.copy2(module, target)
 
 
 setup(

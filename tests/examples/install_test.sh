@@ -65,6 +65,13 @@ LD_DEBUG=files "$prefix/bin/rrrt" render "$work/run/notch/notch.cfg" --size 64x4
   2> "$work/run/render.log" > /dev/null
 test -s "$work/run/notch.png"
 grep -F "file=$(cd "$prefix/bin" && pwd -P)/../" "$work/run/render.log" | grep -q "/rrrt/librrrt_osmesa.so"
+# So is the FCL backend's module (in a build with FCL), opened only by a run
+# on that backend.
+if "$prefix/bin/rrrt" --version | grep -q "^  FCL "; then
+  LD_DEBUG=files "$prefix/bin/rrrt" check "$work/run/notch/notch.cfg" --start --goal --backend fcl \
+    2> "$work/run/fcl.log" > /dev/null
+  grep -F "file=$(cd "$prefix/bin" && pwd -P)/../" "$work/run/fcl.log" | grep -q "/rrrt/librrrt_fcl.so"
+fi
 
 if [ -n "$python" ]; then
   module=$(dirname "$(find "$prefix" -name '_rrrt.cpython-*.so')")

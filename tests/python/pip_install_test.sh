@@ -21,5 +21,7 @@ p = rrrt.load_problem(cfg)
 r = rrrt.plan(p, seed=1)
 assert r.solved and rrrt.certify(p, r.path)["verdict"] == "certified", r.summary
 assert rrrt.render(p, path=r, size=(64, 48)).shape == (48, 64, 4)
+# The FCL backend is a module beside the compiled one, as the renderer is.
+assert p.backend("fcl").collide(rrrt.random_poses(p, 20, seed=1)).shape == (20,)
 print(r.summary)
 PY
