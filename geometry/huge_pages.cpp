@@ -57,6 +57,8 @@ HugeHeapScope::HugeHeapScope(std::size_t bytes) {
   active_ = true;
 }
 
+// The defaults come back as fixed values: once set, glibc no longer adapts
+// its thresholds to the sizes a program frees.
 HugeHeapScope::~HugeHeapScope() {
   if (!active_) return;
   mallopt(M_MMAP_THRESHOLD, kDefaultThreshold);
