@@ -1,8 +1,10 @@
 #include "datasets/problem_file.h"
+#include "datasets/scene_generator.h"
 
 #include "geometry/atomic_file.h"
 #include "geometry/input_error.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -148,6 +150,30 @@ class Reader {
   const RawSections& sections_;
 };
 
+// The keys of [rrrt]: robot_origin, and what `rrrt datasets generate`
+// writes (the generator, its parameters, the narrow clearance, the witness).
+std::vector<std::string> rrrt_keys() {
+  std::vector<std::string> keys = {"robot_origin", "generator", "narrow_clearance", "witness"};
+  for (const SceneGenerator& g : scene_generators())
+    for (const auto& parameter : g.parameters)
+      if (std::find(keys.begin(), keys.end(), parameter.name) == keys.end()) keys.push_back(parameter.name);
+  return keys;
+}
+
+// [rrrt] is rrrt's own section: a key it does not know is a misspelling
+// (robot_orign), which would otherwise be silently ignored.
+void check_rrrt_keys(const RawSections& raw, const std::string& path) {
+  const auto section = raw.find("rrrt");
+  if (section == raw.end()) return;
+  const std::vector<std::string> known = rrrt_keys();
+  for (const auto& [key, value] : section->second) {
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw InputError("unknown key '" + key + "' in [rrrt] (expected one of: " + list + ")", path, value.line);
+  }
+}
+
 }  // namespace
 
 Problem read_problem(const std::string& path) {
@@ -180,6 +206,7 @@ Problem read_problem(const std::string& path) {
       throw InputError("key 'time_limit': " + t->text + " (expected a positive number of seconds)", path, t->line);
     p.time_limit = limit;
   }
+  check_rrrt_keys(raw, path);
   if (const RawValue* o = r.find("rrrt", "robot_origin")) {
     if (o->text != "mean" && o->text != "mesh")
       throw InputError("key 'robot_origin': '" + o->text + "' (expected mean or mesh)", path, o->line);
