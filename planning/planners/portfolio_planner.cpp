@@ -27,9 +27,13 @@ struct RaceValue {
 // certifies in fewer windows (it wins open scenes with it). rrrt: 20
 // retraction iterations instead of the paper's 5 let a retraction slide
 // further along the contact space, into a corridor such as notch's, with
-// less work. birrrt keeps 5: with 20 it loses races on open scenes that it
-// wins with 5 (docs/notes/lab-notebook.md has the sweeps).
-constexpr RaceValue kRaceValues[] = {{"birrt", "extend_stop", "last_valid"}, {"rrrt", "retraction_iterations", "20"}};
+// less work. birrrt keeps 5 while its work is within ranged-rrt's stage
+// (with 20 from the start it loses races on open scenes that it wins with
+// 5) and slides as far as rrrt after it, when the query is a puzzle such as
+// alpha 1.0 (docs/notes/lab-notebook.md and docs/alpha-1.0.md).
+constexpr RaceValue kRaceValues[] = {{"birrt", "extend_stop", "last_valid"},
+                                     {"rrrt", "retraction_iterations", "20"},
+                                     {"birrrt", "late_retraction_work", "8000000"}};
 
 // "birrt last_valid, the other members their own default": what the race
 // gives `parameter`, for its help text.
@@ -89,7 +93,8 @@ PortfolioPlanner::PortfolioPlanner(std::shared_ptr<const PlanningContext> contex
     : context_(std::move(context)), query_(query), seed_(seed) {
   // birrrt declares every parameter any member has.
   parameters_ = make_planner("birrrt", context_, query_, seed_)->parameters();
-  parameters_.allow_auto("retraction_iterations", "each member's race value: " + race_rule("retraction_iterations"));
+  for (const char* raced : {"retraction_iterations", "late_retraction_work"})
+    parameters_.allow_auto(raced, std::string("each member's race value: ") + race_rule(raced));
   parameters_.declare_choice("members",
                              "planners raced, '+' between threads, '>' between the stages of a thread (the "
                              "least work to a certified path wins)",

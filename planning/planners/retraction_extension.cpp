@@ -2,12 +2,22 @@
 
 #include "geometry/input_error.h"
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 
 namespace rrrt::planning {
 
 void RetractionExtension::declare_parameters(ParameterSet& p) {
   p.declare_integer("retraction_iterations", "", "max iterations of one retraction step (the paper's 5)", 5, 1, 1000);
+  p.declare_real("late_retraction_work", "work units (search_work)",
+                 "once the run's search work exceeds this, a retraction step may take late_retraction_iterations "
+                 "(inf: never)",
+                 std::numeric_limits<double>::infinity(), 0, std::numeric_limits<double>::infinity());
+  p.declare_integer("late_retraction_iterations", "",
+                    "max iterations of one retraction step after late_retraction_work (at least "
+                    "retraction_iterations)",
+                    20, 1, 1000);
   p.declare_auto_real("contact_eps", "scene units", "contact query tolerance: feature pairs closer than this",
                       "max(2 x contact_tolerance, 2% of the robot's hull radius)", 0, 1e300);
   p.declare_auto_real("trust_region", "DISP (scene units)", "max step of a retraction candidate",
@@ -47,6 +57,9 @@ void RetractionExtension::setup(ParameterSet& p, const PlanningContext& context)
   if (!(s.trust_region > 0))
     throw InputError("parameter trust_region: must be positive, got " + p.text("trust_region"));
   retraction_ = std::make_unique<Retraction>(s);
+  late_work_ = p.real("late_retraction_work");
+  s.max_iterations = std::max(s.max_iterations, static_cast<int>(p.integer("late_retraction_iterations")));
+  late_retraction_ = std::make_unique<Retraction>(s);
   retract_free_samples_ = p.choice("retract") == "all";
   enhancement_samples_ = static_cast<int>(p.integer("enhancement_samples"));
   enhancement_radius_ = p.real("enhancement_radius");
@@ -69,8 +82,12 @@ void RetractionExtension::extend(const geometry::Pose& q_r, bool goal_sample, Ex
     return;
   }
 
+  // A run still unsolved after late_work_ is a narrow passage, where sliding
+  // further along the contact space pays; a quick one keeps the short step.
+  const Retraction& retraction =
+      static_cast<double>(host.progress().work) > late_work_ ? *late_retraction_ : *retraction_;
   const auto t0 = std::chrono::steady_clock::now();
-  const RetractionOutcome s = retraction_->optimize(
+  const RetractionOutcome s = retraction.optimize(
       q_r, q_n, local, host.backend(), host.space().metric(), host.rng(), [&host] { return host.should_stop(); },
       &contact);
   PlannerStatistics& stats = host.statistics();

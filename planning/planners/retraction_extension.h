@@ -20,6 +20,9 @@ namespace rrrt::planning {
 ///
 /// Parameters (added to the planner's):
 ///   retraction_iterations  default 5 (the paper's)
+///   late_retraction_work   work units, default inf: once the run's search
+///                          work exceeds it, retraction steps take up to
+///   late_retraction_iterations  (default 20) iterations instead
 ///   contact_eps            scene units, auto = max(2 x contact_tolerance, 2% of the robot radius)
 ///   trust_region           DISP, auto = 50% of the robot radius (larger steps
 ///                          need fewer iterations than 10-25% did on a slot)
@@ -39,6 +42,8 @@ class RetractionExtension : public ExtensionStrategy {
   void enhance(const geometry::Pose& q_i, ExtensionHost& host);
 
   std::unique_ptr<Retraction> retraction_;
+  std::unique_ptr<Retraction> late_retraction_;  ///< the same with late_retraction_iterations
+  double late_work_ = 0;
   bool retract_free_samples_ = true;
   int enhancement_samples_ = 4;
   double enhancement_radius_ = 0;

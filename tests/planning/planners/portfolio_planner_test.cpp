@@ -72,6 +72,10 @@ TEST(Portfolio, MembersAndParametersReachEachMember) {
   ASSERT_EQ(defaults.member(2).name(), "rrrt");
   EXPECT_EQ(defaults.member(2).parameters().text("retraction_iterations"), "20");
   EXPECT_EQ(defaults.member(0).parameters().text("retraction_iterations"), "5");  // birrrt: the paper's
+  // ... until its work passes ranged-rrt's stage; rrrt slides as far from the start.
+  EXPECT_EQ(defaults.parameters().text("late_retraction_work"), "auto");
+  EXPECT_EQ(defaults.member(0).parameters().real("late_retraction_work"), 8e6);
+  EXPECT_EQ(defaults.member(2).parameters().text("late_retraction_work"), "inf");
   EXPECT_EQ(make_planner("rrrt", ctx, query, 5)->parameters().text("retraction_iterations"), "5");
   defaults.parameters().set("retraction_iterations", "5");  // set, even to the paper's: every member
   defaults.setup();

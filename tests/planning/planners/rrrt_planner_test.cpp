@@ -82,4 +82,26 @@ TEST(Bidirectional, TwoTreesJoinThroughTheSlotWithACertifiedPath) {
   }
 }
 
+// The late retraction: past late_retraction_work, retraction steps take
+// late_retraction_iterations. From work 0 on it is the run with that many
+// iterations from the start, tree for tree; never (inf, the default) it is
+// the plain run; and the two differ, so the switch is what changed them.
+TEST(Bidirectional, LateRetractionSwitchesTheIterationCapAtItsWork) {
+  const auto ctx = slot_context();
+  const PlanningQuery query{at(-3, 2, 1), at(3, -2, -1)};
+  const Termination budget = Termination::iterations(6000) || Termination::time_limit(120);
+  auto run = [&](std::map<std::string, std::string> values) {
+    auto p = make_planner("birrrt", ctx, query, 3);
+    p->parameters().set("certify_background", "false");
+    for (const auto& [name, value] : values) p->parameters().set(name, value);
+    EXPECT_EQ(p->solve(budget), PlannerStatus::CertifiedSolution) << p->result().message;
+    return p->result();
+  };
+  const PlannerResult paper = run({});
+  const PlannerResult twenty = run({{"retraction_iterations", "20"}});
+  expect_same_tree(run({{"late_retraction_work", "0"}}), twenty);
+  expect_same_tree(run({{"late_retraction_work", "inf"}, {"late_retraction_iterations", "40"}}), paper);
+  EXPECT_NE(paper.tree.size(), twenty.tree.size());
+}
+
 }  // namespace
