@@ -38,6 +38,21 @@ struct TrianglePair {
   int robot_triangle = kNone;     ///< triangle index in the robot mesh
 };
 
+/// Triangle pairs that collided in a caller's recent first-hit queries, in
+/// the backend's own numbering. A caller whose queries come in runs of
+/// nearby poses (a motion's steps, a bisection, candidates around one
+/// contact) keeps one and passes it with each request: the exact backend
+/// tests these pairs before walking its trees and keeps them up to date.
+/// It changes which witness a colliding query reports and how much it
+/// tests, never whether it collides. One per sequence of queries, not
+/// shared between threads; backends without it ignore it.
+struct CollisionHint {
+  static constexpr std::size_t kCapacity = 8;
+  const void* scene = nullptr;  ///< what the pairs index; another scene's query clears them
+  std::size_t count = 0;
+  std::array<std::array<std::int32_t, 2>, kCapacity> pairs{};  ///< most recent first
+};
+
 struct CollisionRequest {
   /// Stop at the first intersecting pair (the planner's case). When false,
   /// up to max_pairs (at least 1) witness pairs are collected.
@@ -46,6 +61,8 @@ struct CollisionRequest {
   /// Also test containment (robot wholly inside a closed obstacle, or an
   /// obstacle inside a closed robot); only meshes detected closed take part.
   bool containment = true;
+  /// Recent hits to test first (first-hit queries only); may be null.
+  CollisionHint* hint = nullptr;
 };
 
 struct CollisionResult {

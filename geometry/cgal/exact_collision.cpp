@@ -24,7 +24,8 @@ struct CollideTraits {
   }
   // rt, ot: group representatives; a hit stands for every member pair.
   bool leaf(std::int32_t rt, std::int32_t ot) {
-    if (!shapes_intersect(robot.shape(rt), scene.obstacles.shapes[static_cast<std::size_t>(ot)])) return false;
+    if (!intersect(rt, ot)) return false;
+    last_hit = {rt, ot};
     const ObstacleModel& obs = scene.obstacles;
     const DuplicateGroups& rd = robot.robot().duplicates;
     for (const std::int32_t* o = obs.duplicates.begin(ot); o != obs.duplicates.end(ot); ++o)
@@ -38,7 +39,37 @@ struct CollideTraits {
       }
     return false;
   }
+  bool intersect(std::int32_t rt, std::int32_t ot) {
+    return shapes_intersect(robot.shape(rt), scene.obstacles.shapes[static_cast<std::size_t>(ot)]);
+  }
+  std::array<std::int32_t, 2> last_hit{-1, -1};
 };
+
+// The hint's pairs, most recent first: the first that still intersects
+// answers a first-hit query. Each test counts as a primitive test.
+bool hit_recent(CollideTraits& traits, CollisionHint& hint) {
+  const auto robot_triangles = static_cast<std::int32_t>(traits.robot.robot().triangles.size());
+  const auto obstacle_shapes = static_cast<std::int32_t>(traits.scene.obstacles.shapes.size());
+  for (std::size_t k = 0; k < hint.count; ++k) {
+    const auto [rt, ot] = hint.pairs[k];
+    if (rt < 0 || rt >= robot_triangles || ot < 0 || ot >= obstacle_shapes) continue;
+    ++detail::walk_tests;
+    if (!traits.leaf(rt, ot)) continue;
+    std::rotate(hint.pairs.begin(), hint.pairs.begin() + static_cast<std::ptrdiff_t>(k),
+                hint.pairs.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+    return true;
+  }
+  return false;
+}
+
+// A hit found by the walk becomes the hint's most recent pair.
+void remember(CollisionHint& hint, const std::array<std::int32_t, 2>& pair) {
+  if (pair[0] < 0) return;
+  hint.count = std::min(hint.count + 1, CollisionHint::kCapacity);
+  std::rotate(hint.pairs.begin(), hint.pairs.begin() + static_cast<std::ptrdiff_t>(hint.count) - 1,
+              hint.pairs.begin() + static_cast<std::ptrdiff_t>(hint.count));
+  hint.pairs[0] = pair;
+}
 
 // Ray directions for the winding count: six near-axis ones first (short
 // exits from boxes), then diagonals. Generic (irrational-looking) offsets so
@@ -170,7 +201,12 @@ void exact_collide(const ExactScene& scene, PosedRobot& robot, double margin, co
   result.guarantee = Guarantee::Exact;
   const std::size_t max_pairs = request.first_hit_only ? 1 : std::max<std::size_t>(1, request.max_pairs);
   CollideTraits traits{scene, robot, margin, max_pairs, result};
-  two_tree_walk(robot.robot().tree, scene.obstacles.tree, traits);
+  CollisionHint* hint = max_pairs == 1 ? request.hint : nullptr;
+  if (hint != nullptr && hint->scene != &scene) *hint = CollisionHint{&scene};
+  if (hint == nullptr || !hit_recent(traits, *hint)) {
+    two_tree_walk(robot.robot().tree, scene.obstacles.tree, traits);
+    if (hint != nullptr) remember(*hint, traits.last_hit);
+  }
   if (!result.pairs.empty()) {
     result.in_collision = true;
     return;

@@ -11,7 +11,9 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 bool MeteredBackend::in_collision(const geometry::Pose& pose) {
   geometry::CollisionResult result;
-  collide(pose, geometry::CollisionRequest{}, result);
+  geometry::CollisionRequest request;
+  request.hint = &recent_hits_;
+  collide(pose, request, result);
   return result.in_collision || result.status == geometry::QueryStatus::Undecided;
 }
 

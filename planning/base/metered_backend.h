@@ -18,7 +18,8 @@ class MeteredBackend {
   geometry::Capabilities capabilities() const { return backend_->capabilities(); }
 
   /// First-hit collision with containment. An undecided answer counts as a
-  /// collision (never as free).
+  /// collision (never as free). The pairs that collided in this run's last
+  /// queries are tested first: a run's queries come in runs of nearby poses.
   bool in_collision(const geometry::Pose& pose);
   void collide(const geometry::Pose& pose, const geometry::CollisionRequest& request,
                geometry::CollisionResult& result);
@@ -30,6 +31,7 @@ class MeteredBackend {
  private:
   const geometry::CollisionBackend* backend_;
   PlannerStatistics* stats_;
+  geometry::CollisionHint recent_hits_;
 };
 
 }  // namespace rrrt::planning

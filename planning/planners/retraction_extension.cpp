@@ -22,6 +22,8 @@ void RetractionExtension::declare_parameters(ParameterSet& p) {
                       "max(2 x contact_tolerance, 2% of the robot's hull radius)", 0, 1e300);
   p.declare_auto_real("trust_region", "DISP (scene units)", "max step of a retraction candidate",
                       "50% of the robot's hull radius", 0, 1e300);
+  p.declare_integer("max_contacts", "pairs", "contact query: at most this many feature pairs, the closest", 64, 1,
+                    100000);
   p.declare_integer("candidates", "", "candidates per retraction iteration (random strategy)", 16, 1, 100000);
   p.declare_choice("candidate_strategy", "random: the paper's sampling; qp: deterministic projection", "random",
                    {"random", "qp"});
@@ -46,6 +48,7 @@ void RetractionExtension::setup(ParameterSet& p, const PlanningContext& context)
   s.max_iterations = static_cast<int>(p.integer("retraction_iterations"));
   s.contact_eps = p.real("contact_eps");
   s.trust_region = p.real("trust_region");
+  s.max_contacts = static_cast<std::size_t>(p.integer("max_contacts"));
   s.candidates = static_cast<int>(p.integer("candidates"));
   s.strategy = parse_candidate_strategy(p.choice("candidate_strategy"));
   // Candidates keep a linearized clearance of the contact tolerance, so that

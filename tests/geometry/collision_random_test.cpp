@@ -75,6 +75,58 @@ TEST(ExactCollisionRandom, TreeMatchesBruteForceOnRandomSoups) {
   EXPECT_GT(free, 100);
 }
 
+// A hint of recent hits (the planners' first-hit queries) changes which
+// witness is reported and how much is tested, never the verdict: along runs
+// of nearby poses every answer matches brute force, every witness is a pair
+// that intersects, a repeated colliding pose costs one test, and a hint
+// filled on another scene is cleared rather than trusted.
+TEST(ExactCollisionRandom, RecentHitsHintKeepsEveryVerdict) {
+  std::mt19937 rng(7);
+  Scene scene, other;
+  scene.robot = rrrt::test::random_soup(rng, 25, 1.0);
+  scene.obstacles.push_back(rrrt::test::random_soup(rng, 60, 2.0));
+  other.robot = rrrt::test::random_soup(rng, 5, 1.0);
+  other.obstacles.push_back(rrrt::test::random_soup(rng, 5, 2.0));
+  CgalBackend backend(scene), other_backend(other);
+  CollisionHint hint;
+  CollisionRequest hinted;
+  hinted.containment = false;
+  hinted.hint = &hint;
+  int colliding = 0, repeated_hits = 0;
+  for (int run = 0; run < 30; ++run) {
+    Pose pose = rrrt::test::random_pose(rng, -1.0, 2.0);
+    const Eigen::Vector3d step = Eigen::Vector3d::Random() * 0.05;
+    for (int i = 0; i < 10; ++i, pose.translation += step) {
+      const auto want = cgal::brute_force_pairs(scene, pose);
+      CollisionResult r;
+      backend.collide(pose, hinted, r);
+      ASSERT_EQ(r.in_collision, !want.empty()) << "run " << run << " step " << i;
+      if (!r.in_collision) continue;
+      ++colliding;
+      ASSERT_EQ(r.pairs.size(), 1u);
+      const Key got{r.pairs[0].obstacle, r.pairs[0].obstacle_triangle, r.pairs[0].robot_triangle};
+      const std::vector<Key> keys = sorted_keys(want);
+      EXPECT_TRUE(std::binary_search(keys.begin(), keys.end(), got)) << "run " << run << " step " << i;
+      CollisionResult again;
+      backend.collide(pose, hinted, again);
+      EXPECT_TRUE(again.in_collision);
+      repeated_hits += again.tests == 1 ? 1 : 0;
+    }
+    if (run % 10 == 9) {
+      // Another scene's query through the same hint, then this scene again.
+      const void* filled_on = hint.scene;
+      const Pose elsewhere = rrrt::test::random_pose(rng, -1.0, 2.0);
+      CollisionResult r;
+      other_backend.collide(elsewhere, hinted, r);
+      EXPECT_EQ(r.in_collision, !cgal::brute_force_pairs(other, elsewhere).empty());
+      EXPECT_NE(hint.scene, filled_on);
+      EXPECT_EQ(hint.count, r.in_collision ? 1u : 0u);  // cleared, then this query's hit
+    }
+  }
+  EXPECT_GT(colliding, 50);
+  EXPECT_EQ(repeated_hits, colliding);
+}
+
 TEST(ExactCollisionRandom, TouchingGridContactsMatchBruteForce) {
   // Unit cubes on a unit grid: at integer offsets every contact is exact
   // touching (faces, edges, vertices), the hardest case for culling.
