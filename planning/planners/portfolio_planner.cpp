@@ -3,6 +3,7 @@
 #include "planning/planner_factory.h"
 #include "planning/planners/standard_extension.h"
 
+#include <map>
 #include <sstream>
 
 namespace rrrt::planning {
@@ -11,9 +12,14 @@ namespace {
 
 // ranged-rrt's stage: enough work for it to solve the open problems it is
 // raced for, little against what a narrow passage such as notch's needs,
-// where it never solves and hands its thread to rrrt.
+// where it never solves and hands its thread to rrrt. Each later stage gets
+// stage_growth times the budget of the one before (restarts with a growing
+// budget): rrrt's covers notch's corridors; a query still unsolved after it
+// is a puzzle on which birrrt wins, and a second birrrt, with its own seed,
+// races the first.
 constexpr long long kDefaultStageWork = 8000000;
-const char* const kDefaultMembers = "birrrt+ranged-rrt>rrrt";
+constexpr long long kDefaultStageGrowth = 8;
+const char* const kDefaultMembers = "birrrt+ranged-rrt>rrrt>birrrt";
 
 // A member's value for a parameter the user left at the portfolio's default
 // (extend_stop race, retraction_iterations auto); the other members keep
@@ -47,13 +53,16 @@ std::string race_rule(const std::string& parameter) {
 // The member sets one may race: '+' separates lanes (one thread each), '>'
 // the stages of a lane (the next starts where the last stopped unsolved).
 const std::vector<std::string>& member_sets() {
-  static const std::vector<std::string> sets = {"birrrt+ranged-rrt>rrrt",
+  static const std::vector<std::string> sets = {"birrrt+ranged-rrt>rrrt>birrrt",
+                                                "birrrt+ranged-rrt>rrrt",
                                                 "birrrt+ranged-rrt",
                                                 "birrrt+birrt",
                                                 "birrrt+birrt+ranged-rrt",
                                                 "birrrt+rrrt",
                                                 "birrrt+rrrt+birrt",
                                                 "rrrt+birrt",
+                                                "birrrt+birrrt",
+                                                "ranged-rrt>rrrt>birrrt",
                                                 "ranged-rrt>rrrt",
                                                 "rrrt>ranged-rrt",
                                                 "birrrt",
@@ -100,8 +109,12 @@ PortfolioPlanner::PortfolioPlanner(std::shared_ptr<const PlanningContext> contex
                              "least work to a certified path wins)",
                              kDefaultMembers, member_sets());
   parameters_.declare_integer("stage_work", "work units (search_work)",
-                              "a stage followed by another stops unsolved once its search work exceeds this",
+                              "a lane's first stage, when another follows, stops unsolved once its search work "
+                              "exceeds this",
                               kDefaultStageWork, 1, 1000000000000000LL);
+  parameters_.declare_integer("stage_growth", "factor",
+                              "each later stage followed by another gets this many times the work of the one before",
+                              kDefaultStageGrowth, 1, 1000000);
   // The standard extension's stop (birrrt has none): "race" keeps each
   // member's race value, birrt's last_valid (it wins open scenes with it)
   // and the others' own defaults.
@@ -120,15 +133,27 @@ PortfolioPlanner::PortfolioPlanner(std::shared_ptr<const PlanningContext> contex
 
 PortfolioPlanner::~PortfolioPlanner() = default;
 
+std::uint64_t PortfolioPlanner::repeat_seed(std::uint64_t seed, std::size_t repeat) {
+  if (repeat == 0) return seed;
+  // splitmix64's finalizer: nearby seeds and repeats give unrelated streams.
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * repeat;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
 void PortfolioPlanner::setup() {
   members_.clear();
+  member_seeds_.clear();
   lanes_.clear();
   const std::vector<std::vector<std::string>> lanes = lane_names(parameters_.choice("members"));
+  std::map<std::string, std::size_t> repeats;
   for (const auto& lane : lanes) {
     lanes_.emplace_back();
     for (const std::string& member : lane) {
       lanes_.back().push_back(members_.size());
-      members_.push_back(make_member(member, lanes.size() > 1));
+      member_seeds_.push_back(repeat_seed(seed_, repeats[member]++));
+      members_.push_back(make_member(member, member_seeds_.back(), lanes.size() > 1));
     }
   }
   solved_work_.assign(members_.size(), kUnsolved);
@@ -140,8 +165,9 @@ void PortfolioPlanner::setup() {
   result_.settings = parameters_.snapshot();
 }
 
-std::unique_ptr<Planner> PortfolioPlanner::make_member(const std::string& member, bool racing) const {
-  auto planner = make_planner(member, context_, query_, seed_);
+std::unique_ptr<Planner> PortfolioPlanner::make_member(const std::string& member, std::uint64_t seed,
+                                                       bool racing) const {
+  auto planner = make_planner(member, context_, query_, seed);
   // Each member keeps its own defaults (ranged-rrt's range and metric) but
   // for its race values; what the user set on the portfolio goes to every
   // member that has it.
@@ -185,6 +211,7 @@ void PortfolioPlanner::publish(const Termination& termination) {
   const PlannerResult& w = members_[winner_]->result();
   result_ = w;
   result_.planner = name();
+  result_.seed = seed_;  // the portfolio's, also when a repeated member won with its own
   result_.stats.total_time = elapsed_;
   result_.settings.push_back({"members", parameters_.choice("members"), "", ""});
   if (w.status == PlannerStatus::InvalidStart || w.status == PlannerStatus::InvalidGoal) return;
@@ -200,14 +227,19 @@ void PortfolioPlanner::publish(const Termination& termination) {
       result_.message = "no path yet (" + to_string(result_.stop_reason) + ")";
   }
   std::ostringstream note;
-  note << members_[winner_]->name() << ": " << result_.message << " (race by work:";
+  auto named = [this](std::size_t i) {
+    std::string text = members_[i]->name();
+    if (member_seeds_[i] != seed_) text += " (seed " + std::to_string(member_seeds_[i]) + ")";
+    return text;
+  };
+  note << named(winner_) << ": " << result_.message << " (race by work:";
   const std::vector<std::uint64_t> work = member_work();
   for (std::size_t lane = 0; lane < lanes_.size(); ++lane) {
     for (std::size_t k = 0; k < lanes_[lane].size(); ++k) {
       const std::size_t i = lanes_[lane][k];
       if (k > 0 && work[i] == 0) break;  // a stage never started
       const char* before = k > 0 ? " > " : lane > 0 ? ", " : " ";
-      note << before << members_[i]->name() << " " << work[i] << (solved_work_[i] != kUnsolved ? " solved" : "");
+      note << before << named(i) << " " << work[i] << (solved_work_[i] != kUnsolved ? " solved" : "");
     }
   }
   note << ")";

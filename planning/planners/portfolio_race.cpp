@@ -31,8 +31,7 @@ void lower_to(std::atomic<std::uint64_t>& target, std::uint64_t value) {
 /// only when it runs.
 class PortfolioPlanner::Race {
  public:
-  Race(const Termination& termination, std::size_t lanes, std::uint64_t stage_work)
-      : termination_(termination), certifying_at_(lanes), stage_work_(stage_work) {
+  Race(const Termination& termination, std::size_t lanes) : termination_(termination), certifying_at_(lanes) {
     for (auto& w : certifying_at_) w = kUnsolved;
   }
 
@@ -45,20 +44,21 @@ class PortfolioPlanner::Race {
     verdict_.notify_all();
   }
   /// The condition a stage of lane `lane` runs under: the caller's, another
-  /// member solving with less work, and (`staged`: a stage follows) the
-  /// stage's work past stage_work. `done` is the lane's finished stages'
-  /// work; `outer_fired` says that the caller's condition stopped it.
-  Termination stage_termination(std::size_t lane, std::uint64_t done, bool staged, std::atomic<bool>& outer_fired) {
-    return Termination::watch([this, lane, done, staged, &outer_fired](
-                                  const Progress& own) { return stage_stops(lane, done, staged, own, outer_fired); },
+  /// member solving with less work, and the stage's own work past `budget`
+  /// (kUnsolved: no budget, no stage follows). `done` is the lane's finished
+  /// stages' work; `outer_fired` says that the caller's condition stopped it.
+  Termination stage_termination(std::size_t lane, std::uint64_t done, std::uint64_t budget,
+                                std::atomic<bool>& outer_fired) {
+    return Termination::watch([this, lane, done, budget, &outer_fired](
+                                  const Progress& own) { return stage_stops(lane, done, budget, own, outer_fired); },
                               "(" + termination_.description() + " || another member solved with less work" +
-                                  (staged ? " || the stage used up stage_work)" : ")"));
+                                  (budget != kUnsolved ? " || the stage used up its work)" : ")"));
   }
 
  private:
   // A lane's work is its finished stages' plus its current stage's, so a
   // lane of stages races as one planner would.
-  bool stage_stops(std::size_t lane, std::uint64_t done, bool staged, const Progress& own,
+  bool stage_stops(std::size_t lane, std::uint64_t done, std::uint64_t budget, const Progress& own,
                    std::atomic<bool>& outer_fired) {
     Progress p = own;
     p.work += done;
@@ -68,7 +68,7 @@ class PortfolioPlanner::Race {
       wait_for_verdict();
     }
     if (p.work > least_work_.load()) return true;
-    if (staged && !own.certifying && own.work > stage_work_) return true;
+    if (!own.certifying && own.work > budget) return true;
     if (!caller_stops(p)) return false;
     return outer_fired = true;
   }
@@ -92,13 +92,12 @@ class PortfolioPlanner::Race {
   std::vector<std::atomic<std::uint64_t>> certifying_at_;  // per lane
   std::mutex verdict_mutex_;
   std::condition_variable verdict_;  // a lane started or stopped certifying
-  std::uint64_t stage_work_;
 };
 
 PlannerStatus PortfolioPlanner::solve(const Termination& termination) {
   if (members_.empty()) setup();
   const auto t0 = std::chrono::steady_clock::now();
-  Race race(termination, lanes_.size(), static_cast<std::uint64_t>(parameters_.integer("stage_work")));
+  Race race(termination, lanes_.size());
   for (std::uint64_t w : solved_work_) lower_to(race.least_work(), w);
   if (race.least_work().load() == kUnsolved) run_race(race);
   elapsed_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -130,11 +129,14 @@ void PortfolioPlanner::run_race(Race& race) {
 void PortfolioPlanner::run_lane(Race& race, std::size_t lane) {
   std::uint64_t done = 0;
   const std::vector<std::size_t>& stages = lanes_[lane];
+  const auto growth = static_cast<std::uint64_t>(parameters_.integer("stage_growth"));
+  auto budget = static_cast<std::uint64_t>(parameters_.integer("stage_work"));
   for (std::size_t k = 0; k < stages.size(); ++k) {
     const std::size_t i = stages[k];
     const bool staged = k + 1 < stages.size();
     std::atomic<bool> outer_fired{false};  // the caller's condition, not the race, stopped the stage
-    const Termination stop = race.stage_termination(lane, done, staged, outer_fired);
+    const Termination stop = race.stage_termination(lane, done, staged ? budget : kUnsolved, outer_fired);
+    budget = budget > kUnsolved / growth ? kUnsolved - 1 : budget * growth;
     const PlannerStatus status = members_[i]->solve(stop);
     const std::uint64_t work = done + search_work(members_[i]->result().stats);
     if (status == PlannerStatus::CertifiedSolution) {

@@ -289,5 +289,5 @@ TEST_F(PlanCommand, DefaultPlannerIsThePortfolio) {
                                                  "\\(race by work: birrrt [0-9]+( solved)?, ranged-rrt [0-9]+"
                                                  "( solved)?( > rrrt [0-9]+( solved)?)?\\)\"")))
       << json;
-  EXPECT_NE(json.find("\"members\": \"birrrt+ranged-rrt>rrrt\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"members\": \"birrrt+ranged-rrt>rrrt>birrrt\""), std::string::npos) << json;
 }

@@ -42,12 +42,15 @@ TEST(Portfolio, RaceByWorkIsReproducibleAndTheWinnerRepeatsAlone) {
   expect_same_tree(a.result(), alone->result());
   ASSERT_EQ(alone->result().path.size(), a.result().path.size());
   const std::uint64_t winner_work = search_work(alone->result().stats);
-  const std::vector<std::uint64_t> work = a.member_work();  // birrrt, ranged-rrt, rrrt
-  ASSERT_EQ(work.size(), 3u);
-  const std::size_t w = a.winner() == "birrrt" ? 0 : a.winner() == "ranged-rrt" ? 1 : 2;
+  const std::vector<std::uint64_t> work = a.member_work();  // birrrt, ranged-rrt, rrrt, birrrt again
+  ASSERT_EQ(work.size(), 4u);
+  const std::size_t w = a.winner_index();
+  ASSERT_LT(w, 3u) << a.result().message;  // the second birrrt starts only after rrrt's budget
+  EXPECT_EQ(a.member(w).name(), a.winner());
   EXPECT_EQ(work[w], winner_work);
+  EXPECT_EQ(work[3], 0u);
   // The loser stopped once past the winner's lane work (or solved with more);
-  // the second lane's work is both its stages'.
+  // the second lane's work is its stages'.
   const std::uint64_t second_lane = work[1] + work[2];
   if (w == 0) {
     EXPECT_GE(second_lane, winner_work) << a.result().message;
@@ -65,7 +68,7 @@ TEST(Portfolio, MembersAndParametersReachEachMember) {
   const auto ctx = slot_context();
   const PlanningQuery query{at(-3, 2, 1), at(3, -2, -1)};
   PortfolioPlanner defaults(ctx, query, 5);
-  EXPECT_EQ(defaults.parameters().text("members"), "birrrt+ranged-rrt>rrrt");
+  EXPECT_EQ(defaults.parameters().text("members"), "birrrt+ranged-rrt>rrrt>birrrt");
   EXPECT_EQ(defaults.parameters().text("extend_stop"), "race");
   EXPECT_EQ(defaults.parameters().text("retraction_iterations"), "auto");
   defaults.setup();
@@ -112,8 +115,8 @@ TEST(Portfolio, MembersAndParametersReachEachMember) {
   EXPECT_EQ(settings["members"], "birrrt+rrrt");
   EXPECT_EQ(PortfolioPlanner::lane_names("birrrt+rrrt+birrt"),
             (std::vector<std::vector<std::string>>{{"birrrt"}, {"rrrt"}, {"birrt"}}));
-  EXPECT_EQ(PortfolioPlanner::lane_names("birrrt+ranged-rrt>rrrt"),
-            (std::vector<std::vector<std::string>>{{"birrrt"}, {"ranged-rrt", "rrrt"}}));
+  EXPECT_EQ(PortfolioPlanner::lane_names("birrrt+ranged-rrt>rrrt>birrrt"),
+            (std::vector<std::vector<std::string>>{{"birrrt"}, {"ranged-rrt", "rrrt", "birrrt"}}));
 
   PortfolioPlanner bad(ctx, query, 5);
   EXPECT_THROW(bad.parameters().set("members", "rrt+nope"), rrrt::InputError);
@@ -165,6 +168,54 @@ TEST(Portfolio, AStageThatUsesUpItsWorkHandsOverToTheNext) {
   expect_same_tree(roomy.result(), alone->result());
   EXPECT_EQ(roomy.member_work()[1], 0u);
   EXPECT_EQ(roomy.result().message.find(" > "), std::string::npos) << roomy.result().message;
+}
+
+// Growing budgets and repeated members: in ranged-rrt>rrrt>birrrt the
+// first stage stops past stage_work, the second past stage_growth times
+// that, and the last runs unbudgeted; the repeated birrrt runs with its own
+// seed, exactly as birrrt alone with that seed (its race values added), and
+// the message names that seed.
+TEST(Portfolio, LaterStagesGetGrowingBudgetsAndARepeatedMemberItsOwnSeed) {
+  const auto ctx = slot_context();
+  const PlanningQuery query{at(-3, 2, 1), at(3, -2, -1)};
+  const Termination budget = Termination::iterations(100000) || Termination::time_limit(120);
+  PortfolioPlanner p(ctx, query, 4);
+  p.parameters().set("members", "ranged-rrt>rrrt>birrrt");
+  p.parameters().set("stage_work", "5000");
+  p.parameters().set("stage_growth", "3");
+  ASSERT_EQ(p.solve(budget), PlannerStatus::CertifiedSolution) << p.result().message;
+  const std::vector<std::uint64_t> work = p.member_work();
+  ASSERT_EQ(work.size(), 3u);
+  EXPECT_GT(work[0], 5000u);
+  // rrrt: three times the first budget, used up (one iteration past it, not three times more).
+  EXPECT_GT(work[1], 15000u) << p.result().message;
+  EXPECT_LT(work[1], 45000u) << p.result().message;
+  EXPECT_EQ(p.winner_index(), 2u) << p.result().message;
+  EXPECT_EQ(p.result().seed, 4u);
+  EXPECT_EQ(p.member_seed(0), 4u);
+  EXPECT_EQ(p.member_seed(2), 4u);  // the first birrrt of this set
+  EXPECT_EQ(PortfolioPlanner::repeat_seed(4, 0), 4u);
+  EXPECT_NE(PortfolioPlanner::repeat_seed(4, 1), 4u);
+  EXPECT_NE(PortfolioPlanner::repeat_seed(4, 1), PortfolioPlanner::repeat_seed(5, 1));
+
+  PortfolioPlanner twice(ctx, query, 4);
+  twice.parameters().set("members", "birrrt+birrrt");
+  ASSERT_EQ(twice.solve(budget), PlannerStatus::CertifiedSolution) << twice.result().message;
+  const std::uint64_t second = PortfolioPlanner::repeat_seed(4, 1);
+  EXPECT_EQ(twice.member_seed(1), second);
+  EXPECT_NE(twice.result().message.find("birrrt (seed " + std::to_string(second) + ") "), std::string::npos)
+      << twice.result().message;
+  const std::size_t w = twice.winner_index();
+  const auto alone = make_planner("birrrt", ctx, query, twice.member_seed(w));
+  for (const auto& [name, value] : PortfolioPlanner::race_values("birrrt")) alone->parameters().set(name, value);
+  alone->parameters().set("certify_background", "false");
+  ASSERT_EQ(alone->solve(budget), PlannerStatus::CertifiedSolution);
+  expect_same_tree(twice.result(), alone->result());
+  const auto other = make_planner("birrrt", ctx, query, twice.member_seed(1 - w));
+  for (const auto& [name, value] : PortfolioPlanner::race_values("birrrt")) other->parameters().set(name, value);
+  other->parameters().set("certify_background", "false");
+  ASSERT_EQ(other->solve(budget), PlannerStatus::CertifiedSolution);
+  EXPECT_NE(other->result().tree.size(), alone->result().tree.size());  // two searches, not one twice
 }
 
 // A start in collision: the members' own answer, not a race.
