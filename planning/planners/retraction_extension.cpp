@@ -10,13 +10,13 @@ namespace rrrt::planning {
 
 void RetractionExtension::declare_parameters(ParameterSet& p) {
   p.declare_integer("retraction_iterations", "", "max iterations of one retraction step (the paper's 5)", 5, 1, 1000);
-  p.declare_real("late_retraction_work", "work units (search_work)",
-                 "once the run's search work exceeds this, a retraction step may take late_retraction_iterations "
-                 "(inf: never)",
-                 std::numeric_limits<double>::infinity(), 0, std::numeric_limits<double>::infinity());
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  const char* const late_work =
+      "once the run's search work exceeds this, a retraction step may take "
+      "late_retraction_iterations (inf: never)";
+  p.declare_real("late_retraction_work", "work units (search_work)", late_work, kNever, 0, kNever);
   p.declare_integer("late_retraction_iterations", "",
-                    "max iterations of one retraction step after late_retraction_work (at least "
-                    "retraction_iterations)",
+                    "max iterations of one retraction step after late_retraction_work (at least retraction_iterations)",
                     20, 1, 1000);
   p.declare_auto_real("contact_eps", "scene units", "contact query tolerance: feature pairs closer than this",
                       "max(2 x contact_tolerance, 2% of the robot's hull radius)", 0, 1e300);
