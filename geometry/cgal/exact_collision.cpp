@@ -24,7 +24,7 @@ struct CollideTraits {
   }
   // rt, ot: group representatives; a hit stands for every member pair.
   bool leaf(std::int32_t rt, std::int32_t ot) {
-    if (!intersect(rt, ot)) return false;
+    if (!shapes_intersect(robot.shape(rt), scene.obstacles.shapes[static_cast<std::size_t>(ot)])) return false;
     last_hit = {rt, ot};
     const ObstacleModel& obs = scene.obstacles;
     const DuplicateGroups& rd = robot.robot().duplicates;
@@ -38,9 +38,6 @@ struct CollideTraits {
         if (result.pairs.size() >= max_pairs) return true;
       }
     return false;
-  }
-  bool intersect(std::int32_t rt, std::int32_t ot) {
-    return shapes_intersect(robot.shape(rt), scene.obstacles.shapes[static_cast<std::size_t>(ot)]);
   }
   std::array<std::int32_t, 2> last_hit{-1, -1};
 };

@@ -136,7 +136,7 @@ void PortfolioPlanner::run_lane(Race& race, std::size_t lane) {
     const bool staged = k + 1 < stages.size();
     std::atomic<bool> outer_fired{false};  // the caller's condition, not the race, stopped the stage
     const Termination stop = race.stage_termination(lane, done, staged ? budget : kUnsolved, outer_fired);
-    budget = budget > kUnsolved / growth ? kUnsolved - 1 : budget * growth;
+    if (budget <= kUnsolved / growth) budget *= growth;  // else it stays, past any run's work
     const PlannerStatus status = members_[i]->solve(stop);
     const std::uint64_t work = done + search_work(members_[i]->result().stats);
     if (status == PlannerStatus::CertifiedSolution) {

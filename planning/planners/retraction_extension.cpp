@@ -88,7 +88,7 @@ void RetractionExtension::extend(const geometry::Pose& q_r, bool goal_sample, Ex
   // A run still unsolved after late_work_ is a narrow passage, where sliding
   // further along the contact space pays; a quick one keeps the short step.
   const Retraction& retraction =
-      static_cast<double>(host.progress().work) > late_work_ ? *late_retraction_ : *retraction_;
+      static_cast<double>(search_work(host.statistics())) > late_work_ ? *late_retraction_ : *retraction_;
   const auto t0 = std::chrono::steady_clock::now();
   const RetractionOutcome s = retraction.optimize(
       q_r, q_n, local, host.backend(), host.space().metric(), host.rng(), [&host] { return host.should_stop(); },
